@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(quatskull VERSION 0.1.0 LANGUAGES CXX)
+
+# Every knob that changes the build is an option here or a preset in CMakePresets.json.
+option(QS_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(QS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(QS_BUILD_TESTS "Build the test suites" ON)
+option(QS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# GLM conventions for the whole project (set once, here): Vulkan's [0,1] depth and radians everywhere.
+add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+
+add_compile_options(-Wall -Wextra)
+if(QS_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(QS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+# Where the executable finds its data: next to itself in the build tree (build/share/quatskull),
+# and ../share/quatskull after `cmake --install`. See src/app/paths.cpp.
+set(QS_DATA_DIR_NAME "${CMAKE_INSTALL_DATADIR}/quatskull")
+set(QS_BUILD_DATA_DIR "${CMAKE_BINARY_DIR}/${QS_DATA_DIR_NAME}")
+
+add_subdirectory(src)
+add_subdirectory(shaders)
+add_subdirectory(tools)
+
+if(QS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(QS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY assets/ DESTINATION ${QS_DATA_DIR_NAME}/assets)

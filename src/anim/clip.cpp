@@ -1,0 +1,129 @@
+#include "anim/clip.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace qs::anim {
+namespace {
+
+bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string key_name(std::size_t i) { return "keyframes[" + std::to_string(i) + "]"; }
+
+std::string num(float v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Pose key_pose(const Keyframe& k) { return {k.translation, k.scale, k.rotation}; }
+
+}  // namespace
+
+Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    Keyframe& k = keys[i];
+    const std::string name = key_name(i);
+    if (!std::isfinite(k.time)) throw ClipError(name + ".time: must be a finite number");
+    if (i > 0 && !(k.time > keys[i - 1].time))
+      throw ClipError(name + ".time: must be greater than " + key_name(i - 1) + ".time (" + num(k.time) +
+                      " <= " + num(keys[i - 1].time) + ")");
+    if (!finite3(k.translation)) throw ClipError(name + ".translation: must be finite");
+    if (!finite3(k.scale) || !(k.scale.x > 0.0f && k.scale.y > 0.0f && k.scale.z > 0.0f))
+      throw ClipError(name + ".scale: every component must be finite and greater than 0");
+    const float n = math::norm(k.rotation);
+    if (!std::isfinite(n) || !(n > 0.0f)) throw ClipError(name + ".rotation: must be a non-zero finite quaternion");
+    k.rotation = math::normalize(k.rotation);
+  }
+
+  Clip c;
+  c.loop_ = loop;
+  c.keys_ = std::move(keys);
+  c.times_.reserve(c.keys_.size());
+  for (const Keyframe& k : c.keys_) c.times_.push_back(k.time);
+  if (c.keys_.size() >= 2) c.segments_.reserve(c.keys_.size() - 1);
+  for (std::size_t i = 0; i + 1 < c.keys_.size(); ++i) {
+    const Keyframe& k0 = c.keys_[i];
+    const Keyframe& k1 = c.keys_[i + 1];
+    Segment s;
+    s.t0 = k0.time;
+    s.inv_dt = 1.0f / (k1.time - k0.time);
+    s.step = k0.interpolation == Interpolation::Step;
+    // Shortest path, decided once here instead of per sample: q and −q are the same rotation.
+    float d = math::dot(k0.rotation, k1.rotation);
+    s.q1 = k1.rotation;
+    if (d < 0.0f) {
+      s.q1 = math::scale(s.q1, -1.0f);
+      d = -d;
+    }
+    // Same θ as math::slerp: sin θ = ‖q1 − (q0·q1)q0‖, θ = atan2(sin θ, cos θ).
+    const float sin_theta = math::norm(math::sub(s.q1, math::scale(k0.rotation, d)));
+    s.theta = std::atan2(sin_theta, d);
+    s.inv_sin_theta = sin_theta < 1e-3f ? 0.0f : 1.0f / sin_theta;
+    c.segments_.push_back(s);
+  }
+  return c;
+}
+
+// Lerp for translation and scale, slerp for rotation, all with the segment's precomputed data.
+Pose Clip::sample_segment(std::size_t i, float t) const {
+  const Segment& s = segments_[i];
+  const Keyframe& k0 = keys_[i];
+  if (s.step) return key_pose(k0);
+  const Keyframe& k1 = keys_[i + 1];
+  const float u = (t - s.t0) * s.inv_dt;
+  if (u <= 0.0f) return key_pose(k0);  // exact at the key's time
+  Pose p;
+  p.translation = k0.translation + u * (k1.translation - k0.translation);
+  p.scale = k0.scale + u * (k1.scale - k0.scale);
+  const math::Quat& q0 = k0.rotation;
+  math::Quat q;
+  if (s.inv_sin_theta == 0.0f) {
+    q = math::add(q0, math::scale(math::sub(s.q1, q0), u));  // nlerp for nearly parallel keys
+  } else {
+    const float c0 = std::sin((1.0f - u) * s.theta) * s.inv_sin_theta;
+    const float c1 = std::sin(u * s.theta) * s.inv_sin_theta;
+    q = math::add(math::scale(q0, c0), math::scale(s.q1, c1));
+  }
+  // Renormalize: slerp of unit inputs is unit up to rounding, nlerp is not; one rsqrt keeps both exact-unit.
+  p.rotation = math::scale(q, 1.0f / std::sqrt(math::norm_squared(q)));
+  return p;
+}
+
+Pose Clip::sample(float t) const {
+  const std::size_t n = keys_.size();
+  if (n == 0) return Pose{};
+  if (!(t > times_.front())) return key_pose(keys_.front());  // also catches NaN
+  if (t >= times_.back()) return key_pose(keys_.back());
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  return sample_segment(i, t);
+}
+
+Pose Sampler::sample(float t) {
+  const std::span<const float> times = clip_->times();
+  const std::size_t n = times.size();
+  if (n == 0) return Pose{};
+  if (!(t > times.front())) {
+    cursor_ = 0;
+    return Pose{clip_->keys().front().translation, clip_->keys().front().scale, clip_->keys().front().rotation};
+  }
+  if (t >= times.back()) {
+    cursor_ = n - 2;
+    const Keyframe& k = clip_->keys().back();
+    return Pose{k.translation, k.scale, k.rotation};
+  }
+  // Here n ≥ 2 and times[0] < t < times[n−1], so a segment i ≤ n − 2 with times[i] ≤ t < times[i+1] exists.
+  std::size_t i = cursor_ < n - 1 ? cursor_ : 0;
+  if (times[i] <= t && t < times[i + 1]) {
+    // same segment: the common case at 60 Hz
+  } else if (times[i] <= t && i + 2 < n && t < times[i + 2]) {
+    i += 1;  // forward playback crossed one key
+  } else {
+    i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+  }
+  cursor_ = i;
+  return clip_->sample_segment(i, t);
+}
+
+}  // namespace qs::anim

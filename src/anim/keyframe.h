@@ -1,0 +1,40 @@
+// Keyframed TRS animation: validated clip data (built once) and a tight runtime sampler.
+// No Vulkan, no JSON here: the JSON format lives in src/io.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "math/quat.h"
+
+namespace qs::anim {
+
+// How the segment that *starts* at a key is interpolated.
+enum class Interpolation { Linear, Step };
+
+// Port of the lecture's Keyframe {TimePos, Translation, Scale, RotationQuat}.
+struct Keyframe {
+  float time = 0.0f;
+  glm::vec3 translation{0.0f};
+  glm::vec3 scale{1.0f};
+  math::Quat rotation{};  // unit quaternion, (x, y, z, w)
+  Interpolation interpolation = Interpolation::Linear;
+};
+
+// A sampled pose: translation, scale, rotation.
+struct Pose {
+  glm::vec3 translation{0.0f};
+  glm::vec3 scale{1.0f};
+  math::Quat rotation{};
+};
+
+// World matrix of a pose: scale, then rotate, then translate — the placement of
+// XMMatrixAffineTransformation(S, 0, Q, P), as a GLM column-vector matrix (p' = M·p).
+glm::mat4 affine_transformation(glm::vec3 scale, math::Quat rotation, glm::vec3 translation);
+inline glm::mat4 world_matrix(const Pose& p) { return affine_transformation(p.scale, p.rotation, p.translation); }
+
+}  // namespace qs::anim

@@ -1,0 +1,36 @@
+// The one mesh type every loader produces and the renderer consumes. No Vulkan here.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace qs::assets {
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+};
+
+// Conventions every loader converts to: +y up; positions are in the same world units and axes as the
+// book's scene (x right, y up, z away from the default camera); winding is counter-clockwise around the
+// outward normal, i.e. cross(b − a, c − a) points the same way as the vertex normals (glTF's rule).
+// skull.txt (D3D, clockwise front) is converted by swapping two indices of each triangle.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  // same count as positions, unit length
+  std::vector<glm::vec2> uvs;      // same count as positions
+  std::vector<std::uint32_t> indices;  // triangle list
+  Bounds bounds;
+};
+
+// Thrown by every loader; what() is "FILE: what is wrong".
+struct LoadError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace qs::assets

@@ -1,0 +1,119 @@
+// Quaternion algebra exactly as the lecture (ch. 22) teaches it, one named function per operation.
+//
+// Storage is (x, y, z, w) = (q1, q2, q3, q4): u = (x, y, z) is the imaginary vector part, w the real
+// part — the lecture's and DirectXMath's order. (GLM's glm::quat *stores* x,y,z,w too but its
+// constructor takes (w, x, y, z); convert with to_glm/from_glm, never by memcpy of a constructor list.)
+//
+// Vectors are glm::vec3. Matrices: the lecture writes row vectors, v' = v·Q. GLM uses column vectors,
+// p' = M·p, so M = Qᵀ. Because GLM stores matrices column-major, the 3x3 array of the lecture's Q laid
+// out row by row *is* GLM's column-major storage of M: to_matrix() returns that GLM matrix, and
+// to_row_matrix() returns the lecture's Q as written (rows[i][j] = Q_ij) for teaching and tests.
+#pragma once
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace qs::math {
+
+struct Quat {
+  float x = 0.0f, y = 0.0f, z = 0.0f, w = 1.0f;
+
+  glm::vec3 vec() const { return {x, y, z}; }  // u, the imaginary vector part
+};
+
+// Lecture "Definition and Basic Operations": (u, a) = (v, b) iff u = v and a = b. Exact comparison.
+bool equal(Quat p, Quat q);
+// Component-wise |p_i − q_i| ≤ eps (for tests and tolerant comparisons).
+bool near(Quat p, Quat q, float eps);
+// Lecture: (u, a) ± (v, b) = (u ± v, a ± b).
+Quat add(Quat p, Quat q);
+Quat sub(Quat p, Quat q);
+// Scalar multiplication sq = qs (commutative).
+Quat scale(Quat q, float s);
+// A pure quaternion (v, 0) from a vector, and the real quaternion (0, 0, 0, s) from a scalar.
+Quat pure(glm::vec3 v);
+Quat real(float s);
+
+// Lecture product, cross-product form: (u, a)(v, b) = (a·v + b·u + u×v, ab − u·v).
+Quat multiply(Quat p, Quat q);
+// Lecture product, 4x4 matrix form: pq = L(p)·q with L(p) the lecture's matrix of p's components.
+Quat multiply_matrix_form(Quat p, Quat q);
+// The 4x4 matrix L(p) of the matrix form, rows[i][j] (row i, column j) exactly as the lecture prints it.
+struct Mat4Rows {
+  float rows[4][4];
+};
+Mat4Rows left_multiply_matrix(Quat p);
+
+// Identity quaternion e = (0, 0, 0, 1): pe = ep = p.  (XMQuaternionIdentity)
+Quat identity();
+// Conjugate q* = (−u, w).  (XMQuaternionConjugate)
+Quat conjugate(Quat q);
+// Dot product p·q = u·v + st = ‖p‖‖q‖cos θ.  (XMQuaternionDot)
+float dot(Quat p, Quat q);
+// ‖q‖² = qq* = x² + y² + z² + w².
+float norm_squared(Quat q);
+// Norm ‖q‖ = √(qq*).  (XMQuaternionLength)
+float norm(Quat q);
+// q / ‖q‖, treating q as a 4D vector. Throws std::domain_error for a zero or non-finite q.  (XMQuaternionNormalize)
+Quat normalize(Quat q);
+// |‖q‖ − 1| ≤ tolerance.
+bool is_unit(Quat q, float tolerance = 1e-5f);
+// Inverse q⁻¹ = q*/‖q‖². Throws std::domain_error when q = 0 (zero has no inverse).
+Quat inverse(Quat q);
+
+// Polar representation of a unit quaternion: q = (sin θ·n, cos θ), θ ∈ [0, π], n a unit vector.
+// For θ = 0 or π (u = 0) the axis is arbitrary; to_polar returns n = (1, 0, 0) then.
+struct Polar {
+  float theta = 0.0f;
+  glm::vec3 n{1.0f, 0.0f, 0.0f};
+};
+Polar to_polar(Quat unit_q);
+Quat from_polar(Polar p);
+
+// Rotation operator R_q(v) = q·p·q* with p = (v, 0), evaluated literally as two quaternion products.
+glm::vec3 rotate(Quat unit_q, glm::vec3 v);
+// The same operator, expanded: (w² − u·u)v + 2(u·v)u + 2w(u×v).
+glm::vec3 rotate_expanded(Quat unit_q, glm::vec3 v);
+
+// Rotation quaternion q = (sin(θ/2)·n, cos(θ/2)) for a rotation by θ radians about `axis`. The axis is
+// normalized first (like XMQuaternionRotationAxis). Throws std::domain_error for a zero or non-finite
+// axis or a non-finite angle.
+Quat from_axis_angle(glm::vec3 axis, float radians);
+// Unit axis and angle in [0, π] of a unit quaternion, after choosing the w ≥ 0 representative of ±q.
+// For the identity the axis is (1, 0, 0) and the angle 0.  (XMQuaternionToAxisAngle)
+struct AxisAngle {
+  glm::vec3 axis{1.0f, 0.0f, 0.0f};
+  float radians = 0.0f;
+};
+AxisAngle to_axis_angle(Quat unit_q);
+
+// Composition: R_q(R_p(v)) = R_qp(v), i.e. "first p, then q" is the product qp.
+Quat compose(Quat first, Quat then);
+
+// The lecture's 3x3 rotation matrix Q with v' = v·Q (row vectors), rows[i][j] = Q_ij.
+struct Mat3Rows {
+  float rows[3][3];
+};
+Mat3Rows to_row_matrix(Quat unit_q);
+// GLM (column vectors, p' = M·p) rotation matrix: M = Qᵀ.  (XMMatrixRotationQuaternion, transposed)
+glm::mat3 to_matrix(Quat unit_q);
+// Robust matrix → quaternion (Shepperd): computes the largest of 4w², 4x², 4y², 4z² from the trace and
+// diagonal first and divides only by that one, so it is exact for the identity and 180° turns.
+// Input: a GLM (column-vector) rotation matrix. Output has w ≥ 0.  (XMQuaternionRotationMatrix)
+Quat from_matrix(const glm::mat3& m);
+// The lecture's formula, kept as written for reference: q1 = √(R11 − R22 − R33 + 1)/2,
+// q2 = (R12 + R21)/(4q1), q3 = (R13 + R31)/(4q1), q4 = (R23 − R32)/(4q1), with R the row-vector matrix.
+// It divides by q1, so it breaks (non-finite or wrong) whenever x ≈ 0 — e.g. the identity. Do not use.
+Quat from_row_matrix_lecture(const Mat3Rows& r);
+
+// Spherical interpolation slerp(a, b, t) = (sin((1−t)θ)a + sin(tθ)b)/sin θ, θ = acos(a·b), along the
+// shortest arc (b is negated when a·b < 0). Exact endpoints at t = 0 and 1; falls back to normalized
+// lerp when the inputs are nearly parallel. Inputs must be unit quaternions.  (XMQuaternionSlerp)
+Quat slerp(Quat a, Quat b, float t);
+
+// Conversions to and from GLM (which stores x,y,z,w but constructs as (w, x, y, z)).
+glm::quat to_glm(Quat q);
+Quat from_glm(glm::quat q);
+
+}  // namespace qs::math

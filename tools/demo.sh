@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Fresh machine -> running demo: installs dependencies, builds, then opens the window when a display
+# is there; otherwise renders the default animation headless and says where the images went.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup-deps.sh
+cmake --preset default >/dev/null
+cmake --build --preset default
+exe=build/bin/quatskull
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  set +e
+  "$exe" "$@"
+  rc=$?
+  set -e
+  [ $rc -ne 4 ] && exit $rc
+  echo "demo: no usable display; rendering headless instead"
+fi
+out=build/demo-frames
+"$exe" render --frames 0:8:0.25 --out "$out"
+echo "demo: wrote $(ls "$out" | wc -l) frames of the default animation to $PWD/$out"

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages quatskull needs, only those that are missing (idempotent).
+# As root it uses apt-get, otherwise sudo; if neither works it prints the list to install by hand.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+  libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev
+  xvfb xauth
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+echo "setup-deps: installing ${missing[*]}"
+if [ "$(id -u)" -eq 0 ]; then
+  apt=(env DEBIAN_FRONTEND=noninteractive apt-get)
+elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+  apt=(sudo env DEBIAN_FRONTEND=noninteractive apt-get)
+else
+  echo "setup-deps: cannot install packages (not root, no sudo). Install them with:" >&2
+  echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+"${apt[@]}" update -qq
+"${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}"
