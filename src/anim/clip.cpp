@@ -1,5 +1,7 @@
 #include "anim/clip.h"
 
+#include "anim/fast_trig.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -7,9 +9,13 @@
 namespace qs::anim {
 namespace {
 
-bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite3(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
-std::string key_name(std::size_t i) { return "keyframes[" + std::to_string(i) + "]"; }
+std::string key_name(std::size_t i) {
+  return "keyframes[" + std::to_string(i) + "]";
+}
 
 std::string num(float v) {
   std::ostringstream s;
@@ -17,7 +23,9 @@ std::string num(float v) {
   return s.str();
 }
 
-Pose key_pose(const Keyframe& k) { return {k.translation, k.scale, k.rotation}; }
+Pose key_pose(const Keyframe& k) {
+  return {k.translation, k.scale, k.rotation};
+}
 
 }  // namespace
 
@@ -33,7 +41,8 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
     if (!finite3(k.scale) || !(k.scale.x > 0.0f && k.scale.y > 0.0f && k.scale.z > 0.0f))
       throw ClipError(name + ".scale: every component must be finite and greater than 0");
     const float n = math::norm(k.rotation);
-    if (!std::isfinite(n) || !(n > 0.0f)) throw ClipError(name + ".rotation: must be a non-zero finite quaternion");
+    if (!std::isfinite(n) || !(n > 0.0f))
+      throw ClipError(name + ".rotation: must be a non-zero finite quaternion");
     k.rotation = math::normalize(k.rotation);
   }
 
@@ -60,6 +69,7 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
     // Same θ as math::slerp: sin θ = ‖q1 − (q0·q1)q0‖, θ = atan2(sin θ, cos θ).
     const float sin_theta = math::norm(math::sub(s.q1, math::scale(k0.rotation, d)));
     s.theta = std::atan2(sin_theta, d);
+    s.cos_theta = d;
     s.inv_sin_theta = sin_theta < 1e-3f ? 0.0f : 1.0f / sin_theta;
     c.segments_.push_back(s);
   }
@@ -82,8 +92,11 @@ Pose Clip::sample_segment(std::size_t i, float t) const {
   if (s.inv_sin_theta == 0.0f) {
     q = math::add(q0, math::scale(math::sub(s.q1, q0), u));  // nlerp for nearly parallel keys
   } else {
-    const float c0 = std::sin((1.0f - u) * s.theta) * s.inv_sin_theta;
-    const float c1 = std::sin(u * s.theta) * s.inv_sin_theta;
+    // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
+    float su, cu;
+    sin_cos_quarter(u * s.theta, su, cu);
+    const float c1 = su * s.inv_sin_theta;
+    const float c0 = cu - s.cos_theta * c1;
     q = math::add(math::scale(q0, c0), math::scale(s.q1, c1));
   }
   // Renormalize: slerp of unit inputs is unit up to rounding, nlerp is not; one rsqrt keeps both exact-unit.
@@ -96,7 +109,8 @@ Pose Clip::sample(float t) const {
   if (n == 0) return Pose{};
   if (!(t > times_.front())) return key_pose(keys_.front());  // also catches NaN
   if (t >= times_.back()) return key_pose(keys_.back());
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
   return sample_segment(i, t);
 }
 
@@ -106,7 +120,8 @@ Pose Sampler::sample(float t) {
   if (n == 0) return Pose{};
   if (!(t > times.front())) {
     cursor_ = 0;
-    return Pose{clip_->keys().front().translation, clip_->keys().front().scale, clip_->keys().front().rotation};
+    return Pose{clip_->keys().front().translation, clip_->keys().front().scale,
+                clip_->keys().front().rotation};
   }
   if (t >= times.back()) {
     cursor_ = n - 2;

@@ -38,11 +38,12 @@ class Clip {
 
   // Per-segment data precomputed by build() so sampling needs no branches on signs and no acos.
   struct Segment {
-    float t0 = 0.0f, inv_dt = 0.0f;   // segment start time and 1/(t1 − t0)
-    math::Quat q1{};                  // end rotation, negated if needed so dot(q0, q1) ≥ 0 (shortest path)
-    float theta = 0.0f;               // acos(dot(q0, q1)) ∈ [0, π/2]
-    float inv_sin_theta = 0.0f;       // 1/sin θ, or 0 when the keys are nearly parallel (use nlerp)
-    bool step = false;                // Interpolation::Step: hold key i until t1
+    float t0 = 0.0f, inv_dt = 0.0f;  // segment start time and 1/(t1 − t0)
+    math::Quat q1{};                 // end rotation, negated if needed so dot(q0, q1) ≥ 0 (shortest path)
+    float theta = 0.0f;              // acos(dot(q0, q1)) ∈ [0, π/2]
+    float cos_theta = 1.0f;          // dot(q0, q1) ≥ 0
+    float inv_sin_theta = 0.0f;      // 1/sin θ, or 0 when the keys are nearly parallel (use nlerp)
+    bool step = false;               // Interpolation::Step: hold key i until t1
   };
   std::span<const Segment> segments() const { return segments_; }
   std::span<const float> times() const { return times_; }

@@ -35,6 +35,8 @@ struct Pose {
 // World matrix of a pose: scale, then rotate, then translate — the placement of
 // XMMatrixAffineTransformation(S, 0, Q, P), as a GLM column-vector matrix (p' = M·p).
 glm::mat4 affine_transformation(glm::vec3 scale, math::Quat rotation, glm::vec3 translation);
-inline glm::mat4 world_matrix(const Pose& p) { return affine_transformation(p.scale, p.rotation, p.translation); }
+inline glm::mat4 world_matrix(const Pose& p) {
+  return affine_transformation(p.scale, p.rotation, p.translation);
+}
 
 }  // namespace qs::anim

@@ -9,10 +9,11 @@
 
 int main(int argc, char** argv) {
   using namespace qs::app;
-  CLI::App app{"quatskull - Luna's quaternion skull demo (ch. 22) on Vulkan, with or without a GPU.\n"
-               "Without a sub-command it opens the desktop demo window.\n"
-               "Exit codes: 0 ok, 1 bad input or failed check, 2 usage error, 3 no usable Vulkan device,\n"
-               "4 no display."};
+  CLI::App app{
+      "quatskull - Luna's quaternion skull demo (ch. 22) on Vulkan, with or without a GPU.\n"
+      "Without a sub-command it opens the desktop demo window.\n"
+      "Exit codes: 0 ok, 1 bad input or failed check, 2 usage error, 3 no usable Vulkan device,\n"
+      "4 no display."};
   app.set_version_flag("--version", std::string("quatskull ") + QS_VERSION);
   app.require_subcommand(0, 1);
   const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app)};

@@ -12,8 +12,14 @@ std::filesystem::path data_dir() {
   return exe.parent_path().parent_path() / QS_DATA_DIR_NAME;
 }
 
-std::filesystem::path asset_path(const std::filesystem::path& relative) { return data_dir() / "assets" / relative; }
-std::filesystem::path shader_dir() { return data_dir() / "shaders"; }
-std::filesystem::path default_keyframes_path() { return asset_path("animations/skull.json"); }
+std::filesystem::path asset_path(const std::filesystem::path& relative) {
+  return data_dir() / "assets" / relative;
+}
+std::filesystem::path shader_dir() {
+  return data_dir() / "shaders";
+}
+std::filesystem::path default_keyframes_path() {
+  return asset_path("animations/skull.json");
+}
 
 }  // namespace qs::app

@@ -7,7 +7,7 @@
 
 namespace qs::app {
 std::filesystem::path data_dir();
-std::filesystem::path asset_path(const std::filesystem::path& relative);   // data_dir()/assets/...
-std::filesystem::path shader_dir();                                         // data_dir()/shaders
-std::filesystem::path default_keyframes_path();                             // assets/animations/skull.json
+std::filesystem::path asset_path(const std::filesystem::path& relative);  // data_dir()/assets/...
+std::filesystem::path shader_dir();                                       // data_dir()/shaders
+std::filesystem::path default_keyframes_path();                           // assets/animations/skull.json
 }  // namespace qs::app

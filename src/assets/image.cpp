@@ -65,7 +65,8 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
   int err = spng_set_ihdr(ctx.get(), &ihdr);
   if (!err)
-    err = spng_encode_image(ctx.get(), image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+    err = spng_encode_image(ctx.get(), image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG,
+                            SPNG_ENCODE_FINALIZE);
   if (err) throw std::runtime_error(std::string("encode_png: ") + spng_strerror(err));
   std::size_t len = 0;
   void* buf = spng_get_png_buffer(ctx.get(), &len, &err);

@@ -19,11 +19,13 @@ struct Bounds {
 // Conventions every loader converts to: +y up; positions are in the same world units and axes as the
 // book's scene (x right, y up, z away from the default camera); winding is counter-clockwise around the
 // outward normal, i.e. cross(b − a, c − a) points the same way as the vertex normals (glTF's rule).
-// skull.txt (D3D, clockwise front) is converted by swapping two indices of each triangle.
+// skull.txt (D3D, clockwise front in the book's left-handed view, same axes as ours) already satisfies
+// that formula and is read with its indices as they are; see skull_txt.h for the worked example.
+// uvs: (0,0) is the top-left of the image (glTF's rule; OBJ's v is flipped on load).
 struct Mesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // same count as positions, unit length
-  std::vector<glm::vec2> uvs;      // same count as positions
+  std::vector<glm::vec3> normals;      // same count as positions, unit length
+  std::vector<glm::vec2> uvs;          // same count as positions
   std::vector<std::uint32_t> indices;  // triangle list
   Bounds bounds;
 };

@@ -8,18 +8,14 @@
 
 namespace qs::math {
 
-bool equal(Quat p, Quat q) { return p.x == q.x && p.y == q.y && p.z == q.z && p.w == q.w; }
+bool equal(Quat p, Quat q) {
+  return p.x == q.x && p.y == q.y && p.z == q.z && p.w == q.w;
+}
 
 bool near(Quat p, Quat q, float eps) {
   return std::fabs(p.x - q.x) <= eps && std::fabs(p.y - q.y) <= eps && std::fabs(p.z - q.z) <= eps &&
          std::fabs(p.w - q.w) <= eps;
 }
-
-Quat add(Quat p, Quat q) { return {p.x + q.x, p.y + q.y, p.z + q.z, p.w + q.w}; }
-Quat sub(Quat p, Quat q) { return {p.x - q.x, p.y - q.y, p.z - q.z, p.w - q.w}; }
-Quat scale(Quat q, float s) { return {q.x * s, q.y * s, q.z * s, q.w * s}; }
-Quat pure(glm::vec3 v) { return {v.x, v.y, v.z, 0.0f}; }
-Quat real(float s) { return {0.0f, 0.0f, 0.0f, s}; }
 
 // (u, a)(v, b) = (a·v + b·u + u×v, ab − u·v)
 Quat multiply(Quat p, Quat q) {
@@ -43,28 +39,31 @@ Quat multiply_matrix_form(Quat p, Quat q) {
   const Mat4Rows L = left_multiply_matrix(p);
   const float qv[4] = {q.x, q.y, q.z, q.w};
   float r[4];
-  for (int i = 0; i < 4; ++i) r[i] = L.rows[i][0] * qv[0] + L.rows[i][1] * qv[1] + L.rows[i][2] * qv[2] + L.rows[i][3] * qv[3];
+  for (int i = 0; i < 4; ++i)
+    r[i] = L.rows[i][0] * qv[0] + L.rows[i][1] * qv[1] + L.rows[i][2] * qv[2] + L.rows[i][3] * qv[3];
   return {r[0], r[1], r[2], r[3]};
 }
 
-Quat identity() { return {0.0f, 0.0f, 0.0f, 1.0f}; }
-Quat conjugate(Quat q) { return {-q.x, -q.y, -q.z, q.w}; }
-float dot(Quat p, Quat q) { return p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w; }
-float norm_squared(Quat q) { return dot(q, q); }
-float norm(Quat q) { return std::sqrt(norm_squared(q)); }
+float norm(Quat q) {
+  return std::sqrt(norm_squared(q));
+}
 
 Quat normalize(Quat q) {
   const float n = norm(q);
-  if (!(n > 0.0f) || !std::isfinite(n)) throw std::domain_error("normalize: quaternion is zero or not finite");
+  if (!(n > 0.0f) || !std::isfinite(n))
+    throw std::domain_error("normalize: quaternion is zero or not finite");
   return scale(q, 1.0f / n);
 }
 
-bool is_unit(Quat q, float tolerance) { return std::fabs(norm(q) - 1.0f) <= tolerance; }
+bool is_unit(Quat q, float tolerance) {
+  return std::fabs(norm(q) - 1.0f) <= tolerance;
+}
 
 // q⁻¹ = q*/‖q‖²
 Quat inverse(Quat q) {
   const float n2 = norm_squared(q);
-  if (!(n2 > 0.0f) || !std::isfinite(n2)) throw std::domain_error("inverse: the zero quaternion has no inverse");
+  if (!(n2 > 0.0f) || !std::isfinite(n2))
+    throw std::domain_error("inverse: the zero quaternion has no inverse");
   return scale(conjugate(q), 1.0f / n2);
 }
 
@@ -83,7 +82,9 @@ Quat from_polar(Polar p) {
 }
 
 // R_q(v) = q·p·q*, p = (v, 0)
-glm::vec3 rotate(Quat q, glm::vec3 v) { return multiply(multiply(q, pure(v)), conjugate(q)).vec(); }
+glm::vec3 rotate(Quat q, glm::vec3 v) {
+  return multiply(multiply(q, pure(v)), conjugate(q)).vec();
+}
 
 // (w² − u·u)v + 2(u·v)u + 2w(u×v)
 glm::vec3 rotate_expanded(Quat q, glm::vec3 v) {
@@ -106,31 +107,13 @@ Quat from_axis_angle(glm::vec3 axis, float radians) {
 
 AxisAngle to_axis_angle(Quat q) {
   if (q.w < 0.0f) q = scale(q, -1.0f);  // q and −q are the same rotation; pick w ≥ 0 so angle ∈ [0, π]
-  const Polar p = to_polar(q);  // q = (sin(θ/2)n, cos(θ/2)) with θ/2 ∈ [0, π/2]
+  const Polar p = to_polar(q);          // q = (sin(θ/2)n, cos(θ/2)) with θ/2 ∈ [0, π/2]
   return {p.n, 2.0f * p.theta};
 }
 
 // R_q(R_p(v)) = (qp)v(qp)⁻¹
-Quat compose(Quat first, Quat then) { return multiply(then, first); }
-
-// Q with v' = v·Q:
-//   | 1−2q2²−2q3²   2q1q2+2q3q4   2q1q3−2q2q4 |
-//   | 2q1q2−2q3q4   1−2q1²−2q3²   2q2q3+2q1q4 |
-//   | 2q1q3+2q2q4   2q2q3−2q1q4   1−2q1²−2q2² |
-Mat3Rows to_row_matrix(Quat q) {
-  const float x = q.x, y = q.y, z = q.z, w = q.w;
-  return {{{1 - 2 * y * y - 2 * z * z, 2 * x * y + 2 * z * w, 2 * x * z - 2 * y * w},
-           {2 * x * y - 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z + 2 * x * w},
-           {2 * x * z + 2 * y * w, 2 * y * z - 2 * x * w, 1 - 2 * x * x - 2 * y * y}}};
-}
-
-// GLM's m[c][r] is column c, row r. Storing m[i][j] = Q_ij makes M(r, c) = Q_cr, i.e. M = Qᵀ.
-glm::mat3 to_matrix(Quat q) {
-  const Mat3Rows Q = to_row_matrix(q);
-  glm::mat3 m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = Q.rows[i][j];
-  return m;
+Quat compose(Quat first, Quat then) {
+  return multiply(then, first);
 }
 
 // Shepperd's method on the column-vector matrix M (M(r, c) = m[c][r]).
@@ -188,7 +171,11 @@ Quat slerp(Quat a, Quat b, float t) {
   return normalize(add(scale(a, c1), scale(b, c2)));
 }
 
-glm::quat to_glm(Quat q) { return glm::quat(q.w, q.x, q.y, q.z); }
-Quat from_glm(glm::quat q) { return {q.x, q.y, q.z, q.w}; }
+glm::quat to_glm(Quat q) {
+  return glm::quat(q.w, q.x, q.y, q.z);
+}
+Quat from_glm(glm::quat q) {
+  return {q.x, q.y, q.z, q.w};
+}
 
 }  // namespace qs::math

@@ -10,9 +10,9 @@
 // to_row_matrix() returns the lecture's Q as written (rows[i][j] = Q_ij) for teaching and tests.
 #pragma once
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
-#include <glm/gtc/quaternion.hpp>
 
 namespace qs::math {
 
@@ -27,13 +27,23 @@ bool equal(Quat p, Quat q);
 // Component-wise |p_i − q_i| ≤ eps (for tests and tolerant comparisons).
 bool near(Quat p, Quat q, float eps);
 // Lecture: (u, a) ± (v, b) = (u ± v, a ± b).
-Quat add(Quat p, Quat q);
-Quat sub(Quat p, Quat q);
+inline Quat add(Quat p, Quat q) {
+  return {p.x + q.x, p.y + q.y, p.z + q.z, p.w + q.w};
+}
+inline Quat sub(Quat p, Quat q) {
+  return {p.x - q.x, p.y - q.y, p.z - q.z, p.w - q.w};
+}
 // Scalar multiplication sq = qs (commutative).
-Quat scale(Quat q, float s);
+inline Quat scale(Quat q, float s) {
+  return {q.x * s, q.y * s, q.z * s, q.w * s};
+}
 // A pure quaternion (v, 0) from a vector, and the real quaternion (0, 0, 0, s) from a scalar.
-Quat pure(glm::vec3 v);
-Quat real(float s);
+inline Quat pure(glm::vec3 v) {
+  return {v.x, v.y, v.z, 0.0f};
+}
+inline Quat real(float s) {
+  return {0.0f, 0.0f, 0.0f, s};
+}
 
 // Lecture product, cross-product form: (u, a)(v, b) = (a·v + b·u + u×v, ab − u·v).
 Quat multiply(Quat p, Quat q);
@@ -46,16 +56,25 @@ struct Mat4Rows {
 Mat4Rows left_multiply_matrix(Quat p);
 
 // Identity quaternion e = (0, 0, 0, 1): pe = ep = p.  (XMQuaternionIdentity)
-Quat identity();
+inline Quat identity() {
+  return {0.0f, 0.0f, 0.0f, 1.0f};
+}
 // Conjugate q* = (−u, w).  (XMQuaternionConjugate)
-Quat conjugate(Quat q);
+inline Quat conjugate(Quat q) {
+  return {-q.x, -q.y, -q.z, q.w};
+}
 // Dot product p·q = u·v + st = ‖p‖‖q‖cos θ.  (XMQuaternionDot)
-float dot(Quat p, Quat q);
+inline float dot(Quat p, Quat q) {
+  return p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
+}
 // ‖q‖² = qq* = x² + y² + z² + w².
-float norm_squared(Quat q);
+inline float norm_squared(Quat q) {
+  return dot(q, q);
+}
 // Norm ‖q‖ = √(qq*).  (XMQuaternionLength)
 float norm(Quat q);
-// q / ‖q‖, treating q as a 4D vector. Throws std::domain_error for a zero or non-finite q.  (XMQuaternionNormalize)
+// q / ‖q‖, treating q as a 4D vector. Throws std::domain_error for a zero or non-finite q.
+// (XMQuaternionNormalize)
 Quat normalize(Quat q);
 // |‖q‖ − 1| ≤ tolerance.
 bool is_unit(Quat q, float tolerance = 1e-5f);
@@ -95,9 +114,27 @@ Quat compose(Quat first, Quat then);
 struct Mat3Rows {
   float rows[3][3];
 };
-Mat3Rows to_row_matrix(Quat unit_q);
+// Q with v' = v·Q:
+//   | 1−2q2²−2q3²   2q1q2+2q3q4   2q1q3−2q2q4 |
+//   | 2q1q2−2q3q4   1−2q1²−2q3²   2q2q3+2q1q4 |
+//   | 2q1q3+2q2q4   2q2q3−2q1q4   1−2q1²−2q2² |
+inline Mat3Rows to_row_matrix(Quat q) {
+  const float x = q.x, y = q.y, z = q.z, w = q.w;
+  return {{{1 - 2 * y * y - 2 * z * z, 2 * x * y + 2 * z * w, 2 * x * z - 2 * y * w},
+           {2 * x * y - 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z + 2 * x * w},
+           {2 * x * z + 2 * y * w, 2 * y * z - 2 * x * w, 1 - 2 * x * x - 2 * y * y}}};
+}
+
 // GLM (column vectors, p' = M·p) rotation matrix: M = Qᵀ.  (XMMatrixRotationQuaternion, transposed)
-glm::mat3 to_matrix(Quat unit_q);
+// GLM's m[c][r] is column c, row r. Storing m[i][j] = Q_ij makes M(r, c) = Q_cr, i.e. M = Qᵀ.
+inline glm::mat3 to_matrix(Quat q) {
+  const Mat3Rows Q = to_row_matrix(q);
+  glm::mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = Q.rows[i][j];
+  return m;
+}
+
 // Robust matrix → quaternion (Shepperd): computes the largest of 4w², 4x², 4y², 4z² from the trace and
 // diagonal first and divides only by that one, so it is exact for the identity and 180° turns.
 // Input: a GLM (column-vector) rotation matrix. Output has w ≥ 0.  (XMQuaternionRotationMatrix)

@@ -80,7 +80,8 @@ TEST(Clip, InterpolatesLikeTheLecture) {
   const Pose p = c.sample(1.0f);
   EXPECT_TRUE(VecNear(p.translation, {-3.5f, 1.0f, 5.0f}, 1e-6f));
   EXPECT_TRUE(VecNear(p.scale, glm::vec3(0.375f), 1e-7f));
-  const glm::quat g = glm::slerp(math::to_glm(c.keys()[0].rotation), math::to_glm(c.keys()[1].rotation), 0.5f);
+  const glm::quat g =
+      glm::slerp(math::to_glm(c.keys()[0].rotation), math::to_glm(c.keys()[1].rotation), 0.5f);
   EXPECT_TRUE(QuatNear(p.rotation, math::from_glm(g), 1e-6f));
   EXPECT_TRUE(QuatNear(p.rotation, math::slerp(c.keys()[0].rotation, c.keys()[1].rotation, 0.5f), 1e-6f));
 }
@@ -88,13 +89,15 @@ TEST(Clip, InterpolatesLikeTheLecture) {
 TEST(Clip, SlerpMatchesMathSlerpOnRandomKeys) {
   test::Rng rng(3);
   std::vector<Keyframe> keys;
-  for (int i = 0; i < 50; ++i) keys.push_back(key(float(i), rng.vec(), rng.uniform(0.1f, 2), rng.unit_quat()));
+  for (int i = 0; i < 50; ++i)
+    keys.push_back(key(float(i), rng.vec(), rng.uniform(0.1f, 2), rng.unit_quat()));
   const Clip c = Clip::build(keys);
   for (int n = 0; n < 5000; ++n) {
     const float t = rng.uniform(0, 49);
     const std::size_t i = std::size_t(t);
     const float u = t - float(i);
-    EXPECT_TRUE(QuatNear(c.sample(t).rotation, math::slerp(keys[i].rotation, keys[i + 1].rotation, u), 2e-6f));
+    EXPECT_TRUE(
+        QuatNear(c.sample(t).rotation, math::slerp(keys[i].rotation, keys[i + 1].rotation, u), 2e-6f));
   }
 }
 

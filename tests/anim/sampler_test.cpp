@@ -26,7 +26,8 @@ Clip many_keys(int n, unsigned seed) {
 TEST(Sampler, ForwardPlaybackMatchesStateless) {
   const Clip c = many_keys(3000, 1);
   Sampler s(c);
-  for (double t = -0.5; t < c.end_time() + 0.5; t += 1.0 / 60) EXPECT_TRUE(same(s.sample(float(t)), c.sample(float(t))));
+  for (double t = -0.5; t < c.end_time() + 0.5; t += 1.0 / 60)
+    EXPECT_TRUE(same(s.sample(float(t)), c.sample(float(t))));
 }
 
 TEST(Sampler, ForwardPlaybackMovesTheCursorOneStepAtATime) {
@@ -44,7 +45,8 @@ TEST(Sampler, ForwardPlaybackMovesTheCursorOneStepAtATime) {
 TEST(Sampler, BackwardAndRandomSeeksMatchStateless) {
   const Clip c = many_keys(3000, 3);
   Sampler s(c);
-  for (double t = c.end_time() + 0.1; t > -0.1; t -= 0.037) EXPECT_TRUE(same(s.sample(float(t)), c.sample(float(t))));
+  for (double t = c.end_time() + 0.1; t > -0.1; t -= 0.037)
+    EXPECT_TRUE(same(s.sample(float(t)), c.sample(float(t))));
   test::Rng rng(4);
   for (int n = 0; n < 20000; ++n) {
     const float t = rng.uniform(-1, c.end_time() + 1);

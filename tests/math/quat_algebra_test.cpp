@@ -11,7 +11,9 @@ namespace {
 using test::QuatNear;
 const Quat i{1, 0, 0, 0}, j{0, 1, 0, 0}, k{0, 0, 1, 0}, one{0, 0, 0, 1}, minus_one{0, 0, 0, -1};
 
-Quat neg(Quat q) { return scale(q, -1.0f); }
+Quat neg(Quat q) {
+  return scale(q, -1.0f);
+}
 
 TEST(QuatAlgebra, SpecialProducts) {
   EXPECT_TRUE(equal(multiply(i, i), minus_one));

@@ -77,7 +77,8 @@ TEST(QuatMatrix, AgreesWithGlmQuatCast) {
   test::Rng rng(5);
   for (int n = 0; n < 5000; ++n) {
     const Quat q = rng.unit_quat();
-    EXPECT_LE(rotation_angle_between(from_matrix(to_matrix(q)), from_glm(glm::quat_cast(to_matrix(q)))), 1e-5);
+    EXPECT_LE(rotation_angle_between(from_matrix(to_matrix(q)), from_glm(glm::quat_cast(to_matrix(q)))),
+              1e-5);
   }
 }
 

@@ -48,7 +48,8 @@ TEST(QuatRotation, AxisIsNormalizedLikeXMQuaternionRotationAxis) {
   const Quat b = from_axis_angle(glm::normalize(glm::vec3(1, 1, 2)), 0.7f);
   EXPECT_TRUE(QuatNear(a, b, 1e-7f));
   EXPECT_TRUE(is_unit(a, 1e-6f));
-  EXPECT_TRUE(QuatNear(from_axis_angle({0, 5, 0}, 0.3f), from_glm(glm::angleAxis(0.3f, glm::vec3(0, 1, 0))), 1e-7f));
+  EXPECT_TRUE(
+      QuatNear(from_axis_angle({0, 5, 0}, 0.3f), from_glm(glm::angleAxis(0.3f, glm::vec3(0, 1, 0))), 1e-7f));
 }
 
 TEST(QuatRotation, BadAxisOrAngleIsAnError) {

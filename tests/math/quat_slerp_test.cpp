@@ -12,7 +12,9 @@ namespace {
 using test::QuatNear;
 using D4 = std::array<double, 4>;
 
-D4 to_d(Quat q) { return {q.x, q.y, q.z, q.w}; }
+D4 to_d(Quat q) {
+  return {q.x, q.y, q.z, q.w};
+}
 
 // Reference slerp in double, shortest path, from the lecture's formula.
 D4 slerp_reference(D4 a, D4 b, double t) {
@@ -56,7 +58,8 @@ TEST(QuatSlerp, ExactEndpoints) {
 
 TEST(QuatSlerp, TakesTheShortestPath) {
   const Quat a = from_axis_angle({0, 1, 0}, 0.0f);
-  const Quat b = scale(from_axis_angle({0, 1, 0}, 0.5f), -1.0f);  // same rotation as +0.5 rad, other hemisphere
+  const Quat b =
+      scale(from_axis_angle({0, 1, 0}, 0.5f), -1.0f);  // same rotation as +0.5 rad, other hemisphere
   const Quat mid = slerp(a, b, 0.5f);
   EXPECT_NEAR(to_axis_angle(mid).radians, 0.25f, 1e-6f);
 }
@@ -97,8 +100,10 @@ TEST(QuatSlerp, AccuracyAgainstDoubleReference) {
   }
   double worst_angle = 0, worst_unit = 0;
   for (const Pair& p : pairs)
-    for (float t : {0.0f, 1e-6f, 0.1f, 0.25f, 0.5f, 0.7f, 0.9999f, 1.0f}) expect_accurate(p, t, worst_angle, worst_unit);
-  for (int n = 0; n < 20000; ++n) expect_accurate(pairs[n % pairs.size()], rng.uniform(0, 1), worst_angle, worst_unit);
+    for (float t : {0.0f, 1e-6f, 0.1f, 0.25f, 0.5f, 0.7f, 0.9999f, 1.0f})
+      expect_accurate(p, t, worst_angle, worst_unit);
+  for (int n = 0; n < 20000; ++n)
+    expect_accurate(pairs[n % pairs.size()], rng.uniform(0, 1), worst_angle, worst_unit);
   EXPECT_LE(worst_angle, 2.5e-7);
   EXPECT_LE(worst_unit, 2.5e-7);
   std::printf("slerp: worst 4D angle error %.3g rad, worst |norm-1| %.3g\n", worst_angle, worst_unit);

@@ -19,7 +19,8 @@ class Rng {
     const double u2 = std::uniform_real_distribution<double>(0, 2 * M_PI)(gen_);
     const double u3 = std::uniform_real_distribution<double>(0, 2 * M_PI)(gen_);
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-    return {float(a * std::sin(u2)), float(a * std::cos(u2)), float(b * std::sin(u3)), float(b * std::cos(u3))};
+    return {float(a * std::sin(u2)), float(a * std::cos(u2)), float(b * std::sin(u3)),
+            float(b * std::cos(u3))};
   }
   glm::vec3 vec() { return {uniform(-5, 5), uniform(-5, 5), uniform(-5, 5)}; }
   std::mt19937& gen() { return gen_; }
@@ -30,8 +31,9 @@ class Rng {
 
 inline ::testing::AssertionResult QuatNear(math::Quat a, math::Quat b, float eps) {
   if (math::near(a, b, eps)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs ("
-                                       << b.x << ", " << b.y << ", " << b.z << ", " << b.w << "), eps " << eps;
+  return ::testing::AssertionFailure()
+         << "(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs (" << b.x << ", " << b.y << ", "
+         << b.z << ", " << b.w << "), eps " << eps;
 }
 
 inline ::testing::AssertionResult VecNear(glm::vec3 a, glm::vec3 b, float eps) {

@@ -1,0 +1,123 @@
+// Sampling cost per pose → world matrix: the original's approach (baseline, written here) side by side
+// with quatskull's Sampler, on the same clips and the same time sequences.
+//
+//   build/bench/anim_bench --benchmark_counters_tabular=true
+//
+// Baseline = QuatApp/BoneAnimation::Interpolate: linear scan over all keys from the start, lerp,
+// XMQuaternionSlerp (per-sample dot, sign flip, sqrt, atan2 and two sines), then
+// XMMatrixAffineTransformation as matrix products S·R·T.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "anim/clip.h"
+
+namespace {
+
+using qs::anim::Clip;
+using qs::anim::Keyframe;
+using qs::math::Quat;
+
+// --- baseline: what the original does, per sample -------------------------------------------------
+Quat xm_slerp(Quat q0, Quat q1, float t) {  // XMQuaternionSlerp (scalar path)
+  float cos_omega = q0.x * q1.x + q0.y * q1.y + q0.z * q1.z + q0.w * q1.w;
+  const float sign = cos_omega < 0 ? -1.0f : 1.0f;
+  cos_omega *= sign;
+  float s0, s1;
+  if (cos_omega < 1.0f - 0.00001f) {
+    const float sin_omega = std::sqrt(1.0f - cos_omega * cos_omega);
+    const float omega = std::atan2(sin_omega, cos_omega);
+    s0 = std::sin((1.0f - t) * omega) / sin_omega;
+    s1 = std::sin(t * omega) / sin_omega;
+  } else {
+    s0 = 1.0f - t;
+    s1 = t;
+  }
+  s1 *= sign;
+  return {s0 * q0.x + s1 * q1.x, s0 * q0.y + s1 * q1.y, s0 * q0.z + s1 * q1.z, s0 * q0.w + s1 * q1.w};
+}
+
+glm::mat4 xm_affine(glm::vec3 s, Quat q, glm::vec3 p) {  // XMMatrixAffineTransformation(S, 0, Q, P)
+  const glm::mat4 S = glm::scale(glm::mat4(1.0f), s);
+  const glm::mat4 R = glm::mat4_cast(glm::quat(q.w, q.x, q.y, q.z));
+  const glm::mat4 T = glm::translate(glm::mat4(1.0f), p);
+  return T * R * S;
+}
+
+glm::mat4 baseline_interpolate(const std::vector<Keyframe>& keys, float t) {
+  if (t <= keys.front().time)
+    return xm_affine(keys.front().scale, keys.front().rotation, keys.front().translation);
+  if (t >= keys.back().time)
+    return xm_affine(keys.back().scale, keys.back().rotation, keys.back().translation);
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (t >= keys[i].time && t <= keys[i + 1].time) {
+      const float u = (t - keys[i].time) / (keys[i + 1].time - keys[i].time);
+      const glm::vec3 s = keys[i].scale + u * (keys[i + 1].scale - keys[i].scale);
+      const glm::vec3 p = keys[i].translation + u * (keys[i + 1].translation - keys[i].translation);
+      return xm_affine(s, xm_slerp(keys[i].rotation, keys[i + 1].rotation, u), p);
+    }
+  }
+  return glm::mat4(1.0f);
+}
+
+// --- clips and time sequences ----------------------------------------------------------------------
+Clip clip_with_keys(int n) {
+  if (n == 5) return qs::anim::default_clip();
+  std::mt19937 gen(42);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<Keyframe> keys;
+  for (int i = 0; i < n; ++i) {
+    Keyframe k;
+    k.time = 0.1f * float(i);  // 3000 keys → a 300 s clip
+    k.translation = {u(gen) * 10, u(gen) * 10, u(gen) * 10};
+    k.scale = glm::vec3(0.5f + 0.25f * u(gen));
+    k.rotation = qs::math::normalize({u(gen), u(gen), u(gen), u(gen)});
+    keys.push_back(k);
+  }
+  return Clip::build(std::move(keys));
+}
+
+enum class Order { Forward60Hz, Random };
+
+std::vector<float> times_for(const Clip& c, Order order) {
+  std::vector<float> ts;
+  if (order == Order::Forward60Hz) {
+    for (double t = c.start_time(); t < c.end_time(); t += 1.0 / 60) ts.push_back(float(t));
+  } else {
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<float> u(c.start_time(), c.end_time());
+    for (int i = 0; i < 4096; ++i) ts.push_back(u(gen));
+  }
+  return ts;
+}
+
+void run(benchmark::State& state, bool ours, int keys, Order order) {
+  const Clip clip = clip_with_keys(keys);
+  const std::vector<Keyframe> raw(clip.keys().begin(), clip.keys().end());
+  const std::vector<float> ts = times_for(clip, order);
+  qs::anim::Sampler sampler(clip);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const float t = ts[i];
+    if (++i == ts.size()) i = 0;
+    glm::mat4 m = ours ? sampler.sample_world(t) : baseline_interpolate(raw, t);
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+// Pairs: baseline first, quatskull second, same clip and times. Compare ns per iteration (= per sample).
+BENCHMARK_CAPTURE(run, baseline_5keys_forward, false, 5, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run, quatskull_5keys_forward, true, 5, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run, baseline_3000keys_forward, false, 3000, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run, quatskull_3000keys_forward, true, 3000, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run, baseline_3000keys_random, false, 3000, Order::Random);
+BENCHMARK_CAPTURE(run, quatskull_3000keys_random, true, 3000, Order::Random);
+
+BENCHMARK_MAIN();
