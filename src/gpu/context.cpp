@@ -1,0 +1,394 @@
+#include "gpu/context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+namespace qs::gpu {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kInstallDriver =
+    "no usable Vulkan driver was found: install one, e.g. `sudo apt install mesa-vulkan-drivers` "
+    "(lavapipe renders on the CPU)";
+
+std::string version_string(std::uint32_t v) {
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+const char* type_name(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "CPU";
+    default:
+      return "other";
+  }
+}
+
+// Preference among suitable devices: real GPUs first, but a CPU device (lavapipe) is fine.
+int type_score(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+// "Mesa 22.3.6 (LLVM 15.0.6)" + driver id -> "lvp-mesa22.3.6-llvm15". Words are lower-cased and glued
+// to the version that follows them; LLVM keeps only its major version (minor LLVM updates don't move
+// the output in practice, Mesa updates can).
+std::string make_driver_key(const VkPhysicalDeviceDriverProperties& d) {
+  std::string key;
+  switch (d.driverID) {
+    case VK_DRIVER_ID_MESA_LLVMPIPE:
+      key = "lvp";
+      break;
+    case VK_DRIVER_ID_MESA_RADV:
+      key = "radv";
+      break;
+    case VK_DRIVER_ID_INTEL_OPEN_SOURCE_MESA:
+      key = "anv";
+      break;
+    case VK_DRIVER_ID_NVIDIA_PROPRIETARY:
+      key = "nvidia";
+      break;
+    case VK_DRIVER_ID_AMD_PROPRIETARY:
+      key = "amd";
+      break;
+    default:
+      for (const char* c = d.driverName; *c; ++c)
+        if (std::isalnum(static_cast<unsigned char>(*c))) key += static_cast<char>(std::tolower(*c));
+      if (key.empty()) key = "driver" + std::to_string(static_cast<int>(d.driverID));
+  }
+  std::vector<std::string> words;
+  std::string w;
+  for (const char* c = d.driverInfo;; ++c) {
+    const bool keep = *c && (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.' || *c == '-');
+    if (keep) {
+      w += static_cast<char>(std::tolower(*c));
+    } else if (!w.empty()) {
+      words.push_back(w);
+      w.clear();
+    }
+    if (!*c) break;
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    std::string part = words[i];
+    const bool next_is_version =
+        i + 1 < words.size() && std::isdigit(static_cast<unsigned char>(words[i + 1][0]));
+    if (!std::isdigit(static_cast<unsigned char>(part[0])) && next_is_version) {
+      std::string ver = words[++i];
+      if (part == "llvm") ver = ver.substr(0, ver.find('.'));
+      part += ver;
+    }
+    key += "-" + part;
+  }
+  return key;
+}
+
+struct Candidate {
+  DeviceInfo info;
+  VkPhysicalDevice device = VK_NULL_HANDLE;
+  std::uint32_t queue_family = 0;
+  int score = 0;
+  std::string driver_key;
+};
+
+Candidate evaluate(VkPhysicalDevice pd, int index) {
+  Candidate c;
+  c.device = pd;
+  c.info.index = index;
+  VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                    .pNext = &driver};
+  vkGetPhysicalDeviceProperties2(pd, &props);
+  const VkPhysicalDeviceProperties& p = props.properties;
+  c.info.name = p.deviceName;
+  c.info.type = type_name(p.deviceType);
+  c.info.api_version = version_string(p.apiVersion);
+  c.info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
+  c.score = type_score(p.deviceType);
+  c.driver_key = make_driver_key(driver);
+
+  auto reject = [&](std::string why) {
+    c.info.suitable = false;
+    c.info.reason = std::move(why);
+    return c;
+  };
+  if (p.apiVersion < VK_API_VERSION_1_3) return reject("Vulkan " + c.info.api_version + " < 1.3");
+
+  VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 f{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13};
+  vkGetPhysicalDeviceFeatures2(pd, &f);
+  if (!f13.dynamicRendering) return reject("no dynamicRendering");
+  if (!f13.synchronization2) return reject("no synchronization2");
+
+  std::uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+  bool found = false;
+  for (std::uint32_t i = 0; i < n && !found; ++i) {
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+      c.queue_family = i;
+      found = true;
+    }
+  }
+  if (!found) return reject("no graphics queue");
+
+  VkFormatProperties fp{};
+  vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_R8G8B8A8_UNORM, &fp);
+  const VkFormatFeatureFlags need_color = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                                          VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
+                                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+  if ((fp.optimalTilingFeatures & need_color) != need_color)
+    return reject("R8G8B8A8_UNORM cannot be rendered/read back");
+  vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_D32_SFLOAT, &fp);
+  if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+    return reject("no D32_SFLOAT depth");
+
+  c.info.suitable = true;
+  return c;
+}
+
+bool has_layer(const char* name) {
+  std::uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const VkLayerProperties& l) { return !std::strcmp(l.layerName, name); });
+}
+
+bool has_instance_extension(const char* layer, const char* name) {
+  std::uint32_t n = 0;
+  vkEnumerateInstanceExtensionProperties(layer, &n, nullptr);
+  std::vector<VkExtensionProperties> exts(n);
+  vkEnumerateInstanceExtensionProperties(layer, &n, exts.data());
+  return std::any_of(exts.begin(), exts.end(),
+                     [&](const VkExtensionProperties& e) { return !std::strcmp(e.extensionName, name); });
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                          VkDebugUtilsMessageTypeFlagsEXT,
+                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  // Only warnings and errors are registered for, so every call is one counted message.
+  static_cast<std::atomic<std::uint32_t>*>(user)->fetch_add(1);
+  std::fprintf(stderr, "validation %s: %s\n",
+               severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
+               data->pMessage ? data->pMessage : "(no message)");
+  return VK_FALSE;
+}
+
+VkInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessengerCreateInfoEXT* messenger) {
+  VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
+                        .pApplicationName = "quatskull",
+                        .applicationVersion = 1,
+                        .pEngineName = "quatskull",
+                        .engineVersion = 1,
+                        .apiVersion = VK_API_VERSION_1_3};
+  std::vector<const char*> exts = o.instance_extensions;
+  std::vector<const char*> layers;
+  // Synchronization validation is off by default in the layer; VK_EXT_layer_settings does not exist in
+  // the 1.3.239 layer, so it is switched on through VkValidationFeaturesEXT.
+  const VkValidationFeatureEnableEXT enables[] = {
+      VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
+                                   .pNext = messenger,
+                                   .enabledValidationFeatureCount = 1,
+                                   .pEnabledValidationFeatures = enables};
+  const void* next = nullptr;
+  if (o.validate) {
+    if (!has_layer(kValidationLayer))
+      throw Error(
+          "--validate: the Khronos validation layer is not installed (sudo apt install "
+          "vulkan-validationlayers)");
+    layers.push_back(kValidationLayer);
+    exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (has_instance_extension(kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
+      exts.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    next = &features;
+  }
+  VkInstanceCreateInfo ci{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
+                          .pNext = next,
+                          .pApplicationInfo = &app,
+                          .enabledLayerCount = static_cast<std::uint32_t>(layers.size()),
+                          .ppEnabledLayerNames = layers.data(),
+                          .enabledExtensionCount = static_cast<std::uint32_t>(exts.size()),
+                          .ppEnabledExtensionNames = exts.data()};
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult r = vkCreateInstance(&ci, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw NoDeviceError(kInstallDriver);
+  check(r, "vkCreateInstance");
+  return instance;
+}
+
+std::vector<Candidate> evaluate_all(VkInstance instance) {
+  std::uint32_t n = 0;
+  VkResult r = vkEnumeratePhysicalDevices(instance, &n, nullptr);
+  if (r == VK_ERROR_INITIALIZATION_FAILED || n == 0) throw NoDeviceError(kInstallDriver);
+  check(r, "vkEnumeratePhysicalDevices");
+  std::vector<VkPhysicalDevice> pds(n);
+  check(vkEnumeratePhysicalDevices(instance, &n, pds.data()), "vkEnumeratePhysicalDevices");
+  std::vector<Candidate> out;
+  for (std::uint32_t i = 0; i < n; ++i) out.push_back(evaluate(pds[i], static_cast<int>(i)));
+  return out;
+}
+
+// Index into `all` of the device to use: the --device override if given, else the best suitable one.
+std::size_t choose(std::vector<Candidate>& all, int wanted) {
+  if (wanted >= 0) {
+    if (static_cast<std::size_t>(wanted) >= all.size())
+      throw NoDeviceError("--device " + std::to_string(wanted) + ": there are only " +
+                          std::to_string(all.size()) + " Vulkan devices (see --list-devices)");
+    Candidate& c = all[static_cast<std::size_t>(wanted)];
+    if (!c.info.suitable)
+      throw NoDeviceError("--device " + std::to_string(wanted) + " (" + c.info.name +
+                          ") cannot be used: " + c.info.reason);
+    c.info.chosen = true;
+    return static_cast<std::size_t>(wanted);
+  }
+  std::size_t best = all.size();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].info.suitable && (best == all.size() || all[i].score > all[best].score)) best = i;
+  if (best == all.size()) {
+    std::string why;
+    for (const Candidate& c : all) why += (why.empty() ? "" : "; ") + c.info.name + ": " + c.info.reason;
+    throw NoDeviceError("no Vulkan 1.3 device can run the renderer (" + why +
+                        "): install an up-to-date driver, e.g. `sudo apt install mesa-vulkan-drivers`");
+  }
+  all[best].info.chosen = true;
+  return best;
+}
+
+std::vector<DeviceInfo> infos(const std::vector<Candidate>& all) {
+  std::vector<DeviceInfo> out;
+  for (const Candidate& c : all) out.push_back(c.info);
+  return out;
+}
+
+}  // namespace
+
+Context::Context(const ContextOptions& o) {
+  VkDebugUtilsMessengerCreateInfoEXT mci{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+                                         .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                                            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+                                         .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                                        VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
+                                         .pfnUserCallback = on_message,
+                                         .pUserData = counter_.get()};
+  // Chained into the instance create info too, so vkCreateInstance/vkDestroyInstance are covered.
+  instance_ = create_instance(o, o.validate ? &mci : nullptr);
+  try {
+    if (o.validate) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+      if (!create) throw Error("vkCreateDebugUtilsMessengerEXT is not available");
+      check(create(instance_, &mci, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+    }
+    std::vector<Candidate> all = evaluate_all(instance_);
+    chosen_ = choose(all, o.device_index);
+    devices_ = infos(all);
+    const Candidate& c = all[chosen_];
+    physical_ = c.device;
+    queue_family_ = c.queue_family;
+    driver_key_ = c.driver_key;
+    vkGetPhysicalDeviceProperties(physical_, &props_);
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physical_, &supported);
+    features_.samplerAnisotropy = supported.samplerAnisotropy;  // used when present, not required
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
+                                .queueFamilyIndex = queue_family_,
+                                .queueCount = 1,
+                                .pQueuePriorities = &priority};
+    VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
+                                         .synchronization2 = VK_TRUE,
+                                         .dynamicRendering = VK_TRUE};
+    VkPhysicalDeviceFeatures2 f2{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13, .features = features_};
+    VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+                           .pNext = &f2,
+                           .queueCreateInfoCount = 1,
+                           .pQueueCreateInfos = &qci};
+    check(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
+    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+Context::~Context() {
+  release();
+}
+
+void Context::release() {
+  if (device_) vkDestroyDevice(device_, nullptr);
+  device_ = VK_NULL_HANDLE;
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  messenger_ = VK_NULL_HANDLE;
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+  instance_ = VK_NULL_HANDLE;
+}
+
+VkSampleCountFlagBits Context::clamp_samples(std::uint32_t wanted) const {
+  const VkSampleCountFlags ok =
+      props_.limits.framebufferColorSampleCounts & props_.limits.framebufferDepthSampleCounts;
+  for (std::uint32_t s = 64; s > 1; s >>= 1)
+    if (s <= wanted && (ok & s)) return static_cast<VkSampleCountFlagBits>(s);
+  return VK_SAMPLE_COUNT_1_BIT;
+}
+
+std::vector<DeviceInfo> list_devices(int device_index) {
+  ContextOptions o;
+  VkInstance instance = create_instance(o, nullptr);
+  std::vector<DeviceInfo> out;
+  try {
+    std::vector<Candidate> all = evaluate_all(instance);
+    try {
+      choose(all, device_index);
+    } catch (const NoDeviceError&) {
+      // Listing still works when nothing is usable: the reasons are the point of the list.
+    }
+    out = infos(all);
+  } catch (...) {
+    vkDestroyInstance(instance, nullptr);
+    throw;
+  }
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {
+  for (const DeviceInfo& d : devices) {
+    std::fprintf(out, "%c %d: %s (%s, Vulkan %s, %s) - %s\n", d.chosen ? '*' : ' ', d.index, d.name.c_str(),
+                 d.type.c_str(), d.api_version.c_str(), d.driver.c_str(),
+                 d.chosen     ? "chosen"
+                 : d.suitable ? "suitable, not chosen (a preferred device exists or --device)"
+                              : ("unsuitable: " + d.reason).c_str());
+  }
+}
+
+}  // namespace qs::gpu

@@ -1,0 +1,31 @@
+// SPIR-V loading and graphics pipeline creation for dynamic rendering (no render passes).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "gpu/vk.h"
+
+namespace qs::gpu {
+
+// Reads a .spv file; throws Error("FILE: ...") if it is missing or not SPIR-V.
+VkShaderModule load_shader(VkDevice device, const std::filesystem::path& spv);
+
+struct PipelineDesc {
+  VkShaderModule vertex = VK_NULL_HANDLE;
+  VkShaderModule fragment = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
+  VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+  VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+};
+
+// Triangle list, depth test LESS with writes, no blending, viewport and scissor dynamic.
+VkPipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
+
+}  // namespace qs::gpu

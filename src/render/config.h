@@ -1,0 +1,40 @@
+// Every renderer knob in one place, each with the reason for its value.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+namespace qs::render {
+
+// Frames the CPU may run ahead of the device. 3 as in Luna's FrameResource demos: the CPU records
+// frame N+2 while the device renders N+1 and frame N's readback is being encoded to PNG.
+inline constexpr std::uint32_t kFramesInFlight = 3;
+
+// Colour target: UNORM, and the shader writes the same values as the book's D3D12 UNORM back buffer
+// (no gamma), so the picture has the book's look. Textures are sampled as UNORM too.
+inline constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// 32-bit float depth: supported everywhere as an attachment, no stencil needed (no shadows/mirrors).
+inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+// `quatskull render` default size (the book's window is 800x600).
+inline constexpr std::uint32_t kDefaultWidth = 800;
+inline constexpr std::uint32_t kDefaultHeight = 600;
+// Largest accepted --size side: keeps a mistyped size from allocating gigabytes.
+inline constexpr std::uint32_t kMaxSide = 8192;
+
+// Luna's static sampler for diffuse maps is anisotropic x8 with wrap; clamped to the device limit.
+inline constexpr float kMaxAnisotropy = 8.0f;
+
+// Upper bound on objects in the per-frame object buffer (the scene has 23).
+inline constexpr std::uint32_t kMaxObjects = 64;
+
+// Sequence capture: encoded-but-unwritten frames waiting for the PNG worker. When full, the render
+// loop waits, so memory stays bounded (about 2 MB per 800x600 frame).
+inline constexpr std::size_t kPngQueueDepth = 6;
+
+// Fixed simulation step for frame sequences (`--frames`): frame N shows time N / kDefaultFps.
+inline constexpr double kDefaultFps = 60.0;
+
+}  // namespace qs::render

@@ -1,0 +1,420 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "gpu/pipeline.h"
+#include "render/gpu_types.h"
+
+namespace qs::render {
+
+Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
+                   const RendererOptions& o)
+    : ctx_(ctx), scene_(std::move(scene)), extent_(o.extent), samples_(ctx.clamp_samples(o.msaa)) {
+  if (scene_.items.size() > kMaxObjects) throw gpu::Error("scene has more than kMaxObjects render items");
+  if (textures.size() != scene_.textures.size()) throw gpu::Error("one image is needed per scene texture");
+  dirty_.assign(scene_.items.size(), static_cast<int>(kFramesInFlight));
+  order_.resize(scene_.items.size());
+  for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return scene_.materials[scene_.items[a].material].texture <
+           scene_.materials[scene_.items[b].material].texture;
+  });
+  try {
+    create_targets();
+    create_geometry();
+    create_textures(textures);
+    create_descriptors();
+    create_pipeline(o.shader_dir);
+    create_frames();
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+Renderer::~Renderer() {
+  release();
+}
+
+void Renderer::release() {
+  VkDevice dev = ctx_.device();
+  vkDeviceWaitIdle(dev);
+  for (Frame& f : frames_) {
+    if (f.fence) vkDestroyFence(dev, f.fence, nullptr);
+    if (f.pool) vkDestroyCommandPool(dev, f.pool, nullptr);
+    gpu::destroy(dev, f.pass);
+    gpu::destroy(dev, f.objects);
+    f = Frame{};
+  }
+  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
+  if (pipeline_layout_) vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
+  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
+  if (frame_layout_) vkDestroyDescriptorSetLayout(dev, frame_layout_, nullptr);
+  if (texture_layout_) vkDestroyDescriptorSetLayout(dev, texture_layout_, nullptr);
+  if (sampler_) vkDestroySampler(dev, sampler_, nullptr);
+  pipeline_ = VK_NULL_HANDLE;
+  pipeline_layout_ = VK_NULL_HANDLE;
+  pool_ = VK_NULL_HANDLE;
+  frame_layout_ = texture_layout_ = VK_NULL_HANDLE;
+  sampler_ = VK_NULL_HANDLE;
+  for (gpu::Image& t : textures_) gpu::destroy(dev, t);
+  textures_.clear();
+  gpu::destroy(dev, vertices_);
+  gpu::destroy(dev, indices_);
+  gpu::destroy(dev, materials_);
+  gpu::destroy(dev, color_);
+  gpu::destroy(dev, color_msaa_);
+  gpu::destroy(dev, depth_);
+}
+
+void Renderer::create_targets() {
+  color_ = gpu::create_image(
+      ctx_, {.format = kColorFormat,
+             .extent = extent_,
+             .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    color_msaa_ = gpu::create_image(
+        ctx_, {.format = kColorFormat,
+               .extent = extent_,
+               .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+               .samples = samples_});
+  depth_ = gpu::create_image(
+      ctx_, {.format = kDepthFormat,
+             .extent = extent_,
+             .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+             .samples = samples_,
+             .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
+}
+
+void Renderer::create_geometry() {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+  for (const assets::Mesh& m : scene_.meshes) {
+    if (m.normals.size() != m.positions.size()) throw gpu::Error("mesh without one normal per vertex");
+    MeshRange r;
+    r.first_index = static_cast<std::uint32_t>(indices.size());
+    r.index_count = static_cast<std::uint32_t>(m.indices.size());
+    r.vertex_offset = static_cast<std::int32_t>(vertices.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+      vertices.push_back({m.positions[i], m.normals[i], i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f)});
+    indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+    ranges_.push_back(r);
+  }
+  vertices_ = gpu::create_static_buffer(ctx_, vertices.data(), vertices.size() * sizeof(Vertex),
+                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  indices_ = gpu::create_static_buffer(ctx_, indices.data(), indices.size() * sizeof(std::uint32_t),
+                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  std::vector<GpuMaterial> mats;
+  for (const Material& m : scene_.materials)
+    mats.push_back({m.albedo, glm::vec4(m.fresnel_r0, m.roughness), m.transform});
+  materials_ = gpu::create_static_buffer(ctx_, mats.data(), mats.size() * sizeof(GpuMaterial),
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+}
+
+void Renderer::create_textures(const std::vector<assets::Image>& textures) {
+  for (const assets::Image& img : textures) {
+    if (img.rgba.size() != std::size_t(img.width) * img.height * 4 || img.width == 0)
+      throw gpu::Error("texture image is empty or not RGBA8");
+    textures_.push_back(gpu::create_texture(ctx_, img.width, img.height, img.rgba.data()));
+  }
+  const bool aniso = ctx_.features().samplerAnisotropy;
+  VkSamplerCreateInfo si{
+      .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+      .magFilter = VK_FILTER_LINEAR,
+      .minFilter = VK_FILTER_LINEAR,
+      .mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR,
+      .addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+      .addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+      .addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT,
+      .anisotropyEnable = aniso ? VK_TRUE : VK_FALSE,
+      .maxAnisotropy = aniso ? std::min(kMaxAnisotropy, ctx_.properties().limits.maxSamplerAnisotropy) : 1.0f,
+      .maxLod = VK_LOD_CLAMP_NONE};
+  gpu::check(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler_), "vkCreateSampler");
+}
+
+void Renderer::create_descriptors() {
+  VkDevice dev = ctx_.device();
+  const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkDescriptorSetLayoutBinding frame_bindings[] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr},
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr}};
+  VkDescriptorSetLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                     .bindingCount = 3,
+                                     .pBindings = frame_bindings};
+  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &frame_layout_), "vkCreateDescriptorSetLayout");
+  const VkDescriptorSetLayoutBinding tex_binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                 VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  li.bindingCount = 1;
+  li.pBindings = &tex_binding;
+  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &texture_layout_), "vkCreateDescriptorSetLayout");
+
+  const std::uint32_t ntex = static_cast<std::uint32_t>(textures_.size());
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ntex}};
+  VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                .maxSets = kFramesInFlight + ntex,
+                                .poolSizeCount = 3,
+                                .pPoolSizes = sizes};
+  gpu::check(vkCreateDescriptorPool(dev, &pi, nullptr, &pool_), "vkCreateDescriptorPool");
+  texture_sets_.resize(ntex);
+  for (std::uint32_t i = 0; i < ntex; ++i) {
+    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                   .descriptorPool = pool_,
+                                   .descriptorSetCount = 1,
+                                   .pSetLayouts = &texture_layout_};
+    gpu::check(vkAllocateDescriptorSets(dev, &ai, &texture_sets_[i]), "vkAllocateDescriptorSets");
+    const VkDescriptorImageInfo ii{sampler_, textures_[i].view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                           .dstSet = texture_sets_[i],
+                           .descriptorCount = 1,
+                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                           .pImageInfo = &ii};
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+  }
+}
+
+void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
+  VkDevice dev = ctx_.device();
+  const VkDescriptorSetLayout layouts[] = {frame_layout_, texture_layout_};
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                 sizeof(std::uint32_t)};
+  VkPipelineLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                .setLayoutCount = 2,
+                                .pSetLayouts = layouts,
+                                .pushConstantRangeCount = 1,
+                                .pPushConstantRanges = &push};
+  gpu::check(vkCreatePipelineLayout(dev, &li, nullptr, &pipeline_layout_), "vkCreatePipelineLayout");
+  gpu::PipelineDesc d;
+  d.layout = pipeline_layout_;
+  d.bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                  {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
+  d.color_format = kColorFormat;
+  d.depth_format = kDepthFormat;
+  d.samples = samples_;
+  d.cull = VK_CULL_MODE_BACK_BIT;
+  d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h
+  d.vertex = gpu::load_shader(dev, shader_dir / "scene.vert.spv");
+  try {
+    d.fragment = gpu::load_shader(dev, shader_dir / "scene.frag.spv");
+    pipeline_ = gpu::create_graphics_pipeline(dev, d);
+  } catch (...) {
+    vkDestroyShaderModule(dev, d.vertex, nullptr);
+    if (d.fragment) vkDestroyShaderModule(dev, d.fragment, nullptr);
+    throw;
+  }
+  vkDestroyShaderModule(dev, d.vertex, nullptr);
+  vkDestroyShaderModule(dev, d.fragment, nullptr);
+}
+
+void Renderer::create_frames() {
+  VkDevice dev = ctx_.device();
+  const VkMemoryPropertyFlags host =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  for (Frame& f : frames_) {
+    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
+                                .queueFamilyIndex = ctx_.queue_family()};
+    gpu::check(vkCreateCommandPool(dev, &pci, nullptr, &f.pool), "vkCreateCommandPool");
+    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                   .commandPool = f.pool,
+                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                   .commandBufferCount = 1};
+    gpu::check(vkAllocateCommandBuffers(dev, &ai, &f.cmd), "vkAllocateCommandBuffers");
+    // Created signalled, so the first wait on every slot returns at once.
+    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
+                          .flags = VK_FENCE_CREATE_SIGNALED_BIT};
+    gpu::check(vkCreateFence(dev, &fci, nullptr, &f.fence), "vkCreateFence");
+    f.pass = gpu::create_buffer(ctx_, sizeof(GpuPass), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, host);
+    f.objects =
+        gpu::create_buffer(ctx_, sizeof(GpuObject) * kMaxObjects, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, host);
+    std::memset(f.objects.mapped, 0, f.objects.size);
+    VkDescriptorSetAllocateInfo si{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                   .descriptorPool = pool_,
+                                   .descriptorSetCount = 1,
+                                   .pSetLayouts = &frame_layout_};
+    gpu::check(vkAllocateDescriptorSets(dev, &si, &f.set), "vkAllocateDescriptorSets");
+    const VkDescriptorBufferInfo bi[] = {{f.pass.buffer, 0, VK_WHOLE_SIZE},
+                                         {f.objects.buffer, 0, VK_WHOLE_SIZE},
+                                         {materials_.buffer, 0, VK_WHOLE_SIZE}};
+    VkWriteDescriptorSet w[3];
+    for (std::uint32_t i = 0; i < 3; ++i)
+      w[i] = {
+          .sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+          .dstSet = f.set,
+          .dstBinding = i,
+          .descriptorCount = 1,
+          .descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+          .pBufferInfo = &bi[i]};
+    vkUpdateDescriptorSets(dev, 3, w, 0, nullptr);
+  }
+}
+
+std::uint64_t Renderer::triangles_per_frame() const {
+  std::uint64_t n = 0;
+  for (const RenderItem& it : scene_.items) n += ranges_[it.mesh].index_count / 3;
+  return n;
+}
+
+void Renderer::update(Frame& f, const FrameInput& in) {
+  const float aspect = float(extent_.width) / float(extent_.height);
+  GpuPass p{};
+  p.view = view_matrix(scene_.camera);
+  p.proj = projection_matrix(scene_.camera, aspect);
+  p.view_proj = p.proj * p.view;
+  p.eye = glm::vec4(scene_.camera.eye, 1.0f);
+  p.ambient = scene_.ambient;
+  for (std::size_t i = 0; i < 3; ++i)
+    p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
+  p.time = glm::vec4(in.time, 0.0f, 0.0f, 0.0f);
+  std::memcpy(f.pass.mapped, &p, sizeof p);
+
+  auto* objects = static_cast<GpuObject*>(f.objects.mapped);
+  for (std::size_t i = 0; i < scene_.items.size(); ++i) {
+    const RenderItem& it = scene_.items[i];
+    if (!it.animated && dirty_[i] <= 0) continue;  // this frame's copy is already up to date
+    objects[i] = {it.animated ? in.skull_world : it.world, it.tex_transform,
+                  glm::uvec4(it.material, 0, 0, 0)};
+    if (!it.animated) --dirty_[i];
+  }
+}
+
+void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
+  VkCommandBuffer cmd = f.cmd;
+  gpu::check(vkResetCommandPool(ctx_.device(), f.pool, 0), "vkResetCommandPool");
+  VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  gpu::check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer");
+
+  // The previous frame's writes to our images and the target's reads of color_ (copy or blit) must be
+  // done before this frame clears them; the old contents are discarded (UNDEFINED).
+  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
+  const gpu::ImageBarrier color_barrier{
+      .src_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+      .src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+      .dst_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+      .dst_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+      .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
+      .new_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  gpu::ImageBarrier resolve = color_barrier, multi = color_barrier;
+  resolve.image = color_.image;
+  multi.image = color_msaa_.image;
+  const VkPipelineStageFlags2 tests =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  const gpu::ImageBarrier depth{.image = depth_.image,
+                                .src_stage = tests,
+                                .src_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                                .dst_stage = tests,
+                                .dst_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                                .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
+                                .new_layout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                .aspect = VK_IMAGE_ASPECT_DEPTH_BIT};
+  if (msaa)
+    gpu::barrier(cmd, {resolve, multi, depth});
+  else
+    gpu::barrier(cmd, {resolve, depth});
+
+  const glm::vec4& c = scene_.clear_color;
+  VkRenderingAttachmentInfo color_att{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = msaa ? color_msaa_.view : color_.view,
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
+      .resolveImageView = msaa ? color_.view : VK_NULL_HANDLE,
+      .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
+  VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                      .imageView = depth_.view,
+                                      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                      .clearValue = {.depthStencil = {1.0f, 0}}};
+  VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                     .renderArea = {{0, 0}, extent_},
+                     .layerCount = 1,
+                     .colorAttachmentCount = 1,
+                     .pColorAttachments = &color_att,
+                     .pDepthAttachment = &depth_att};
+  vkCmdBeginRendering(cmd, &ri);
+  const VkViewport vp{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent_};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  const VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.buffer, &zero);
+  vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
+  std::uint32_t bound_texture = ~0u;
+  for (std::uint32_t i : order_) {
+    const RenderItem& it = scene_.items[i];
+    const std::uint32_t tex = scene_.materials[it.material].texture;
+    if (tex != bound_texture) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1,
+                              &texture_sets_[tex], 0, nullptr);
+      bound_texture = tex;
+    }
+    vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(std::uint32_t), &i);
+    const MeshRange& r = ranges_[it.mesh];
+    vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
+  }
+  vkCmdEndRendering(cmd);
+  target.record_output(cmd, slot, color_);
+  gpu::check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+}
+
+bool Renderer::render_frame(Target& target, const FrameInput& in) {
+  const std::uint32_t slot = static_cast<std::uint32_t>(frame_number_ % kFramesInFlight);
+  Frame& f = frames_[slot];
+  gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  if (f.pending) {
+    f.pending = false;
+    target.completed(slot, f.tag);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!target.begin(slot)) return false;
+  update(f, in);
+  record(f, slot, target);
+  std::vector<VkSemaphoreSubmitInfo> wait, signal;
+  target.semaphores(slot, wait, signal);
+  const VkCommandBufferSubmitInfo cbi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                      .commandBuffer = f.cmd};
+  VkSubmitInfo2 si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                   .waitSemaphoreInfoCount = static_cast<std::uint32_t>(wait.size()),
+                   .pWaitSemaphoreInfos = wait.data(),
+                   .commandBufferInfoCount = 1,
+                   .pCommandBufferInfos = &cbi,
+                   .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
+                   .pSignalSemaphoreInfos = signal.data()};
+  gpu::check(vkResetFences(ctx_.device(), 1, &f.fence), "vkResetFences");
+  gpu::check(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence), "vkQueueSubmit2");
+  f.pending = true;
+  f.tag = in.tag;
+  ++frame_number_;
+  target.end(slot);
+  last_cpu_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+
+void Renderer::finish(Target& target) {
+  for (std::uint32_t k = 0; k < kFramesInFlight; ++k) {
+    const std::uint32_t slot = static_cast<std::uint32_t>((frame_number_ + k) % kFramesInFlight);
+    Frame& f = frames_[slot];
+    gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    if (f.pending) {
+      f.pending = false;
+      target.completed(slot, f.tag);
+    }
+  }
+}
+
+}  // namespace qs::render

@@ -1,0 +1,105 @@
+// Draws a Scene with kFramesInFlight frames in flight into its own colour + depth images and hands
+// each frame to a Target. Frame resources follow Luna's FrameResource: each frame owns its command
+// pool + buffer, fence, per-pass uniform buffer and per-object buffer; static objects are written
+// only while their dirty count (initially kFramesInFlight) is above zero, the skull every frame.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "assets/image.h"
+#include "gpu/resources.h"
+#include "render/config.h"
+#include "render/scene.h"
+#include "render/target.h"
+
+namespace qs::render {
+
+struct RendererOptions {
+  VkExtent2D extent{kDefaultWidth, kDefaultHeight};
+  std::uint32_t msaa = 1;  // clamped to what the device supports (1 or 4 on lavapipe)
+  std::filesystem::path shader_dir;
+};
+
+// What changes per frame.
+struct FrameInput {
+  float time = 0.0f;            // animation time (pass data)
+  glm::mat4 skull_world{1.0f};  // world matrix of every animated item
+  std::uint64_t tag = 0;        // handed back to Target::completed for this frame
+};
+
+class Renderer {
+ public:
+  // `textures` are RGBA8 images in the order of scene.textures.
+  Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
+           const RendererOptions& o);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Waits for the next frame slot (UINT64_MAX), reports its previous frame to target.completed, then
+  // updates, records and submits this frame. Returns false if the target skipped the frame.
+  bool render_frame(Target& target, const FrameInput& in);
+  // Waits for every frame still in flight, oldest first, and reports each to target.completed.
+  void finish(Target& target);
+
+  // CPU seconds of the last render_frame spent updating + recording + submitting (no waits).
+  double last_cpu_seconds() const { return last_cpu_seconds_; }
+  VkExtent2D extent() const { return extent_; }
+  VkSampleCountFlagBits samples() const { return samples_; }
+  std::uint64_t triangles_per_frame() const;
+  const gpu::Image& color() const { return color_; }
+
+ private:
+  struct MeshRange {
+    std::uint32_t first_index = 0, index_count = 0;
+    std::int32_t vertex_offset = 0;
+  };
+  struct Frame {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    gpu::Buffer pass;     // GpuPass, host visible
+    gpu::Buffer objects;  // GpuObject[kMaxObjects], host visible
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    bool pending = false;  // submitted and not yet reported as completed
+    std::uint64_t tag = 0;
+  };
+
+  void create_targets();
+  void create_geometry();
+  void create_textures(const std::vector<assets::Image>& textures);
+  void create_descriptors();
+  void create_pipeline(const std::filesystem::path& shader_dir);
+  void create_frames();
+  void update(Frame& f, const FrameInput& in);
+  void record(Frame& f, std::uint32_t slot, Target& target);
+  void release();
+
+  const gpu::Context& ctx_;
+  Scene scene_;
+  std::vector<int> dirty_;            // per item: frames whose object data still has to be written
+  std::vector<std::uint32_t> order_;  // items sorted by texture (fewer descriptor binds)
+  VkExtent2D extent_{};
+  VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+
+  gpu::Image color_;       // single-sampled result the target reads
+  gpu::Image color_msaa_;  // only when samples_ > 1; resolved into color_
+  gpu::Image depth_;
+  gpu::Buffer vertices_, indices_, materials_;
+  std::vector<MeshRange> ranges_;
+  std::vector<gpu::Image> textures_;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE, texture_layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> texture_sets_;
+  VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  std::array<Frame, kFramesInFlight> frames_{};
+  std::uint64_t frame_number_ = 0;  // frames submitted so far; slot = frame_number_ % kFramesInFlight
+  double last_cpu_seconds_ = 0.0;
+};
+
+}  // namespace qs::render
