@@ -45,6 +45,7 @@ set(QS_DATA_DIR_NAME "${CMAKE_INSTALL_DATADIR}/quatskull")
 set(QS_BUILD_DATA_DIR "${CMAKE_BINARY_DIR}/${QS_DATA_DIR_NAME}")
 
 add_subdirectory(src)
+include(cmake/imgui.cmake)  # the window's overlay; links into quatskull
 add_subdirectory(shaders)
 add_subdirectory(tools)
 

@@ -1,0 +1,41 @@
+# Dear ImGui for the desktop demo's overlay: Debian's libimgui-dev ships the core as a shared library
+# (pkg-config `imgui`) but its GLFW and Vulkan backends only as example sources under
+# /usr/share/doc/libimgui-dev/examples/backends/. We compile those two into a static library,
+# qs_imgui. Debian may gzip files under /usr/share/doc, so a .cpp.gz is decompressed into the build
+# tree at configure time.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+set(QS_IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends
+    CACHE PATH "Where libimgui-dev's backend sources are")
+set(qs_imgui_srcs "")
+foreach(backend imgui_impl_glfw imgui_impl_vulkan)
+  set(plain ${QS_IMGUI_BACKENDS_DIR}/${backend}.cpp)
+  set(gz ${plain}.gz)
+  if(EXISTS ${plain})
+    list(APPEND qs_imgui_srcs ${plain})
+  elseif(EXISTS ${gz})
+    set(out ${CMAKE_BINARY_DIR}/imgui_backends/${backend}.cpp)
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/imgui_backends)
+    execute_process(COMMAND gzip -dc ${gz} OUTPUT_FILE ${out} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "cannot decompress ${gz}")
+    endif()
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${gz})
+    list(APPEND qs_imgui_srcs ${out})
+  else()
+    message(FATAL_ERROR "ImGui backend ${backend}.cpp not found in ${QS_IMGUI_BACKENDS_DIR} "
+                        "(install libimgui-dev)")
+  endif()
+endforeach()
+
+add_library(qs_imgui STATIC ${qs_imgui_srcs})
+# The backend headers live in /usr/include/imgui/backends; the sources include them by bare name.
+target_include_directories(qs_imgui PUBLIC ${IMGUI_INCLUDE_DIRS} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(qs_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
+# Third-party code: keep its warnings out of our -Werror build.
+target_compile_options(qs_imgui PRIVATE -w)
+
+# Only the window uses it (src/app/overlay*.cpp); the headless layers never see ImGui.
+if(TARGET quatskull)
+  target_link_libraries(quatskull PRIVATE qs_imgui)
+endif()

@@ -1,0 +1,45 @@
+// Watches one file for changes by polling its stat (mtime, size, inode) at most every `interval`.
+// Polling instead of inotify: it also sees the file being replaced by rename (how editors and
+// io::save_keyframes write), a file that is deleted and comes back, and works on any filesystem; a
+// stat every 100 ms costs nothing. Not thread-safe; call poll() from the main loop every frame.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+
+namespace qs::app {
+
+inline constexpr std::chrono::milliseconds kWatchInterval{100};
+
+class FileWatcher {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  explicit FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval = kWatchInterval);
+
+  // True once per change seen since the last true (or construction / rebaseline). Checks the file
+  // only when `interval` has passed since the last check.
+  bool poll(Clock::time_point now = Clock::now());
+  // Takes the file's current state as seen (after the program wrote the file itself).
+  void rebaseline();
+  const std::filesystem::path& path() const { return path_; }
+
+  // What is compared. exists == false for a missing file (a change too, when it comes back).
+  struct Stamp {
+    bool exists = false;
+    std::int64_t mtime_ns = 0;
+    std::int64_t size = 0;
+    std::uint64_t inode = 0;
+    bool operator==(const Stamp&) const = default;
+  };
+  static Stamp stamp(const std::filesystem::path& path);
+
+ private:
+  std::filesystem::path path_;
+  std::chrono::milliseconds interval_;
+  Clock::time_point last_check_;
+  Stamp last_;
+};
+
+}  // namespace qs::app
