@@ -1,0 +1,161 @@
+#include "app/demo_keyframes.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <glm/trigonometric.hpp>
+
+#include "io/keyframes_json.h"
+#include "math/quat.h"
+
+namespace qs::app {
+
+KeyRow to_row(const anim::Keyframe& k) {
+  const math::AxisAngle aa = math::to_axis_angle(k.rotation);
+  return {.time = k.time,
+          .translation = k.translation,
+          .scale = k.scale,
+          .axis = aa.axis,
+          .degrees = glm::degrees(aa.radians),
+          .step = k.interpolation == anim::Interpolation::Step};
+}
+
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_(std::move(path)), log_(log) {
+  io::LoadResult r = io::load_keyframes(path_);
+  std::string all;
+  for (const io::Diagnostic& d : r.diagnostics) {
+    if (d.warning && log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
+    if (!d.warning) all += (all.empty() ? "" : "\n") + d.to_string();
+  }
+  if (!r.clip) throw std::runtime_error(all.empty() ? path_.string() + ": cannot load keyframes" : all);
+  adopt(std::move(*r.clip));
+  if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip_.size());
+}
+
+void LiveKeyframes::adopt(anim::Clip clip) {
+  clip_ = std::move(clip);
+  keys_.assign(clip_.keys().begin(), clip_.keys().end());
+  rows_.clear();
+  for (const anim::Keyframe& k : keys_) rows_.push_back(to_row(k));
+  loop_ = clip_.loop();
+  dirty_ = false;
+  edit_invalid_ = false;
+  error_.clear();
+  ++generation_;
+}
+
+bool LiveKeyframes::reload() {
+  io::LoadResult r = io::load_keyframes(path_);
+  if (r.clip) {
+    for (const io::Diagnostic& d : r.diagnostics)
+      if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
+    adopt(std::move(*r.clip));
+    ++reloads_;
+    if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip_.size());
+    return true;
+  }
+  ++rejected_;
+  error_.clear();
+  for (const io::Diagnostic& d : r.diagnostics) {
+    if (d.warning) continue;
+    if (error_.empty()) error_ = d.to_string();
+    if (log_) std::fprintf(log_, "keyframes: %s (keeping the last good animation)\n", d.to_string().c_str());
+  }
+  if (error_.empty()) error_ = path_.string() + ": invalid keyframes file";
+  return false;
+}
+
+bool LiveKeyframes::rebuild() {
+  dirty_ = true;
+  try {
+    anim::Clip c = anim::Clip::build(keys_, loop_);
+    clip_ = std::move(c);
+    edit_invalid_ = false;
+    error_.clear();
+    ++generation_;
+    return true;
+  } catch (const std::exception& e) {
+    edit_invalid_ = true;
+    error_ = std::string("edit: ") + e.what() + " (keeping the last good animation)";
+    return false;
+  }
+}
+
+bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
+  if (i >= rows_.size()) return false;
+  KeyRow& old = rows_[i];
+  anim::Keyframe& k = keys_[i];
+  if (row.time != old.time) k.time = row.time;
+  if (row.translation != old.translation) k.translation = row.translation;
+  if (row.scale != old.scale) k.scale = row.scale;
+  if (row.step != old.step)
+    k.interpolation = row.step ? anim::Interpolation::Step : anim::Interpolation::Linear;
+  if (row.axis != old.axis || row.degrees != old.degrees) {
+    try {
+      k.rotation = math::from_axis_angle(row.axis, glm::radians(row.degrees));
+    } catch (const std::exception&) {
+      old = row;
+      dirty_ = edit_invalid_ = true;
+      error_ = "edit: keyframes[" + std::to_string(i) + "].rotation: the axis must be a non-zero vector";
+      return false;
+    }
+  }
+  old = row;
+  return rebuild();
+}
+
+bool LiveKeyframes::add_after(std::size_t i) {
+  anim::Keyframe k;
+  std::size_t at = 0;
+  if (!keys_.empty()) {
+    if (i >= keys_.size()) i = keys_.size() - 1;
+    at = i + 1;
+    if (at < keys_.size()) {
+      k.time = 0.5f * (keys_[i].time + keys_[at].time);
+      const anim::Pose p = clip_.sample(k.time);
+      k.translation = p.translation;
+      k.scale = p.scale;
+      k.rotation = p.rotation;
+    } else {
+      k = keys_[i];
+      k.time = keys_[i].time + 1.0f;
+    }
+  }
+  keys_.insert(keys_.begin() + static_cast<std::ptrdiff_t>(at), k);
+  rows_.insert(rows_.begin() + static_cast<std::ptrdiff_t>(at), to_row(k));
+  return rebuild();
+}
+
+bool LiveKeyframes::remove(std::size_t i) {
+  if (i >= keys_.size()) return false;
+  keys_.erase(keys_.begin() + static_cast<std::ptrdiff_t>(i));
+  rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(i));
+  return rebuild();
+}
+
+void LiveKeyframes::set_loop(bool loop) {
+  if (loop == loop_) return;
+  loop_ = loop;
+  rebuild();
+}
+
+bool LiveKeyframes::save() {
+  if (edit_invalid_) {
+    error_ = "save: the edited keys are not a valid clip; fix them first (nothing written)";
+    return false;
+  }
+  try {
+    io::save_keyframes(path_, clip_);
+  } catch (const std::exception& e) {
+    error_ = std::string("save: ") + e.what();
+    if (log_) std::fprintf(log_, "keyframes: %s\n", error_.c_str());
+    return false;
+  }
+  dirty_ = false;
+  error_.clear();
+  if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip_.size());
+  return true;
+}
+
+}  // namespace qs::app

@@ -1,0 +1,83 @@
+// The window's animation data: the keyframes file it plays (reloaded when it changes on disk, the last
+// good animation kept when a new version is invalid) and the overlay's editable copy of the keys.
+// No ImGui, no Vulkan: the overlay only calls these, so the logic is unit-tested on its own.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "anim/clip.h"
+
+namespace qs::app {
+
+// One table row as the user edits it: rotation as a unit axis + degrees. Rows are kept next to the keys
+// so that editing the degrees of a 0° rotation keeps the axis the user typed.
+struct KeyRow {
+  float time = 0.0f;
+  glm::vec3 translation{0.0f};
+  glm::vec3 scale{1.0f};
+  glm::vec3 axis{0.0f, 1.0f, 0.0f};
+  float degrees = 0.0f;
+  bool step = false;  // Interpolation::Step
+};
+
+class LiveKeyframes {
+ public:
+  // Loads `path`; throws std::runtime_error with every diagnostic when the first load fails (there is
+  // no last good animation to fall back to yet). `log` receives the "keyframes: ..." lines.
+  explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr);
+
+  // Reads the file again. Valid: it becomes the animation (and the table), logs
+  // "keyframes: reloaded FILE (N keys)", returns true. Invalid: the current animation stays, each error
+  // is logged as "keyframes: FILE:L:C: ... (keeping the last good animation)" and kept in error().
+  bool reload();
+
+  const anim::Clip& clip() const { return clip_; }
+  const std::filesystem::path& path() const { return path_; }
+  // The last problem (load or edit), "" when there is none; shown in the overlay.
+  const std::string& error() const { return error_; }
+  // Counts every change of clip() (reload or edit), so the caller knows when to rebuild its clock.
+  std::uint64_t generation() const { return generation_; }
+  std::uint64_t reloads() const { return reloads_; }
+  std::uint64_t rejected() const { return rejected_; }
+
+  // --- The overlay's keyframe table -----------------------------------------------------------------
+  const std::vector<KeyRow>& rows() const { return rows_; }
+  // Replaces row i and rebuilds the clip from the edited keys. Only the fields that changed are converted
+  // back, so untouched keys stay bit-identical. An edit that breaks the clip (times out of order, zero
+  // scale or axis) stays in the table and error() says why; the animation keeps the last good clip.
+  bool edit(std::size_t i, const KeyRow& row);
+  // Inserts a key after row i (or at the start when the table is empty): halfway to the next key with
+  // the pose sampled there, or one second after the last key with its pose.
+  bool add_after(std::size_t i);
+  bool remove(std::size_t i);
+  void set_loop(bool loop);
+  bool loop() const { return loop_; }
+  // Unsaved edits exist.
+  bool dirty() const { return dirty_; }
+  // Writes the current clip atomically (io::save_keyframes) to path(). Returns false and sets error()
+  // when the edited keys do not form a valid clip or the write fails (the file is then untouched).
+  bool save();
+
+ private:
+  void adopt(anim::Clip clip);  // new clip from the file: keys, rows and generation
+  bool rebuild();               // clip from keys_ after an edit
+
+  std::filesystem::path path_;
+  std::FILE* log_;
+  anim::Clip clip_;
+  std::vector<anim::Keyframe> keys_;  // edited keys (== clip_.keys() unless an edit is invalid)
+  std::vector<KeyRow> rows_;
+  bool loop_ = true;
+  bool dirty_ = false;
+  bool edit_invalid_ = false;
+  std::string error_;
+  std::uint64_t generation_ = 0, reloads_ = 0, rejected_ = 0;
+};
+
+KeyRow to_row(const anim::Keyframe& k);
+
+}  // namespace qs::app

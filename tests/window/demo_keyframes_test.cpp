@@ -1,0 +1,239 @@
+// LiveKeyframes: reloads from disk, rejection of invalid files with the last good clip kept, and the
+// overlay table's edits, add/delete and atomic save.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/demo_keyframes.h"
+#include "io/keyframes_json.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using qs::app::KeyRow;
+using qs::app::LiveKeyframes;
+
+const char* kThreeKeys = R"({
+  "version": 1,
+  "loop": true,
+  "keyframes": [
+    {"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+    {"time": 2, "translation": [4, 0, 0], "scale": 2, "rotation": {"axis": [0, 1, 0], "degrees": 90}},
+    {"time": 4, "translation": [4, 4, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 60}}
+  ]
+}
+)";
+const char* kTwoKeys = R"({"version": 1, "loop": false, "keyframes": [
+  {"time": 0, "translation": [1, 2, 3], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+  {"time": 1, "translation": [3, 2, 1], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}
+)";
+// Line 3, column 12: a string where the time must be a number.
+const char* kInvalid = R"({"version": 1, "keyframes": [
+  {"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+  {"time": "two", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}
+)";
+
+class LiveKeyframesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("qs_live_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    file_ = dir_ / "keys.json";
+    write(kThreeKeys);
+    log_ = std::tmpfile();
+  }
+  void TearDown() override {
+    std::fclose(log_);
+    fs::remove_all(dir_);
+  }
+  void write(const std::string& text) { std::ofstream(file_, std::ios::binary | std::ios::trunc) << text; }
+  std::string log_text() {
+    std::fflush(log_);
+    std::rewind(log_);
+    std::string s;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, log_)) s += buf;
+    return s;
+  }
+  fs::path dir_, file_;
+  std::FILE* log_ = nullptr;
+};
+
+TEST_F(LiveKeyframesTest, LoadsTheFileAndFillsTheTable) {
+  LiveKeyframes k(file_, log_);
+  ASSERT_EQ(k.clip().size(), 3u);
+  ASSERT_EQ(k.rows().size(), 3u);
+  EXPECT_FLOAT_EQ(k.rows()[1].time, 2.0f);
+  EXPECT_FLOAT_EQ(k.rows()[1].translation.x, 4.0f);
+  EXPECT_FLOAT_EQ(k.rows()[1].scale.y, 2.0f);
+  EXPECT_NEAR(k.rows()[1].degrees, 90.0f, 1e-3f);
+  EXPECT_NEAR(k.rows()[1].axis.y, 1.0f, 1e-5f);
+  EXPECT_NEAR(k.rows()[2].degrees, 60.0f, 1e-3f);
+  EXPECT_NEAR(k.rows()[2].axis.x, 1.0f, 1e-5f);
+  EXPECT_TRUE(k.error().empty());
+  EXPECT_FALSE(k.dirty());
+}
+
+TEST_F(LiveKeyframesTest, FirstLoadFailureThrowsWithTheDiagnostic) {
+  write(kInvalid);
+  try {
+    LiveKeyframes k(file_, log_);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file_.string() + ":3:"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(LiveKeyframesTest, ValidReloadReplacesTheClipAndLogs) {
+  LiveKeyframes k(file_, log_);
+  const auto gen = k.generation();
+  write(kTwoKeys);
+  EXPECT_TRUE(k.reload());
+  EXPECT_EQ(k.clip().size(), 2u);
+  EXPECT_FALSE(k.clip().loop());
+  EXPECT_GT(k.generation(), gen);
+  EXPECT_FLOAT_EQ(k.clip().sample(0.5f).translation.x, 2.0f);
+  EXPECT_NE(log_text().find("keyframes: reloaded " + file_.string() + " (2 keys)"), std::string::npos)
+      << log_text();
+}
+
+TEST_F(LiveKeyframesTest, InvalidReloadKeepsTheLastGoodClip) {
+  LiveKeyframes k(file_, log_);
+  const auto gen = k.generation();
+  write(kInvalid);
+  EXPECT_FALSE(k.reload());
+  EXPECT_EQ(k.clip().size(), 3u);
+  EXPECT_EQ(k.generation(), gen);
+  EXPECT_EQ(k.rejected(), 1u);
+  EXPECT_EQ(k.error().rfind(file_.string() + ":3:12:", 0), 0u) << k.error();
+  const std::string log = log_text();
+  EXPECT_NE(log.find("keyframes: " + file_.string() + ":3:12:"), std::string::npos) << log;
+  EXPECT_NE(log.find("(keeping the last good animation)"), std::string::npos) << log;
+  // A valid file afterwards clears the error.
+  write(kTwoKeys);
+  EXPECT_TRUE(k.reload());
+  EXPECT_TRUE(k.error().empty());
+  EXPECT_EQ(k.clip().size(), 2u);
+}
+
+TEST_F(LiveKeyframesTest, EditingTranslationChangesOnlyThatKey) {
+  LiveKeyframes k(file_, log_);
+  const qs::math::Quat q0 = k.clip().keys()[0].rotation, q2 = k.clip().keys()[2].rotation;
+  KeyRow r = k.rows()[1];
+  r.translation.y = -3.0f;
+  EXPECT_TRUE(k.edit(1, r));
+  EXPECT_TRUE(k.dirty());
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].translation.y, -3.0f);
+  // Rotations of untouched keys are not re-derived from axis/degrees: bit-identical.
+  EXPECT_TRUE(qs::math::equal(k.clip().keys()[0].rotation, q0));
+  EXPECT_TRUE(qs::math::equal(k.clip().keys()[2].rotation, q2));
+}
+
+TEST_F(LiveKeyframesTest, EditingAxisAngleSetsTheQuaternion) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[0];
+  r.axis = {0.0f, 0.0f, 2.0f};
+  r.degrees = 180.0f;
+  EXPECT_TRUE(k.edit(0, r));
+  const qs::math::Quat q = k.clip().keys()[0].rotation;  // 180° about z: (0, 0, 1, 0)
+  EXPECT_NEAR(q.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(q.y, 0.0f, 1e-6f);
+  EXPECT_NEAR(std::fabs(q.z), 1.0f, 1e-6f);
+  EXPECT_NEAR(q.w, 0.0f, 1e-6f);
+}
+
+TEST_F(LiveKeyframesTest, InvalidEditKeepsTheClipAndBlocksSave) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[1];
+  r.time = 5.0f;  // after key 2 (t = 4): out of order
+  EXPECT_FALSE(k.edit(1, r));
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].time, 2.0f);
+  EXPECT_FLOAT_EQ(k.rows()[1].time, 5.0f);  // the edit stays visible
+  EXPECT_NE(k.error().find("keyframes[2].time"), std::string::npos) << k.error();
+  const auto before = fs::last_write_time(file_);
+  EXPECT_FALSE(k.save());
+  EXPECT_EQ(fs::last_write_time(file_), before);
+  r.time = 3.0f;  // fixed
+  EXPECT_TRUE(k.edit(1, r));
+  EXPECT_TRUE(k.error().empty());
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].time, 3.0f);
+}
+
+TEST_F(LiveKeyframesTest, ZeroAxisIsRejected) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[1];
+  r.axis = {0.0f, 0.0f, 0.0f};
+  EXPECT_FALSE(k.edit(1, r));
+  EXPECT_NE(k.error().find("axis"), std::string::npos);
+  EXPECT_FALSE(k.save());
+}
+
+TEST_F(LiveKeyframesTest, AddInsertsHalfwayWithTheSampledPose) {
+  LiveKeyframes k(file_, log_);
+  EXPECT_TRUE(k.add_after(0));
+  ASSERT_EQ(k.clip().size(), 4u);
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].time, 1.0f);
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].translation.x, 2.0f);  // halfway from 0 to 4
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].scale.x, 1.5f);
+  EXPECT_TRUE(k.add_after(3));  // after the last: one second later, same pose
+  ASSERT_EQ(k.clip().size(), 5u);
+  EXPECT_FLOAT_EQ(k.clip().keys()[4].time, 5.0f);
+  EXPECT_FLOAT_EQ(k.clip().keys()[4].translation.y, 4.0f);
+  EXPECT_EQ(k.rows().size(), 5u);
+}
+
+TEST_F(LiveKeyframesTest, DeleteRemovesTheKey) {
+  LiveKeyframes k(file_, log_);
+  EXPECT_TRUE(k.remove(1));
+  ASSERT_EQ(k.clip().size(), 2u);
+  EXPECT_FLOAT_EQ(k.clip().keys()[1].time, 4.0f);
+  EXPECT_FALSE(k.remove(7));
+}
+
+TEST_F(LiveKeyframesTest, SaveWritesWhatTheLoaderReadsBack) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[2];
+  r.translation = {-1.5f, 0.25f, 9.0f};
+  ASSERT_TRUE(k.edit(2, r));
+  ASSERT_TRUE(k.add_after(0));
+  ASSERT_TRUE(k.save());
+  EXPECT_FALSE(k.dirty());
+  const qs::io::LoadResult back = qs::io::load_keyframes(file_);
+  ASSERT_TRUE(back.clip);
+  ASSERT_EQ(back.clip->size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& a = back.clip->keys()[i];
+    const auto& b = k.clip().keys()[i];
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.translation, b.translation);
+    EXPECT_EQ(a.scale, b.scale);
+    EXPECT_TRUE(qs::math::equal(a.rotation, b.rotation));
+  }
+  EXPECT_EQ(back.clip->keys()[3].translation, glm::vec3(-1.5f, 0.25f, 9.0f));
+  // No temporary files left beside it.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+TEST_F(LiveKeyframesTest, SaveFailureKeepsTheOriginal) {
+  LiveKeyframes k(file_, log_);
+  ASSERT_TRUE(k.add_after(0));
+  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);  // no new files in the folder
+  if (::access(dir_.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions are not enforced";
+  EXPECT_FALSE(k.save());
+  fs::permissions(dir_, fs::perms::owner_all);
+  EXPECT_NE(k.error().find("save:"), std::string::npos);
+  EXPECT_EQ(qs::io::load_keyframes(file_).clip->size(), 3u);
+}
+
+}  // namespace
