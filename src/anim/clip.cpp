@@ -3,6 +3,7 @@
 #include "anim/fast_trig.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <sstream>
 
@@ -43,7 +44,9 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
     const float n = math::norm(k.rotation);
     if (!std::isfinite(n) || !(n > 0.0f))
       throw ClipError(name + ".rotation: must be a non-zero finite quaternion");
-    k.rotation = math::normalize(k.rotation);
+    // Keep rotations that are already unit to float precision bit-exact (normalizing again can move
+    // them by an ulp), so a clip saved with %.9g and loaded back is identical (src/io round trip).
+    if (std::fabs(n - 1.0f) > 4.0f * FLT_EPSILON) k.rotation = math::normalize(k.rotation);
   }
 
   Clip c;

@@ -1,17 +1,111 @@
-// TEMPORARY placeholder until the pose command lands.
+// `quatskull pose`: samples the animation at given times and prints one JSON object per time, so the
+// animation can be checked (and scripted) without any GPU.
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "anim/clip.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/paths.h"
+#include "io/keyframes_json.h"
 
 namespace qs::app {
+
+namespace {
+
+struct PoseOptions {
+  std::vector<double> times;
+  std::string keyframes;
+};
+
+// %.9g: enough digits for every float to read back bit-identical.
+void put(std::string& out, float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  out += buf;
+}
+
+void put_array(std::string& out, const float* v, int n) {
+  out += '[';
+  for (int i = 0; i < n; ++i) {
+    if (i) out += ", ";
+    put(out, v[i]);
+  }
+  out += ']';
+}
+
+std::string pose_line(float t, const anim::Pose& p) {
+  const glm::mat4 m = anim::world_matrix(p);
+  float world[16];
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) world[c * 4 + r] = m[c][r];  // column-major: column c, row r
+  }
+  const float tr[3] = {p.translation.x, p.translation.y, p.translation.z};
+  const float sc[3] = {p.scale.x, p.scale.y, p.scale.z};
+  const float q[4] = {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w};
+  std::string out = "{\"time\": ";
+  put(out, t);
+  out += ", \"translation\": ";
+  put_array(out, tr, 3);
+  out += ", \"scale\": ";
+  put_array(out, sc, 3);
+  out += ", \"rotation\": ";
+  put_array(out, q, 4);
+  out += ", \"world\": ";
+  put_array(out, world, 16);
+  out += "}\n";
+  return out;
+}
+
+// Rejects what CLI11 would happily convert but the clip cannot use: nan, inf, beyond float range.
+const CLI::Validator kFiniteTime(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end != '\0') return "not a number: " + s;
+      if (!std::isfinite(v) || std::fabs(v) > FLT_MAX) return "not a finite time: " + s;
+      return "";
+    },
+    "SECONDS");
+
+}  // namespace
+
 Command add_pose_command(CLI::App& app) {
+  auto opt = std::make_shared<PoseOptions>();
   Command c;
-  c.sub = app.add_subcommand("pose", "(not yet implemented)");
-  c.run = [] {
-    std::fprintf(stderr, "quatskull pose: not implemented yet\n");
-    return kExitUsage;
+  c.sub = app.add_subcommand(
+      "pose",
+      "Print the animated pose at the given clip times as JSON, one object per line:\n"
+      "  {\"time\", \"translation\": [x,y,z], \"scale\": [x,y,z], \"rotation\": [x,y,z,w] (quaternion),\n"
+      "   \"world\": [16 numbers, column-major, column vectors: p' = M*p; translation in elements 12..14]}\n"
+      "Each time is sampled exactly as given: before the first key or after the last the pose is clamped\n"
+      "to that key, and the clip's loop flag is ignored (no wrapping). Numbers use %.9g.\n"
+      "Exit codes: 0 ok, 1 bad keyframes file, 2 usage error.");
+  c.sub->add_option("-t,--time", opt->times, "Clip time in seconds (repeat for several poses)")
+      ->required()
+      ->check(kFiniteTime);
+  c.sub->add_option("-k,--keyframes", opt->keyframes,
+                    "Keyframes JSON file (see docs/keyframes-format.md; default: the bundled skull.json)");
+  c.run = [opt] {
+    const std::filesystem::path file =
+        opt->keyframes.empty() ? default_keyframes_path() : std::filesystem::path(opt->keyframes);
+    const io::LoadResult r = io::load_keyframes(file);
+    for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
+    if (!r.clip) return static_cast<int>(kExitBadInput);
+    std::string out;
+    for (double t : opt->times) {
+      const float tf = static_cast<float>(t);
+      out += pose_line(tf, r.clip->sample(tf));
+    }
+    std::fputs(out.c_str(), stdout);
+    return std::fflush(stdout) == 0 ? static_cast<int>(kExitOk) : static_cast<int>(kExitBadInput);
   };
   return c;
 }
+
 }  // namespace qs::app

@@ -1,0 +1,56 @@
+// Writer for the keyframes format: one key per few lines, quaternion rotations, %.9g numbers (nine
+// significant digits are enough for any float to read back bit-identical).
+#include <cstdio>
+#include <string>
+
+#include "io/keyframes_json.h"
+
+namespace qs::io {
+
+namespace {
+
+void num(std::string& out, float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  out += buf;
+}
+
+void vec(std::string& out, std::initializer_list<float> vs) {
+  out += '[';
+  bool first = true;
+  for (float v : vs) {
+    if (!first) out += ", ";
+    first = false;
+    num(out, v);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+std::string to_json(const anim::Clip& clip) {
+  std::string out;
+  out += "{\n  \"version\": " + std::to_string(kKeyframesFormatVersion) + ",\n";
+  out += std::string("  \"loop\": ") + (clip.loop() ? "true" : "false") + ",\n";
+  out += "  \"keyframes\": [";
+  const auto keys = clip.keys();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const anim::Keyframe& k = keys[i];
+    out += i == 0 ? "\n" : ",\n";
+    out += "    {\"time\": ";
+    num(out, k.time);
+    out += ", \"interpolation\": ";
+    out += k.interpolation == anim::Interpolation::Step ? "\"step\"" : "\"linear\"";
+    out += ",\n     \"translation\": ";
+    vec(out, {k.translation.x, k.translation.y, k.translation.z});
+    out += ", \"scale\": ";
+    vec(out, {k.scale.x, k.scale.y, k.scale.z});
+    out += ",\n     \"rotation\": {\"quaternion\": ";
+    vec(out, {k.rotation.x, k.rotation.y, k.rotation.z, k.rotation.w});
+    out += "}}";
+  }
+  out += keys.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+}  // namespace qs::io

@@ -1,0 +1,8 @@
+# CLI tests: run the real quatskull executable (so NOT label "unit"; they need no GPU or display).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(group PoseTest CheckTest GeneralTest)
+  add_test(NAME cli.${group}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:quatskull>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/assets/animations/skull.json ${group})
+  set_tests_properties(cli.${group} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

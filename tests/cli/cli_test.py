@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""CLI tests for `quatskull pose` and `quatskull check`: exit codes, stdout JSON, pose values.
+
+Usage: cli_test.py QUATSKULL DATA_DIR SKULL_JSON [unittest arguments, e.g. PoseTest]
+Expected values are computed here independently (Python doubles), never taken from quatskull.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+QS = DATA = SKULL = None
+
+
+def run(*args):
+    p = subprocess.run([QS, *args], capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr
+
+
+def poses(*args):
+    code, out, err = run("pose", *args)
+    if code != 0:
+        raise AssertionError(f"pose {args} exited {code}: {err}")
+    return [json.loads(line) for line in out.splitlines()]
+
+
+def quat_axis_deg(axis, deg):
+    n = math.sqrt(sum(a * a for a in axis))
+    h = math.radians(deg) / 2
+    return [a / n * math.sin(h) for a in axis] + [math.cos(h)]
+
+
+def slerp(a, b, t):
+    d = sum(x * y for x, y in zip(a, b))
+    if d < 0:
+        b, d = [-x for x in b], -d
+    th = math.acos(min(1.0, d))
+    s = math.sin(th)
+    return [(math.sin((1 - t) * th) * x + math.sin(t * th) * y) / s for x, y in zip(a, b)]
+
+
+def rotation_matrix(q):
+    """Column-vector rotation matrix R (p' = R p) of a unit quaternion, as rows R[row][col]."""
+    x, y, z, w = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+
+
+class Helpers(unittest.TestCase):
+    def assertClose(self, got, want, tol=1e-6):
+        self.assertEqual(len(got), len(want))
+        for g, w in zip(got, want):
+            self.assertAlmostEqual(g, w, delta=tol, msg=f"{got} != {want}")
+
+    def assertWorld(self, p, tol=1e-5):
+        """world = T·R·S in column-major order: element [c*4 + r] is row r of column c."""
+        m = p["world"]
+        self.assertEqual(len(m), 16)
+        r = rotation_matrix(p["rotation"])
+        for c in range(3):
+            for row in range(3):
+                self.assertAlmostEqual(m[c * 4 + row], r[row][c] * p["scale"][c], delta=tol)
+            self.assertEqual(m[c * 4 + 3], 0.0)
+        self.assertEqual(m[12:15], p["translation"])
+        self.assertEqual(m[15], 1.0)
+
+
+class PoseTest(Helpers):
+    def test_time_zero_is_key_zero_exactly(self):
+        (p,) = poses("--keyframes", os.path.join(DATA, "two_keys.json"), "--time", "0")
+        self.assertEqual(set(p), {"time", "translation", "scale", "rotation", "world"})
+        self.assertEqual(p["time"], 0.0)
+        self.assertEqual(p["translation"], [1.0, 2.0, 3.0])
+        self.assertEqual(p["scale"], [1.0, 2.0, 4.0])
+        self.assertEqual(p["rotation"], [0.0, 0.0, 0.0, 1.0])
+        self.assertEqual(p["world"], [1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1])
+
+    def test_midpoint_is_lerp_and_slerp(self):
+        (p,) = poses("--keyframes", os.path.join(DATA, "two_keys.json"), "--time", "1")
+        self.assertEqual(p["time"], 1.0)
+        self.assertClose(p["translation"], [2, 4, 1])
+        self.assertClose(p["scale"], [1.5, 2, 3])
+        self.assertClose(p["rotation"], slerp([0, 0, 0, 1], quat_axis_deg([0, 0, 1], 90), 0.5))
+        self.assertClose(p["rotation"], quat_axis_deg([0, 0, 1], 45))
+        self.assertWorld(p)
+
+    def test_clamped_outside_the_clip(self):
+        before, after = poses("--keyframes", os.path.join(DATA, "two_keys.json"), "--time", "-3", "--time", "50")
+        self.assertEqual(before["time"], -3.0)
+        self.assertEqual(before["translation"], [1.0, 2.0, 3.0])
+        self.assertEqual(after["translation"], [3.0, 6.0, -1.0])
+        self.assertEqual(after["scale"], [2.0, 2.0, 2.0])
+
+    def test_default_skull_one_line_per_time(self):
+        ps = poses("--time", "0", "--time", "1", "--time", "8", "--time", "9.5")
+        self.assertEqual([p["time"] for p in ps], [0, 1, 8, 9.5])
+        q0 = quat_axis_deg([0, 1, 0], 30)
+        q1 = quat_axis_deg([1, 1, 2], 45)
+        self.assertEqual(ps[0]["translation"], [-7.0, 0.0, 0.0])
+        self.assertEqual(ps[0]["scale"], [0.25, 0.25, 0.25])
+        self.assertClose(ps[0]["rotation"], q0, 1e-7)
+        self.assertClose(ps[1]["translation"], [-3.5, 1, 5])
+        self.assertClose(ps[1]["scale"], [0.375] * 3)
+        self.assertClose(ps[1]["rotation"], slerp(q0, q1, 0.5))
+        # No wrapping: 9.5 is clamped to the last key (8), even though the clip loops.
+        self.assertEqual(ps[3]["translation"], [-7.0, 0.0, 0.0])
+        for p in ps:
+            self.assertWorld(p)
+
+    def test_bad_file_exits_1_with_diagnostics(self):
+        bad = os.path.join(DATA, "bad.json")
+        code, out, err = run("pose", "--keyframes", bad, "--time", "0")
+        self.assertEqual(code, 1)
+        self.assertEqual(out, "")
+        self.assertIn(f"{bad}:6:14: keyframes[2].time: must be greater than keyframes[1].time (4 <= 4)", err)
+        code, _, err = run("pose", "--keyframes", os.path.join(DATA, "missing.json"), "--time", "0")
+        self.assertEqual(code, 1)
+        self.assertIn("cannot open", err)
+
+    def test_usage_errors_exit_2(self):
+        for args in (["pose"], ["pose", "--time"], ["pose", "--time", "abc"], ["pose", "--time", "nan"],
+                     ["pose", "--time", "inf"], ["pose", "--time", "1e999"], ["pose", "--time", "1", "--bogus"]):
+            code, out, _ = run(*args)
+            self.assertEqual(code, 2, args)
+            self.assertEqual(out, "", args)
+
+
+class CheckTest(Helpers):
+    def test_skull_ok(self):
+        code, out, err = run("check", SKULL)
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out, f"{SKULL}: ok: 5 keyframes, 0.00\u20138.00 s, loop\n")
+        self.assertEqual(err, "")
+
+    def test_warnings_still_ok(self):
+        f = os.path.join(DATA, "warn.json")
+        code, out, err = run("check", f)
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out, f"{f}: ok: 1 keyframe, 0.50\u20130.50 s, loop, 1 warning\n")
+        self.assertEqual(err, f"{f}:2:82: warning: keyframes[0].rotation.quaternion: has length 1.0005, "
+                              "not 1; normalized\n")
+
+    def test_all_errors_reported(self):
+        f = os.path.join(DATA, "bad.json")
+        code, out, err = run("check", f)
+        self.assertEqual(code, 1)
+        self.assertEqual(out, "")
+        self.assertEqual(err.splitlines(), [
+            f"{f}:5:17: keyframes[1].tranlsation: unknown field (did you mean 'translation'?)",
+            f"{f}:5:5: keyframes[1]: missing required field 'translation'",
+            f"{f}:6:14: keyframes[2].time: must be greater than keyframes[1].time (4 <= 4)",
+            f"{f}:6:52: keyframes[2].scale: must be greater than 0 (got -1)",
+            f"{f}: 4 errors",
+        ])
+
+    def test_syntax_error_and_missing_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "broken.json")
+            with open(f, "w") as fh:
+                fh.write('{"version": 1,\n "keyframes": [1, 2,]}\n')
+            code, _, err = run("check", f)
+            self.assertEqual(code, 1)
+            self.assertEqual(err.splitlines()[0], f"{f}:2:21: trailing comma before ']'")
+        code, _, err = run("check", "/nonexistent/k.json")
+        self.assertEqual(code, 1)
+        self.assertEqual(err.splitlines()[0], "/nonexistent/k.json: cannot open: No such file or directory")
+
+    def test_usage_errors_exit_2(self):
+        self.assertEqual(run("check")[0], 2)
+        self.assertEqual(run("check", SKULL, "extra")[0], 2)
+
+
+class GeneralTest(Helpers):
+    def test_help_and_version_exit_0(self):
+        for args in (["--help"], ["pose", "--help"], ["check", "--help"], ["--version"]):
+            code, out, _ = run(*args)
+            self.assertEqual(code, 0, args)
+            self.assertNotEqual(out, "", args)
+        self.assertIn("clamped", run("pose", "--help")[1])
+
+
+if __name__ == "__main__":
+    QS, DATA, SKULL = sys.argv[1:4]
+    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[4:]])

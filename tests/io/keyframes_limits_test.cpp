@@ -1,0 +1,107 @@
+// Hostile and large inputs: each gives a clear error or a success, quickly, never a crash or a hang.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/keyframes_json.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Generous limits: the work is milliseconds, but sanitizer builds on a busy 2-core machine are slow.
+constexpr double kFast = 3.0;
+
+std::string only_message(const qs::io::LoadResult& r) {
+  return r.diagnostics.size() == 1 ? r.diagnostics[0].to_string()
+                                   : "(" + std::to_string(r.diagnostics.size()) + " diagnostics)";
+}
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("qs_io_limits_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(KeyframesLimits, HundredThousandOpenBrackets) {
+  const auto t0 = Clock::now();
+  const auto r = qs::io::parse_keyframes(std::string(100000, '['), "deep.json");
+  EXPECT_LT(seconds_since(t0), kFast);
+  EXPECT_FALSE(r.clip);
+  EXPECT_EQ(only_message(r), "deep.json:1:65: nesting deeper than 64 levels");
+}
+
+TEST(KeyframesLimits, DeepObjectsInsideAKey) {
+  std::string deep;
+  for (int i = 0; i < 100; ++i) deep += "{\"a\":";
+  const auto r = qs::io::parse_keyframes("{\"version\": 1, \"keyframes\": [" + deep, "deep.json");
+  EXPECT_FALSE(r.clip);
+  // Two levels are used by the document and the list; the 63rd {"a": is the 65th level.
+  EXPECT_EQ(only_message(r),
+            "deep.json:1:" + std::to_string(30 + 62 * 5) + ": nesting deeper than 64 levels");
+}
+
+TEST(KeyframesLimits, TenMegabytesOfSpaces) {
+  const auto t0 = Clock::now();
+  const auto r = qs::io::parse_keyframes(std::string(10u << 20, ' '), "spaces.json");
+  EXPECT_LT(seconds_since(t0), kFast);
+  EXPECT_EQ(only_message(r),
+            "spaces.json:1:" + std::to_string((10u << 20) + 1) + ": expected a value, got end of input");
+}
+
+TEST(KeyframesLimits, ThreeThousandKeysLoadFast) {
+  std::string text = "{\"version\": 1, \"loop\": false, \"keyframes\": [\n";
+  for (int i = 0; i < 3000; ++i) {
+    text += (i ? ",\n" : "") + std::string("{\"time\": ") + std::to_string(i) +
+            ", \"translation\": [1, 2, 3], \"scale\": [1, 2, 3], \"rotation\": {\"axis\": [1, 1, 0], "
+            "\"degrees\": " +
+            std::to_string(i % 360) + "}}";
+  }
+  text += "\n]}\n";
+  const fs::path p = temp_dir() / "many.json";
+  std::ofstream(p) << text;
+  const auto t0 = Clock::now();
+  const auto r = qs::io::load_keyframes(p);
+  EXPECT_LT(seconds_since(t0), kFast);
+  ASSERT_TRUE(r.clip) << only_message(r);
+  EXPECT_EQ(r.clip->size(), 3000u);
+  EXPECT_EQ(r.clip->end_time(), 2999.0f);
+  EXPECT_FALSE(r.clip->loop());
+  fs::remove_all(p.parent_path());
+}
+
+TEST(KeyframesLimits, FileOverTheSizeLimit) {
+  const fs::path p = temp_dir() / "huge.json";
+  { std::ofstream(p) << " "; }
+  fs::resize_file(p, qs::io::kMaxKeyframesFileBytes + 1);  // sparse: costs no disk
+  const auto t0 = Clock::now();
+  const auto r = qs::io::load_keyframes(p);
+  EXPECT_LT(seconds_since(t0), kFast);
+  EXPECT_EQ(only_message(r), p.string() + ": file is too large (the limit is 64 MiB)");
+  fs::remove_all(p.parent_path());
+}
+
+TEST(KeyframesLimits, MissingFileAndDirectory) {
+  EXPECT_EQ(only_message(qs::io::load_keyframes("/nonexistent/x.json")),
+            "/nonexistent/x.json: cannot open: No such file or directory");
+  EXPECT_EQ(only_message(qs::io::load_keyframes("/tmp")), "/tmp: is a directory, not a keyframes file");
+}
+
+TEST(KeyframesLimits, BinaryGarbage) {
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 7919) & 0xFF);
+  const auto r = qs::io::parse_keyframes(junk, "junk.json");
+  EXPECT_FALSE(r.clip);
+  EXPECT_EQ(r.diagnostics.size(), 1u);
+}
+
+}  // namespace
