@@ -82,10 +82,10 @@ float cranium_sdf(vec3 p) {
       0.25f);
   // Nasal aperture: a pear, wide at the bottom, under a narrow bridge; it too slopes down inside.
   const vec3 nv = glm::normalize(vec3(0.0f, 1.0f, 0.8f)), nw = glm::cross(vec3(1, 0, 0), nv);
-  const float nose = smin(ellipsoid(q, {0, 2.4f, -3.85f}, {1, 0, 0}, nv, nw, {0.42f, 0.45f, 1.3f}),
-                          ellipsoid(q, {0, 2.75f, -3.85f}, {0.22f, 0.35f, 0.8f}), 0.2f);
+  const float nose = smin(ellipsoid(q, {0, 2.42f, -3.85f}, {1, 0, 0}, nv, nw, {0.46f, 0.52f, 1.4f}),
+                          ellipsoid(q, {0, 2.85f, -3.85f}, {1, 0, 0}, nv, nw, {0.25f, 0.36f, 1.4f}), 0.2f);
   d = carve(d, nose, 0.15f);
-  d = smin(d, capsule(q, {0, 3.7f, -3.62f}, {0, 3.05f, -3.95f}, 0.18f), 0.15f);
+  d = smin(d, capsule(q, {0, 3.7f, -3.62f}, {0, 3.3f, -3.82f}, 0.16f), 0.15f);
   return smin(d, teeth_sdf(upper_teeth(), q), 0.08f);
 }
 
