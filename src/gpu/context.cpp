@@ -327,7 +327,9 @@ Context::Context(const ContextOptions& o) {
     VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
                            .pNext = &f2,
                            .queueCreateInfoCount = 1,
-                           .pQueueCreateInfos = &qci};
+                           .pQueueCreateInfos = &qci,
+                           .enabledExtensionCount = static_cast<std::uint32_t>(o.device_extensions.size()),
+                           .ppEnabledExtensionNames = o.device_extensions.data()};
     check(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
   } catch (...) {

@@ -19,6 +19,7 @@ struct ContextOptions {
   int device_index =
       -1;  // -1: pick the best suitable device; N: use device N (as numbered by --list-devices)
   std::vector<const char*> instance_extensions;  // extra ones (the window target's surface extensions)
+  std::vector<const char*> device_extensions;    // extra ones (the window's VK_KHR_swapchain)
 };
 
 // One entry of the device list: what it is and why it was (not) chosen.
@@ -57,6 +58,8 @@ class Context {
   bool validating() const { return messenger_ != VK_NULL_HANDLE; }
   // Validation warnings + errors seen so far (each one was printed to stderr).
   std::uint32_t validation_messages() const { return counter_->load(); }
+  // The same counter, readable after the Context is gone (vkDestroyDevice/Instance can report leaks).
+  std::shared_ptr<const std::atomic<std::uint32_t>> validation_counter() const { return counter_; }
 
  private:
   void release();  // destroys what exists; used by the destructor and a failed constructor
@@ -72,7 +75,7 @@ class Context {
   std::vector<DeviceInfo> devices_;
   std::size_t chosen_ = 0;
   std::string driver_key_;
-  std::unique_ptr<std::atomic<std::uint32_t>> counter_ = std::make_unique<std::atomic<std::uint32_t>>(0);
+  std::shared_ptr<std::atomic<std::uint32_t>> counter_ = std::make_shared<std::atomic<std::uint32_t>>(0);
 };
 
 // Lists every device with the reason it can or cannot be used, without creating a logical device.

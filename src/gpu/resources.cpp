@@ -185,8 +185,9 @@ Image create_texture(const Context& ctx, std::uint32_t width, std::uint32_t heig
                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              .mip_levels = mips});
     submit_now(ctx, [&](VkCommandBuffer cmd) {
+      // Every level becomes a transfer destination: level 0 for the copy, the others for the blits.
       barrier(cmd, {{.image = img.image,
-                     .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                     .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
                      .dst_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      .new_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL}});
       const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},

@@ -11,7 +11,11 @@ namespace qs::render {
 
 Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
                    const RendererOptions& o)
-    : ctx_(ctx), scene_(std::move(scene)), extent_(o.extent), samples_(ctx.clamp_samples(o.msaa)) {
+    : ctx_(ctx),
+      scene_(std::move(scene)),
+      extent_(o.extent),
+      samples_(ctx.clamp_samples(o.msaa)),
+      shader_dir_(o.shader_dir) {
   if (scene_.items.size() > kMaxObjects) throw gpu::Error("scene has more than kMaxObjects render items");
   if (textures.size() != scene_.textures.size()) throw gpu::Error("one image is needed per scene texture");
   dirty_.assign(scene_.items.size(), static_cast<int>(kFramesInFlight));
@@ -263,11 +267,12 @@ std::uint64_t Renderer::triangles_per_frame() const {
 
 void Renderer::update(Frame& f, const FrameInput& in) {
   const float aspect = float(extent_.width) / float(extent_.height);
+  const Camera& cam = in.camera ? *in.camera : scene_.camera;
   GpuPass p{};
-  p.view = view_matrix(scene_.camera);
-  p.proj = projection_matrix(scene_.camera, aspect);
+  p.view = view_matrix(cam);
+  p.proj = projection_matrix(cam, aspect);
   p.view_proj = p.proj * p.view;
-  p.eye = glm::vec4(scene_.camera.eye, 1.0f);
+  p.eye = glm::vec4(cam.eye, 1.0f);
   p.ambient = scene_.ambient;
   for (std::size_t i = 0; i < 3; ++i)
     p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
@@ -414,6 +419,27 @@ void Renderer::finish(Target& target) {
       f.pending = false;
       target.completed(slot, f.tag);
     }
+  }
+}
+
+void Renderer::reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa) {
+  finish(target);
+  VkDevice dev = ctx_.device();
+  gpu::check(vkDeviceWaitIdle(dev), "vkDeviceWaitIdle");
+  const VkSampleCountFlagBits samples = ctx_.clamp_samples(msaa);
+  gpu::destroy(dev, color_);
+  gpu::destroy(dev, color_msaa_);
+  gpu::destroy(dev, depth_);
+  extent_ = extent;
+  const bool new_pipeline = samples != samples_;
+  samples_ = samples;
+  create_targets();
+  if (new_pipeline) {
+    vkDestroyPipeline(dev, pipeline_, nullptr);
+    vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
+    pipeline_ = VK_NULL_HANDLE;
+    pipeline_layout_ = VK_NULL_HANDLE;
+    create_pipeline(shader_dir_);
   }
 }
 

@@ -25,9 +25,10 @@ struct RendererOptions {
 
 // What changes per frame.
 struct FrameInput {
-  float time = 0.0f;            // animation time (pass data)
-  glm::mat4 skull_world{1.0f};  // world matrix of every animated item
-  std::uint64_t tag = 0;        // handed back to Target::completed for this frame
+  float time = 0.0f;               // animation time (pass data)
+  glm::mat4 skull_world{1.0f};     // world matrix of every animated item
+  std::uint64_t tag = 0;           // handed back to Target::completed for this frame
+  const Camera* camera = nullptr;  // the window's moving camera; nullptr: the scene's fixed camera
 };
 
 class Renderer {
@@ -44,6 +45,9 @@ class Renderer {
   bool render_frame(Target& target, const FrameInput& in);
   // Waits for every frame still in flight, oldest first, and reports each to target.completed.
   void finish(Target& target);
+  // Window resize / MSAA toggle: finishes the frames in flight, then recreates the colour and depth
+  // images at `extent` and, when the (clamped) sample count changes, the pipeline.
+  void reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa);
 
   // CPU seconds of the last render_frame spent updating + recording + submitting (no waits).
   double last_cpu_seconds() const { return last_cpu_seconds_; }
@@ -98,7 +102,8 @@ class Renderer {
   VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   std::array<Frame, kFramesInFlight> frames_{};
-  std::uint64_t frame_number_ = 0;  // frames submitted so far; slot = frame_number_ % kFramesInFlight
+  std::filesystem::path shader_dir_;  // kept for reconfigure()
+  std::uint64_t frame_number_ = 0;    // frames submitted so far; slot = frame_number_ % kFramesInFlight
   double last_cpu_seconds_ = 0.0;
 };
 

@@ -1,0 +1,57 @@
+#include "render/capture.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include "render/offscreen_target.h"
+#include "render/png_writer.h"
+
+namespace qs::render {
+
+glm::mat4 skull_world(const anim::Clip& clip, float t) {
+  return anim::world_matrix(clip.sample(t));
+}
+
+namespace {
+void draw_progress(std::size_t done, std::size_t total) {
+  constexpr int kWidth = 30;
+  const int filled = total ? static_cast<int>(kWidth * done / total) : kWidth;
+  char bar[kWidth + 1];
+  for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
+  bar[kWidth] = '\0';
+  std::fprintf(stderr, "\r[%s] %zu/%zu frames", bar, done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+}  // namespace
+
+CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
+                     const std::vector<Shot>& shots, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PngWriter writer;
+  std::size_t done = 0;
+  // The readback buffer is only valid during the callback: copy it out (forcing alpha to 255) and let
+  // the worker encode it while the device renders the next frames.
+  OffscreenTarget target(
+      ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+        assets::Image img{e.width, e.height,
+                          std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+        for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+        writer.push(shots[tag].out, std::move(img));
+        ++done;
+        if (progress) draw_progress(done, shots.size());
+      });
+  CaptureStats stats;
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    renderer.render_frame(target, {shots[i].time, skull_world(clip, shots[i].time), i});
+    stats.cpu_seconds += renderer.last_cpu_seconds();
+  }
+  renderer.finish(target);
+  writer.finish();
+  stats.frames = shots.size();
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+}  // namespace qs::render

@@ -1,0 +1,32 @@
+// Headless capture: renders a list of (time, file) shots through the frames-in-flight renderer and an
+// offscreen target with readback, and writes the PNGs on a worker thread.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "anim/clip.h"
+#include "render/renderer.h"
+
+namespace qs::render {
+
+struct Shot {
+  float time = 0.0f;  // animation time, already wrapped into the clip
+  std::filesystem::path out;
+};
+
+struct CaptureStats {
+  std::size_t frames = 0;
+  double seconds = 0.0;      // wall time of the whole loop, including the last PNG write
+  double cpu_seconds = 0.0;  // sum of Renderer::last_cpu_seconds (update + record + submit)
+};
+
+// Skull world matrix at time t (the clip's sampled pose).
+glm::mat4 skull_world(const anim::Clip& clip, float t);
+
+// `progress`: draw a progress bar on stderr (callers pass isatty(stderr)).
+CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
+                     const std::vector<Shot>& shots, bool progress);
+
+}  // namespace qs::render

@@ -1,0 +1,62 @@
+#include "render/png_writer.h"
+
+#include "render/config.h"
+
+namespace qs::render {
+
+PngWriter::PngWriter() : thread_([this] { run(); }) {}
+
+PngWriter::~PngWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void PngWriter::push(std::filesystem::path path, assets::Image image) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kPngQueueDepth || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.emplace_back(std::move(path), std::move(image));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void PngWriter::finish() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return (queue_.empty() && !busy_) || error_; });
+  if (error_) std::rethrow_exception(error_);
+}
+
+std::size_t PngWriter::written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
+void PngWriter::run() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queue_.empty() || stop_; });
+    if (queue_.empty()) return;  // stop_ and nothing left
+    auto job = std::move(queue_.front());
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    changed_.notify_all();  // a slot in the queue is free
+    std::exception_ptr err;
+    try {
+      assets::save_png(job.first, job.second);
+    } catch (...) {
+      err = std::current_exception();
+    }
+    lock.lock();
+    busy_ = false;
+    if (err && !error_) error_ = err;
+    if (!err) ++written_;
+    changed_.notify_all();
+  }
+}
+
+}  // namespace qs::render

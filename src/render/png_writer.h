@@ -1,0 +1,43 @@
+// Writes PNGs on a worker thread so a capture's render loop does not wait for zlib. The queue is
+// bounded (kPngQueueDepth): push() blocks while it is full, so memory stays bounded.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "assets/image.h"
+
+namespace qs::render {
+
+class PngWriter {
+ public:
+  PngWriter();
+  ~PngWriter();  // finishes the queue; errors are dropped here (call finish() to see them)
+  PngWriter(const PngWriter&) = delete;
+  PngWriter& operator=(const PngWriter&) = delete;
+
+  // Queues one file (written atomically by assets::save_png). Rethrows an earlier write's error.
+  void push(std::filesystem::path path, assets::Image image);
+  // Waits until every queued file is written; rethrows the first write error.
+  void finish();
+  std::size_t written() const;
+
+ private:
+  void run();
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<std::filesystem::path, assets::Image>> queue_;
+  bool busy_ = false;
+  bool stop_ = false;
+  std::size_t written_ = 0;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+}  // namespace qs::render
