@@ -60,8 +60,7 @@ Mesh load_obj(const std::filesystem::path& path) {
         const tinyobj::index_t c = shape.mesh.indices[offset + k];
         if (c.vertex_index < 0 || std::size_t(c.vertex_index) >= nv)
           throw LoadError(name + ": shape '" + shape.name + "' face " + std::to_string(f) +
-                          " uses a vertex that does not exist (" + std::to_string(c.vertex_index + 1) +
-                          " of " + std::to_string(nv) + ")");
+                          " uses a vertex that does not exist (the file has " + std::to_string(nv) + ")");
         if (c.normal_index >= 0 && std::size_t(c.normal_index) >= nn)
           throw LoadError(name + ": shape '" + shape.name + "' face " + std::to_string(f) +
                           " uses a normal that does not exist");

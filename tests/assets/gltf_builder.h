@@ -2,6 +2,7 @@
 // rest of the JSON (meshes, nodes, scenes) given as text so tests can also write broken files.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>

@@ -158,6 +158,17 @@ TEST(GltfLoader, InterleavedStride) {
   expect_near(m.normals[1], {0, 0, 1}, "n1");
 }
 
+TEST(GltfLoader, NormalizedByteTexcoords) {
+  test::ScratchDir dir("gltf_u8uv");
+  GltfBuilder g;
+  g.accessor(g.view(kPos), 5126, 3, "VEC3");
+  g.accessor(g.view(std::vector<std::uint8_t>{0, 0, 255, 0, 0, 255, 0, 0}), 5121, 3, "VEC2",
+             ",\"normalized\":true");
+  const Mesh m =
+      load_gltf(dir.write("u.gltf", g.json(one_node("{\"attributes\":{\"POSITION\":0,\"TEXCOORD_0\":1}}"))));
+  EXPECT_EQ(m.uvs, (std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 1}}));
+}
+
 struct BadCase {
   const char* file;
   std::string bytes;
@@ -188,6 +199,9 @@ TEST(GltfLoader, BadFilesGiveClearErrors) {
       one_node(plain), "sparse accessors are not supported");
   add(
       "past_view.gltf", [](GltfBuilder& g) { g.accessor(g.view(kPos), 5126, 4, "VEC3"); },
+      one_node("{\"attributes\":{\"POSITION\":0}}"), "past the end of its bufferView");
+  add(
+      "huge_count.gltf", [](GltfBuilder& g) { g.accessor(g.view(kPos), 5126, 4000000000000u, "VEC3"); },
       one_node("{\"attributes\":{\"POSITION\":0}}"), "past the end of its bufferView");
   add(
       "offset_past_view.gltf",
