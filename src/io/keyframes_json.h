@@ -22,7 +22,7 @@ inline constexpr std::size_t kMaxErrors = 50;  // after this many errors the val
 
 struct LoadResult {
   std::optional<anim::Clip> clip;       // set exactly when there are no errors (warnings are fine)
-  std::vector<Diagnostic> diagnostics;  // errors and warnings in file order
+  std::vector<Diagnostic> diagnostics;  // errors and warnings, in the order they were found
   bool ok() const { return clip.has_value(); }
 };
 
