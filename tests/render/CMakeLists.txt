@@ -1,0 +1,33 @@
+# Renderer tests. scene_tests needs no GPU (label unit); frames_tests renders on lavapipe with
+# validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
+add_executable(render_scene_tests scene_test.cpp)
+target_link_libraries(render_scene_tests PRIVATE qs_render GTest::gtest_main)
+gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
+
+set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
+add_executable(render_frames_tests frames_test.cpp)
+target_link_libraries(render_frames_tests PRIVATE qs_render GTest::gtest_main)
+target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders")
+add_dependencies(render_frames_tests qs_shaders)
+gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
+
+# Exit codes of `quatskull render` (the lavapipe ICD pinned unless the test is about a missing one).
+function(qs_render_exit name code env)
+  add_test(NAME render.${name} COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}" $<TARGET_FILE:quatskull> ${ARGN})
+  set_tests_properties(render.${name} PROPERTIES LABELS render ENVIRONMENT "${env}" TIMEOUT 60)
+endfunction()
+set(out ${CMAKE_CURRENT_BINARY_DIR}/exit)
+file(MAKE_DIRECTORY ${out})
+qs_render_exit(no_vulkan_exit3 3 "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json" render --time 0 --out ${out}/a.png)
+qs_render_exit(bad_device_exit3 3 "${render_env}" render --device 7 --time 0 --out ${out}/b.png)
+qs_render_exit(bad_size_exit2 2 "${render_env}" render --size 800-600 --out ${out}/c.png)
+qs_render_exit(bad_msaa_exit2 2 "${render_env}" render --msaa 8 --out ${out}/d.png)
+qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.glb --out ${out}/e.png)
+qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
+qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
+add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
+set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
+  ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
+  PASS_REGULAR_EXPRESSION "apt install mesa-vulkan-drivers")
+add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0005.png\" && test ! -e \"$0/frame_0006.png\"" ${out}/seq)
+set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
