@@ -1,14 +1,45 @@
-// TEMPORARY placeholder until the desktop demo lands.
-#include <cstdio>
+// The desktop demo (no sub-command): its options on the root app, the controls in --help.
+#include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "app/demo_app.h"
+#include "app/overlay_panels.h"
 
 namespace qs::app {
-std::function<int()> add_window_options(CLI::App&) {
-  return [] {
-    std::fprintf(stderr, "quatskull: the window is not implemented yet; use `quatskull render`\n");
-    return kExitNoDisplay;
-  };
+
+std::function<int()> add_window_options(CLI::App& app) {
+  auto o = std::make_shared<WindowOptions>();
+  const char* g = "Window (no sub-command)";
+  app.add_option("--time", o->time, "Start the animation at this time (seconds)")
+      ->group(g)
+      ->each([o](const std::string&) { o->time_given = true; });
+  app.add_flag("--paused", o->paused, "Start paused (stay at --time)")->group(g);
+  app.add_option("--frames", o->frames, "Exit 0 after N presented frames")
+      ->check(CLI::PositiveNumber)
+      ->group(g);
+  app.add_option("--screenshot", o->screenshot,
+                 "On exit (or after --frames), save the last presented frame's scene as PNG, without the "
+                 "overlay (the same capture as `render`)")
+      ->group(g);
+  app.add_flag("--no-vsync", o->no_vsync, "Present with MAILBOX (or IMMEDIATE) instead of FIFO")->group(g);
+  app.add_flag("--no-overlay", o->no_overlay, "Start with the overlay panels hidden (Tab shows them)")
+      ->group(g);
+  // Hidden test hooks (empty group): see src/app/demo_script.h and tests/window/.
+  app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
+  app.add_option("--screenshot-with-overlay", o->screenshot_with_overlay,
+                 "test/docs hook: save the last frame as shown, overlay included")
+      ->group("");
+  add_scene_options(app, o->scene);
+  add_gpu_options(app, o->gpu);
+  for (CLI::Option* opt : {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
+                           app.get_option("--keyframes"), app.get_option("--validate"),
+                           app.get_option("--list-devices"), app.get_option("--device")})
+    opt->group(g);
+  app.footer(
+      std::string("Window controls:\n") + kControlsHelp +
+      "\nThe keyframes file is watched: saving it reloads the animation (an invalid file keeps the last\n"
+      "good one and shows the error). Without a display the window exits with code 4.");
+  return [o] { return run_window(*o); };
 }
+
 }  // namespace qs::app

@@ -1,0 +1,58 @@
+#include "app/demo_script.h"
+
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace qs::app {
+
+namespace {
+long long number(const std::string& s, const std::string& step) {
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < 0 || v > 100000000)
+    throw std::invalid_argument("--script-window: bad number '" + s + "' in '" + step + "'");
+  return v;
+}
+}  // namespace
+
+std::vector<ScriptStep> parse_script(const std::string& text) {
+  std::vector<ScriptStep> out;
+  std::stringstream ss(text);
+  std::string step;
+  while (std::getline(ss, step, ',')) {
+    if (step.empty()) continue;
+    const std::size_t colon = step.find(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument("--script-window: expected FRAME:ACTION, got '" + step + "'");
+    ScriptStep s;
+    s.frame = number(step.substr(0, colon), step);
+    const std::string action = step.substr(colon + 1);
+    if (action == "restore") {
+      s.kind = ScriptStep::Kind::kRestore;
+    } else if (action.rfind("iconify", 0) == 0) {
+      s.kind = ScriptStep::Kind::kIconify;
+      s.milliseconds = 500;
+      if (action.size() > 7) {
+        if (action[7] != '=')
+          throw std::invalid_argument("--script-window: expected iconify=MS, got '" + step + "'");
+        s.milliseconds = static_cast<int>(number(action.substr(8), step));
+      }
+    } else {
+      const std::size_t x = action.find('x');
+      if (x == std::string::npos)
+        throw std::invalid_argument("--script-window: unknown action '" + action + "'");
+      s.kind = ScriptStep::Kind::kResize;
+      s.width = static_cast<int>(number(action.substr(0, x), step));
+      s.height = static_cast<int>(number(action.substr(x + 1), step));
+      if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192)
+        throw std::invalid_argument("--script-window: size out of range in '" + step + "'");
+    }
+    if (!out.empty() && s.frame < out.back().frame)
+      throw std::invalid_argument("--script-window: frames must not decrease ('" + step + "')");
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace qs::app

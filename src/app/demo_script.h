@@ -1,0 +1,28 @@
+// Test hook: a scripted sequence of window operations at given presented-frame numbers, so a window
+// test can resize, minimise and restore the window while it runs (--script-window, hidden from --help).
+//
+//   --script-window "5:640x480,10:1024x700,15:iconify=400,20:restore,25:800x600"
+//
+// `F:WxH` calls glfwSetWindowSize(W, H) once F frames have been presented; `F:iconify=MS` calls
+// glfwIconifyWindow and then treats the window as minimised for MS milliseconds (an X server without
+// a window manager, such as a bare Xvfb, ignores iconify requests, so the hook does not rely on the
+// window actually being unmapped), after which it calls glfwRestoreWindow; `F:restore` restores at once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace qs::app {
+
+struct ScriptStep {
+  enum class Kind { kResize, kIconify, kRestore };
+  long long frame = 0;
+  Kind kind = Kind::kResize;
+  int width = 0, height = 0;  // kResize
+  int milliseconds = 0;       // kIconify
+};
+
+// Throws std::invalid_argument("--script-window: ...") for a malformed script.
+std::vector<ScriptStep> parse_script(const std::string& text);
+
+}  // namespace qs::app

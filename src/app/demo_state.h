@@ -1,0 +1,45 @@
+// What the window's controls change, shared by the key handling (demo_app.cpp) and the overlay panels.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "anim/playback.h"
+
+namespace qs::app {
+
+// Speed steps of [ and ]: halve / double, kept within [1/16, 16].
+inline constexpr double kMinSpeed = 1.0 / 16.0, kMaxSpeed = 16.0;
+// ← / → step while paused (the book's 30 Hz animation rate).
+inline constexpr double kStepSeconds = 1.0 / 30.0;
+
+struct DemoStats {
+  double fps = 0.0;       // presented frames per second over the last half second
+  double frame_ms = 0.0;  // average frame time over the same window
+  double cpu_ms = 0.0;    // renderer update + record + submit for the last frame
+  std::uint32_t width = 0, height = 0;
+  std::uint32_t msaa = 1;
+  const char* present_mode = "";
+  std::uint64_t frames = 0;
+  std::uint64_t recreations = 0;
+};
+
+struct DemoState {
+  anim::PlaybackClock clock{0.0f, 0.0f, true};
+  bool show_panels = true;  // Tab
+  bool show_path = true;    // M
+  std::uint32_t msaa = 1;   // what F2 asked for (the renderer clamps it)
+  int selected_key = 0;
+  bool want_screenshot = false;  // F12 or the overlay's button
+  bool want_msaa_change = false;
+  bool want_quit = false;
+  std::string status;  // last action's message, e.g. "saved screenshot-....png"
+};
+
+// The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.
+void toggle_pause(DemoState& s);
+void change_speed(DemoState& s, double factor);  // × factor, clamped
+void step(DemoState& s, int direction);          // ±kStepSeconds, only while paused
+void restart(DemoState& s);
+
+}  // namespace qs::app

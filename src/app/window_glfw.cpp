@@ -1,0 +1,144 @@
+#include "app/window_glfw.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+namespace qs::app {
+
+std::string display_problem() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((x11 && *x11) || (wayland && *wayland)) return "";
+  return "no display: neither DISPLAY nor WAYLAND_DISPLAY is set. Use `quatskull render --time T --out "
+         "FILE.png` to render without a window, or run under `xvfb-run -a quatskull`";
+}
+
+namespace {
+void on_glfw_error(int code, const char* what) {
+  std::fprintf(stderr, "glfw: %s (0x%x)\n", what, code);
+}
+GlfwWindow* self(GLFWwindow* w) {
+  return static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
+}
+}  // namespace
+
+GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit())
+    throw NoDisplayError("cannot open the display (glfwInit failed; see the glfw: line above)");
+  if (!glfwVulkanSupported()) {
+    glfwTerminate();
+    throw NoDisplayError("GLFW found no Vulkan loader with window-system support");
+  }
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw NoDisplayError("cannot create a window on this display");
+  }
+  glfwSetWindowUserPointer(window_, this);
+  // Installed before ImGui's backend, which chains to these.
+  glfwSetKeyCallback(window_, on_key);
+  glfwSetMouseButtonCallback(window_, on_mouse_button);
+  glfwSetCursorPosCallback(window_, on_cursor);
+  glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
+}
+
+GlfwWindow::~GlfwWindow() {
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+std::vector<const char*> GlfwWindow::instance_extensions() {
+  std::uint32_t n = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&n);
+  return std::vector<const char*>(names, names + n);
+}
+
+VkSurfaceKHR GlfwWindow::create_surface(VkInstance instance) {
+  VkSurfaceKHR s = VK_NULL_HANDLE;
+  const VkResult r = glfwCreateWindowSurface(instance, window_, nullptr, &s);
+  if (r != VK_SUCCESS) throw std::runtime_error("glfwCreateWindowSurface failed (" + std::to_string(r) + ")");
+  return s;
+}
+
+VkExtent2D GlfwWindow::framebuffer_size() const {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  return {static_cast<std::uint32_t>(w > 0 ? w : 0), static_cast<std::uint32_t>(h > 0 ? h : 0)};
+}
+
+bool GlfwWindow::should_close() const {
+  return glfwWindowShouldClose(window_);
+}
+void GlfwWindow::request_close() {
+  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+bool GlfwWindow::iconified() const {
+  return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE;
+}
+void GlfwWindow::set_title(const std::string& title) {
+  glfwSetWindowTitle(window_, title.c_str());
+}
+
+std::vector<int> GlfwWindow::take_key_presses() {
+  std::vector<int> out;
+  out.swap(presses_);
+  return out;
+}
+
+void GlfwWindow::take_drag(float& dx, float& dy) {
+  dx = drag_dx_;
+  dy = drag_dy_;
+  drag_dx_ = drag_dy_ = 0.0f;
+}
+
+bool GlfwWindow::key_down(int key) const {
+  return !ui_keyboard_ && glfwGetKey(window_, key) == GLFW_PRESS;
+}
+
+bool GlfwWindow::take_resized() {
+  const bool r = resized_;
+  resized_ = false;
+  return r;
+}
+
+void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
+  GlfwWindow* s = self(w);
+  // Tab and Esc always reach the demo (hide the overlay / quit even while a text field is active).
+  const bool always = key == GLFW_KEY_TAB || key == GLFW_KEY_ESCAPE;
+  if ((action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
+      (always || !s->ui_keyboard_))
+    s->presses_.push_back(key);
+}
+
+void GlfwWindow::on_mouse_button(GLFWwindow* w, int button, int action, int) {
+  GlfwWindow* s = self(w);
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  if (action == GLFW_PRESS && !s->ui_mouse_) {
+    s->dragging_ = true;
+    glfwGetCursorPos(w, &s->last_x_, &s->last_y_);
+  } else if (action == GLFW_RELEASE) {
+    s->dragging_ = false;
+  }
+}
+
+void GlfwWindow::on_cursor(GLFWwindow* w, double x, double y) {
+  GlfwWindow* s = self(w);
+  if (s->dragging_) {
+    s->drag_dx_ += static_cast<float>(x - s->last_x_);
+    s->drag_dy_ += static_cast<float>(y - s->last_y_);
+  }
+  s->last_x_ = x;
+  s->last_y_ = y;
+}
+
+void GlfwWindow::on_framebuffer_size(GLFWwindow* w, int, int) {
+  self(w)->resized_ = true;
+}
+
+}  // namespace qs::app

@@ -1,0 +1,71 @@
+// The desktop window: GLFW set-up (only ever called on the window path, never by `render`), the
+// Vulkan surface, and input gathered from GLFW callbacks. Key presses are queued as events so a short
+// tap between two slow software frames is never lost; held keys (W/S/A/D) are polled.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+struct GLFWwindow;
+
+namespace qs::app {
+
+// No display to open a window on (exit code 4).
+struct NoDisplayError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// "" when DISPLAY or WAYLAND_DISPLAY is set, else the sentence to print.
+std::string display_problem();
+
+class GlfwWindow {
+ public:
+  // glfwInit + a resizable window without a GL context. Throws NoDisplayError when GLFW cannot
+  // initialise or has no Vulkan surface support.
+  GlfwWindow(int width, int height, const std::string& title);
+  ~GlfwWindow();
+  GlfwWindow(const GlfwWindow&) = delete;
+  GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+  GLFWwindow* handle() const { return window_; }
+  // The instance extensions GLFW needs for a surface (VK_KHR_surface + the platform's).
+  static std::vector<const char*> instance_extensions();
+  VkSurfaceKHR create_surface(VkInstance instance);
+  VkExtent2D framebuffer_size() const;
+  bool should_close() const;
+  void request_close();
+  bool iconified() const;
+  void set_title(const std::string& title);
+
+  // Input since the last take_*: key presses (GLFW key codes) and the left-drag in pixels. A drag that
+  // started on the overlay (ImGui wanted the mouse) is not a camera drag.
+  std::vector<int> take_key_presses();
+  void take_drag(float& dx, float& dy);
+  bool key_down(int glfw_key) const;
+  // The framebuffer size changed (GLFW's callback) since the last call.
+  bool take_resized();
+  // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the demo ignores them.
+  void set_ui_capture(bool mouse, bool keyboard) {
+    ui_mouse_ = mouse;
+    ui_keyboard_ = keyboard;
+  }
+
+ private:
+  static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void on_mouse_button(GLFWwindow* w, int button, int action, int mods);
+  static void on_cursor(GLFWwindow* w, double x, double y);
+  static void on_framebuffer_size(GLFWwindow* w, int width, int height);
+
+  GLFWwindow* window_ = nullptr;
+  std::vector<int> presses_;
+  bool dragging_ = false;
+  double last_x_ = 0.0, last_y_ = 0.0;
+  float drag_dx_ = 0.0f, drag_dy_ = 0.0f;
+  bool resized_ = false;
+  bool ui_mouse_ = false, ui_keyboard_ = false;
+};
+
+}  // namespace qs::app
