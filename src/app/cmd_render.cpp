@@ -105,8 +105,11 @@ int run_render(const RenderCliOptions& o) {
     if (renderer.samples() != ro.msaa)
       std::fprintf(stderr, "note: --msaa %u is not supported by this device; using %d\n", ro.msaa,
                    static_cast<int>(renderer.samples()));
-    const bool progress = shots.size() > 1 && isatty(STDERR_FILENO);
-    render::capture(ctx, renderer, clip, shots, progress);
+    // Sequences trade ~12% file size for ~5x faster PNG encoding, so writing keeps up with rendering.
+    const bool sequence = !o.frames.empty();
+    render::capture(ctx, renderer, clip, shots,
+                    {.progress = sequence && isatty(STDERR_FILENO),
+                     .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small});
     return static_cast<int>(kExitOk);
   });
 }

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
       "4 no display."};
   app.set_version_flag("--version", std::string("quatskull ") + QS_VERSION);
   app.require_subcommand(0, 1);
-  const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app)};
+  const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app),
+                              add_bench_command(app)};
   auto run_window = add_window_options(app);
   try {
     app.parse(argc, argv);

@@ -52,12 +52,16 @@ Image load_png(const std::filesystem::path& path) {
   return img;
 }
 
-std::vector<std::uint8_t> encode_png(const Image& image) {
+std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort) {
   if (image.rgba.size() != std::size_t(image.width) * image.height * 4)
     throw std::invalid_argument("encode_png: pixel buffer does not match width x height x 4");
   Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) throw std::runtime_error("encode_png: out of memory");
   spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  if (effort == PngEffort::Fast) {
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
+  }
   spng_ihdr ihdr{};
   ihdr.width = image.width;
   ihdr.height = image.height;
@@ -76,8 +80,8 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   return out;
 }
 
-void save_png(const std::filesystem::path& path, const Image& image) {
-  const std::vector<std::uint8_t> png = encode_png(image);
+void save_png(const std::filesystem::path& path, const Image& image, PngEffort effort) {
+  const std::vector<std::uint8_t> png = encode_png(image, effort);
   std::filesystem::path tmp = path;
   tmp += ".tmp-" + std::to_string(::getpid());
   {

@@ -14,10 +14,13 @@ struct Image {
 
 // Reads any PNG as RGBA8. Throws LoadError("FILE: what is wrong"); refuses images over 16384 px a side.
 Image load_png(const std::filesystem::path& path);
+// How hard zlib works. Small: libspng's defaults (adaptive filters, level 6). Fast: level 1 with the
+// SUB filter, about 5x faster for rendered frames and ~12% larger (frame sequences use it).
+enum class PngEffort { Small, Fast };
 // Encodes RGBA8 to PNG bytes.
-std::vector<std::uint8_t> encode_png(const Image& image);
+std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort = PngEffort::Small);
 // Writes a PNG atomically: to "<path>.tmp-<pid>" first, then rename, so a reader never sees half a file
 // and an existing file survives a failed write. Throws std::runtime_error naming the file.
-void save_png(const std::filesystem::path& path, const Image& image);
+void save_png(const std::filesystem::path& path, const Image& image, PngEffort effort = PngEffort::Small);
 
 }  // namespace qs::assets

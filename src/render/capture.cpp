@@ -1,5 +1,6 @@
 #include "render/capture.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -27,7 +28,7 @@ void draw_progress(std::size_t done, std::size_t total) {
 }  // namespace
 
 CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
-                     const std::vector<Shot>& shots, bool progress) {
+                     const std::vector<Shot>& shots, const CaptureOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PngWriter writer;
   std::size_t done = 0;
@@ -38,14 +39,20 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
         assets::Image img{e.width, e.height,
                           std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
         for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-        writer.push(shots[tag].out, std::move(img));
+        writer.push(shots[tag].out, std::move(img), options.effort);
         ++done;
-        if (progress) draw_progress(done, shots.size());
+        if (options.progress) draw_progress(done, shots.size());
       });
   CaptureStats stats;
+  std::vector<double> cpu;
   for (std::size_t i = 0; i < shots.size(); ++i) {
     renderer.render_frame(target, {shots[i].time, skull_world(clip, shots[i].time), i});
-    stats.cpu_seconds += renderer.last_cpu_seconds();
+    cpu.push_back(renderer.last_cpu_seconds());
+    stats.cpu_seconds += cpu.back();
+  }
+  if (!cpu.empty()) {
+    std::nth_element(cpu.begin(), cpu.begin() + cpu.size() / 2, cpu.end());
+    stats.cpu_seconds_median = cpu[cpu.size() / 2];
   }
   renderer.finish(target);
   writer.finish();

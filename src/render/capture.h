@@ -18,15 +18,19 @@ struct Shot {
 
 struct CaptureStats {
   std::size_t frames = 0;
-  double seconds = 0.0;      // wall time of the whole loop, including the last PNG write
-  double cpu_seconds = 0.0;  // sum of Renderer::last_cpu_seconds (update + record + submit)
+  double seconds = 0.0;             // wall time of the whole loop, including the last PNG write
+  double cpu_seconds = 0.0;         // sum of Renderer::last_cpu_seconds (update + record + submit)
+  double cpu_seconds_median = 0.0;  // the median frame's
 };
 
 // Skull world matrix at time t (the clip's sampled pose).
 glm::mat4 skull_world(const anim::Clip& clip, float t);
 
-// `progress`: draw a progress bar on stderr (callers pass isatty(stderr)).
+struct CaptureOptions {
+  bool progress = false;  // draw a progress bar on stderr (callers pass isatty(stderr))
+  assets::PngEffort effort = assets::PngEffort::Small;  // sequences use Fast
+};
 CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
-                     const std::vector<Shot>& shots, bool progress);
+                     const std::vector<Shot>& shots, const CaptureOptions& options);
 
 }  // namespace qs::render

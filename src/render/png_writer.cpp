@@ -15,11 +15,11 @@ PngWriter::~PngWriter() {
   thread_.join();
 }
 
-void PngWriter::push(std::filesystem::path path, assets::Image image) {
+void PngWriter::push(std::filesystem::path path, assets::Image image, assets::PngEffort effort) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < kPngQueueDepth || error_; });
   if (error_) std::rethrow_exception(error_);
-  queue_.emplace_back(std::move(path), std::move(image));
+  queue_.push_back({std::move(path), std::move(image), effort});
   lock.unlock();
   changed_.notify_all();
 }
@@ -40,14 +40,14 @@ void PngWriter::run() {
   for (;;) {
     changed_.wait(lock, [&] { return !queue_.empty() || stop_; });
     if (queue_.empty()) return;  // stop_ and nothing left
-    auto job = std::move(queue_.front());
+    Job job = std::move(queue_.front());
     queue_.pop_front();
     busy_ = true;
     lock.unlock();
     changed_.notify_all();  // a slot in the queue is free
     std::exception_ptr err;
     try {
-      assets::save_png(job.first, job.second);
+      assets::save_png(job.path, job.image, job.effort);
     } catch (...) {
       err = std::current_exception();
     }

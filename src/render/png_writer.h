@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <mutex>
 #include <thread>
-#include <utility>
 
 #include "assets/image.h"
 
@@ -22,7 +21,8 @@ class PngWriter {
   PngWriter& operator=(const PngWriter&) = delete;
 
   // Queues one file (written atomically by assets::save_png). Rethrows an earlier write's error.
-  void push(std::filesystem::path path, assets::Image image);
+  void push(std::filesystem::path path, assets::Image image,
+            assets::PngEffort effort = assets::PngEffort::Small);
   // Waits until every queued file is written; rethrows the first write error.
   void finish();
   std::size_t written() const;
@@ -32,7 +32,12 @@ class PngWriter {
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<std::filesystem::path, assets::Image>> queue_;
+  struct Job {
+    std::filesystem::path path;
+    assets::Image image;
+    assets::PngEffort effort;
+  };
+  std::deque<Job> queue_;
   bool busy_ = false;
   bool stop_ = false;
   std::size_t written_ = 0;
