@@ -217,6 +217,10 @@ void Demo::run_script() {
         glfwRestoreWindow(win_.handle());
         script_minimised_until_.reset();
         break;
+      case ScriptStep::Kind::kKey:
+        std::fprintf(stderr, "window: script: key %d\n", s.key);
+        win_.inject_key(s.key);
+        break;
     }
   }
 }

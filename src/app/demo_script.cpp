@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+
+#include <GLFW/glfw3.h>
 
 namespace qs::app {
 
@@ -13,6 +16,16 @@ long long number(const std::string& s, const std::string& step) {
   if (s.empty() || *end != '\0' || v < 0 || v > 100000000)
     throw std::invalid_argument("--script-window: bad number '" + s + "' in '" + step + "'");
   return v;
+}
+int key_code(const std::string& name, const std::string& step) {
+  static const std::pair<const char*, int> kKeys[] = {
+      {"F2", GLFW_KEY_F2},           {"F12", GLFW_KEY_F12},      {"M", GLFW_KEY_M},
+      {"Tab", GLFW_KEY_TAB},         {"Space", GLFW_KEY_SPACE},  {"Home", GLFW_KEY_HOME},
+      {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},  {"[", GLFW_KEY_LEFT_BRACKET},
+      {"]", GLFW_KEY_RIGHT_BRACKET}, {"Escape", GLFW_KEY_ESCAPE}};
+  for (const auto& [n, code] : kKeys)
+    if (name == n) return code;
+  throw std::invalid_argument("--script-window: unknown key '" + name + "' in '" + step + "'");
 }
 }  // namespace
 
@@ -30,6 +43,9 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
     const std::string action = step.substr(colon + 1);
     if (action == "restore") {
       s.kind = ScriptStep::Kind::kRestore;
+    } else if (action.rfind("key=", 0) == 0) {
+      s.kind = ScriptStep::Kind::kKey;
+      s.key = key_code(action.substr(4), step);
     } else if (action.rfind("iconify", 0) == 0) {
       s.kind = ScriptStep::Kind::kIconify;
       s.milliseconds = 500;

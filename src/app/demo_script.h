@@ -6,7 +6,9 @@
 // `F:WxH` calls glfwSetWindowSize(W, H) once F frames have been presented; `F:iconify=MS` calls
 // glfwIconifyWindow and then treats the window as minimised for MS milliseconds (an X server without
 // a window manager, such as a bare Xvfb, ignores iconify requests, so the hook does not rely on the
-// window actually being unmapped), after which it calls glfwRestoreWindow; `F:restore` restores at once.
+// window actually being unmapped), after which it calls glfwRestoreWindow; `F:restore` restores at once;
+// `F:key=NAME` acts as if the key was pressed (NAME: F2, F12, M, Tab, Space, Home, Left, Right, [, ]),
+// through the same handler as real key presses.
 #pragma once
 
 #include <string>
@@ -15,11 +17,12 @@
 namespace qs::app {
 
 struct ScriptStep {
-  enum class Kind { kResize, kIconify, kRestore };
+  enum class Kind { kResize, kIconify, kRestore, kKey };
   long long frame = 0;
   Kind kind = Kind::kResize;
   int width = 0, height = 0;  // kResize
   int milliseconds = 0;       // kIconify
+  int key = 0;                // kKey: the GLFW key code
 };
 
 // Throws std::invalid_argument("--script-window: ...") for a malformed script.

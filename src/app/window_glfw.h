@@ -45,6 +45,8 @@ class GlfwWindow {
   std::vector<int> take_key_presses();
   void take_drag(float& dx, float& dy);
   bool key_down(int glfw_key) const;
+  // A key press from the test script, handled exactly like a real one.
+  void inject_key(int glfw_key) { presses_.push_back(glfw_key); }
   // The framebuffer size changed (GLFW's callback) since the last call.
   bool take_resized();
   // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the demo ignores them.

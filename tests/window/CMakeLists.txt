@@ -18,3 +18,24 @@ else()
   target_include_directories(qs_window_compare PRIVATE ${PROJECT_SOURCE_DIR}/tests/golden)
   target_link_libraries(qs_window_compare PRIVATE qs_assets)
 endif()
+
+# Window tests: the real executable under a private Xvfb (xvfb-run -a), lavapipe pinned. Not label
+# unit (they need X and Vulkan); serialised with a resource lock because xvfb-run -a can race for
+# the same display number when started in parallel.
+find_program(XVFB_RUN xvfb-run)
+if(TARGET quatskull AND XVFB_RUN)
+  set(window_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
+  set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  add_test(NAME window.resize_minimise_msaa_screenshot
+           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:quatskull>
+                   $<TARGET_FILE:qs_window_compare> ${CMAKE_CURRENT_BINARY_DIR}/window_test)
+  add_test(NAME window.hot_reload
+           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/hot_reload_test.sh $<TARGET_FILE:quatskull>
+                   ${CMAKE_CURRENT_BINARY_DIR}/hot_reload_test)
+  set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload PROPERTIES
+                       LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
+endif()
+if(TARGET quatskull)
+  add_test(NAME window.no_display COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:quatskull>)
+  set_tests_properties(window.no_display PROPERTIES LABELS window ENVIRONMENT "${window_env}" TIMEOUT 30)
+endif()
