@@ -1,4 +1,7 @@
 // The desktop demo (no sub-command): its options on the root app, the controls in --help.
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include "app/commands.h"
@@ -7,10 +10,24 @@
 
 namespace qs::app {
 
+namespace {
+// nan, inf and beyond-float times are usage errors (CLI::Range lets nan through).
+const CLI::Validator kFiniteSeconds(
+    [](std::string& s) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || std::fabs(v) > FLT_MAX)
+        return "not a finite time: " + s;
+      return "";
+    },
+    "SECONDS");
+}  // namespace
+
 std::function<int()> add_window_options(CLI::App& app) {
   auto o = std::make_shared<WindowOptions>();
   const char* g = "Window (no sub-command)";
-  app.add_option("--time", o->time, "Start the animation at this time (seconds)")
+  app.add_option("--time", o->time, "Start the animation at this time (seconds; wraps like `render --time`)")
+      ->check(kFiniteSeconds)
       ->group(g)
       ->each([o](const std::string&) { o->time_given = true; });
   app.add_flag("--paused", o->paused, "Start paused (stay at --time)")->group(g);
@@ -35,6 +52,7 @@ std::function<int()> add_window_options(CLI::App& app) {
                            app.get_option("--keyframes"), app.get_option("--validate"),
                            app.get_option("--list-devices"), app.get_option("--device")})
     opt->group(g);
+  app.get_option("--size")->description("Initial window size WxH (the --screenshot has the window's size)");
   app.footer(
       std::string("Window controls:\n") + kControlsHelp +
       "\nThe keyframes file is watched: saving it reloads the animation (an invalid file keeps the last\n"

@@ -23,7 +23,8 @@ namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
 
-void stats_and_playback(DemoState& s, const anim::Clip& clip, const DemoStats& st) {
+void stats_and_playback(DemoState& s, const LiveKeyframes& keys, const DemoStats& st) {
+  const anim::Clip& clip = keys.clip();
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("quatskull")) {
@@ -66,6 +67,12 @@ void stats_and_playback(DemoState& s, const anim::Clip& clip, const DemoStats& s
   if (ImGui::Checkbox("4x MSAA (F2)", &msaa)) s.want_msaa_change = true;
   if (ImGui::Button("Screenshot (F12)")) s.want_screenshot = true;
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  if (!keys.error().empty()) {
+    // Also here, so the problem is seen even with the keyframes panel collapsed.
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("%s", keys.error().c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::End();
 }
 
@@ -160,7 +167,7 @@ void help() {
 }  // namespace
 
 void draw_panels(DemoState& state, LiveKeyframes& keys, FileWatcher& watcher, const DemoStats& stats) {
-  stats_and_playback(state, keys.clip(), stats);
+  stats_and_playback(state, keys, stats);
   keyframe_table(state, keys, watcher);
   help();
 }
