@@ -7,10 +7,17 @@ OffscreenTarget::OffscreenTarget(const gpu::Context& ctx, VkExtent2D extent, Sin
   if (!sink_) return;
   const VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * 4;
   try {
-    // Host cached where available: the CPU reads every byte of it.
-    for (gpu::Buffer& b : readback_)
-      b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    // Host cached where available: the CPU reads every byte of it (uncached reads are slow on GPUs).
+    const VkMemoryPropertyFlags host =
+        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    for (gpu::Buffer& b : readback_) {
+      try {
+        b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+      } catch (const gpu::Error&) {
+        b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, host);
+      }
+    }
   } catch (...) {
     for (gpu::Buffer& b : readback_) gpu::destroy(ctx.device(), b);
     throw;
