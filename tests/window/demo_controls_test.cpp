@@ -1,0 +1,95 @@
+// The controls' actions (Space, [ ], ←/→, Home) and the --script-window test-hook parser.
+#include <stdexcept>
+
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "app/demo_script.h"
+#include "app/demo_state.h"
+
+namespace {
+
+using qs::app::DemoState;
+
+DemoState state_at(float t) {
+  DemoState s;
+  s.clock = qs::anim::PlaybackClock(0.0f, 8.0f, true);
+  s.clock.seek(t);
+  return s;
+}
+
+TEST(DemoControls, SpaceTogglesPause) {
+  DemoState s = state_at(1.0f);
+  EXPECT_FALSE(s.clock.paused());
+  qs::app::toggle_pause(s);
+  EXPECT_TRUE(s.clock.paused());
+  s.clock.advance(1.0);
+  EXPECT_FLOAT_EQ(s.clock.time(), 1.0f);
+  qs::app::toggle_pause(s);
+  s.clock.advance(0.5);
+  EXPECT_FLOAT_EQ(s.clock.time(), 1.5f);
+}
+
+TEST(DemoControls, BracketsHalveAndDoubleWithinLimits) {
+  DemoState s = state_at(0.0f);
+  qs::app::change_speed(s, 2.0);
+  EXPECT_DOUBLE_EQ(s.clock.speed(), 2.0);
+  qs::app::change_speed(s, 0.5);
+  qs::app::change_speed(s, 0.5);
+  EXPECT_DOUBLE_EQ(s.clock.speed(), 0.5);
+  for (int i = 0; i < 20; ++i) qs::app::change_speed(s, 0.5);
+  EXPECT_DOUBLE_EQ(s.clock.speed(), 1.0 / 16.0);
+  for (int i = 0; i < 20; ++i) qs::app::change_speed(s, 2.0);
+  EXPECT_DOUBLE_EQ(s.clock.speed(), 16.0);
+}
+
+TEST(DemoControls, ArrowsStepOneThirtiethOnlyWhenPaused) {
+  DemoState s = state_at(2.0f);
+  qs::app::step(s, +1);
+  EXPECT_FLOAT_EQ(s.clock.time(), 2.0f);  // playing: ignored
+  s.clock.set_paused(true);
+  qs::app::step(s, +1);
+  EXPECT_NEAR(s.clock.time(), 2.0f + 1.0f / 30.0f, 1e-6f);
+  qs::app::step(s, -1);
+  qs::app::step(s, -1);
+  EXPECT_NEAR(s.clock.time(), 2.0f - 1.0f / 30.0f, 1e-6f);
+}
+
+TEST(DemoControls, StepBackFromTheStartWrapsWhenLooping) {
+  DemoState s = state_at(0.0f);
+  s.clock.set_paused(true);
+  qs::app::step(s, -1);
+  EXPECT_NEAR(s.clock.time(), 8.0f - 1.0f / 30.0f, 1e-5f);
+}
+
+TEST(DemoControls, HomeRestarts) {
+  DemoState s = state_at(5.0f);
+  qs::app::restart(s);
+  EXPECT_FLOAT_EQ(s.clock.time(), 0.0f);
+}
+
+TEST(WindowScript, ParsesEveryAction) {
+  const auto steps =
+      qs::app::parse_script("5:640x480,10:iconify=250,12:iconify,14:restore,20:key=F2,21:key=[");
+  ASSERT_EQ(steps.size(), 6u);
+  EXPECT_EQ(steps[0].frame, 5);
+  EXPECT_EQ(steps[0].kind, qs::app::ScriptStep::Kind::kResize);
+  EXPECT_EQ(steps[0].width, 640);
+  EXPECT_EQ(steps[0].height, 480);
+  EXPECT_EQ(steps[1].kind, qs::app::ScriptStep::Kind::kIconify);
+  EXPECT_EQ(steps[1].milliseconds, 250);
+  EXPECT_EQ(steps[2].milliseconds, 500);
+  EXPECT_EQ(steps[3].kind, qs::app::ScriptStep::Kind::kRestore);
+  EXPECT_EQ(steps[4].kind, qs::app::ScriptStep::Kind::kKey);
+  EXPECT_EQ(steps[4].key, GLFW_KEY_F2);
+  EXPECT_EQ(steps[5].key, GLFW_KEY_LEFT_BRACKET);
+  EXPECT_TRUE(qs::app::parse_script("").empty());
+}
+
+TEST(WindowScript, RejectsMalformedSteps) {
+  for (const char* bad : {"5", "x:640x480", "5:640", "5:0x480", "5:iconify=-1", "5:iconify250", "5:key=Q",
+                          "10:640x480,5:800x600", "5:jump"})
+    EXPECT_THROW(qs::app::parse_script(bad), std::invalid_argument) << bad;
+}
+
+}  // namespace
