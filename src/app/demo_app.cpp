@@ -327,7 +327,9 @@ int Demo::run() {
       std::fprintf(stderr, "window: %s\n", state_.status.c_str());
     }
     if (watcher_.poll()) {
-      keys_.reload();
+      const bool had_edits = keys_.dirty();
+      if (keys_.reload() && had_edits)
+        state_.status = "the file changed on disk: unsaved table edits were replaced";
       std::fprintf(stderr, "window: frame %llu, animation time %.3f s, playing %zu keys\n",
                    static_cast<unsigned long long>(target_->presented()),
                    static_cast<double>(state_.clock.time()), keys_.clip().size());
