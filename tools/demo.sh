@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup-deps.sh
-cmake --preset default >/dev/null
+cmake --preset default -DQS_TEST_SUITES= >/dev/null
 cmake --build --preset default
 exe=build/bin/quatskull
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
@@ -16,5 +16,5 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   echo "demo: no usable display; rendering headless instead"
 fi
 out=build/demo-frames
-"$exe" render --frames 0:8:0.25 --out "$out"
+"$exe" render --frames 0:480:10 --out "$out"  # every 1/6 s of the 8 s loop
 echo "demo: wrote $(ls "$out" | wc -l) frames of the default animation to $PWD/$out"
