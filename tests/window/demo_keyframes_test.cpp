@@ -1,8 +1,10 @@
 // LiveKeyframes: reloads from disk, rejection of invalid files with the last good clip kept, and the
 // overlay table's edits, add/delete and atomic save.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -228,12 +230,23 @@ TEST_F(LiveKeyframesTest, SaveWritesWhatTheLoaderReadsBack) {
 TEST_F(LiveKeyframesTest, SaveFailureKeepsTheOriginal) {
   LiveKeyframes k(file_, log_);
   ASSERT_TRUE(k.add_after(0));
-  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);  // no new files in the folder
-  if (::access(dir_.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions are not enforced";
-  EXPECT_FALSE(k.save());
-  fs::permissions(dir_, fs::perms::owner_all);
+  // Make every write past 16 bytes fail, even as root (permissions would not stop root): the save's
+  // temporary file cannot be written, so the original must be left as it was.
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  rlimit tiny = old;
+  tiny.rlim_cur = 16;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &tiny), 0);
+  const bool saved = k.save();
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_FALSE(saved);
   EXPECT_NE(k.error().find("save:"), std::string::npos);
   EXPECT_EQ(qs::io::load_keyframes(file_).clip->size(), 3u);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+        << "temporary left behind: " << e.path();
 }
 
 }  // namespace
