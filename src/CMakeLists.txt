@@ -1,4 +1,4 @@
-# One static library per layer; dependencies go one way: math <- anim <- io/assets <- gpu/render <- app.
+# One static library per layer; dependencies go one way: base <- math <- anim <- io/assets <- gpu/render <- app.
 # Sources are globbed per layer so each layer's files can be added without touching this file.
 function(qs_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
@@ -18,10 +18,11 @@ function(qs_layer name)
   endif()
 endfunction()
 
+qs_layer(base)
 qs_layer(math DEPS glm::glm)
 qs_layer(anim DEPS qs_math)
-qs_layer(io DEPS qs_anim)
-qs_layer(assets DEPS qs_math TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
+qs_layer(io DEPS qs_anim qs_base)
+qs_layer(assets DEPS qs_base qs_math TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu DEPS qs_math Vulkan::Vulkan)
 qs_layer(render DEPS qs_gpu qs_assets qs_anim PkgConfig::SPNG Threads::Threads)
 

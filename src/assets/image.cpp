@@ -14,6 +14,7 @@
 #include <spng.h>
 
 #include "assets/mesh.h"
+#include "base/atomic_file.h"
 
 namespace qs::assets {
 namespace {
@@ -82,24 +83,9 @@ std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort) {
 
 void save_png(const std::filesystem::path& path, const Image& image, PngEffort effort) {
   const std::vector<std::uint8_t> png = encode_png(image, effort);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path.string() + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot rename temporary file into place");
-  }
+  // PNGs are regenerable outputs (frames, screenshots): no fsync, so sequences keep their throughput.
+  base::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+                              base::Sync::Fast);
 }
 
 }  // namespace qs::assets

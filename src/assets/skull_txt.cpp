@@ -1,5 +1,7 @@
 #include "assets/skull_txt.h"
 
+#include "base/atomic_file.h"
+
 #include <unistd.h>
 
 #include <charconv>
@@ -180,24 +182,7 @@ void write_skull_txt(const std::filesystem::path& path, const Mesh& mesh) {
   }
   out += "}\n";
 
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f.write(out.data(), static_cast<std::streamsize>(out.size()));
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path.string() + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot rename temporary file into place");
-  }
+  base::write_file_atomically(path, out, base::Sync::Durable);
 }
 
 }  // namespace qs::assets

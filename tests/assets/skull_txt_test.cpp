@@ -55,7 +55,10 @@ TEST(SkullTxt, RoundTripKeepsGeometryExactly) {
   Mesh in = test::icosphere(3, glm::vec3(0.1f, -2.7f, 3.3f), 1.7f);
   const auto path = dir.path() / "sphere.txt";
   write_skull_txt(path, in);
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / ("sphere.txt.tmp-" + std::to_string(::getpid()))));
+  // Only the file itself: the atomic write's temporary is gone.
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 1u);
   const std::string text = read(path);
   EXPECT_EQ(text.rfind("VertexCount: 642\nTriangleCount: 1280\nVertexList (pos, normal)\n{\n", 0), 0u);
   const Mesh out = load_skull_txt(path);
