@@ -14,6 +14,8 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   set -e
   [ $rc -ne 4 ] && exit $rc
   echo "demo: no usable display; rendering headless instead"
+else
+  echo "demo: no DISPLAY or WAYLAND_DISPLAY; rendering the default animation headless"
 fi
 out=build/demo-frames
 "$exe" render --frames 0:480:10 --out "$out"  # every 1/6 s of the 8 s loop
