@@ -7,7 +7,9 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace qs::app;
   CLI::App app{
       "quatskull - Luna's quaternion skull demo (ch. 22) on Vulkan, with or without a GPU.\n"
@@ -40,5 +42,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quatskull: %s\n", e.what());
     return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // never let an exception escape main (std::terminate would print nothing useful)
+    std::fputs("quatskull: internal error\n", stderr);
+    return qs::app::kExitBadInput;
   }
 }

@@ -109,12 +109,12 @@ class Reader {
       const unsigned char* p = v.data + i * v.stride;
       for (int c = 0; c < N; ++c) {
         if (v.component == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-          std::memcpy(&out[i][c], p + 4 * c, 4);
+          std::memcpy(&out[i][c], p + std::ptrdiff_t{4} * c, 4);
         } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
           out[i][c] = float(p[c]) / 255.0f;
         } else {
           std::uint16_t s;
-          std::memcpy(&s, p + 2 * c, 2);
+          std::memcpy(&s, p + std::ptrdiff_t{2} * c, 2);
           out[i][c] = float(s) / 65535.0f;
         }
       }
