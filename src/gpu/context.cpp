@@ -253,9 +253,11 @@ std::vector<Candidate> evaluate_all(VkInstance instance) {
 // Index into `all` of the device to use: the --device override if given, else the best suitable one.
 std::size_t choose(std::vector<Candidate>& all, int wanted) {
   if (wanted >= 0) {
+    if (all.empty())
+      throw NoDeviceError("--device " + std::to_string(wanted) + ": there is no Vulkan device");
     if (static_cast<std::size_t>(wanted) >= all.size())
-      throw NoDeviceError("--device " + std::to_string(wanted) + ": there are only " +
-                          std::to_string(all.size()) + " Vulkan devices (see --list-devices)");
+      throw NoDeviceError("--device " + std::to_string(wanted) + ": devices are numbered 0 to " +
+                          std::to_string(all.size() - 1) + " (see --list-devices)");
     Candidate& c = all[static_cast<std::size_t>(wanted)];
     if (!c.info.suitable)
       throw NoDeviceError("--device " + std::to_string(wanted) + " (" + c.info.name +
