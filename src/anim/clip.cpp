@@ -123,13 +123,11 @@ Pose Sampler::sample(float t) {
   if (n == 0) return Pose{};
   if (!(t > times.front())) {
     cursor_ = 0;
-    return Pose{clip_->keys().front().translation, clip_->keys().front().scale,
-                clip_->keys().front().rotation};
+    return key_pose(clip_->keys().front());
   }
   if (t >= times.back()) {
-    cursor_ = n - 2;
-    const Keyframe& k = clip_->keys().back();
-    return Pose{k.translation, k.scale, k.rotation};
+    cursor_ = n >= 2 ? n - 2 : 0;  // the last segment; a one-key clip has none (n − 2 would wrap)
+    return key_pose(clip_->keys().back());
   }
   // Here n ≥ 2 and times[0] < t < times[n−1], so a segment i ≤ n − 2 with times[i] ≤ t < times[i+1] exists.
   std::size_t i = cursor_ < n - 1 ? cursor_ : 0;

@@ -74,6 +74,7 @@ TEST(Sampler, EmptyAndSingleKeyClips) {
   Sampler s1(one);
   EXPECT_EQ(s1.sample(0.0f).translation, glm::vec3(1, 2, 3));
   EXPECT_EQ(s1.sample(5.0f).translation, glm::vec3(1, 2, 3));
+  EXPECT_EQ(s1.cursor(), 0u);  // a one-key clip has no segment: the cursor must not wrap to SIZE_MAX
 }
 
 }  // namespace
