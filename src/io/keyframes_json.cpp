@@ -3,8 +3,8 @@
 #include "io/keyframes_json.h"
 
 #include <cfloat>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <initializer_list>
 #include <numbers>
 #include <stdexcept>
@@ -29,11 +29,12 @@ using json::Value;
 constexpr double kQuatSilent = 1e-6;
 constexpr double kQuatWarn = 1e-3;
 
-// Six digits: enough to see how far off a length is, without float noise like 1.00199997.
+// Six digits (%.6g, but locale-independent): enough to see how far off a length is, without float
+// noise like 1.00199997.
 std::string fmt(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
 }
 
 std::string in_quotes(std::string_view s) {

@@ -1,6 +1,6 @@
 // Writer for the keyframes format: one key per few lines, quaternion rotations, %.9g numbers (nine
 // significant digits are enough for any float to read back bit-identical).
-#include <cstdio>
+#include <charconv>
 #include <string>
 
 #include "io/keyframes_json.h"
@@ -9,10 +9,12 @@ namespace qs::io {
 
 namespace {
 
+// to_chars(general, 9) is printf's %.9g in the "C" locale; snprintf would follow LC_NUMERIC and write
+// "0,5" (invalid JSON) in a process that has called setlocale(LC_ALL, "") for a German user.
 void num(std::string& out, float v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  out += buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v), std::chars_format::general, 9);
+  out.append(buf, r.ptr);
 }
 
 void vec(std::string& out, std::initializer_list<float> vs) {
