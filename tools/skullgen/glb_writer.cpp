@@ -1,21 +1,23 @@
 #include "glb_writer.h"
 
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <charconv>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <glm/common.hpp>
+
+#include "base/atomic_file.h"
 
 namespace qs::skullgen {
 namespace {
 
-// %.9g round-trips every float exactly and does not depend on the locale's digit grouping.
+// %.9g round-trips every float exactly; to_chars gives exactly printf's %.9g text in the "C" locale,
+// whatever LC_NUMERIC says (snprintf would follow it, e.g. "0,5").
 std::string num(float f) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(f), std::chars_format::general, 9);
+  return std::string(buf, r.ptr);
 }
 std::string vec(glm::vec3 v) {
   return "[" + num(v.x) + "," + num(v.y) + "," + num(v.z) + "]";
@@ -95,15 +97,8 @@ std::vector<std::uint8_t> encode_glb(const TriMesh& mesh) {
 
 void write_glb(const std::filesystem::path& path, const TriMesh& mesh) {
   const std::vector<std::uint8_t> bytes = encode_glb(mesh);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  base::write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), base::Sync::Durable);
 }
 
 }  // namespace qs::skullgen

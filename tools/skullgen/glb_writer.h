@@ -11,7 +11,7 @@
 namespace qs::skullgen {
 
 std::vector<std::uint8_t> encode_glb(const TriMesh& mesh);
-// Writes to "<path>.tmp" and renames, so a failed run never leaves half a file behind.
+// Writes atomically (base/atomic_file.h), so a failed run never leaves half a file or a temporary behind.
 void write_glb(const std::filesystem::path& path, const TriMesh& mesh);
 
 }  // namespace qs::skullgen
