@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "assets/mesh_utils.h"
+
 namespace qs::assets {
 namespace {
 
@@ -35,18 +37,6 @@ void add_quad(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
 
 }  // namespace
 
-void compute_bounds(Mesh& mesh) {
-  if (mesh.positions.empty()) {
-    mesh.bounds = {};
-    return;
-  }
-  mesh.bounds.min = mesh.bounds.max = mesh.positions.front();
-  for (const glm::vec3& p : mesh.positions) {
-    mesh.bounds.min = glm::min(mesh.bounds.min, p);
-    mesh.bounds.max = glm::max(mesh.bounds.max, p);
-  }
-}
-
 Mesh make_grid(float width, float depth, std::uint32_t rows, std::uint32_t cols) {
   if (rows < 2 || cols < 2) throw std::invalid_argument("make_grid: needs at least 2x2 vertices");
   Mesh m;
@@ -63,7 +53,7 @@ Mesh make_grid(float width, float depth, std::uint32_t rows, std::uint32_t cols)
       const std::uint32_t a = i * cols + j;
       add_quad(m, a, a + 1, a + cols + 1, a + cols);
     }
-  compute_bounds(m);
+  m.bounds = compute_bounds(m);
   return m;
 }
 
@@ -86,7 +76,7 @@ Mesh make_box(float width, float height, float depth) {
     }
     add_quad(m, idx[0], idx[1], idx[2], idx[3]);
   }
-  compute_bounds(m);
+  m.bounds = compute_bounds(m);
   return m;
 }
 
@@ -126,7 +116,7 @@ Mesh make_cylinder(float bottom_radius, float top_radius, float height, std::uin
     }
     for (std::uint32_t j = 0; j < slices; ++j) add_triangle(m, centre, centre + 1 + j, centre + 2 + j);
   }
-  compute_bounds(m);
+  m.bounds = compute_bounds(m);
   return m;
 }
 
@@ -154,7 +144,7 @@ Mesh make_sphere(float radius, std::uint32_t slices, std::uint32_t stacks) {
       else
         add_quad(m, a, b, c, d);
     }
-  compute_bounds(m);
+  m.bounds = compute_bounds(m);
   return m;
 }
 

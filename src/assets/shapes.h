@@ -22,7 +22,4 @@ Mesh make_cylinder(float bottom_radius, float top_radius, float height, std::uin
 // UV sphere centred at the origin: `slices` around y, `stacks` from pole to pole (both >= 3 / >= 2).
 Mesh make_sphere(float radius, std::uint32_t slices, std::uint32_t stacks);
 
-// Recomputes mesh.bounds from the positions.
-void compute_bounds(Mesh& mesh);
-
 }  // namespace qs::assets
