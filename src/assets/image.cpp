@@ -1,7 +1,5 @@
 #include "assets/image.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>

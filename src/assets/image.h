@@ -19,8 +19,9 @@ Image load_png(const std::filesystem::path& path);
 enum class PngEffort { Small, Fast };
 // Encodes RGBA8 to PNG bytes.
 std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort = PngEffort::Small);
-// Writes a PNG atomically: to "<path>.tmp-<pid>" first, then rename, so a reader never sees half a file
-// and an existing file survives a failed write. Throws std::runtime_error naming the file.
+// Writes a PNG atomically (base/atomic_file.h: a hidden temporary next to it, then rename), so a reader
+// never sees half a file and an existing file survives a failed write. Throws std::runtime_error naming
+// the file.
 void save_png(const std::filesystem::path& path, const Image& image, PngEffort effort = PngEffort::Small);
 
 }  // namespace qs::assets

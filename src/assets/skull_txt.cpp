@@ -1,15 +1,12 @@
 #include "assets/skull_txt.h"
 
-#include "base/atomic_file.h"
-
-#include <unistd.h>
-
 #include <charconv>
 #include <fstream>
 #include <iterator>
 #include <system_error>
 
 #include "assets/mesh_utils.h"
+#include "base/atomic_file.h"
 
 namespace qs::assets {
 namespace {

@@ -34,7 +34,7 @@ Mesh load_skull_txt(const std::filesystem::path& path);
 Mesh parse_skull_txt(std::string_view text, const std::string& name);
 
 // Writes mesh.positions/normals/indices (UVs are not part of the format) with the shortest float text
-// that reads back to the same value. Atomic: writes "<path>.tmp-<pid>" then renames it into place.
+// that reads back to the same value. Atomic (base/atomic_file.h): a hidden temporary, then rename.
 // Throws std::runtime_error naming the file.
 void write_skull_txt(const std::filesystem::path& path, const Mesh& mesh);
 
