@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace qs::anim {
 namespace {
@@ -18,10 +18,11 @@ std::string key_name(std::size_t i) {
   return "keyframes[" + std::to_string(i) + "]";
 }
 
+// Shortest text that reads back to v: ostream's default 6 digits printed 1.0000001 <= 1 as "1 <= 1".
 std::string num(float v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 Pose key_pose(const Keyframe& k) {

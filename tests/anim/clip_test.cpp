@@ -161,6 +161,12 @@ TEST(Clip, RejectsBadKeys) {
   } catch (const ClipError& e) {
     EXPECT_STREQ(e.what(), "keyframes[3].time: must be greater than keyframes[2].time (4 <= 4)");
   }
+  try {  // keys one float ulp apart must not print as equal
+    Clip::build({key(std::nextafter(1.0f, 2.0f), {}, 1, id), key(1, {}, 1, id)});
+    FAIL();
+  } catch (const ClipError& e) {
+    EXPECT_STREQ(e.what(), "keyframes[1].time: must be greater than keyframes[0].time (1 <= 1.0000001)");
+  }
 }
 
 TEST(Clip, WorldMatrixIsScaleThenRotateThenTranslate) {
