@@ -31,3 +31,10 @@ set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   PASS_REGULAR_EXPRESSION "apt install mesa-vulkan-drivers")
 add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0005.png\" && test ! -e \"$0/frame_0006.png\"" ${out}/seq)
 set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
+# A PNG that cannot be written mid-sequence (a directory sits at frame_0003.png): exit 1 with the error,
+# and no validation message, i.e. the frames still in flight completed before their readback buffers
+# were destroyed (before the fix this was VUID-vkDestroyBuffer-buffer-00922 and often a crash).
+add_test(NAME render.png_error_in_sequence_exit1
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/frame_0003.png\" && \"$0\" render --validate --frames 0:40:1 --size 160x120 --out \"$1\" >\"$1.log\" 2>&1; rc=$?; cat \"$1.log\"; test $rc -eq 1 && grep -q 'frame_0003.png' \"$1.log\" && ! grep -qi 'validation error' \"$1.log\""
+  $<TARGET_FILE:quatskull> ${out}/pngerr)
+set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
