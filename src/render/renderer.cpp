@@ -385,8 +385,8 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
     f.pending = false;
     target.completed(slot, f.tag);
   }
+  if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
-  if (!target.begin(slot)) return false;
   update(f, in);
   record(f, slot, target);
   std::vector<VkSemaphoreSubmitInfo> wait, signal;
@@ -405,8 +405,8 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   f.pending = true;
   f.tag = in.tag;
   ++frame_number_;
-  target.end(slot);
   last_cpu_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  target.end(slot);  // a window target presents here, which can block too
   return true;
 }
 
