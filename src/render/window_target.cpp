@@ -7,7 +7,12 @@ namespace qs::render {
 
 WindowTarget::WindowTarget(const gpu::Context& ctx, gpu::Swapchain& swapchain)
     : ctx_(ctx), swapchain_(swapchain) {
-  create_buffers();
+  try {
+    create_buffers();
+  } catch (...) {
+    destroy_buffers();  // the destructor does not run for a constructor that throws
+    throw;
+  }
 }
 
 WindowTarget::~WindowTarget() {
