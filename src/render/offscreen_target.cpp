@@ -30,6 +30,10 @@ OffscreenTarget::~OffscreenTarget() {
 
 void OffscreenTarget::record_output(VkCommandBuffer cmd, std::uint32_t slot, const gpu::Image& color) {
   if (!sink_) return;
+  // The buffers are sized for extent_: copying a larger image (a reconfigured renderer) would write past
+  // them, a smaller one would read outside the image.
+  if (color.extent.width != extent_.width || color.extent.height != extent_.height)
+    throw gpu::Error("OffscreenTarget: the colour image's size differs from the readback buffers'");
   gpu::barrier(cmd, {{.image = color.image,
                       .src_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       .src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
