@@ -39,6 +39,10 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
     if (i > 0 && !(k.time > keys[i - 1].time))
       throw ClipError(name + ".time: must be greater than " + key_name(i - 1) + ".time (" + num(k.time) +
                       " <= " + num(keys[i - 1].time) + ")");
+    // Denormal gaps (≲ 3e-39 s) would make the segment's 1/Δt infinite and every sample in it NaN.
+    if (i > 0 && !std::isfinite(1.0f / (k.time - keys[i - 1].time)))
+      throw ClipError(name + ".time: too close to " + key_name(i - 1) + ".time (" + num(k.time) + " - " +
+                      num(keys[i - 1].time) + " is below the float range)");
     if (!finite3(k.translation)) throw ClipError(name + ".translation: must be finite");
     if (!finite3(k.scale) || !(k.scale.x > 0.0f && k.scale.y > 0.0f && k.scale.z > 0.0f))
       throw ClipError(name + ".scale: every component must be finite and greater than 0");

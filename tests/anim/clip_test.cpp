@@ -155,6 +155,9 @@ TEST(Clip, RejectsBadKeys) {
   EXPECT_THROW(Clip::build({key(0, {}, 1, {0, 0, 0, 0})}), ClipError);
   EXPECT_THROW(Clip::build({key(std::numeric_limits<float>::quiet_NaN(), {}, 1, id)}), ClipError);
   EXPECT_THROW(Clip::build({key(0, {std::numeric_limits<float>::infinity(), 0, 0}, 1, id)}), ClipError);
+  // Strictly increasing but only a denormal apart: 1/Δt would be infinite.
+  EXPECT_THROW(Clip::build({key(0, {}, 1, id), key(std::numeric_limits<float>::denorm_min(), {}, 1, id)}),
+               ClipError);
   try {
     Clip::build({key(0, {}, 1, id), key(2, {}, 1, id), key(4, {}, 1, id), key(4, {}, 1, id)});
     FAIL();
