@@ -1,5 +1,6 @@
 #include "app/demo_app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -33,6 +34,10 @@ volatile std::sig_atomic_t g_stop = 0;  // SIGINT / SIGTERM: finish the frame, e
 void on_signal(int) {
   g_stop = 1;
 }
+// The longest the loop blocks in GLFW while it has nothing to draw. A signal does not wake
+// glfwWaitEvents (GLFW retries on EINTR, and another thread may take the signal), so without a bound
+// SIGTERM / SIGINT would go unnoticed until the next X event.
+constexpr double kMaxEventWait = 0.25;  // seconds
 
 // Owns the VkSurfaceKHR: destroyed after the swapchain, before the instance.
 struct Surface {
@@ -248,10 +253,11 @@ bool Demo::wait_while_minimised() {
       glfwRestoreWindow(win_.handle());
       std::fprintf(stderr, "window: script: restore\n");
     } else {
-      glfwWaitEventsTimeout(std::chrono::duration<double>(*script_minimised_until_ - now).count());
+      glfwWaitEventsTimeout(
+          std::min(kMaxEventWait, std::chrono::duration<double>(*script_minimised_until_ - now).count()));
     }
   } else {
-    glfwWaitEvents();  // blocks: no frames, no CPU while minimised
+    glfwWaitEventsTimeout(kMaxEventWait);  // blocks: no frames, almost no CPU while minimised
   }
   return true;
 }
@@ -306,12 +312,17 @@ int Demo::run() {
     if (win_.should_close() || g_stop) state_.want_quit = true;
     run_script();
     if (wait_while_minimised()) {
-      last = glfwGetTime();  // the animation does not jump by the time spent minimised
+      if (state_.want_quit) break;  // closed or signalled while minimised: there is no frame to show
+      last = glfwGetTime();         // the animation does not jump by the time spent minimised
       continue;
     }
     if (win_.take_resized() || target_->needs_recreate() || !swapchain_->valid()) {
       recreate_swapchain();
-      if (!swapchain_->valid()) continue;
+      if (!swapchain_->valid()) {  // the surface is 0x0 although GLFW does not say minimised
+        if (state_.want_quit) break;
+        glfwWaitEventsTimeout(kMaxEventWait);  // not a busy loop of device-idle + recreate
+        continue;
+      }
     }
     const double now = glfwGetTime();
     const double dt = now - last;
