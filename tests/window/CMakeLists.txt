@@ -9,7 +9,7 @@ add_executable(window_unit_tests camera_test.cpp file_watcher_test.cpp demo_keyf
   ${PROJECT_SOURCE_DIR}/src/app/file_watcher.cpp)
 target_include_directories(window_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(window_unit_tests PRIVATE qs_io qs_anim GTest::gtest_main)
-gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
 # Screenshot comparison with the golden suite's tolerance (its comparator, compiled here too so this
 # suite also works when only "window" is configured).
@@ -35,7 +35,11 @@ if(TARGET quatskull AND XVFB_RUN)
   add_test(NAME window.hot_reload
            COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/hot_reload_test.sh $<TARGET_FILE:quatskull>
                    ${CMAKE_CURRENT_BINARY_DIR}/hot_reload_test)
-  set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload PROPERTIES
+  add_test(NAME window.quit_while_minimised
+           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/minimised_quit_test.sh $<TARGET_FILE:quatskull>
+                   ${CMAKE_CURRENT_BINARY_DIR}/minimised_quit_test)
+  set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
+                       PROPERTIES
                        LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
 endif()
 if(TARGET quatskull)
