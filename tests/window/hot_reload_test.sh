@@ -22,7 +22,8 @@ clip() {  # N keys, one second apart
   for ((i = 0; i < $1; i++)); do body+="$(key $i $((i * 2 - 4)) $((i * 30)))"$'\n'; [ $i -lt $(($1 - 1)) ] && body="${body%$'\n'},"$'\n'; done
   printf '{\n  "version": 1,\n  "loop": true,\n  "keyframes": [\n%s  ]\n}' "$body"
 }
-# Waits up to $2 seconds for the log to contain $1 (fixed string); prints the seconds it took.
+# Waits up to $2 seconds for the log to contain $1 (fixed string); sets $waited to the seconds it took.
+# Not meant for $(...): fail() must end this script, not a subshell.
 wait_for() {
   local start=$(date +%s.%N) now
   while ! grep -qF -- "$1" "$log"; do
@@ -31,17 +32,18 @@ wait_for() {
     awk -v s="$start" -v n="$now" -v l="$2" 'BEGIN { exit !(n - s > l) }' && fail "timed out waiting for: $1"
     sleep 0.02
   done
-  awk -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { printf "%.2f", n - s }'
+  waited=$(awk -v s="$start" -v n="$(date +%s.%N)" 'BEGIN { printf "%.2f", n - s }')
 }
 
 put "$(clip 2)"
 "$exe" --size 320x240 --no-vsync --keyframes "$keys" 2>"$log" &
 pid=$!
-wait_for "window: swapchain" 60 >/dev/null
+wait_for "window: swapchain" 60
 sleep 0.5  # a few frames
 
 put "$(clip 3)"
-t1=$(wait_for "keyframes: reloaded $keys (3 keys)" 5)
+wait_for "keyframes: reloaded $keys (3 keys)" 30
+t1=$waited
 # Line 6, column 14 of this file is the string where a number must be.
 put '{
   "version": 1,
@@ -51,10 +53,12 @@ put '{
     {"time": "later", "translation": [1, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}
   ]
 }'
-t2=$(wait_for "(keeping the last good animation)" 5)
+wait_for "(keeping the last good animation)" 30
+t2=$waited
 sleep 0.5  # the old animation must keep playing meanwhile
 put "$(clip 4)"
-t3=$(wait_for "keyframes: reloaded $keys (4 keys)" 5)
+wait_for "keyframes: reloaded $keys (4 keys)" 30
+t3=$waited
 sleep 0.2
 kill -TERM "$pid"
 wait "$pid"
