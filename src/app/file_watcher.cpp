@@ -7,7 +7,11 @@
 namespace qs::app {
 
 FileWatcher::FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval)
-    : path_(std::move(path)), interval_(interval), last_check_(Clock::now()), last_(stamp(path_)) {}
+    : path_(std::move(path)),
+      interval_(interval),
+      last_check_(Clock::now()),
+      last_(stamp(path_)),
+      seen_(last_) {}
 
 FileWatcher::Stamp FileWatcher::stamp(const std::filesystem::path& path) {
   struct stat st {};
@@ -22,13 +26,15 @@ bool FileWatcher::poll(Clock::time_point now) {
   if (now - last_check_ < interval_) return false;
   last_check_ = now;
   const Stamp s = stamp(path_);
-  if (s == last_) return false;
+  const bool settled = s == seen_;
+  seen_ = s;
+  if (!settled || s == last_) return false;
   last_ = s;
   return true;
 }
 
 void FileWatcher::rebaseline() {
-  last_ = stamp(path_);
+  last_ = seen_ = stamp(path_);
   last_check_ = Clock::now();
 }
 

@@ -1,7 +1,9 @@
 // Watches one file for changes by polling its stat (mtime, size, inode) at most every `interval`.
 // Polling instead of inotify: it also sees the file being replaced by rename (how editors and
 // io::save_keyframes write), a file that is deleted and comes back, and works on any filesystem; a
-// stat every 100 ms costs nothing. Not thread-safe; call poll() from the main loop every frame.
+// stat every 100 ms costs nothing. A change is reported only once two checks in a row agree, so a
+// file still being written in place (truncated, then filled) is not read half-way. Not thread-safe;
+// call poll() from the main loop every frame.
 #pragma once
 
 #include <chrono>
@@ -18,8 +20,9 @@ class FileWatcher {
 
   explicit FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval = kWatchInterval);
 
-  // True once per change seen since the last true (or construction / rebaseline). Checks the file
-  // only when `interval` has passed since the last check.
+  // True once per change seen since the last true (or construction / rebaseline), at the first check
+  // that finds the file as the check before it did (settled). Checks the file only when `interval`
+  // has passed since the last check.
   bool poll(Clock::time_point now = Clock::now());
   // Takes the file's current state as seen (after the program wrote the file itself).
   void rebaseline();
@@ -39,7 +42,8 @@ class FileWatcher {
   std::filesystem::path path_;
   std::chrono::milliseconds interval_;
   Clock::time_point last_check_;
-  Stamp last_;
+  Stamp last_;  // the state last reported (or taken as seen)
+  Stamp seen_;  // the state at the previous check
 };
 
 }  // namespace qs::app

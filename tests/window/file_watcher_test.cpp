@@ -1,4 +1,6 @@
-// FileWatcher on real temporary files: in-place rewrites, replacement by rename, deletion, throttling.
+// FileWatcher on real temporary files: in-place rewrites, replacement by rename, deletion, throttling,
+// and a file still being written. A change is reported at the first check that finds the same state as
+// the check before it, so with interval 0 a change shows on the second poll.
 #include <unistd.h>
 
 #include <chrono>
@@ -63,6 +65,7 @@ TEST_F(FileWatcherTest, SeesASameSizeRewrite) {
   FileWatcher w(file_, 0ms);
   std::this_thread::sleep_for(20ms);  // let the clock tick past the first write's mtime
   write(file_, "two");
+  EXPECT_FALSE(w.poll());  // seen, not settled yet
   EXPECT_TRUE(w.poll());
 }
 
@@ -71,6 +74,7 @@ TEST_F(FileWatcherTest, SeesReplacementByRename) {
   const fs::path tmp = dir_ / "keys.json.tmp";
   write(tmp, "new");
   fs::rename(tmp, file_);
+  EXPECT_FALSE(w.poll());
   EXPECT_TRUE(w.poll());
   EXPECT_FALSE(w.poll());
 }
@@ -78,9 +82,11 @@ TEST_F(FileWatcherTest, SeesReplacementByRename) {
 TEST_F(FileWatcherTest, SeesDeletionAndReturn) {
   FileWatcher w(file_, 0ms);
   fs::remove(file_);
+  EXPECT_FALSE(w.poll());
   EXPECT_TRUE(w.poll());
   EXPECT_FALSE(w.poll());
   write(file_, "back");
+  EXPECT_FALSE(w.poll());
   EXPECT_TRUE(w.poll());
 }
 
@@ -88,8 +94,24 @@ TEST_F(FileWatcherTest, ChecksAtMostOncePerInterval) {
   const auto t0 = FileWatcher::Clock::now();
   FileWatcher w(file_, 100ms);
   write(file_, "changed!");
-  EXPECT_FALSE(w.poll(t0 + 50ms));  // too soon: the file is not even looked at
-  EXPECT_TRUE(w.poll(t0 + 150ms));
+  EXPECT_FALSE(w.poll(t0 + 50ms));   // too soon: the file is not even looked at
+  EXPECT_FALSE(w.poll(t0 + 150ms));  // first look: changed, not settled
+  EXPECT_FALSE(w.poll(t0 + 200ms));  // too soon again
+  EXPECT_TRUE(w.poll(t0 + 300ms));
+}
+
+TEST_F(FileWatcherTest, WaitsWhileTheFileIsStillBeingWritten) {
+  FileWatcher w(file_, 0ms);
+  std::ofstream out(file_, std::ios::binary | std::ios::trunc);  // an editor rewriting in place
+  out << "{\"version\": 1," << std::flush;
+  EXPECT_FALSE(w.poll());
+  out << " \"keyframes\": [" << std::flush;
+  EXPECT_FALSE(w.poll());  // grew since the last check: not read half-written
+  out << "]}" << std::flush;
+  out.close();
+  EXPECT_FALSE(w.poll());
+  EXPECT_TRUE(w.poll());  // unchanged since the last check: settled
+  EXPECT_FALSE(w.poll());
 }
 
 TEST_F(FileWatcherTest, RebaselineForgetsOwnWrites) {
@@ -104,6 +126,7 @@ TEST_F(FileWatcherTest, MissingFileAtStartIsNotAChangeUntilItAppears) {
   FileWatcher w(missing, 0ms);
   EXPECT_FALSE(w.poll());
   write(missing, "{}");
+  EXPECT_FALSE(w.poll());
   EXPECT_TRUE(w.poll());
 }
 
