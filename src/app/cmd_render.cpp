@@ -28,6 +28,8 @@ struct RenderCliOptions {
   bool print_driver_key = false;
 };
 
+constexpr long long kMaxSequenceFrames = 1000000;
+
 struct FrameRange {
   long long start = 0, end = 0, step = 1;
 };
@@ -44,6 +46,9 @@ bool parse_frames(const std::string& s, FrameRange& r) {
     if (i < 2 && *p++ != ':') return false;
   }
   if (*p != '\0' || v[2] <= 0 || v[1] <= v[0]) return false;
+  // At most kMaxSequenceFrames images (a million 800x600 PNGs is already ~400 GB): the shot list is
+  // built up front, so an absurd range must be refused, not allocated.
+  if ((v[1] - v[0] + v[2] - 1) / v[2] > kMaxSequenceFrames) return false;
   r = {v[0], v[1], v[2]};
   return true;
 }
@@ -51,9 +56,9 @@ bool parse_frames(const std::string& s, FrameRange& r) {
 const CLI::Validator kFramesFormat(
     [](std::string& s) -> std::string {
       FrameRange r;
-      return parse_frames(s, r)
-                 ? ""
-                 : "expected START:END:STEP with 0 <= START < END and STEP > 0, got '" + s + "'";
+      return parse_frames(s, r) ? ""
+                                : "expected START:END:STEP with 0 <= START < END, STEP > 0 and at most " +
+                                      std::to_string(kMaxSequenceFrames) + " frames, got '" + s + "'";
     },
     "START:END:STEP");
 

@@ -23,6 +23,7 @@ qs_render_exit(bad_device_exit3 3 "${render_env}" render --device 7 --time 0 --o
 qs_render_exit(bad_size_exit2 2 "${render_env}" render --size 800-600 --out ${out}/c.png)
 qs_render_exit(bad_msaa_exit2 2 "${render_env}" render --msaa 8 --out ${out}/d.png)
 qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.glb --out ${out}/e.png)
+qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
 qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
