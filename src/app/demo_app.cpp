@@ -427,8 +427,9 @@ int run_window(const WindowOptions& o) {
   }
   parse_script(o.script);  // a bad test hook is a usage error before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
-  LiveKeyframes keys(o.scene.keyframes.empty() ? default_keyframes_path()
-                                               : std::filesystem::path(o.scene.keyframes));
+  LiveKeyframes keys(
+      o.scene.keyframes.empty() ? default_keyframes_path() : std::filesystem::path(o.scene.keyframes),
+      assets.clip);
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -33,6 +33,11 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip_.size());
 }
 
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log)
+    : path_(std::move(path)), log_(log) {
+  adopt(std::move(initial));
+}
+
 void LiveKeyframes::adopt(anim::Clip clip) {
   clip_ = std::move(clip);
   keys_.assign(clip_.keys().begin(), clip_.keys().end());

@@ -29,6 +29,9 @@ class LiveKeyframes {
   // Loads `path`; throws std::runtime_error with every diagnostic when the first load fails (there is
   // no last good animation to fall back to yet). `log` receives the "keyframes: ..." lines.
   explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr);
+  // Starts from a clip the caller already loaded from `path` (load_scene_assets), so the file is not
+  // read and its warnings are not printed twice; later changes are picked up by reload().
+  LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log = stderr);
 
   // Reads the file again. Valid: it becomes the animation (and the table), logs
   // "keyframes: reloaded FILE (N keys)", returns true. Invalid: the current animation stays, each error
