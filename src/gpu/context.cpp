@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstring>
 
 namespace qs::gpu {
@@ -112,10 +113,19 @@ Candidate evaluate(VkPhysicalDevice pd, int index) {
   Candidate c;
   c.device = pd;
   c.info.index = index;
+  // Driver properties are core only from Vulkan 1.2: ask for them only on devices that have it (chaining
+  // the struct for an older device is invalid usage). Such devices are rejected below anyway.
+  VkPhysicalDeviceProperties base{};
+  vkGetPhysicalDeviceProperties(pd, &base);
   VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-  VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
-                                    .pNext = &driver};
-  vkGetPhysicalDeviceProperties2(pd, &props);
+  VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  if (base.apiVersion >= VK_API_VERSION_1_2) {
+    props.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(pd, &props);
+  } else {
+    props.properties = base;
+    std::snprintf(driver.driverName, sizeof driver.driverName, "unknown");
+  }
   const VkPhysicalDeviceProperties& p = props.properties;
   c.info.name = p.deviceName;
   c.info.type = type_name(p.deviceType);
