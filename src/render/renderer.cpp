@@ -401,7 +401,17 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
                    .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
                    .pSignalSemaphoreInfos = signal.data()};
   gpu::check(vkResetFences(ctx_.device(), 1, &f.fence), "vkResetFences");
-  gpu::check(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence), "vkQueueSubmit2");
+  const VkResult submitted = vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence);
+  if (submitted != VK_SUCCESS) {
+    // The reset fence would never signal and finish() would wait on it forever: replace it with a
+    // signalled one before reporting the error.
+    vkDestroyFence(ctx_.device(), f.fence, nullptr);
+    f.fence = VK_NULL_HANDLE;
+    const VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
+                                .flags = VK_FENCE_CREATE_SIGNALED_BIT};
+    vkCreateFence(ctx_.device(), &fci, nullptr, &f.fence);
+    gpu::check(submitted, "vkQueueSubmit2");
+  }
   f.pending = true;
   f.tag = in.tag;
   ++frame_number_;
@@ -414,6 +424,7 @@ void Renderer::finish(Target& target) {
   for (std::uint32_t k = 0; k < kFramesInFlight; ++k) {
     const std::uint32_t slot = static_cast<std::uint32_t>((frame_number_ + k) % kFramesInFlight);
     Frame& f = frames_[slot];
+    if (!f.fence) continue;  // only after a failed submit whose replacement fence could not be made
     gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     if (f.pending) {
       f.pending = false;
