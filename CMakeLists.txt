@@ -40,7 +40,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Where the executable finds its data: next to itself in the build tree (build/share/quatskull),
-# and ../share/quatskull after `cmake --install`. See src/app/paths.cpp.
+# and ../share/quatskull after `cmake --install`. See src/app/core/paths.cpp.
 set(QS_DATA_DIR_NAME "${CMAKE_INSTALL_DATADIR}/quatskull")
 set(QS_BUILD_DATA_DIR "${CMAKE_BINARY_DIR}/${QS_DATA_DIR_NAME}")
 

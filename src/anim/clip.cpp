@@ -1,6 +1,6 @@
 #include "anim/clip.h"
 
-#include "anim/fast_trig.h"
+#include "math/fast_trig.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -102,7 +102,7 @@ Pose Clip::sample_segment(std::size_t i, float t) const {
   } else {
     // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
     float su, cu;
-    sin_cos_quarter(u * s.theta, su, cu);
+    math::sin_cos_quarter(u * s.theta, su, cu);
     const float c1 = su * s.inv_sin_theta;
     const float c0 = cu - s.cos_theta * c1;
     q = math::add(math::scale(q0, c0), math::scale(s.q1, c1));

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "math/affine.h"
 #include "math/quat.h"
 
 namespace qs::anim {
@@ -32,11 +33,9 @@ struct Pose {
   math::Quat rotation{};
 };
 
-// World matrix of a pose: scale, then rotate, then translate — the placement of
-// XMMatrixAffineTransformation(S, 0, Q, P), as a GLM column-vector matrix (p' = M·p).
-glm::mat4 affine_transformation(glm::vec3 scale, math::Quat rotation, glm::vec3 translation);
+// World matrix of a pose: scale, then rotate, then translate (math::affine_transformation).
 inline glm::mat4 world_matrix(const Pose& p) {
-  return affine_transformation(p.scale, p.rotation, p.translation);
+  return math::affine_transformation(p.scale, p.rotation, p.translation);
 }
 
 }  // namespace qs::anim

@@ -181,7 +181,7 @@ TEST(Clip, WorldMatrixIsScaleThenRotateThenTranslate) {
     // Independent construction with GLM: T · R · S.
     const glm::mat4 expected =
         glm::translate(glm::mat4(1), t) * glm::mat4_cast(math::to_glm(q)) * glm::scale(glm::mat4(1), s);
-    const glm::mat4 m = affine_transformation(s, q, t);
+    const glm::mat4 m = math::affine_transformation(s, q, t);
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) EXPECT_NEAR(m[c][r], expected[c][r], 1e-5f);
     const glm::vec3 v = rng.vec();

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "app/camera.h"
+#include "app/core/camera.h"
 
 namespace {
 

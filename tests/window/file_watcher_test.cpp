@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/file_watcher.h"
+#include "app/core/file_watcher.h"
 
 namespace {
 

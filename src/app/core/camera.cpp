@@ -1,4 +1,4 @@
-#include "app/camera.h"
+#include "app/core/camera.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,4 +1,4 @@
-#include "app/window_glfw.h"
+#include "app/window/glfw_window.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "anim/clip.h"
-#include "app/commands.h"
-#include "app/exit_codes.h"
-#include "app/paths.h"
+#include "app/cli/commands.h"
+#include "app/core/exit_codes.h"
+#include "app/core/paths.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {

@@ -4,8 +4,8 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
-#include "app/demo_script.h"
-#include "app/demo_state.h"
+#include "app/core/window_script.h"
+#include "app/core/window_state.h"
 
 namespace {
 

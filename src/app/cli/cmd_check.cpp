@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "app/commands.h"
-#include "app/exit_codes.h"
+#include "app/cli/commands.h"
+#include "app/core/exit_codes.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {

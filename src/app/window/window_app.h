@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/render_setup.h"
+#include "app/core/scene_assets.h"
 
 namespace qs::app {
 

@@ -1,4 +1,4 @@
-#include "app/overlay.h"
+#include "app/window/overlay.h"
 
 #include <stdexcept>
 

@@ -20,9 +20,9 @@
 #include <glm/ext/matrix_transform.hpp>
 
 #include "anim/playback.h"
-#include "app/commands.h"
-#include "app/exit_codes.h"
-#include "app/render_setup.h"
+#include "app/cli/commands.h"
+#include "app/core/exit_codes.h"
+#include "app/core/scene_assets.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
 #include "render/textures.h"

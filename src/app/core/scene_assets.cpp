@@ -1,10 +1,10 @@
-#include "app/render_setup.h"
+#include "app/core/scene_assets.h"
 
 #include <cstdio>
 #include <cstdlib>
 
-#include "app/exit_codes.h"
-#include "app/paths.h"
+#include "app/core/exit_codes.h"
+#include "app/core/paths.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "io/keyframes_json.h"

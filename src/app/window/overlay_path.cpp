@@ -6,7 +6,7 @@
 #include <imgui.h>
 #include <glm/vec4.hpp>
 
-#include "app/overlay_panels.h"
+#include "app/window/overlay_panels.h"
 #include "math/quat.h"
 
 namespace qs::app {

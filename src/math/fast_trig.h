@@ -3,7 +3,7 @@
 // (cos, x¹⁴/14!) at π/2 — below float rounding — at a fraction of the cost of two libm calls.
 #pragma once
 
-namespace qs::anim {
+namespace qs::math {
 
 inline void sin_cos_quarter(float x, float& s, float& c) {
   const float x2 = x * x;
@@ -16,4 +16,4 @@ inline void sin_cos_quarter(float x, float& s, float& c) {
                                     x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 + x2 * (1.0f / 479001600))))));
 }
 
-}  // namespace qs::anim
+}  // namespace qs::math

@@ -1,4 +1,4 @@
-#include "app/demo_state.h"
+#include "app/core/window_state.h"
 
 #include <algorithm>
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "anim/playback.h"
-#include "app/commands.h"
-#include "app/exit_codes.h"
-#include "app/render_setup.h"
+#include "app/cli/commands.h"
+#include "app/core/exit_codes.h"
+#include "app/core/scene_assets.h"
 #include "render/capture.h"
 
 namespace qs::app {

@@ -1,4 +1,4 @@
-#include "app/file_watcher.h"
+#include "app/core/file_watcher.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "app/demo_script.h"
+#include "app/core/window_script.h"
 
 #include <cstdlib>
 #include <sstream>

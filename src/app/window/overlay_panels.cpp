@@ -1,4 +1,4 @@
-#include "app/overlay_panels.h"
+#include "app/window/overlay_panels.h"
 
 #include <cstdio>
 

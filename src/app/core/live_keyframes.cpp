@@ -1,4 +1,4 @@
-#include "app/demo_keyframes.h"
+#include "app/core/live_keyframes.h"
 
 #include <cmath>
 #include <stdexcept>

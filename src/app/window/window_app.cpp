@@ -1,4 +1,4 @@
-#include "app/demo_app.h"
+#include "app/window/window_app.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,16 +11,16 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "app/camera.h"
-#include "app/demo_keyframes.h"
-#include "app/demo_script.h"
-#include "app/demo_state.h"
-#include "app/exit_codes.h"
-#include "app/file_watcher.h"
-#include "app/overlay.h"
-#include "app/overlay_panels.h"
-#include "app/paths.h"
-#include "app/window_glfw.h"
+#include "app/core/camera.h"
+#include "app/core/live_keyframes.h"
+#include "app/core/window_script.h"
+#include "app/core/window_state.h"
+#include "app/core/exit_codes.h"
+#include "app/core/file_watcher.h"
+#include "app/window/overlay.h"
+#include "app/window/overlay_panels.h"
+#include "app/core/paths.h"
+#include "app/window/glfw_window.h"
 #include "gpu/swapchain.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"

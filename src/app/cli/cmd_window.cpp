@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <memory>
 
-#include "app/commands.h"
-#include "app/demo_app.h"
-#include "app/overlay_panels.h"
+#include "app/cli/commands.h"
+#include "app/window/window_app.h"
+#include "app/window/overlay_panels.h"
 
 namespace qs::app {
 

@@ -4,8 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/commands.h"
-#include "app/exit_codes.h"
+#include "app/cli/commands.h"
+#include "app/core/exit_codes.h"
 
 namespace {
 

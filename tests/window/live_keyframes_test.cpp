@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/demo_keyframes.h"
+#include "app/core/live_keyframes.h"
 #include "io/keyframes_json.h"
 
 namespace {

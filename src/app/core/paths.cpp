@@ -1,4 +1,4 @@
-#include "app/paths.h"
+#include "app/core/paths.h"
 
 #include <system_error>
 

@@ -1,0 +1,40 @@
+# The app layer: one library (core) and two front ends (window, cli). Explicit source lists: a new file
+# is added here on purpose, never picked up by accident.
+#   qs_app_core    what both front ends and the tests share: camera, playback state, script hook, live
+#                  keyframes, file watcher, paths, CLI options and checks, scene assets, run_with_gpu
+#   qs_app_window  the GLFW window, its loop and the ImGui overlay
+#   quatskull      main.cpp (the one exception -> exit code mapping) and the sub-commands
+add_library(qs_app_core STATIC
+  core/camera.cpp
+  core/file_watcher.cpp
+  core/live_keyframes.cpp
+  core/paths.cpp
+  core/scene_assets.cpp
+  core/window_script.cpp
+  core/window_state.cpp)
+target_include_directories(qs_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# glfw: only its key codes, for the script hook's key names (core opens no window).
+target_link_libraries(qs_app_core PUBLIC qs_io qs_render qs_anim CLI11::CLI11 PRIVATE glfw)
+target_compile_definitions(qs_app_core PRIVATE QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")
+
+add_library(qs_app_window STATIC
+  window/glfw_window.cpp
+  window/overlay.cpp
+  window/overlay_panels.cpp
+  window/overlay_path.cpp
+  window/window_app.cpp)
+target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_imgui glfw)
+
+add_executable(quatskull
+  cli/cmd_bench.cpp
+  cli/cmd_check.cpp
+  cli/cmd_pose.cpp
+  cli/cmd_render.cpp
+  cli/cmd_window.cpp
+  cli/main.cpp)
+target_link_libraries(quatskull PRIVATE qs_app_core qs_app_window)
+target_compile_definitions(quatskull PRIVATE QS_VERSION="${PROJECT_VERSION}")
+# The executable lives in build/bin so that ../share/quatskull is its data both in the build
+# tree and after install.
+set_target_properties(quatskull PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS quatskull RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
