@@ -1,5 +1,6 @@
 // Sampling cost per pose → world matrix: the original's approach (baseline, written here) side by side
-// with quatskull's Sampler, on the same clips and the same time sequences.
+// with quatskull's Sampler, on the same clips and the same time sequences; and the window's own
+// per-frame call (LiveKeyframes::world) on the shipped clip at a 60 Hz window's frame times.
 //
 //   build/bench/anim_bench --benchmark_counters_tabular=true
 //
@@ -15,6 +16,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/clip.h"
+#include "app/core/live_keyframes.h"
+#include "app/core/window_state.h"
 
 namespace {
 
@@ -110,6 +113,39 @@ void run(benchmark::State& state, bool ours, int keys, Order order) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The times a window running at 60 Hz samples: its PlaybackClock, set up as the window sets it up
+// (follow_clip, restart), advanced by 1/60 s per frame over three loops of the clip, so the wrap from
+// the end back to the start is in the sequence as often as in the window.
+std::vector<float> window_times(const Clip& clip) {
+  qs::app::WindowState s;
+  qs::app::follow_clip(s, clip);
+  s.clock.restart();
+  std::vector<float> ts;
+  const int frames = static_cast<int>(3 * 60 * clip.duration());
+  for (int f = 0; f < frames; ++f) {
+    s.clock.advance(1.0 / 60);
+    ts.push_back(s.clock.time());
+  }
+  return ts;
+}
+
+// `ours`: exactly the window's per-frame call, LiveKeyframes::world (its ClipPlayer's cursor sampler), on
+// assets/animations/skull.json loaded the way the window loads it. Baseline: the original's per-sample
+// work on the same keys and times.
+void window_frame(benchmark::State& state, bool ours) {
+  qs::app::LiveKeyframes keys(QS_SKULL_JSON, nullptr);
+  const std::vector<Keyframe> raw(keys.clip().keys().begin(), keys.clip().keys().end());
+  const std::vector<float> ts = window_times(keys.clip());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const float t = ts[i];
+    if (++i == ts.size()) i = 0;
+    glm::mat4 m = ours ? keys.world(t) : baseline_interpolate(raw, t);
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
 // Pairs: baseline first, quatskull second, same clip and times. Compare ns per iteration (= per sample).
@@ -119,5 +155,7 @@ BENCHMARK_CAPTURE(run, baseline_3000keys_forward, false, 3000, Order::Forward60H
 BENCHMARK_CAPTURE(run, quatskull_3000keys_forward, true, 3000, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, baseline_3000keys_random, false, 3000, Order::Random);
 BENCHMARK_CAPTURE(run, quatskull_3000keys_random, true, 3000, Order::Random);
+BENCHMARK_CAPTURE(window_frame, baseline_window_skull_json_60hz, false);
+BENCHMARK_CAPTURE(window_frame, quatskull_window_skull_json_60hz, true);
 
 BENCHMARK_MAIN();

@@ -1,15 +1,19 @@
 # The app layer: one library (core) and two front ends (window, cli). Explicit source lists: a new file
 # is added here on purpose, never picked up by accident.
 #   qs_app_core    what both front ends and the tests share: camera, playback state, script hook, live
-#                  keyframes, file watcher, paths, CLI options and checks, scene assets, run_with_gpu
+#                  keyframes and the clip player, file watcher, paths, CLI options and checks, scene
+#                  assets, run_with_gpu, the window's run report
 #   qs_app_window  the GLFW window, its loop and the ImGui overlay
 #   quatskull      main.cpp (the one exception -> exit code mapping) and the sub-commands
 add_library(qs_app_core STATIC
   core/camera.cpp
+  core/cli_options.cpp
   core/file_watcher.cpp
+  core/gpu_run.cpp
   core/live_keyframes.cpp
   core/paths.cpp
   core/scene_assets.cpp
+  core/window_report.cpp
   core/window_script.cpp
   core/window_state.cpp)
 target_include_directories(qs_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

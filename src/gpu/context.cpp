@@ -225,7 +225,7 @@ VkInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessengerC
   if (o.validate) {
     if (!has_layer(kValidationLayer))
       throw Error(
-          "--validate: the Khronos validation layer is not installed (sudo apt install "
+          "the Khronos validation layer (VK_LAYER_KHRONOS_validation) is not installed (sudo apt install "
           "vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -264,13 +264,14 @@ std::vector<Candidate> evaluate_all(VkInstance instance) {
 std::size_t choose(std::vector<Candidate>& all, int wanted) {
   if (wanted >= 0) {
     if (all.empty())
-      throw NoDeviceError("--device " + std::to_string(wanted) + ": there is no Vulkan device");
+      throw NoDeviceError("Vulkan device " + std::to_string(wanted) +
+                          " was asked for, but there is no Vulkan device");
     if (static_cast<std::size_t>(wanted) >= all.size())
-      throw NoDeviceError("--device " + std::to_string(wanted) + ": devices are numbered 0 to " +
-                          std::to_string(all.size() - 1) + " (see --list-devices)");
+      throw NoDeviceError("there is no Vulkan device " + std::to_string(wanted) +
+                          ": devices are numbered 0 to " + std::to_string(all.size() - 1));
     Candidate& c = all[static_cast<std::size_t>(wanted)];
     if (!c.info.suitable)
-      throw NoDeviceError("--device " + std::to_string(wanted) + " (" + c.info.name +
+      throw NoDeviceError("Vulkan device " + std::to_string(wanted) + " (" + c.info.name +
                           ") cannot be used: " + c.info.reason);
     c.info.chosen = true;
     return static_cast<std::size_t>(wanted);
@@ -400,7 +401,7 @@ void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {
     std::fprintf(out, "%c %d: %s (%s, Vulkan %s, %s) - %s\n", d.chosen ? '*' : ' ', d.index, d.name.c_str(),
                  d.type.c_str(), d.api_version.c_str(), d.driver.c_str(),
                  d.chosen     ? "chosen"
-                 : d.suitable ? "suitable, not chosen (a preferred device exists or --device)"
+                 : d.suitable ? "suitable, not chosen (a better one exists, or another was asked for)"
                               : ("unsuitable: " + d.reason).c_str());
   }
 }

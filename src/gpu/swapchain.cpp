@@ -58,7 +58,7 @@ Swapchain::Swapchain(const Context& ctx, VkSurfaceKHR surface, VkExtent2D extent
   VkBool32 present = VK_FALSE;
   check(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical(), ctx.queue_family(), surface, &present),
         "vkGetPhysicalDeviceSurfaceSupportKHR");
-  if (!present) throw Error("the chosen Vulkan device cannot present to this window (try --device N)");
+  if (!present) throw Error("the chosen Vulkan device cannot present to this window");
   std::uint32_t n = 0;
   check(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical(), surface, &n, nullptr),
         "vkGetPhysicalDeviceSurfaceFormatsKHR");

@@ -10,10 +10,6 @@
 
 namespace qs::render {
 
-glm::mat4 skull_world(const anim::Clip& clip, float t) {
-  return anim::world_matrix(clip.sample(t));
-}
-
 namespace {
 void draw_progress(std::size_t done, std::size_t total) {
   constexpr int kWidth = 30;
@@ -47,9 +43,10 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
       });
   CaptureStats stats;
   std::vector<double> cpu;
+  anim::Sampler sampler(clip);  // a sequence's times run forward: the cursor's fast path
   try {
     for (std::size_t i = 0; i < shots.size(); ++i) {
-      renderer.render_frame(target, {shots[i].time, skull_world(clip, shots[i].time), i});
+      renderer.render_frame(target, {shots[i].time, sampler.sample_world(shots[i].time), i});
       cpu.push_back(renderer.last_cpu_seconds());
       stats.cpu_seconds += cpu.back();
     }

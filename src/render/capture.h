@@ -23,9 +23,6 @@ struct CaptureStats {
   double cpu_seconds_median = 0.0;  // the median frame's
 };
 
-// Skull world matrix at time t (the clip's sampled pose).
-glm::mat4 skull_world(const anim::Clip& clip, float t);
-
 struct CaptureOptions {
   bool progress = false;  // draw a progress bar on stderr (callers pass isatty(stderr))
   assets::PngEffort effort = assets::PngEffort::Small;  // sequences use Fast

@@ -18,12 +18,6 @@ inline constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 // 32-bit float depth: supported everywhere as an attachment, no stencil needed (no shadows/mirrors).
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-// `quatskull render` default size (the book's window is 800x600).
-inline constexpr std::uint32_t kDefaultWidth = 800;
-inline constexpr std::uint32_t kDefaultHeight = 600;
-// Largest accepted --size side: keeps a mistyped size from allocating gigabytes.
-inline constexpr std::uint32_t kMaxSide = 8192;
-
 // Luna's static sampler for diffuse maps is anisotropic x8 with wrap; clamped to the device limit.
 inline constexpr float kMaxAnisotropy = 8.0f;
 
@@ -33,8 +27,5 @@ inline constexpr std::uint32_t kMaxObjects = 64;
 // Sequence capture: encoded-but-unwritten frames waiting for the PNG worker. When full, the render
 // loop waits, so memory stays bounded (about 2 MB per 800x600 frame).
 inline constexpr std::size_t kPngQueueDepth = 6;
-
-// Fixed simulation step for frame sequences (`--frames`): frame N shows time N / kDefaultFps.
-inline constexpr double kDefaultFps = 60.0;
 
 }  // namespace qs::render

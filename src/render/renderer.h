@@ -18,7 +18,7 @@
 namespace qs::render {
 
 struct RendererOptions {
-  VkExtent2D extent{kDefaultWidth, kDefaultHeight};
+  VkExtent2D extent{};     // the image size: every caller sets it (the CLI default is in app)
   std::uint32_t msaa = 1;  // clamped to what the device supports (1 or 4 on lavapipe)
   std::filesystem::path shader_dir;
 };

@@ -1,7 +1,8 @@
-# The window: pure-logic unit tests (camera, file watcher, keyframe editor) and, when the
-# executable exists, window tests under Xvfb (not label unit: they need X and Vulkan).
-add_executable(window_unit_tests camera_test.cpp file_watcher_test.cpp live_keyframes_test.cpp
-  window_controls_test.cpp)
+# The window and the app core: pure-logic unit tests (camera, CLI checks, clip player, file watcher,
+# keyframe editor, controls, run report) and, when the executable exists, window tests under Xvfb
+# (not label unit: they need X and Vulkan).
+add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp
+  file_watcher_test.cpp live_keyframes_test.cpp window_controls_test.cpp window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_app_core GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
@@ -16,27 +17,26 @@ else()
   target_link_libraries(qs_window_compare PRIVATE qs_assets)
 endif()
 
-# Window tests: the real executable under a private Xvfb (xvfb-run -a), lavapipe pinned. Not label
-# unit (they need X and Vulkan); serialised with a resource lock because xvfb-run -a can race for
-# the same display number when started in parallel.
+# Window tests (window_test.py): the real executable, asserted on through its --report JSON. Those
+# that need a display run under a private Xvfb (xvfb-run -a), lavapipe pinned. Not label unit (they
+# need X and Vulkan); serialised with a resource lock because xvfb-run -a can race for the same display
+# number when started in parallel.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(XVFB_RUN xvfb-run)
-if(TARGET quatskull AND XVFB_RUN)
-  set(window_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
-  set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
-  add_test(NAME window.resize_minimise_msaa_screenshot
-           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:quatskull>
-                   $<TARGET_FILE:qs_window_compare> ${CMAKE_CURRENT_BINARY_DIR}/window_test)
-  add_test(NAME window.hot_reload
-           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/hot_reload_test.sh $<TARGET_FILE:quatskull>
-                   ${CMAKE_CURRENT_BINARY_DIR}/hot_reload_test)
-  add_test(NAME window.quit_while_minimised
-           COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/minimised_quit_test.sh $<TARGET_FILE:quatskull>
-                   ${CMAKE_CURRENT_BINARY_DIR}/minimised_quit_test)
-  set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
-                       PROPERTIES
-                       LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
-endif()
 if(TARGET quatskull)
-  add_test(NAME window.no_display COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_display_test.sh $<TARGET_FILE:quatskull>)
-  set_tests_properties(window.no_display PROPERTIES LABELS window ENVIRONMENT "${window_env}" TIMEOUT 30)
+  set(window_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
+  set(window_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py $<TARGET_FILE:quatskull>
+                  $<TARGET_FILE:qs_window_compare> ${CMAKE_CURRENT_BINARY_DIR}/window_test)
+  if(XVFB_RUN)
+    set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+    add_test(NAME window.resize_minimise_msaa_screenshot COMMAND ${xvfb} ${window_test}
+                                                                 ResizeMinimiseMsaaScreenshotTest)
+    add_test(NAME window.hot_reload COMMAND ${xvfb} ${window_test} HotReloadTest)
+    add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
+    set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
+                         PROPERTIES
+                         LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
+  endif()
+  add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)
+  set_tests_properties(window.no_display PROPERTIES LABELS window ENVIRONMENT "${window_env}" TIMEOUT 60)
 endif()

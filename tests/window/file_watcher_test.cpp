@@ -1,13 +1,12 @@
-// FileWatcher on real temporary files: in-place rewrites, replacement by rename, deletion, throttling,
-// and a file still being written. A change is reported at the first check that finds the same state as
-// the check before it, so with interval 0 a change shows on the second poll.
+// FileWatcher on real temporary files with a synthetic clock: in-place rewrites, replacement by rename,
+// deletion, throttling, and a file still being written. A change is reported at the first check that
+// finds the same state as the check before it, so a change shows on the second check after it.
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -33,44 +32,43 @@ class FileWatcherTest : public ::testing::Test {
   static void write(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
   }
+  // A watcher whose "now" is now_, moved by the test only.
+  FileWatcher watcher(const fs::path& p, std::chrono::milliseconds interval) {
+    return FileWatcher(p, interval, [this] { return now_; });
+  }
   fs::path dir_, file_;
+  FileWatcher::Clock::time_point now_{};  // the synthetic clock: starts at the epoch
 };
 
-// Polls every 10 ms for up to `limit`; returns how long it took to see a change, or limit + 1 ms.
-std::chrono::milliseconds time_to_notice(FileWatcher& w, std::chrono::milliseconds limit) {
-  const auto start = FileWatcher::Clock::now();
-  while (FileWatcher::Clock::now() - start <= limit) {
-    if (w.poll())
-      return std::chrono::duration_cast<std::chrono::milliseconds>(FileWatcher::Clock::now() - start);
-    std::this_thread::sleep_for(10ms);
-  }
-  return limit + 1ms;
-}
-
 TEST_F(FileWatcherTest, QuietFileIsNoChange) {
-  FileWatcher w(file_, 0ms);
+  FileWatcher w = watcher(file_, 0ms);
   EXPECT_FALSE(w.poll());
-  std::this_thread::sleep_for(20ms);
+  now_ += 1h;
   EXPECT_FALSE(w.poll());
 }
 
-TEST_F(FileWatcherTest, SeesAnInPlaceRewriteWithinHalfASecond) {
-  FileWatcher w(file_);
+TEST_F(FileWatcherTest, SeesAnInPlaceRewriteAtTheSecondCheck) {
+  FileWatcher w = watcher(file_, qs::app::kWatchInterval);
   write(file_, "two, longer");
-  EXPECT_LT(time_to_notice(w, 500ms), 500ms);
-  EXPECT_FALSE(w.poll(FileWatcher::Clock::now() + 1s));  // reported once
+  now_ += 100ms;
+  EXPECT_FALSE(w.poll());  // first check: changed, not settled yet
+  now_ += 100ms;
+  EXPECT_TRUE(w.poll());  // 200 ms after the write
+  now_ += 1s;
+  EXPECT_FALSE(w.poll());  // reported once
 }
 
 TEST_F(FileWatcherTest, SeesASameSizeRewrite) {
-  FileWatcher w(file_, 0ms);
-  std::this_thread::sleep_for(20ms);  // let the clock tick past the first write's mtime
+  FileWatcher w = watcher(file_, 0ms);
+  const fs::file_time_type before = fs::last_write_time(file_);
   write(file_, "two");
-  EXPECT_FALSE(w.poll());  // seen, not settled yet
+  fs::last_write_time(file_, before + 1s);  // only the mtime tells the two versions apart
+  EXPECT_FALSE(w.poll());                   // seen, not settled yet
   EXPECT_TRUE(w.poll());
 }
 
 TEST_F(FileWatcherTest, SeesReplacementByRename) {
-  FileWatcher w(file_, 0ms);
+  FileWatcher w = watcher(file_, 0ms);
   const fs::path tmp = dir_ / "keys.json.tmp";
   write(tmp, "new");
   fs::rename(tmp, file_);
@@ -80,7 +78,7 @@ TEST_F(FileWatcherTest, SeesReplacementByRename) {
 }
 
 TEST_F(FileWatcherTest, SeesDeletionAndReturn) {
-  FileWatcher w(file_, 0ms);
+  FileWatcher w = watcher(file_, 0ms);
   fs::remove(file_);
   EXPECT_FALSE(w.poll());
   EXPECT_TRUE(w.poll());
@@ -91,8 +89,8 @@ TEST_F(FileWatcherTest, SeesDeletionAndReturn) {
 }
 
 TEST_F(FileWatcherTest, ChecksAtMostOncePerInterval) {
-  const auto t0 = FileWatcher::Clock::now();
-  FileWatcher w(file_, 100ms);
+  FileWatcher w = watcher(file_, 100ms);
+  const auto t0 = now_;
   write(file_, "changed!");
   EXPECT_FALSE(w.poll(t0 + 50ms));   // too soon: the file is not even looked at
   EXPECT_FALSE(w.poll(t0 + 150ms));  // first look: changed, not settled
@@ -100,8 +98,21 @@ TEST_F(FileWatcherTest, ChecksAtMostOncePerInterval) {
   EXPECT_TRUE(w.poll(t0 + 300ms));
 }
 
+TEST_F(FileWatcherTest, PollWithoutATimeAsksTheTimeSource) {
+  FileWatcher w = watcher(file_, 100ms);
+  write(file_, "changed!");
+  now_ += 50ms;
+  EXPECT_FALSE(w.poll());  // too soon
+  now_ += 50ms;
+  EXPECT_FALSE(w.poll());  // 100 ms: first look
+  now_ += 99ms;
+  EXPECT_FALSE(w.poll());  // too soon
+  now_ += 1ms;
+  EXPECT_TRUE(w.poll());
+}
+
 TEST_F(FileWatcherTest, WaitsWhileTheFileIsStillBeingWritten) {
-  FileWatcher w(file_, 0ms);
+  FileWatcher w = watcher(file_, 0ms);
   std::ofstream out(file_, std::ios::binary | std::ios::trunc);  // an editor rewriting in place
   out << "{\"version\": 1," << std::flush;
   EXPECT_FALSE(w.poll());
@@ -115,15 +126,27 @@ TEST_F(FileWatcherTest, WaitsWhileTheFileIsStillBeingWritten) {
 }
 
 TEST_F(FileWatcherTest, RebaselineForgetsOwnWrites) {
-  FileWatcher w(file_, 0ms);
+  FileWatcher w = watcher(file_, 0ms);
   write(file_, "written by the program itself");
   w.rebaseline();
   EXPECT_FALSE(w.poll());
+  EXPECT_FALSE(w.poll());
+}
+
+TEST_F(FileWatcherTest, RebaselineRestartsTheInterval) {
+  FileWatcher w = watcher(file_, 100ms);
+  now_ += 1s;
+  write(file_, "written by the program itself");
+  w.rebaseline();  // at 1 s
+  write(file_, "then changed by someone else");
+  EXPECT_FALSE(w.poll(now_ + 50ms));   // too soon after the rebaseline
+  EXPECT_FALSE(w.poll(now_ + 100ms));  // first look
+  EXPECT_TRUE(w.poll(now_ + 200ms));
 }
 
 TEST_F(FileWatcherTest, MissingFileAtStartIsNotAChangeUntilItAppears) {
   const fs::path missing = dir_ / "later.json";
-  FileWatcher w(missing, 0ms);
+  FileWatcher w = watcher(missing, 0ms);
   EXPECT_FALSE(w.poll());
   write(missing, "{}");
   EXPECT_FALSE(w.poll());

@@ -120,11 +120,32 @@ TEST_F(LiveKeyframesTest, InvalidReloadKeepsTheLastGoodClip) {
   const std::string log = log_text();
   EXPECT_NE(log.find("keyframes: " + file_.string() + ":3:12:"), std::string::npos) << log;
   EXPECT_NE(log.find("(keeping the last good animation)"), std::string::npos) << log;
+  ASSERT_EQ(k.rejection().size(), 1u);  // every error, for the window's --report
+  EXPECT_EQ(k.rejection()[0].file, file_.string());
+  EXPECT_EQ(k.rejection()[0].line, 3);
+  EXPECT_EQ(k.rejection()[0].column, 12);
   // A valid file afterwards clears the error.
   write(kTwoKeys);
   EXPECT_TRUE(k.reload());
   EXPECT_TRUE(k.error().empty());
   EXPECT_EQ(k.clip().size(), 2u);
+}
+
+// world() is the window's per-frame call: its sampler must follow every new clip, also one shorter than
+// the segment its cursor stood in (under ASan a sampler left on the old clip fails here too).
+TEST_F(LiveKeyframesTest, WorldFollowsReloadsAndEdits) {
+  LiveKeyframes k(file_, log_);
+  for (float t = 0.0f; t < 3.9f; t += 0.1f) k.world(t);  // cursor in the last of the 3-key clip's segments
+  EXPECT_EQ(glm::vec3(k.world(4.0f)[3]), glm::vec3(4, 4, 0));
+  write(kTwoKeys);
+  ASSERT_TRUE(k.reload());
+  EXPECT_EQ(glm::vec3(k.world(3.9f)[3]), glm::vec3(3, 2, 1));  // clamped to the new clip's last key
+  EXPECT_EQ(glm::vec3(k.world(0.5f)[3]), glm::vec3(2, 2, 2));
+  ASSERT_TRUE(k.remove(1));
+  EXPECT_EQ(glm::vec3(k.world(0.5f)[3]), glm::vec3(1, 2, 3));  // the edited one-key clip
+  write(kInvalid);
+  ASSERT_FALSE(k.reload());
+  EXPECT_EQ(glm::vec3(k.world(0.5f)[3]), glm::vec3(1, 2, 3));  // a rejection keeps the last good clip
 }
 
 TEST_F(LiveKeyframesTest, EditingTranslationChangesOnlyThatKey) {

@@ -9,17 +9,17 @@
 
 namespace {
 
-using qs::app::DemoState;
+using qs::app::WindowState;
 
-DemoState state_at(float t) {
-  DemoState s;
+WindowState state_at(float t) {
+  WindowState s;
   s.clock = qs::anim::PlaybackClock(0.0f, 8.0f, true);
   s.clock.seek(t);
   return s;
 }
 
-TEST(DemoControls, SpaceTogglesPause) {
-  DemoState s = state_at(1.0f);
+TEST(WindowControls, SpaceTogglesPause) {
+  WindowState s = state_at(1.0f);
   EXPECT_FALSE(s.clock.paused());
   qs::app::toggle_pause(s);
   EXPECT_TRUE(s.clock.paused());
@@ -30,8 +30,8 @@ TEST(DemoControls, SpaceTogglesPause) {
   EXPECT_FLOAT_EQ(s.clock.time(), 1.5f);
 }
 
-TEST(DemoControls, BracketsHalveAndDoubleWithinLimits) {
-  DemoState s = state_at(0.0f);
+TEST(WindowControls, BracketsHalveAndDoubleWithinLimits) {
+  WindowState s = state_at(0.0f);
   qs::app::change_speed(s, 2.0);
   EXPECT_DOUBLE_EQ(s.clock.speed(), 2.0);
   qs::app::change_speed(s, 0.5);
@@ -43,8 +43,8 @@ TEST(DemoControls, BracketsHalveAndDoubleWithinLimits) {
   EXPECT_DOUBLE_EQ(s.clock.speed(), 16.0);
 }
 
-TEST(DemoControls, ArrowsStepOneThirtiethOnlyWhenPaused) {
-  DemoState s = state_at(2.0f);
+TEST(WindowControls, ArrowsStepOneThirtiethOnlyWhenPaused) {
+  WindowState s = state_at(2.0f);
   qs::app::step(s, +1);
   EXPECT_FLOAT_EQ(s.clock.time(), 2.0f);  // playing: ignored
   s.clock.set_paused(true);
@@ -55,15 +55,15 @@ TEST(DemoControls, ArrowsStepOneThirtiethOnlyWhenPaused) {
   EXPECT_NEAR(s.clock.time(), 2.0f - 1.0f / 30.0f, 1e-6f);
 }
 
-TEST(DemoControls, StepBackFromTheStartWrapsWhenLooping) {
-  DemoState s = state_at(0.0f);
+TEST(WindowControls, StepBackFromTheStartWrapsWhenLooping) {
+  WindowState s = state_at(0.0f);
   s.clock.set_paused(true);
   qs::app::step(s, -1);
   EXPECT_NEAR(s.clock.time(), 8.0f - 1.0f / 30.0f, 1e-5f);
 }
 
-TEST(DemoControls, HomeRestarts) {
-  DemoState s = state_at(5.0f);
+TEST(WindowControls, HomeRestarts) {
+  WindowState s = state_at(5.0f);
   qs::app::restart(s);
   EXPECT_FLOAT_EQ(s.clock.time(), 0.0f);
 }

@@ -1,15 +1,13 @@
 // `quatskull pose`: samples the animation at given times and prints one JSON object per time, so the
 // animation can be checked (and scripted) without any GPU.
-#include <cfloat>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "app/cli/commands.h"
+#include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/paths.h"
 #include "io/keyframes_json.h"
@@ -62,17 +60,6 @@ std::string pose_line(float t, const anim::Pose& p) {
   return out;
 }
 
-// Rejects what CLI11 would happily convert but the clip cannot use: nan, inf, beyond float range.
-const CLI::Validator kFiniteTime(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0') return "not a number: " + s;
-      if (!std::isfinite(v) || std::fabs(v) > FLT_MAX) return "not a finite time: " + s;
-      return "";
-    },
-    "SECONDS");
-
 }  // namespace
 
 Command add_pose_command(CLI::App& app) {
@@ -88,19 +75,18 @@ Command add_pose_command(CLI::App& app) {
       "Exit codes: 0 ok, 1 bad keyframes file, 2 usage error.");
   c.sub->add_option("-t,--time", opt->times, "Clip time in seconds (repeat for several poses)")
       ->required()
-      ->check(kFiniteTime);
+      ->check(seconds_check());
   c.sub->add_option("-k,--keyframes", opt->keyframes,
                     "Keyframes JSON file (see docs/keyframes-format.md; default: the bundled skull.json)");
   c.run = [opt] {
-    const std::filesystem::path file =
-        opt->keyframes.empty() ? default_keyframes_path() : std::filesystem::path(opt->keyframes);
-    const io::LoadResult r = io::load_keyframes(file);
+    const io::LoadResult r = io::load_keyframes(keyframes_path(opt->keyframes));
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) return static_cast<int>(kExitBadInput);
+    anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path
     std::string out;
     for (double t : opt->times) {
       const float tf = static_cast<float>(t);
-      out += pose_line(tf, r.clip->sample(tf));
+      out += pose_line(tf, sampler.sample(tf));
     }
     std::fputs(out.c_str(), stdout);
     return std::fflush(stdout) == 0 ? static_cast<int>(kExitOk) : static_cast<int>(kExitBadInput);

@@ -2,8 +2,6 @@
 // to PNG. Never touches GLFW, works without DISPLAY.
 #include <unistd.h>
 
-#include <cfloat>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,6 +10,7 @@
 #include "anim/playback.h"
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
+#include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
 
@@ -23,7 +22,7 @@ struct RenderCliOptions {
   SceneCliOptions scene;
   double time = 0.0;
   std::string frames;  // "START:END:STEP"
-  double fps = render::kDefaultFps;
+  double fps = kDefaultFps;
   std::string out;
   bool print_driver_key = false;
 };
@@ -61,16 +60,6 @@ const CLI::Validator kFramesFormat(
                                       std::to_string(kMaxSequenceFrames) + " frames, got '" + s + "'";
     },
     "START:END:STEP");
-
-const CLI::Validator kFinite(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || std::fabs(v) > FLT_MAX)
-        return "not a finite number: " + s;
-      return "";
-    },
-    "NUMBER");
 
 std::string frame_name(std::size_t i) {
   char buf[32];
@@ -132,7 +121,8 @@ Command add_render_command(CLI::App& app) {
       "...)\n"
       "Times wrap into the clip when it loops. Exit codes: 0 ok, 1 bad input or validation messages,\n"
       "2 usage error, 3 no usable Vulkan device.");
-  c.sub->add_option("--time", opt->time, "Animation time in seconds for a single frame")->check(kFinite);
+  c.sub->add_option("--time", opt->time, "Animation time in seconds for a single frame")
+      ->check(seconds_check());
   c.sub
       ->add_option("--frames", opt->frames,
                    "Frame numbers START:END:STEP (END exclusive) at a fixed timestep of 1/--fps seconds")
@@ -140,7 +130,7 @@ Command add_render_command(CLI::App& app) {
       ->excludes("--time");
   c.sub->add_option("--fps", opt->fps, "Simulation rate for --frames")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 10000.0));
+      ->check(number_check(1, 10000, NumberKind::Real, "FPS"));
   c.sub->add_option("-o,--out", opt->out, "Output PNG file, or directory with --frames");
   c.sub->add_flag(
       "--print-driver-key", opt->print_driver_key,

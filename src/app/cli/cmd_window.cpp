@@ -1,7 +1,5 @@
-// The desktop demo (no sub-command): its options on the root app, the controls in --help.
-#include <cfloat>
-#include <cmath>
-#include <cstdlib>
+// The window (no sub-command): its options on the root app, the controls in --help.
+#include <climits>
 #include <memory>
 
 #include "app/cli/commands.h"
@@ -10,29 +8,16 @@
 
 namespace qs::app {
 
-namespace {
-// nan, inf and beyond-float times are usage errors (CLI::Range lets nan through).
-const CLI::Validator kFiniteSeconds(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || std::fabs(v) > FLT_MAX)
-        return "not a finite time: " + s;
-      return "";
-    },
-    "SECONDS");
-}  // namespace
-
 std::function<int()> add_window_options(CLI::App& app) {
   auto o = std::make_shared<WindowOptions>();
   const char* g = "Window (no sub-command)";
   app.add_option("--time", o->time, "Start the animation at this time (seconds; wraps like `render --time`)")
-      ->check(kFiniteSeconds)
+      ->check(seconds_check())
       ->group(g)
       ->each([o](const std::string&) { o->time_given = true; });
   app.add_flag("--paused", o->paused, "Start paused (stay at --time)")->group(g);
   app.add_option("--frames", o->frames, "Exit 0 after N presented frames")
-      ->check(CLI::PositiveNumber)
+      ->check(number_check(1, INT_MAX, NumberKind::Integer, "N"))
       ->group(g);
   app.add_option("--screenshot", o->screenshot,
                  "On exit (or after --frames), save the last presented frame's scene as PNG, without the "
@@ -41,7 +26,12 @@ std::function<int()> add_window_options(CLI::App& app) {
   app.add_flag("--no-vsync", o->no_vsync, "Present with MAILBOX (or IMMEDIATE) instead of FIFO")->group(g);
   app.add_flag("--no-overlay", o->no_overlay, "Start with the overlay panels hidden (Tab shows them)")
       ->group(g);
-  // Hidden test hooks (empty group): see src/app/demo_script.h and tests/window/.
+  app.add_option("--report", o->report,
+                 "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "
+                 "reloads, rejections, screenshots, validation messages); rewritten at events while "
+                 "running, complete at exit")
+      ->group(g);
+  // Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
   app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
   app.add_option("--screenshot-with-overlay", o->screenshot_with_overlay,
                  "test/docs hook: save the last frame as shown, overlay included")

@@ -1,26 +1,65 @@
-// quatskull: one executable, four entry points (window, render, pose, check). See README.md.
+// quatskull: one executable, five entry points (window, render, pose, check, bench). See README.md.
+// This file is the one place where errors become exit codes, and where the facts the lower layers
+// report get the hint that names the option to try.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
+#include "app/window/glfw_window.h"
+#include "app/window/window_app.h"
+#include "gpu/context.h"
 
 namespace {
 
+using namespace qs::app;
+
+int fail(const std::string& message, int code) {
+  std::fprintf(stderr, "quatskull: %s\n", message.c_str());
+  return code;
+}
+
+bool given(const CLI::App& command, const char* option) {
+  const CLI::Option* o = command.get_option_no_throw(option);
+  return o && o->count() > 0;
+}
+
+// `command` is what ran (a sub-command, or the root app for the window).
+int exit_code_for(const std::exception_ptr& error, const CLI::App& command) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const NoDisplayError& e) {
+    return fail(e.what(), kExitNoDisplay);
+  } catch (const qs::gpu::NoDeviceError& e) {
+    const char* hint = given(command, "--device")
+                           ? " (--list-devices shows how the devices are numbered and why "
+                             "each is or is not used)"
+                           : "";
+    return fail(e.what() + std::string(hint), kExitNoVulkan);
+  } catch (const NoPresentError& e) {
+    return fail(e.what() + std::string(" (pick another with --device N; --list-devices lists them)"),
+                kExitBadInput);
+  } catch (const std::exception& e) {
+    return fail(e.what(), kExitBadInput);
+  } catch (...) {  // never let an exception escape main (std::terminate would print nothing useful)
+    return fail("internal error", kExitBadInput);
+  }
+}
+
 int run(int argc, char** argv) {
-  using namespace qs::app;
   CLI::App app{
       "quatskull - Luna's quaternion skull demo (ch. 22) on Vulkan, with or without a GPU.\n"
-      "Without a sub-command it opens the desktop demo window.\n"
+      "Without a sub-command it opens the demo window.\n"
       "Exit codes: 0 ok, 1 bad input or failed check, 2 usage error, 3 no usable Vulkan device,\n"
       "4 no display."};
   app.set_version_flag("--version", std::string("quatskull ") + QS_VERSION);
   app.require_subcommand(0, 1);
   const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app),
                               add_bench_command(app)};
-  auto run_window = add_window_options(app);
+  const Command window{&app, add_window_options(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,14 +73,13 @@ int run(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
+  const Command* chosen = &window;
+  for (const Command& c : commands)
+    if (c.sub->parsed()) chosen = &c;
   try {
-    for (const Command& c : commands) {
-      if (c.sub && c.sub->parsed()) return c.run();
-    }
-    return run_window();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "quatskull: %s\n", e.what());
-    return kExitBadInput;
+    return chosen->run();
+  } catch (...) {
+    return exit_code_for(std::current_exception(), *chosen->sub);
   }
 }
 
@@ -50,8 +88,8 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (...) {  // never let an exception escape main (std::terminate would print nothing useful)
+  } catch (...) {  // e.g. bad_alloc while setting up the command line
     std::fputs("quatskull: internal error\n", stderr);
-    return qs::app::kExitBadInput;
+    return kExitBadInput;
   }
 }

@@ -6,10 +6,11 @@
 
 namespace qs::app {
 
-FileWatcher::FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval)
+FileWatcher::FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval, TimeSource now)
     : path_(std::move(path)),
       interval_(interval),
-      last_check_(Clock::now()),
+      now_(std::move(now)),
+      last_check_(now_()),
       last_(stamp(path_)),
       seen_(last_) {}
 
@@ -35,7 +36,7 @@ bool FileWatcher::poll(Clock::time_point now) {
 
 void FileWatcher::rebaseline() {
   last_ = seen_ = stamp(path_);
-  last_check_ = Clock::now();
+  last_check_ = now_();
 }
 
 }  // namespace qs::app

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
 namespace qs::app {
 
@@ -17,13 +18,17 @@ inline constexpr std::chrono::milliseconds kWatchInterval{100};
 class FileWatcher {
  public:
   using Clock = std::chrono::steady_clock;
+  // Where "now" comes from: the steady clock in the program, a synthetic one in tests.
+  using TimeSource = std::function<Clock::time_point()>;
 
-  explicit FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval = kWatchInterval);
+  explicit FileWatcher(std::filesystem::path path, std::chrono::milliseconds interval = kWatchInterval,
+                       TimeSource now = Clock::now);
 
   // True once per change seen since the last true (or construction / rebaseline), at the first check
   // that finds the file as the check before it did (settled). Checks the file only when `interval`
   // has passed since the last check.
-  bool poll(Clock::time_point now = Clock::now());
+  bool poll() { return poll(now_()); }
+  bool poll(Clock::time_point now);
   // Takes the file's current state as seen (after the program wrote the file itself).
   void rebaseline();
   const std::filesystem::path& path() const { return path_; }
@@ -41,6 +46,7 @@ class FileWatcher {
  private:
   std::filesystem::path path_;
   std::chrono::milliseconds interval_;
+  TimeSource now_;
   Clock::time_point last_check_;
   Stamp last_;  // the state last reported (or taken as seen)
   Stamp seen_;  // the state at the previous check

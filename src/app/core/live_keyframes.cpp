@@ -30,7 +30,7 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_
   }
   if (!r.clip) throw std::runtime_error(all.empty() ? path_.string() + ": cannot load keyframes" : all);
   adopt(std::move(*r.clip));
-  if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip_.size());
+  if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
 LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log)
@@ -38,12 +38,12 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std
   adopt(std::move(initial));
 }
 
-void LiveKeyframes::adopt(anim::Clip clip) {
-  clip_ = std::move(clip);
-  keys_.assign(clip_.keys().begin(), clip_.keys().end());
+void LiveKeyframes::adopt(anim::Clip c) {
+  player_.replace(std::move(c));
+  keys_.assign(clip().keys().begin(), clip().keys().end());
   rows_.clear();
   for (const anim::Keyframe& k : keys_) rows_.push_back(to_row(k));
-  loop_ = clip_.loop();
+  loop_ = clip().loop();
   dirty_ = false;
   edit_invalid_ = false;
   error_.clear();
@@ -57,25 +57,32 @@ bool LiveKeyframes::reload() {
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
     adopt(std::move(*r.clip));
     ++reloads_;
-    if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip_.size());
+    if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
   }
   ++rejected_;
   error_.clear();
+  rejection_.clear();
   for (const io::Diagnostic& d : r.diagnostics) {
     if (d.warning) continue;
+    rejection_.push_back(d);
     if (error_.empty()) error_ = d.to_string();
     if (log_) std::fprintf(log_, "keyframes: %s (keeping the last good animation)\n", d.to_string().c_str());
   }
-  if (error_.empty()) error_ = path_.string() + ": invalid keyframes file";
+  if (rejection_.empty()) {  // the loader always says why; this only keeps rejection() non-empty
+    io::Diagnostic d;
+    d.file = path_.string();
+    d.message = "invalid keyframes file";
+    error_ = d.to_string();
+    rejection_.push_back(std::move(d));
+  }
   return false;
 }
 
 bool LiveKeyframes::rebuild() {
   dirty_ = true;
   try {
-    anim::Clip c = anim::Clip::build(keys_, loop_);
-    clip_ = std::move(c);
+    player_.replace(anim::Clip::build(keys_, loop_));
     edit_invalid_ = false;
     error_.clear();
     ++generation_;
@@ -118,7 +125,7 @@ bool LiveKeyframes::add_after(std::size_t i) {
     at = i + 1;
     if (at < keys_.size()) {
       k.time = 0.5f * (keys_[i].time + keys_[at].time);
-      const anim::Pose p = clip_.sample(k.time);
+      const anim::Pose p = clip().sample(k.time);
       k.translation = p.translation;
       k.scale = p.scale;
       k.rotation = p.rotation;
@@ -151,7 +158,7 @@ bool LiveKeyframes::save() {
     return false;
   }
   try {
-    io::save_keyframes(path_, clip_);
+    io::save_keyframes(path_, clip());
   } catch (const std::exception& e) {
     error_ = std::string("save: ") + e.what();
     if (log_) std::fprintf(log_, "keyframes: %s\n", error_.c_str());
@@ -159,7 +166,7 @@ bool LiveKeyframes::save() {
   }
   dirty_ = false;
   error_.clear();
-  if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip_.size());
+  if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;
 }
 

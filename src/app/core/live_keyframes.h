@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "anim/clip.h"
+#include "app/core/clip_player.h"
+#include "io/diagnostic.h"
 
 namespace qs::app {
 
@@ -35,10 +37,14 @@ class LiveKeyframes {
 
   // Reads the file again. Valid: it becomes the animation (and the table), logs
   // "keyframes: reloaded FILE (N keys)", returns true. Invalid: the current animation stays, each error
-  // is logged as "keyframes: FILE:L:C: ... (keeping the last good animation)" and kept in error().
+  // is logged as "keyframes: FILE:L:C: ... (keeping the last good animation)", the first is kept in
+  // error() and all of them in rejection().
   bool reload();
 
-  const anim::Clip& clip() const { return clip_; }
+  const anim::Clip& clip() const { return player_.clip(); }
+  // The skull's world matrix at time t of clip(), through the player's cursor sampler: the window's
+  // per-frame call. Every change of clip() (reload or edit) rebuilds the sampler with it.
+  glm::mat4 world(float t) { return player_.world(t); }
   const std::filesystem::path& path() const { return path_; }
   // The last problem (load or edit), "" when there is none; shown in the overlay.
   const std::string& error() const { return error_; }
@@ -46,6 +52,8 @@ class LiveKeyframes {
   std::uint64_t generation() const { return generation_; }
   std::uint64_t reloads() const { return reloads_; }
   std::uint64_t rejected() const { return rejected_; }
+  // The errors of the last rejected reload (empty until one is rejected).
+  const std::vector<io::Diagnostic>& rejection() const { return rejection_; }
 
   // --- The overlay's keyframe table -----------------------------------------------------------------
   const std::vector<KeyRow>& rows() const { return rows_; }
@@ -66,18 +74,19 @@ class LiveKeyframes {
   bool save();
 
  private:
-  void adopt(anim::Clip clip);  // new clip from the file: keys, rows and generation
+  void adopt(anim::Clip c);  // new clip from the file: keys, rows and generation
   bool rebuild();               // clip from keys_ after an edit
 
   std::filesystem::path path_;
   std::FILE* log_;
-  anim::Clip clip_;
-  std::vector<anim::Keyframe> keys_;  // edited keys (== clip_.keys() unless an edit is invalid)
+  ClipPlayer player_;
+  std::vector<anim::Keyframe> keys_;  // edited keys (== clip().keys() unless an edit is invalid)
   std::vector<KeyRow> rows_;
   bool loop_ = true;
   bool dirty_ = false;
   bool edit_invalid_ = false;
   std::string error_;
+  std::vector<io::Diagnostic> rejection_;
   std::uint64_t generation_ = 0, reloads_ = 0, rejected_ = 0;
 };
 

@@ -21,5 +21,8 @@ std::filesystem::path shader_dir() {
 std::filesystem::path default_keyframes_path() {
   return asset_path("animations/skull.json");
 }
+std::filesystem::path keyframes_path(const std::string& option) {
+  return option.empty() ? default_keyframes_path() : std::filesystem::path(option);
+}
 
 }  // namespace qs::app

@@ -4,21 +4,29 @@
 
 namespace qs::app {
 
-void toggle_pause(DemoState& s) {
+void toggle_pause(WindowState& s) {
   s.clock.set_paused(!s.clock.paused());
 }
 
-void change_speed(DemoState& s, double factor) {
+void change_speed(WindowState& s, double factor) {
   s.clock.set_speed(std::clamp(s.clock.speed() * factor, kMinSpeed, kMaxSpeed));
 }
 
-void step(DemoState& s, int direction) {
+void step(WindowState& s, int direction) {
   if (!s.clock.paused()) return;
   s.clock.seek(double(s.clock.time()) + direction * kStepSeconds);
 }
 
-void restart(DemoState& s) {
+void restart(WindowState& s) {
   s.clock.restart();
+}
+
+void follow_clip(WindowState& s, const anim::Clip& clip) {
+  anim::PlaybackClock c(clip.start_time(), clip.end_time(), clip.loop());
+  c.set_speed(s.clock.speed());
+  c.set_paused(s.clock.paused());
+  c.seek(s.clock.time());
+  s.clock = c;
 }
 
 }  // namespace qs::app

@@ -1,9 +1,11 @@
-// What the window's controls change, shared by the key handling (demo_app.cpp) and the overlay panels.
+// What the window's controls change, shared by the key handling (window/window_app.cpp) and the
+// overlay panels.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "anim/clip.h"
 #include "anim/playback.h"
 
 namespace qs::app {
@@ -13,7 +15,7 @@ inline constexpr double kMinSpeed = 1.0 / 16.0, kMaxSpeed = 16.0;
 // ← / → step while paused (the book's 30 Hz animation rate).
 inline constexpr double kStepSeconds = 1.0 / 30.0;
 
-struct DemoStats {
+struct WindowStats {
   double fps = 0.0;       // presented frames per second over the last half second
   double frame_ms = 0.0;  // average frame time over the same window
   double cpu_ms = 0.0;    // renderer update + record + submit for the last frame
@@ -24,7 +26,7 @@ struct DemoStats {
   std::uint64_t recreations = 0;
 };
 
-struct DemoState {
+struct WindowState {
   anim::PlaybackClock clock{0.0f, 0.0f, true};
   bool show_panels = true;  // Tab
   bool show_path = true;    // M
@@ -37,9 +39,12 @@ struct DemoState {
 };
 
 // The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.
-void toggle_pause(DemoState& s);
-void change_speed(DemoState& s, double factor);  // × factor, clamped
-void step(DemoState& s, int direction);          // ±kStepSeconds, only while paused
-void restart(DemoState& s);
+void toggle_pause(WindowState& s);
+void change_speed(WindowState& s, double factor);  // × factor, clamped
+void step(WindowState& s, int direction);          // ±kStepSeconds, only while paused
+void restart(WindowState& s);
+// After a new clip (reload or edit): the clock takes the clip's range and loop flag but keeps its time
+// (wrapped into the new range), speed and pause state.
+void follow_clip(WindowState& s, const anim::Clip& clip);
 
 }  // namespace qs::app

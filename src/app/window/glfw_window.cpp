@@ -109,7 +109,7 @@ bool GlfwWindow::take_resized() {
 
 void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
   GlfwWindow* s = self(w);
-  // Tab and Esc always reach the demo (hide the overlay / quit even while a text field is active).
+  // Tab and Esc always reach the window (hide the overlay / quit even while a text field is active).
   const bool always = key == GLFW_KEY_TAB || key == GLFW_KEY_ESCAPE;
   if ((action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
       (always || !s->ui_keyboard_))

@@ -49,7 +49,7 @@ class GlfwWindow {
   void inject_key(int glfw_key) { presses_.push_back(glfw_key); }
   // The framebuffer size changed (GLFW's callback) since the last call.
   bool take_resized();
-  // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the demo ignores them.
+  // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the window ignores them.
   void set_ui_capture(bool mouse, bool keyboard) {
     ui_mouse_ = mouse;
     ui_keyboard_ = keyboard;

@@ -1,6 +1,6 @@
 // The overlay's ImGui panels: stats, playback (timeline, play/pause, speed), the keyframe table with
 // add / delete / edit / save, the controls help, and the keyframe file's error. Only widgets here: every
-// action goes through DemoState helpers or LiveKeyframes, which are unit-tested.
+// action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -15,7 +15,7 @@ namespace qs::app {
 // The controls, one per line ("key  action"); shared by --help and the help panel.
 extern const char* const kControlsHelp;
 
-void draw_panels(DemoState& state, LiveKeyframes& keys, FileWatcher& watcher, const DemoStats& stats);
+void draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher, const WindowStats& stats);
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

@@ -44,10 +44,11 @@ void draw_motion_path(const anim::Clip& clip, float time, const glm::mat4& view_
   const Projector proj{view_proj, width, height};
   const float t0 = clip.start_time(), t1 = clip.end_time();
   const int n = std::clamp(static_cast<int>((t1 - t0) * 30.0f), 1, kMaxSamples);
-  glm::vec3 prev = clip.sample(t0).translation;
+  anim::Sampler sampler(clip);  // forward through the clip: amortized O(1) per point
+  glm::vec3 prev = sampler.sample(t0).translation;
   for (int i = 1; i <= n; ++i) {
     const glm::vec3 p =
-        clip.sample(t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n)).translation;
+        sampler.sample(t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n)).translation;
     line(dl, proj, prev, p, IM_COL32(255, 220, 80, 230), 2.0f);
     prev = p;
   }
@@ -62,7 +63,7 @@ void draw_motion_path(const anim::Clip& clip, float time, const glm::mat4& view_
     if (proj(k.translation, c)) dl->AddCircleFilled(c, 3.5f, IM_COL32(255, 255, 255, 255));
   }
   ImVec2 now;
-  if (proj(clip.sample(time).translation, now))
+  if (proj(sampler.sample(time).translation, now))
     dl->AddCircle(now, 7.0f, IM_COL32(255, 220, 80, 255), 0, 2.0f);
 }
 

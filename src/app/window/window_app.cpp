@@ -12,15 +12,18 @@
 #include <imgui.h>
 
 #include "app/core/camera.h"
-#include "app/core/live_keyframes.h"
-#include "app/core/window_script.h"
-#include "app/core/window_state.h"
 #include "app/core/exit_codes.h"
 #include "app/core/file_watcher.h"
+#include "app/core/gpu_run.h"
+#include "app/core/live_keyframes.h"
+#include "app/core/paths.h"
+#include "app/core/scene_assets.h"
+#include "app/core/window_report.h"
+#include "app/core/window_script.h"
+#include "app/core/window_state.h"
+#include "app/window/glfw_window.h"
 #include "app/window/overlay.h"
 #include "app/window/overlay_panels.h"
-#include "app/core/paths.h"
-#include "app/window/glfw_window.h"
 #include "gpu/swapchain.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
@@ -70,83 +73,64 @@ render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string
   };
 }
 
-// The clock follows a new clip (reload or edit) but keeps its time, speed and pause state.
-void rebuild_clock(DemoState& s, const anim::Clip& clip) {
-  anim::PlaybackClock c(clip.start_time(), clip.end_time(), clip.loop());
-  c.set_speed(s.clock.speed());
-  c.set_paused(s.clock.paused());
-  c.seek(s.clock.time());
-  s.clock = c;
+// Whether the chosen device's queue can present to `surface`. Checked here, before gpu::Swapchain would
+// fail with the same fact, so that the error can say which option helps (see NoPresentError).
+bool can_present(const gpu::Context& ctx, VkSurfaceKHR surface) {
+  VkBool32 present = VK_FALSE;
+  return vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical(), ctx.queue_family(), surface, &present) ==
+             VK_SUCCESS &&
+         present == VK_TRUE;
 }
 
-class Demo {
+class WindowApp {
  public:
-  Demo(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win, SceneAssets& assets, LiveKeyframes& keys)
-      : o_(o),
-        ctx_(ctx),
-        win_(win),
-        keys_(keys),
-        watcher_(keys.path()),
-        base_camera_(assets.scene.camera),
-        script_(parse_script(o.script)) {
-    surface_.emplace(ctx.instance(), win.create_surface(ctx.instance()));
-    swapchain_ = std::make_unique<gpu::Swapchain>(
-        ctx, surface_->surface, win.framebuffer_size(),
-        gpu::SwapchainOptions{.vsync = !o.no_vsync, .frames_in_flight = render::kFramesInFlight});
-    std::fprintf(stderr, "window: swapchain %ux%u %s %s, %u images\n", swapchain_->extent().width,
-                 swapchain_->extent().height, gpu::format_name(swapchain_->format()),
-                 gpu::present_mode_name(swapchain_->present_mode()), swapchain_->image_count());
-    render::RendererOptions ro = renderer_options(o.scene);
-    if (swapchain_->valid()) ro.extent = swapchain_->extent();
-    state_.msaa = o.scene.msaa;
-    renderer_ = std::make_unique<render::Renderer>(ctx, assets.scene, assets.textures, ro);
-    target_ = std::make_unique<render::WindowTarget>(ctx, *swapchain_);
-    overlay_ = std::make_unique<Overlay>(ctx, win.handle(), *swapchain_);
-    target_->set_overlay([this](VkCommandBuffer cmd, std::uint32_t image) { overlay_->record(cmd, image); });
+  WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win, SceneAssets& assets,
+            LiveKeyframes& keys, WindowReport& report);
+  ~WindowApp();
+  WindowApp(const WindowApp&) = delete;
+  WindowApp& operator=(const WindowApp&) = delete;
 
-    rebuild_clock(state_, keys_.clip());
-    state_.clock.restart();
-    if (o.time_given) state_.clock.seek(o.time);
-    state_.clock.set_paused(o.paused);
-    state_.show_panels = !o.no_overlay;
-    generation_ = keys_.generation();
-  }
-
-  ~Demo() {
-    // Everything that uses the device is idle and gone before the swapchain and the surface.
-    if (renderer_ && target_) renderer_->finish(*target_);
-    overlay_.reset();
-    target_.reset();
-    renderer_.reset();
-    swapchain_.reset();
-    surface_.reset();
-  }
-
+  // The frame loop; returns the exit code (0) after Esc / close / a signal / --frames.
   int run();
 
  private:
+  enum class SurfaceState { kDraw, kMinimised, kNotReady, kQuit };  // what prepare_surface found
+
+  SurfaceState prepare_surface();
+  bool frame(double dt);  // true: that was the last frame
+  void finish();
   void handle_keys();
+  void apply_msaa_request();
+  void poll_keyframes();
+  render::Camera update_camera(double dt);
+  void request_captures(bool quitting);
+  render::WindowTarget::Capture screenshot(const std::string& path, bool overlay, std::string* status);
   void run_script();
   bool wait_while_minimised();  // true: minimised this iteration (nothing rendered)
   void recreate_swapchain();
   void update_stats(double dt);
+  void update_title();
   void build_overlay(const render::Camera& cam);
+  void snapshot();  // the report so far, for tests that wait on it (no-op without --report)
 
   const WindowOptions& o_;
   gpu::Context& ctx_;
   GlfwWindow& win_;
   LiveKeyframes& keys_;
+  WindowReport& report_;
   FileWatcher watcher_;
   render::Camera base_camera_;
   CameraController camera_;
-  DemoState state_;
-  DemoStats stats_;
+  WindowState state_;
+  WindowStats stats_;
   std::uint64_t generation_ = 0;
   std::vector<ScriptStep> script_;
   std::size_t script_next_ = 0;
   std::optional<std::chrono::steady_clock::time_point> script_minimised_until_;
   bool minimised_logged_ = false;
   std::uint64_t waits_ = 0;
+  bool final_capture_requested_ = false;
+  bool up_reported_ = false;  // the report says the first frame was presented
   render::PngWriter png_;
 
   std::optional<Surface> surface_;
@@ -160,7 +144,53 @@ class Demo {
   double title_time_ = 0.0;
 };
 
-void Demo::handle_keys() {
+WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win, SceneAssets& assets,
+                     LiveKeyframes& keys, WindowReport& report)
+    : o_(o),
+      ctx_(ctx),
+      win_(win),
+      keys_(keys),
+      report_(report),
+      watcher_(keys.path()),
+      base_camera_(assets.scene.camera),
+      script_(parse_script(o.script)) {
+  surface_.emplace(ctx.instance(), win.create_surface(ctx.instance()));
+  if (!can_present(ctx, surface_->surface))
+    throw NoPresentError("the chosen Vulkan device (" + ctx.chosen().name +
+                         ") cannot present to this window");
+  swapchain_ = std::make_unique<gpu::Swapchain>(
+      ctx, surface_->surface, win.framebuffer_size(),
+      gpu::SwapchainOptions{.vsync = !o.no_vsync, .frames_in_flight = render::kFramesInFlight});
+  std::fprintf(stderr, "window: swapchain %ux%u %s %s, %u images\n", swapchain_->extent().width,
+               swapchain_->extent().height, gpu::format_name(swapchain_->format()),
+               gpu::present_mode_name(swapchain_->present_mode()), swapchain_->image_count());
+  render::RendererOptions ro = renderer_options(o.scene);
+  if (swapchain_->valid()) ro.extent = swapchain_->extent();
+  state_.msaa = o.scene.msaa;
+  renderer_ = std::make_unique<render::Renderer>(ctx, assets.scene, assets.textures, ro);
+  target_ = std::make_unique<render::WindowTarget>(ctx, *swapchain_);
+  overlay_ = std::make_unique<Overlay>(ctx, win.handle(), *swapchain_);
+  target_->set_overlay([this](VkCommandBuffer cmd, std::uint32_t image) { overlay_->record(cmd, image); });
+
+  follow_clip(state_, keys_.clip());
+  state_.clock.restart();
+  if (o.time_given) state_.clock.seek(o.time);
+  state_.clock.set_paused(o.paused);
+  state_.show_panels = !o.no_overlay;
+  generation_ = keys_.generation();
+}
+
+WindowApp::~WindowApp() {
+  // Everything that uses the device is idle and gone before the swapchain and the surface.
+  if (renderer_ && target_) renderer_->finish(*target_);
+  overlay_.reset();
+  target_.reset();
+  renderer_.reset();
+  swapchain_.reset();
+  surface_.reset();
+}
+
+void WindowApp::handle_keys() {
   for (int key : win_.take_key_presses()) {
     switch (key) {
       case GLFW_KEY_ESCAPE:
@@ -202,7 +232,7 @@ void Demo::handle_keys() {
   }
 }
 
-void Demo::run_script() {
+void WindowApp::run_script() {
   while (script_next_ < script_.size() &&
          target_->presented() >= std::uint64_t(script_[script_next_].frame)) {
     const ScriptStep& s = script_[script_next_++];
@@ -230,13 +260,17 @@ void Demo::run_script() {
   }
 }
 
-bool Demo::wait_while_minimised() {
+bool WindowApp::wait_while_minimised() {
   const VkExtent2D fb = win_.framebuffer_size();
   const bool minimised = win_.iconified() || fb.width == 0 || fb.height == 0 || script_minimised_until_;
   if (!minimised) {
-    if (minimised_logged_)
+    if (minimised_logged_) {
       std::fprintf(stderr, "window: restored after %llu event waits\n",
                    static_cast<unsigned long long>(waits_));
+      report_.minimised_episodes.push_back(waits_);
+      report_.minimised = false;
+      snapshot();
+    }
     minimised_logged_ = false;
     return false;
   }
@@ -244,8 +278,11 @@ bool Demo::wait_while_minimised() {
     std::fprintf(stderr, "window: minimised; waiting for events\n");
     minimised_logged_ = true;
     waits_ = 0;
+    report_.minimised = true;
+    snapshot();
   }
   ++waits_;
+  ++report_.minimised_waits;
   if (script_minimised_until_) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= *script_minimised_until_) {
@@ -262,17 +299,18 @@ bool Demo::wait_while_minimised() {
   return true;
 }
 
-void Demo::recreate_swapchain() {
+void WindowApp::recreate_swapchain() {
   renderer_->finish(*target_);  // pending screenshots are written from the old buffers first
   if (!swapchain_->recreate(win_.framebuffer_size())) return;  // 0x0: try again after the next event
   target_->swapchain_changed();
   overlay_->swapchain_changed();
   renderer_->reconfigure(*target_, swapchain_->extent(), state_.msaa);
-  std::fprintf(stderr, "window: swapchain recreated %ux%u\n", swapchain_->extent().width,
-               swapchain_->extent().height);
+  const VkExtent2D e = swapchain_->extent();
+  std::fprintf(stderr, "window: swapchain recreated %ux%u\n", e.width, e.height);
+  report_.swapchain_recreations.push_back({e.width, e.height});
 }
 
-void Demo::update_stats(double dt) {
+void WindowApp::update_stats(double dt) {
   stat_time_ += dt;
   ++stat_frames_;
   if (stat_time_ >= 0.5) {
@@ -290,7 +328,16 @@ void Demo::update_stats(double dt) {
   stats_.recreations = swapchain_->recreations();
 }
 
-void Demo::build_overlay(const render::Camera& cam) {
+void WindowApp::update_title() {
+  const double now = glfwGetTime();
+  if (now - title_time_ <= 0.5) return;
+  title_time_ = now;
+  char title[96];
+  std::snprintf(title, sizeof title, "quatskull - %.1f fps", stats_.fps);
+  win_.set_title(title);
+}
+
+void WindowApp::build_overlay(const render::Camera& cam) {
   overlay_->begin_frame();
   const VkExtent2D e = renderer_->extent();
   if (state_.show_path) {
@@ -304,107 +351,135 @@ void Demo::build_overlay(const render::Camera& cam) {
   win_.set_ui_capture(overlay_->wants_mouse(), overlay_->wants_keyboard());
 }
 
-int Demo::run() {
-  double last = glfwGetTime();
-  bool final_capture_requested = false;
-  while (true) {
-    glfwPollEvents();
-    if (win_.should_close() || g_stop) state_.want_quit = true;
-    run_script();
-    if (wait_while_minimised()) {
-      if (state_.want_quit) break;  // closed or signalled while minimised: there is no frame to show
-      last = glfwGetTime();         // the animation does not jump by the time spent minimised
-      continue;
-    }
-    if (win_.take_resized() || target_->needs_recreate() || !swapchain_->valid()) {
-      recreate_swapchain();
-      if (!swapchain_->valid()) {  // the surface is 0x0 although GLFW does not say minimised
-        if (state_.want_quit) break;
-        glfwWaitEventsTimeout(kMaxEventWait);  // not a busy loop of device-idle + recreate
-        continue;
-      }
-    }
-    const double now = glfwGetTime();
-    const double dt = now - last;
-    last = now;
+void WindowApp::snapshot() {
+  if (o_.report.empty()) return;
+  report_.frames_presented = target_ ? target_->presented() : 0;
+  report_.animation_time = state_.clock.time();
+  if (o_.gpu.validate) report_.validation_messages = ctx_.validation_counter()->load();
+  write_report(o_.report, report_);
+}
 
-    handle_keys();
-    if (state_.want_msaa_change) {
-      state_.want_msaa_change = false;
-      state_.msaa = state_.msaa > 1 ? 1 : 4;
-      renderer_->reconfigure(*target_, renderer_->extent(), state_.msaa);
-      state_.status = "MSAA " + std::to_string(int(renderer_->samples())) + "x";
-      if (renderer_->samples() != state_.msaa) state_.status += " (4x is not supported by this device)";
-      std::fprintf(stderr, "window: %s\n", state_.status.c_str());
-    }
-    if (watcher_.poll()) {
-      const bool had_edits = keys_.dirty();
-      if (keys_.reload() && had_edits)
-        state_.status = "the file changed on disk: unsaved table edits were replaced";
-      std::fprintf(stderr, "window: frame %llu, animation time %.3f s, playing %zu keys\n",
-                   static_cast<unsigned long long>(target_->presented()),
-                   static_cast<double>(state_.clock.time()), keys_.clip().size());
-    }
-    if (keys_.generation() != generation_) {
-      generation_ = keys_.generation();
-      rebuild_clock(state_, keys_.clip());
-    }
+void WindowApp::apply_msaa_request() {
+  if (!state_.want_msaa_change) return;
+  state_.want_msaa_change = false;
+  state_.msaa = state_.msaa > 1 ? 1 : 4;
+  renderer_->reconfigure(*target_, renderer_->extent(), state_.msaa);
+  const auto samples = static_cast<std::uint32_t>(renderer_->samples());
+  state_.status = "MSAA " + std::to_string(samples) + "x";
+  if (samples != state_.msaa) state_.status += " (4x is not supported by this device)";
+  std::fprintf(stderr, "window: %s\n", state_.status.c_str());
+  report_.msaa_changes.push_back({state_.msaa, samples});
+}
 
-    CameraInput in;
-    in.forward = win_.key_down(GLFW_KEY_W);
-    in.back = win_.key_down(GLFW_KEY_S);
-    in.left = win_.key_down(GLFW_KEY_A);
-    in.right = win_.key_down(GLFW_KEY_D);
-    win_.take_drag(in.drag_dx, in.drag_dy);
-    camera_.update(in, static_cast<float>(dt));
-    state_.clock.advance(dt);
+void WindowApp::poll_keyframes() {
+  if (watcher_.poll()) {
+    const bool had_edits = keys_.dirty();
+    const bool accepted = keys_.reload();
+    if (accepted && had_edits) state_.status = "the file changed on disk: unsaved table edits were replaced";
+    std::fprintf(stderr, "window: frame %llu, animation time %.3f s, playing %zu keys\n",
+                 static_cast<unsigned long long>(target_->presented()),
+                 static_cast<double>(state_.clock.time()), keys_.clip().size());
+    WindowReport::Reload r{target_->presented(), state_.clock.time(), keys_.clip().size(), {}};
+    if (!accepted) r.errors = keys_.rejection();
+    (accepted ? report_.reloads : report_.rejections).push_back(std::move(r));
+    snapshot();
+  }
+  if (keys_.generation() != generation_) {
+    generation_ = keys_.generation();
+    follow_clip(state_, keys_.clip());
+  }
+}
 
-    render::Camera cam = base_camera_;
-    cam.eye = camera_.position();
-    cam.look = camera_.look();
-    cam.up = camera_.up();
-    update_stats(dt);
-    build_overlay(cam);
+render::Camera WindowApp::update_camera(double dt) {
+  CameraInput in;
+  in.forward = win_.key_down(GLFW_KEY_W);
+  in.back = win_.key_down(GLFW_KEY_S);
+  in.left = win_.key_down(GLFW_KEY_A);
+  in.right = win_.key_down(GLFW_KEY_D);
+  win_.take_drag(in.drag_dx, in.drag_dy);
+  camera_.update(in, static_cast<float>(dt));
+  render::Camera cam = base_camera_;
+  cam.eye = camera_.position();
+  cam.look = camera_.look();
+  cam.up = camera_.up();
+  return cam;
+}
 
-    const bool quitting = state_.want_quit;
-    const bool last_frame =
-        quitting || (o_.frames > 0 && target_->presented() + 1 >= std::uint64_t(o_.frames));
-    const bool wants_final = !o_.screenshot.empty() || !o_.screenshot_with_overlay.empty();
-    if (last_frame && wants_final && !final_capture_requested) {
-      // One capture per frame: the scene screenshot; an overlay screenshot too gets one more frame below.
-      if (!o_.screenshot.empty())
-        target_->capture_next(png_capture(png_, o_.screenshot, nullptr));
-      else
-        target_->capture_next(png_capture(png_, o_.screenshot_with_overlay, nullptr), true);
-      final_capture_requested = true;
-    } else if (state_.want_screenshot) {
-      state_.want_screenshot = false;
-      target_->capture_next(png_capture(png_, screenshot_name(), &state_.status));
-    }
-    const float t = state_.clock.time();
-    const render::FrameInput fi{.time = t,
-                                .skull_world = anim::world_matrix(keys_.clip().sample(t)),
-                                .tag = target_->presented(),
-                                .camera = &cam};
-    renderer_->render_frame(*target_, fi);
+// The scene's PNG through png_capture, recorded in the report once the frame has been read back.
+render::WindowTarget::Capture WindowApp::screenshot(const std::string& path, bool overlay,
+                                                    std::string* status) {
+  return
+      [this, path, overlay, write = png_capture(png_, path, status)](const std::uint8_t* rgba, VkExtent2D e) {
+        write(rgba, e);
+        report_.screenshots.push_back({path, {e.width, e.height}, overlay});
+      };
+}
 
-    const bool done = quitting || (o_.frames > 0 && target_->presented() >= std::uint64_t(o_.frames));
-    if (done && !o_.screenshot.empty() && !o_.screenshot_with_overlay.empty()) {
-      target_->capture_next(png_capture(png_, o_.screenshot_with_overlay, nullptr), true);
-      build_overlay(cam);  // the same widgets again, for the overlay screenshot
-      renderer_->render_frame(*target_, fi);
-    }
-    if (done) break;
-    const double title_now = glfwGetTime();
-    if (title_now - title_time_ > 0.5) {
-      title_time_ = title_now;
-      char title[96];
-      std::snprintf(title, sizeof title, "quatskull - %.1f fps", stats_.fps);
-      win_.set_title(title);
+void WindowApp::request_captures(bool quitting) {
+  const bool last_frame = quitting || (o_.frames > 0 && target_->presented() + 1 >= std::uint64_t(o_.frames));
+  const bool wants_final = !o_.screenshot.empty() || !o_.screenshot_with_overlay.empty();
+  if (last_frame && wants_final && !final_capture_requested_) {
+    // One capture per frame: the scene screenshot; an overlay screenshot too gets one more frame (frame()).
+    if (!o_.screenshot.empty())
+      target_->capture_next(screenshot(o_.screenshot, false, nullptr));
+    else
+      target_->capture_next(screenshot(o_.screenshot_with_overlay, true, nullptr), true);
+    final_capture_requested_ = true;
+  } else if (state_.want_screenshot) {
+    state_.want_screenshot = false;
+    target_->capture_next(screenshot(screenshot_name(), false, &state_.status));
+  }
+}
+
+WindowApp::SurfaceState WindowApp::prepare_surface() {
+  if (wait_while_minimised()) return state_.want_quit ? SurfaceState::kQuit : SurfaceState::kMinimised;
+  if (win_.take_resized() || target_->needs_recreate() || !swapchain_->valid()) {
+    recreate_swapchain();
+    if (!swapchain_->valid()) {  // the surface is 0x0 although GLFW does not say minimised
+      if (state_.want_quit) return SurfaceState::kQuit;
+      glfwWaitEventsTimeout(kMaxEventWait);  // not a busy loop of device-idle + recreate
+      return SurfaceState::kNotReady;
     }
   }
+  return SurfaceState::kDraw;
+}
+
+bool WindowApp::frame(double dt) {
+  handle_keys();
+  apply_msaa_request();
+  poll_keyframes();
+  const render::Camera cam = update_camera(dt);
+  state_.clock.advance(dt);
+  update_stats(dt);
+  build_overlay(cam);  // its panels may seek the clock or edit the clip: sample after it
+
+  const bool quitting = state_.want_quit;
+  request_captures(quitting);
+  const float t = state_.clock.time();
+  const render::FrameInput fi{
+      .time = t, .skull_world = keys_.world(t), .tag = target_->presented(), .camera = &cam};
+  renderer_->render_frame(*target_, fi);
+  if (!up_reported_ && target_->presented() > 0) {
+    up_reported_ = true;
+    snapshot();  // the window is up
+  }
+
+  const bool done = quitting || (o_.frames > 0 && target_->presented() >= std::uint64_t(o_.frames));
+  if (done && !o_.screenshot.empty() && !o_.screenshot_with_overlay.empty()) {
+    target_->capture_next(screenshot(o_.screenshot_with_overlay, true, nullptr), true);
+    build_overlay(cam);  // the same widgets again, for the overlay screenshot
+    renderer_->render_frame(*target_, fi);
+  }
+  return done;
+}
+
+void WindowApp::finish() {
   renderer_->finish(*target_);
   png_.finish();
+  if (minimised_logged_) report_.minimised_episodes.push_back(waits_);  // quit while minimised
+  report_.frames_presented = target_->presented();
+  report_.animation_time = state_.clock.time();
+  report_.final_size = {renderer_->extent().width, renderer_->extent().height};
   std::fprintf(
       stderr,
       "window: exit after %llu frames, animation time %.3f s, %llu swapchain recreations, "
@@ -413,6 +488,26 @@ int Demo::run() {
       static_cast<unsigned long long>(swapchain_->recreations()),
       static_cast<unsigned long long>(keys_.reloads()), static_cast<unsigned long long>(keys_.rejected()),
       renderer_->extent().width, renderer_->extent().height);
+}
+
+int WindowApp::run() {
+  double last = glfwGetTime();
+  while (true) {
+    glfwPollEvents();
+    if (win_.should_close() || g_stop) state_.want_quit = true;
+    run_script();
+    const SurfaceState s = prepare_surface();
+    if (s == SurfaceState::kQuit) break;  // closed or signalled with no frame to show
+    if (s == SurfaceState::kMinimised)
+      last = glfwGetTime();  // the animation does not jump by the time minimised
+    if (s != SurfaceState::kDraw) continue;
+    const double now = glfwGetTime();
+    const double dt = now - last;
+    last = now;
+    if (frame(dt)) break;
+    update_title();
+  }
+  finish();
   return kExitOk;
 }
 
@@ -421,46 +516,32 @@ int Demo::run() {
 int run_window(const WindowOptions& o) {
   if (o.gpu.list_devices) return run_with_gpu(o.gpu, nullptr);
   const std::string problem = display_problem();
-  if (!problem.empty()) {
-    std::fprintf(stderr, "quatskull: %s\n", problem.c_str());
-    return kExitNoDisplay;
-  }
-  parse_script(o.script);  // a bad test hook is a usage error before anything opens
+  if (!problem.empty()) throw NoDisplayError(problem);
+  parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
-  LiveKeyframes keys(
-      o.scene.keyframes.empty() ? default_keyframes_path() : std::filesystem::path(o.scene.keyframes),
-      assets.clip);
+  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip));
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  try {
-    GlfwWindow win(static_cast<int>(size.width), static_cast<int>(size.height), "quatskull");
-    std::shared_ptr<const std::atomic<std::uint32_t>> counter;
-    int rc = kExitOk;
-    {
-      gpu::ContextOptions co{.validate = o.gpu.validate, .device_index = o.gpu.device};
-      co.instance_extensions = GlfwWindow::instance_extensions();
-      co.device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-      gpu::Context ctx(co);
-      counter = ctx.validation_counter();
-      {
-        Demo demo(o, ctx, win, assets, keys);
-        rc = demo.run();
-      }
-    }  // destroy-time validation reports (leaks) are counted too
-    if (o.gpu.validate) {
-      const std::uint32_t n = counter->load();
-      std::fprintf(stderr, "validation: %u messages\n", n);
-      if (n > 0 && rc == kExitOk) rc = kExitBadInput;
-    }
-    return rc;
-  } catch (const NoDisplayError& e) {
-    std::fprintf(stderr, "quatskull: %s\n", e.what());
-    return kExitNoDisplay;
-  } catch (const gpu::NoDeviceError& e) {
-    std::fprintf(stderr, "quatskull: %s\n", e.what());
-    return kExitNoVulkan;
+  GlfwWindow win(static_cast<int>(size.width), static_cast<int>(size.height), "quatskull");
+  WindowReport report;
+  std::shared_ptr<const std::atomic<std::uint32_t>> counter;
+  const int rc = run_with_gpu(o.gpu,
+                              [&](gpu::Context& ctx) {
+                                counter = ctx.validation_counter();
+                                WindowApp app(o, ctx, win, assets, keys, report);
+                                return app.run();
+                              },
+                              {.instance_extensions = GlfwWindow::instance_extensions(),
+                               .device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME}});
+  if (!o.report.empty()) {
+    report.complete = true;
+    report.exit_code = rc;
+    report.minimised = false;
+    if (o.gpu.validate) report.validation_messages = counter->load();  // destroy-time reports included
+    write_report(o.report, report);
   }
+  return rc;
 }
 
 }  // namespace qs::app

@@ -1,10 +1,11 @@
-// The desktop demo: window + swapchain + renderer + overlay, the controls, live keyframes, and the
-// scripted-run options the tests use.
+// The window front end: GLFW window + swapchain + renderer + overlay, the controls, live keyframes, the
+// run report, and the scripted-run options the tests use.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
-#include "app/core/scene_assets.h"
+#include "app/core/cli_options.h"
 
 namespace qs::app {
 
@@ -18,14 +19,21 @@ struct WindowOptions {
   std::string screenshot;   // --screenshot FILE: the last presented frame's scene, as PNG
   bool no_vsync = false;    // --no-vsync: MAILBOX, else IMMEDIATE
   bool no_overlay = false;  // --no-overlay: start with the panels hidden
+  std::string report;       // --report FILE.json: what the run did (core/window_report.h)
   // Hidden test hooks (not in --help; documented in docs and tests/window):
-  std::string script;  // --script-window "F:WxH,F:iconify=MS,..." (see demo_script.h)
+  std::string script;  // --script-window "F:WxH,F:iconify=MS,..." (see core/window_script.h)
   std::string
       screenshot_with_overlay;  // --screenshot-with-overlay FILE: last frame as shown, overlay included
 };
 
-// Runs the window until Esc / close / --frames. Exit codes: 0 ok, 1 bad input or validation messages,
-// 3 no Vulkan device, 4 no display.
+// The chosen Vulkan device cannot present to the window's surface (exit 1; main adds which option helps).
+struct NoPresentError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs the window until Esc / close / SIGINT / SIGTERM / --frames and returns 0, or 1 when --validate
+// counted messages. Throws NoDisplayError (exit 4), gpu::NoDeviceError (exit 3), NoPresentError and any
+// other error (exit 1); see cli/main.cpp.
 int run_window(const WindowOptions& o);
 
 }  // namespace qs::app

@@ -1,0 +1,108 @@
+#include "app/core/cli_options.h"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace qs::app {
+
+namespace {
+
+// Bounds as people write them: 1, 0.5, 1e+06, 3.40282e+38.
+std::string bound(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string expectation(double min, double max, NumberKind kind) {
+  const std::string s = kind == NumberKind::Integer ? "a whole number" : "a finite number";
+  const double top = kind == NumberKind::Integer ? double(INT_MAX) : DBL_MAX;
+  if (max >= top) return min <= -top ? s : s + " >= " + bound(min);
+  if (min == -max) return s + " of magnitude at most " + bound(max);
+  return s + " from " + bound(min) + " to " + bound(max);
+}
+
+// False unless `s` is entirely one number of `kind` that fits a double / long long (so nan, inf, 1e999
+// and 99999999999999999999 are false).
+bool parse_number(const std::string& s, NumberKind kind, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  if (kind == NumberKind::Integer) {
+    errno = 0;
+    const long long i = std::strtoll(s.c_str(), &end, 10);
+    v = static_cast<double>(i);
+    return *end == '\0' && errno != ERANGE;
+  }
+  v = std::strtod(s.c_str(), &end);  // overflow gives inf; underflow a tiny number, which is fine
+  return *end == '\0' && std::isfinite(v);
+}
+
+}  // namespace
+
+CLI::Validator number_check(double min, double max, NumberKind kind, std::string name) {
+  return CLI::Validator(
+      [min, max, kind](std::string& s) -> std::string {
+        double v = 0.0;
+        if (!parse_number(s, kind, v) || v < min || v > max)
+          return "expected " + expectation(min, max, kind) + ", got '" + s + "'";
+        return "";
+      },
+      std::move(name));
+}
+
+CLI::Validator seconds_check() {
+  return number_check(-kMaxSeconds, kMaxSeconds, NumberKind::Real, "SECONDS");
+}
+
+void add_gpu_options(CLI::App& sub, GpuCliOptions& o) {
+  sub.add_flag("--validate", o.validate,
+               "Enable the Khronos validation layer with synchronization validation; any message makes the "
+               "command exit 1");
+  sub.add_flag("--list-devices", o.list_devices,
+               "List every Vulkan device and why it is or is not used, then exit");
+  sub.add_option("--device", o.device, "Use Vulkan device N (numbered as in --list-devices)")
+      ->check(number_check(0, INT_MAX, NumberKind::Integer, "N"));
+}
+
+namespace {
+bool parse_size_text(const std::string& s, std::uint32_t& w, std::uint32_t& h) {
+  const std::size_t x = s.find('x');
+  if (x == std::string::npos || x == 0 || x + 1 >= s.size()) return false;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (i != x && (s[i] < '0' || s[i] > '9')) return false;
+  if (x > 5 || s.size() - x - 1 > 5) return false;
+  w = static_cast<std::uint32_t>(std::stoul(s.substr(0, x)));
+  h = static_cast<std::uint32_t>(std::stoul(s.substr(x + 1)));
+  return w > 0 && h > 0 && w <= kMaxSide && h <= kMaxSide;
+}
+}  // namespace
+
+VkExtent2D parse_size(const std::string& s) {
+  std::uint32_t w = 0, h = 0;
+  if (!parse_size_text(s, w, h)) throw CLI::ValidationError("--size", s);
+  return {w, h};
+}
+
+void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
+  sub.add_option("--size", o.size, "Image size WxH (each side 1.." + std::to_string(kMaxSide) + ")")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            std::uint32_t w, h;
+            return parse_size_text(s, w, h) ? "" : "expected WxH, e.g. 800x600, got '" + s + "'";
+          },
+          "WxH"));
+  sub.add_option("--msaa", o.msaa, "Samples per pixel: 1 or 4")
+      ->capture_default_str()
+      ->check(number_check(1, 4, NumberKind::Integer, ""))
+      ->check(CLI::IsMember({1, 4}));
+  sub.add_option("--model", o.model,
+                 "Skull mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
+  sub.add_option("--keyframes", o.keyframes,
+                 "Keyframes JSON (default: the bundled assets/animations/skull.json)");
+}
+
+}  // namespace qs::app

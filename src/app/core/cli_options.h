@@ -1,0 +1,51 @@
+// The command line's shared pieces: its defaults (one knob per line), the one check every numeric
+// option goes through, and the option groups that `render`, `bench` and the window all take.
+#pragma once
+
+#include <cfloat>
+#include <cstdint>
+#include <string>
+
+#include <vulkan/vulkan.h>
+#include <CLI/CLI.hpp>
+
+namespace qs::app {
+
+// --size default: the book's window is 800x600.
+inline constexpr std::uint32_t kDefaultWidth = 800;
+inline constexpr std::uint32_t kDefaultHeight = 600;
+// Largest accepted --size side: keeps a mistyped size from allocating gigabytes.
+inline constexpr std::uint32_t kMaxSide = 8192;
+// `render --frames` default simulation rate: frame N shows time N / kDefaultFps (also `bench`'s rate).
+inline constexpr double kDefaultFps = 60.0;
+// Times are floats in the clip: a time beyond the float range cannot be played.
+inline constexpr double kMaxSeconds = FLT_MAX;
+
+enum class NumberKind { Real, Integer };
+
+// The check of every numeric option: the text must be a number of `kind` within [min, max]. NaN, inf and
+// overflowing literals (1e999) are refused in words, e.g. "expected a finite number from 1 to 10000,
+// got 'nan'" (CLI11's own ranges let NaN through and print DBL_MAX with 309 digits). `name` is the
+// placeholder --help shows (SECONDS, N, ...).
+CLI::Validator number_check(double min, double max, NumberKind kind, std::string name);
+// Clip times: any finite float, in seconds.
+CLI::Validator seconds_check();
+
+struct GpuCliOptions {
+  bool validate = false;
+  bool list_devices = false;
+  int device = -1;  // -1: the best suitable device
+};
+void add_gpu_options(CLI::App& sub, GpuCliOptions& o);
+
+struct SceneCliOptions {
+  std::string size = std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight);
+  std::uint32_t msaa = 1;
+  std::string model;      // empty: assets/models/skull.glb
+  std::string keyframes;  // empty: assets/animations/skull.json
+};
+void add_scene_options(CLI::App& sub, SceneCliOptions& o);
+// "WxH" -> extent; the CLI check has already accepted the text.
+VkExtent2D parse_size(const std::string& s);
+
+}  // namespace qs::app

@@ -1,0 +1,34 @@
+#include "app/core/gpu_run.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "app/core/exit_codes.h"
+
+namespace qs::app {
+
+int run_with_gpu(const GpuCliOptions& o, const std::function<int(gpu::Context&)>& body,
+                 const GpuRequest& request) {
+  if (o.list_devices) {
+    gpu::print_devices(gpu::list_devices(o.device), stdout);
+    return kExitOk;
+  }
+  std::shared_ptr<const std::atomic<std::uint32_t>> counter;
+  int rc = kExitOk;
+  {
+    gpu::Context ctx({.validate = o.validate,
+                      .device_index = o.device,
+                      .instance_extensions = request.instance_extensions,
+                      .device_extensions = request.device_extensions});
+    counter = ctx.validation_counter();
+    rc = body(ctx);
+  }
+  if (o.validate) {
+    const std::uint32_t n = counter->load();
+    std::fprintf(stderr, "validation: %u messages\n", n);
+    if (n > 0 && rc == kExitOk) rc = kExitBadInput;
+  }
+  return rc;
+}
+
+}  // namespace qs::app

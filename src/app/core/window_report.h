@@ -1,0 +1,59 @@
+// What a window run did, as data: `quatskull --report FILE.json` writes it so tests (and people) read
+// facts instead of log wording. The window rewrites the file (atomically) at events a test may wait for
+// — the first frame, each reload attempt, entering and leaving the minimised state — with
+// "complete": false, and once more at exit with "complete": true and the exit code.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/diagnostic.h"
+
+namespace qs::app {
+
+struct WindowReport {
+  struct Size {
+    std::uint32_t width = 0, height = 0;
+  };
+  // A reload attempt: when it happened and what played afterwards.
+  struct Reload {
+    std::uint64_t frame = 0;             // frames presented before it
+    double animation_time = 0.0;         // clip time at that moment
+    std::size_t keys = 0;                // keys of the clip playing after it (the old clip after a rejection)
+    std::vector<io::Diagnostic> errors;  // rejections: every error, each with file:line:col
+  };
+  struct Screenshot {
+    std::string path;
+    Size size;
+    bool overlay = false;  // as shown, overlay included (--screenshot-with-overlay)
+  };
+  struct MsaaChange {
+    std::uint32_t requested = 1, samples = 1;  // F2's request and what the device gave
+  };
+
+  bool complete = false;  // false: a snapshot taken while running
+  std::optional<int> exit_code;
+  std::uint64_t frames_presented = 0;
+  std::vector<Size> swapchain_recreations;        // the size after each recreation
+  std::uint64_t minimised_waits = 0;              // blocking event waits while minimised, all episodes
+  std::vector<std::uint64_t> minimised_episodes;  // the waits of each minimised episode, in order
+  bool minimised = false;                         // minimised when this was written
+  std::vector<Reload> reloads;                    // accepted
+  std::vector<Reload> rejections;                 // rejected: the last good clip kept playing
+  std::vector<Screenshot> screenshots;  // queued; written, in a complete report (a failed write exits 1)
+  std::vector<MsaaChange> msaa_changes;
+  std::optional<std::uint32_t> validation_messages;  // with --validate
+  double animation_time = 0.0;
+  Size final_size;
+};
+
+// The report as a JSON object (keys in a fixed order, two-space indented, a newline at the end).
+std::string to_json(const WindowReport& r);
+// Writes to_json(r) to `path` through base::write_file_atomically: readers see the previous version or
+// this one, never a partial file. Throws std::runtime_error naming the path.
+void write_report(const std::filesystem::path& path, const WindowReport& r);
+
+}  // namespace qs::app

@@ -1,0 +1,258 @@
+#!/usr/bin/env python3
+"""Window tests: run the real quatskull window and assert on its --report JSON (what the run did, as
+data: src/app/core/window_report.h), not on its log wording. CTest starts the tests that need a
+display under a private Xvfb (xvfb-run -a) with lavapipe pinned.
+
+Usage: window_test.py QUATSKULL COMPARE WORKDIR [unittest arguments, e.g. HotReloadTest]
+COMPARE is qs_window_compare (the golden suite's tolerance). The window's stderr goes to a log file in
+WORKDIR that a failing test prints.
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+QS = COMPARE = WORKDIR = None
+
+
+class Window:
+    """One quatskull window process with a --report file and a log."""
+
+    def __init__(self, test, name):
+        self.test = test
+        self.dir = os.path.join(WORKDIR, name)  # also the working directory (F12 writes there)
+        shutil.rmtree(self.dir, ignore_errors=True)
+        os.makedirs(self.dir)
+        self.report_path = os.path.join(self.dir, "report.json")
+        self.log_path = os.path.join(self.dir, "window.log")
+        self.proc = None
+
+    def command(self, args):
+        return [QS, *args, "--report", self.report_path]
+
+    def log(self):
+        with open(self.log_path, errors="replace") as f:
+            return f.read()
+
+    def fail(self, why):
+        if self.proc and self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait()
+        self.test.fail(f"{why}\n--- window log:\n{self.log()}")
+
+    def run(self, *args, timeout=170):
+        """Runs to completion; returns (exit code, final report)."""
+        with open(self.log_path, "w") as log:
+            p = subprocess.run(self.command(args), stderr=log, stdout=subprocess.DEVNULL, cwd=self.dir,
+                               timeout=timeout)
+        return p.returncode, self.report()
+
+    def start(self, *args):
+        with open(self.log_path, "w") as log:
+            self.proc = subprocess.Popen(self.command(args), stderr=log, stdout=subprocess.DEVNULL,
+                                         cwd=self.dir)
+
+    def report(self):
+        """The report as written last (written atomically: never half a file), or None."""
+        try:
+            with open(self.report_path) as f:
+                return json.load(f)
+        except FileNotFoundError:
+            return None
+
+    def wait_for(self, what, predicate, timeout):
+        """Polls the report until predicate(report) holds; returns that report and the seconds it took."""
+        start = time.monotonic()
+        while True:
+            r = self.report()
+            if r is not None and predicate(r):
+                return r, time.monotonic() - start
+            if self.proc.poll() is not None:
+                self.fail(f"quatskull exited ({self.proc.returncode}) while waiting for: {what}")
+            if time.monotonic() - start > timeout:
+                self.fail(f"timed out after {timeout} s waiting for: {what}")
+            time.sleep(0.02)
+
+    def stop(self, timeout=20):
+        """SIGTERM; returns (exit code, final report)."""
+        self.proc.send_signal(signal.SIGTERM)
+        try:
+            rc = self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.fail(f"still running {timeout} s after SIGTERM")
+        return rc, self.report()
+
+    def assert_complete(self, rc, r):
+        if rc != 0:
+            self.fail(f"quatskull exited {rc}")
+        self.test.assertTrue(r["complete"], r)
+        self.test.assertEqual(r["exit_code"], 0)
+        self.test.assertFalse(r["minimised"])
+
+
+def sizes(report):
+    return [(s["width"], s["height"]) for s in report["swapchain_recreations"]]
+
+
+class ResizeMinimiseMsaaScreenshotTest(unittest.TestCase):
+    """Resizes 5 times, minimises for 400 ms, toggles 4x MSAA on and off and presses F12 through the
+    --script-window hook, all with --validate; the screenshots equal the headless render."""
+
+    def test_run(self):
+        script = ("5:800x600,10:500x400,15:iconify=400,20:1000x700,25:key=F2,30:320x200,35:key=F2,"
+                  "40:640x480,50:key=F12")
+        w = Window(self, "resize")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "640x480", "--time", "2.5", "--paused", "--frames", "60", "--validate",
+                      "--script-window", script, "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["frames_presented"], 60)
+        self.assertGreaterEqual(len(r["swapchain_recreations"]), 5, sizes(r))
+        self.assertIn((640, 480), sizes(r))
+        self.assertEqual(r["final_size"], {"width": 640, "height": 480})
+        # One minimised episode of 400 ms: a handful of blocking waits, not a busy loop (thousands).
+        self.assertEqual(len(r["minimised_episodes"]), 1, r["minimised_episodes"])
+        self.assertTrue(1 <= r["minimised_episodes"][0] <= 20, r["minimised_episodes"])
+        self.assertEqual(r["minimised_waits"], r["minimised_episodes"][0])
+        # F2 twice: 4x (lavapipe has it), then back to 1x.
+        self.assertEqual(r["msaa_changes"], [{"requested": 4, "samples": 4}, {"requested": 1, "samples": 1}])
+        self.assertEqual(r["reloads"], [])
+        self.assertEqual(r["rejections"], [])
+
+        shots = {s["path"]: s for s in r["screenshots"]}
+        self.assertEqual(len(shots), 2, r["screenshots"])
+        self.assertEqual(shots[shot], {"path": shot, "size": {"width": 640, "height": 480}, "overlay": False})
+        f12 = [p for p in shots if p != shot][0]
+        self.assertRegex(f12, r"^quatskull-\d{8}-\d{6}-\d+\.png$")  # written into the working directory
+        self.assertEqual(shots[f12]["size"], {"width": 640, "height": 480})
+        self.assertFalse(shots[f12]["overlay"])
+
+        headless = os.path.join(w.dir, "headless.png")
+        p = subprocess.run([QS, "render", "--time", "2.5", "--size", "640x480", "--out", headless],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for png in (shot, os.path.join(w.dir, f12)):
+            c = subprocess.run([COMPARE, headless, png], capture_output=True, text=True)
+            self.assertEqual(c.returncode, 0, f"{png} differs from the headless render: {c.stdout}{c.stderr}")
+
+
+KEY = ('    {{"time": {t}, "translation": [{x}, 0, 0], "scale": 0.25, '
+       '"rotation": {{"axis": [0, 1, 0], "degrees": {d}}}}}')
+# Line 6, column 14 is the string where a number must be.
+INVALID = """{
+  "version": 1,
+  "loop": true,
+  "keyframes": [
+    {"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+    {"time": "later", "translation": [1, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}
+  ]
+}
+"""
+
+
+def clip(n):
+    """N keys, one second apart."""
+    keys = ",\n".join(KEY.format(t=i, x=i * 2 - 4, d=i * 30) for i in range(n))
+    return '{\n  "version": 1,\n  "loop": true,\n  "keyframes": [\n' + keys + "\n  ]\n}\n"
+
+
+def put(path, text):
+    """Writes the way editors and io::save_keyframes do: a temporary file, then rename."""
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+class HotReloadTest(unittest.TestCase):
+    """Rewrites the watched keyframes file valid -> invalid -> valid while the window runs."""
+
+    def test_reload_reject_reload(self):
+        w = Window(self, "hot_reload")
+        keys = os.path.join(w.dir, "keys.json")
+        put(keys, clip(2))
+        w.start("--size", "320x240", "--no-vsync", "--keyframes", keys)
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+        time.sleep(0.5)  # a few frames
+        put(keys, clip(3))
+        _, t1 = w.wait_for("the 3-key reload", lambda r: len(r["reloads"]) >= 1, 30)
+        put(keys, INVALID)
+        _, t2 = w.wait_for("the rejection", lambda r: len(r["rejections"]) >= 1, 30)
+        time.sleep(0.5)  # the old animation must keep playing meanwhile
+        put(keys, clip(4))
+        _, t3 = w.wait_for("the 4-key reload", lambda r: len(r["reloads"]) >= 2, 30)
+        time.sleep(0.2)
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
+
+        reloads, rejections = r["reloads"], r["rejections"]
+        self.assertEqual([x["keys"] for x in reloads], [3, 4], reloads)
+        self.assertEqual(len(rejections), 1, rejections)
+        rejected = rejections[0]
+        self.assertEqual(rejected["keys"], 3, "the invalid version replaced the animation")
+        self.assertEqual(len(rejected["errors"]), 1, rejected["errors"])
+        e = rejected["errors"][0]
+        self.assertEqual((e["file"], e["line"], e["column"]), (keys, 6, 14))
+        self.assertEqual(e["path"], "keyframes[1].time")
+        self.assertNotEqual(e["message"], "")
+        self.assertLess(reloads[0]["frame"], rejected["frame"])
+        self.assertGreater(reloads[1]["frame"], rejected["frame"],
+                           "no frames were presented after the rejection")
+        self.assertNotEqual(reloads[1]["animation_time"], rejected["animation_time"],
+                            "the animation did not advance after the rejection")
+        self.assertEqual(r["validation_messages"], None)  # no --validate
+        print(f"reload seen after {t1:.2f} s, rejection after {t2:.2f} s, reload after {t3:.2f} s")
+
+
+class QuitWhileMinimisedTest(unittest.TestCase):
+    """SIGTERM must end the window while it is blocked waiting for events with nothing to draw."""
+
+    def test_sigterm_while_minimised(self):
+        w = Window(self, "minimised_quit")
+        # Minimised (the script hook) for far longer than the test runs.
+        w.start("--size", "160x120", "--no-vsync", "--script-window", "2:iconify=600000")
+        w.wait_for("minimised", lambda r: r["minimised"], 60)  # a loaded CI box starts lavapipe slowly
+        time.sleep(0.3)  # well inside a blocking event wait
+        rc, r = w.stop(timeout=20)
+        w.assert_complete(rc, r)
+        self.assertGreaterEqual(r["frames_presented"], 2)
+        self.assertEqual(len(r["minimised_episodes"]), 1, r["minimised_episodes"])
+        # Blocking waits of at most 0.25 s each over well under 20 s: a busy loop would make thousands.
+        self.assertTrue(1 <= r["minimised_waits"] <= 100, r["minimised_waits"])
+
+
+class NoDisplayTest(unittest.TestCase):
+    """Without a display the window exits 4 with a clear message (and writes no report); the headless
+    path needs no display at all."""
+
+    def run_without(self, env_changes, *args):
+        env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+        env.update(env_changes)
+        return subprocess.run([QS, *args], capture_output=True, text=True, env=env, timeout=60)
+
+    def test_exit_4(self):
+        d = os.path.join(WORKDIR, "no_display")
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+        report = os.path.join(d, "report.json")
+        p = self.run_without({}, "--frames", "1", "--report", report)
+        self.assertEqual(p.returncode, 4, p.stderr)
+        self.assertIn("no display", p.stderr)
+        self.assertFalse(os.path.exists(report))
+        p = self.run_without({"DISPLAY": ":4321"}, "--frames", "1")
+        self.assertEqual(p.returncode, 4, p.stderr)
+        self.assertIn("cannot open the display", p.stderr)
+        png = os.path.join(d, "h.png")
+        p = self.run_without({}, "render", "--time", "1", "--size", "64x48", "--out", png)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertGreater(os.path.getsize(png), 0)
+
+
+if __name__ == "__main__":
+    QS, COMPARE, WORKDIR = (os.path.abspath(a) for a in sys.argv[1:4])
+    os.makedirs(WORKDIR, exist_ok=True)
+    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[4:]])
