@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""CLI tests for `quatskull pose` and `quatskull check`: exit codes, stdout JSON, pose values.
+"""CLI tests for `quatskull pose` and `quatskull check` (exit codes, stdout JSON, pose values) and for
+what every command's options accept.
 
 Usage: cli_test.py QUATSKULL DATA_DIR SKULL_JSON [unittest arguments, e.g. PoseTest]
 Expected values are computed here independently (Python doubles), never taken from quatskull.
@@ -181,6 +182,27 @@ class GeneralTest(Helpers):
             self.assertEqual(code, 0, args)
             self.assertNotEqual(out, "", args)
         self.assertIn("clamped", run("pose", "--help")[1])
+
+    def test_numeric_options_refuse_nan_and_inf_in_words(self):
+        """Every numeric option, on every command: exit 2 before anything runs, and a sentence that names
+        the option, what it expects and what it got (no DBL_MAX printed in 309 digits)."""
+        options = [([], "--time"), ([], "--frames"), ([], "--device"), ([], "--msaa"),
+                   (["render"], "--time"), (["render"], "--fps"), (["render"], "--device"),
+                   (["render"], "--msaa"),
+                   (["bench"], "--frames"), (["bench"], "--warmup"), (["bench"], "--device"),
+                   (["pose"], "--time")]
+        for command, option in options:
+            for value in ("nan", "inf", "-inf", "1e999"):
+                code, out, err = run(*command, option, value)
+                what = (command, option, value)
+                self.assertEqual(code, 2, what)
+                self.assertEqual(out, "", what)
+                self.assertIn(f"{option}: expected a ", err, what)
+                self.assertIn(f", got '{value}'", err, what)
+                self.assertNotRegex(err, r"[0-9]{20}", what)
+        self.assertIn("--fps: expected a finite number from 1 to 10000, got 'nan'",
+                      run("render", "--fps", "nan")[2])
+        self.assertIn("--device: expected a whole number >= 0, got '-1'", run("--device", "-1")[2])
 
 
 if __name__ == "__main__":
