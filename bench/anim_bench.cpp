@@ -98,19 +98,25 @@ std::vector<float> times_for(const Clip& c, Order order) {
   return ts;
 }
 
-void run(benchmark::State& state, bool ours, int keys, Order order) {
-  const Clip clip = clip_with_keys(keys);
-  const std::vector<Keyframe> raw(clip.keys().begin(), clip.keys().end());
-  const std::vector<float> ts = times_for(clip, order);
-  qs::anim::Sampler sampler(clip);
+// One sample per iteration, cycling through `ts`; `sample(t)` returns the world matrix.
+template <class Sample>
+void measure(benchmark::State& state, const std::vector<float>& ts, Sample&& sample) {
   std::size_t i = 0;
   for (auto _ : state) {
     const float t = ts[i];
     if (++i == ts.size()) i = 0;
-    glm::mat4 m = ours ? sampler.sample_world(t) : baseline_interpolate(raw, t);
+    glm::mat4 m = sample(t);
     benchmark::DoNotOptimize(m);
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void run(benchmark::State& state, bool ours, int keys, Order order) {
+  const Clip clip = clip_with_keys(keys);
+  const std::vector<Keyframe> raw(clip.keys().begin(), clip.keys().end());
+  qs::anim::Sampler sampler(clip);
+  measure(state, times_for(clip, order),
+          [&](float t) { return ours ? sampler.sample_world(t) : baseline_interpolate(raw, t); });
 }
 
 // The times a window running at 60 Hz samples: its PlaybackClock, set up as the window sets it up
@@ -135,15 +141,8 @@ std::vector<float> window_times(const Clip& clip) {
 void window_frame(benchmark::State& state, bool ours) {
   qs::app::LiveKeyframes keys(QS_SKULL_JSON, nullptr);
   const std::vector<Keyframe> raw(keys.clip().keys().begin(), keys.clip().keys().end());
-  const std::vector<float> ts = window_times(keys.clip());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const float t = ts[i];
-    if (++i == ts.size()) i = 0;
-    glm::mat4 m = ours ? keys.world(t) : baseline_interpolate(raw, t);
-    benchmark::DoNotOptimize(m);
-  }
-  state.SetItemsProcessed(state.iterations());
+  measure(state, window_times(keys.clip()),
+          [&](float t) { return ours ? keys.world(t) : baseline_interpolate(raw, t); });
 }
 
 }  // namespace
