@@ -25,7 +25,7 @@
 #include "app/render_setup.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
-#include "render/textures.h"
+#include "assets/textures.h"
 
 namespace qs::app {
 namespace {
@@ -135,7 +135,7 @@ int run_bench(const BenchCliOptions& o) {
           std::clamp<std::uint64_t>((scene_tris + skull_tris / 2) / skull_tris, 1, render::kMaxObjects);
       for (std::uint64_t i = 0; i < copies; ++i)
         bare.items.push_back({.mesh = 0, .material = 0, .animated = true});
-      render::Renderer r(ctx, bare, {render::solid_image(1, 1, 255, 255, 255)}, ro);
+      render::Renderer r(ctx, bare, {assets::solid_image(1, 1, 255, 255, 255)}, ro);
       render::OffscreenTarget draw_only(ctx, ro.extent, nullptr);
       results.push_back(
           run_loop("bare: skull x" + std::to_string(copies) + ", 1 fence", r, draw_only, a.clip, o, true));

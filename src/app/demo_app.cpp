@@ -94,7 +94,7 @@ class Demo {
         ctx, surface_->surface, win.framebuffer_size(),
         gpu::SwapchainOptions{.vsync = !o.no_vsync, .frames_in_flight = render::kFramesInFlight});
     std::fprintf(stderr, "window: swapchain %ux%u %s %s, %u images\n", swapchain_->extent().width,
-                 swapchain_->extent().height, gpu::format_name(swapchain_->format()),
+                 swapchain_->extent().height, gpu::format_name(swapchain_->format()).c_str(),
                  gpu::present_mode_name(swapchain_->present_mode()), swapchain_->image_count());
     render::RendererOptions ro = renderer_options(o.scene);
     if (swapchain_->valid()) ro.extent = swapchain_->extent();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 #include "gpu/swapchain.h"
 
 struct GLFWwindow;
@@ -16,7 +17,7 @@ namespace qs::app {
 class Overlay {
  public:
   Overlay(const gpu::Context& ctx, GLFWwindow* window, const gpu::Swapchain& swapchain);
-  ~Overlay();
+  ~Overlay();  // waits for the device: the last frames may still draw the overlay
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
 
@@ -33,17 +34,39 @@ class Overlay {
   bool wants_keyboard() const;
 
  private:
+  // ImGui's context and its two backends, each shut down by its own destructor (members go in reverse
+  // order: Vulkan backend, GLFW backend, context).
+  struct ImGuiContextScope {
+    ImGuiContextScope();
+    ~ImGuiContextScope();
+    ImGuiContextScope(const ImGuiContextScope&) = delete;
+    ImGuiContextScope& operator=(const ImGuiContextScope&) = delete;
+  };
+  struct GlfwBackend {
+    explicit GlfwBackend(GLFWwindow* window);
+    ~GlfwBackend();
+    GlfwBackend(const GlfwBackend&) = delete;
+    GlfwBackend& operator=(const GlfwBackend&) = delete;
+  };
+  struct VulkanBackend {
+    VulkanBackend(const gpu::Context& ctx, const gpu::Swapchain& swapchain, VkDescriptorPool pool,
+                  VkRenderPass pass);
+    ~VulkanBackend();
+    VulkanBackend(const VulkanBackend&) = delete;
+    VulkanBackend& operator=(const VulkanBackend&) = delete;
+  };
+
   void create_framebuffers();
-  void destroy_framebuffers();
-  void release();  // the destructor's work, also used by a failed constructor
 
   const gpu::Context& ctx_;
   const gpu::Swapchain& swapchain_;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkRenderPass pass_ = VK_NULL_HANDLE;
-  std::vector<VkFramebuffer> framebuffers_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
-  bool initialised_glfw_ = false, initialised_vulkan_ = false;
+  ImGuiContextScope context_;
+  GlfwBackend glfw_;
+  gpu::UniqueDescriptorPool pool_;
+  gpu::UniqueRenderPass pass_;
+  VulkanBackend vulkan_;
+  std::vector<gpu::UniqueFramebuffer> framebuffers_;
 };
 
 }  // namespace qs::app

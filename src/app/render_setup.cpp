@@ -9,7 +9,7 @@
 #include "assets/shapes.h"
 #include "io/keyframes_json.h"
 #include "render/config.h"
-#include "render/textures.h"
+#include "assets/textures.h"
 
 namespace qs::app {
 
@@ -94,7 +94,7 @@ SceneAssets load_scene_assets(const SceneCliOptions& o) {
 
   a.scene = render::make_quat_demo_scene(std::move(skull));
   std::vector<std::string> notes;
-  a.textures = render::load_textures(a.scene.textures, asset_path("textures"), notes);
+  a.textures = assets::load_textures(a.scene.textures, asset_path("textures"), notes);
   for (const std::string& n : notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   return a;
 }

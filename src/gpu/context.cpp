@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 namespace qs::gpu {
 namespace {
@@ -204,7 +205,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
   return VK_FALSE;
 }
 
-VkInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessengerCreateInfoEXT* messenger) {
+UniqueInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessengerCreateInfoEXT* messenger) {
   VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
                         .pApplicationName = "quatskull",
                         .applicationVersion = 1,
@@ -241,51 +242,61 @@ VkInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessengerC
                           .enabledExtensionCount = static_cast<std::uint32_t>(exts.size()),
                           .ppEnabledExtensionNames = exts.data()};
   VkInstance instance = VK_NULL_HANDLE;
-  const VkResult r = vkCreateInstance(&ci, nullptr, &instance);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+  if (VK_CHECK_ALLOW(vkCreateInstance(&ci, nullptr, &instance), VK_ERROR_INCOMPATIBLE_DRIVER,
+                     VK_ERROR_INITIALIZATION_FAILED) != VK_SUCCESS)
     throw NoDeviceError(kInstallDriver);
-  check(r, "vkCreateInstance");
-  return instance;
+  return UniqueInstance(instance);
 }
 
 std::vector<Candidate> evaluate_all(VkInstance instance) {
   std::uint32_t n = 0;
-  VkResult r = vkEnumeratePhysicalDevices(instance, &n, nullptr);
-  if (r == VK_ERROR_INITIALIZATION_FAILED || n == 0) throw NoDeviceError(kInstallDriver);
-  check(r, "vkEnumeratePhysicalDevices");
+  if (VK_CHECK_ALLOW(vkEnumeratePhysicalDevices(instance, &n, nullptr), VK_ERROR_INITIALIZATION_FAILED) !=
+          VK_SUCCESS ||
+      n == 0)
+    throw NoDeviceError(kInstallDriver);
   std::vector<VkPhysicalDevice> pds(n);
-  check(vkEnumeratePhysicalDevices(instance, &n, pds.data()), "vkEnumeratePhysicalDevices");
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, pds.data()));
   std::vector<Candidate> out;
   for (std::uint32_t i = 0; i < n; ++i) out.push_back(evaluate(pds[i], static_cast<int>(i)));
   return out;
 }
 
-// Index into `all` of the device to use: the --device override if given, else the best suitable one.
-std::size_t choose(std::vector<Candidate>& all, int wanted) {
+// Index into `all` of the device to use: the --device override if given, else the best suitable one;
+// nullopt and `why` (a NoDeviceError message) when there is none.
+std::optional<std::size_t> pick(std::vector<Candidate>& all, int wanted, std::string& why) {
   if (wanted >= 0) {
-    if (all.empty())
-      throw NoDeviceError("--device " + std::to_string(wanted) + ": there is no Vulkan device");
-    if (static_cast<std::size_t>(wanted) >= all.size())
-      throw NoDeviceError("--device " + std::to_string(wanted) + ": devices are numbered 0 to " +
-                          std::to_string(all.size() - 1) + " (see --list-devices)");
-    Candidate& c = all[static_cast<std::size_t>(wanted)];
-    if (!c.info.suitable)
-      throw NoDeviceError("--device " + std::to_string(wanted) + " (" + c.info.name +
-                          ") cannot be used: " + c.info.reason);
-    c.info.chosen = true;
-    return static_cast<std::size_t>(wanted);
+    const std::string dev = "--device " + std::to_string(wanted);
+    if (all.empty()) {
+      why = dev + ": there is no Vulkan device";
+    } else if (static_cast<std::size_t>(wanted) >= all.size()) {
+      why = dev + ": devices are numbered 0 to " + std::to_string(all.size() - 1) + " (see --list-devices)";
+    } else if (Candidate& c = all[static_cast<std::size_t>(wanted)]; !c.info.suitable) {
+      why = dev + " (" + c.info.name + ") cannot be used: " + c.info.reason;
+    } else {
+      c.info.chosen = true;
+      return static_cast<std::size_t>(wanted);
+    }
+    return std::nullopt;
   }
   std::size_t best = all.size();
   for (std::size_t i = 0; i < all.size(); ++i)
     if (all[i].info.suitable && (best == all.size() || all[i].score > all[best].score)) best = i;
   if (best == all.size()) {
-    std::string why;
-    for (const Candidate& c : all) why += (why.empty() ? "" : "; ") + c.info.name + ": " + c.info.reason;
-    throw NoDeviceError("no Vulkan 1.3 device can run the renderer (" + why +
-                        "): install an up-to-date driver, e.g. `sudo apt install mesa-vulkan-drivers`");
+    std::string reasons;
+    for (const Candidate& c : all) reasons += (reasons.empty() ? "" : "; ") + c.info.name + ": " + c.info.reason;
+    why = "no Vulkan 1.3 device can run the renderer (" + reasons +
+          "): install an up-to-date driver, e.g. `sudo apt install mesa-vulkan-drivers`";
+    return std::nullopt;
   }
   all[best].info.chosen = true;
   return best;
+}
+
+std::size_t choose(std::vector<Candidate>& all, int wanted) {
+  std::string why;
+  const std::optional<std::size_t> i = pick(all, wanted, why);
+  if (!i) throw NoDeviceError(why);
+  return *i;
 }
 
 std::vector<DeviceInfo> infos(const std::vector<Candidate>& all) {
@@ -296,75 +307,66 @@ std::vector<DeviceInfo> infos(const std::vector<Candidate>& all) {
 
 }  // namespace
 
+namespace {
+UniqueMessenger create_messenger(VkInstance instance, const VkDebugUtilsMessengerCreateInfoEXT& ci) {
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+  if (!create) throw Error("vkCreateDebugUtilsMessengerEXT is not available");
+  VkDebugUtilsMessengerEXT m = VK_NULL_HANDLE;
+  VK_CHECK(create(instance, &ci, nullptr, &m));
+  return {instance, m};
+}
+
+// One graphics queue; synchronization2 and dynamic rendering required, `features` enabled as given.
+UniqueDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
+                           const VkPhysicalDeviceFeatures& features, const std::vector<const char*>& extensions) {
+  const float priority = 1.0f;
+  const VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
+                                    .queueFamilyIndex = queue_family,
+                                    .queueCount = 1,
+                                    .pQueuePriorities = &priority};
+  VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
+                                       .synchronization2 = VK_TRUE,
+                                       .dynamicRendering = VK_TRUE};
+  const VkPhysicalDeviceFeatures2 f2{
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13, .features = features};
+  const VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+                               .pNext = &f2,
+                               .queueCreateInfoCount = 1,
+                               .pQueueCreateInfos = &qci,
+                               .enabledExtensionCount = static_cast<std::uint32_t>(extensions.size()),
+                               .ppEnabledExtensionNames = extensions.data()};
+  VkDevice device = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDevice(physical, &dci, nullptr, &device));
+  return UniqueDevice(device);
+}
+}  // namespace
+
 Context::Context(const ContextOptions& o) {
-  VkDebugUtilsMessengerCreateInfoEXT mci{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
-                                         .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                                            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
-                                         .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                                                        VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                                                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
-                                         .pfnUserCallback = on_message,
-                                         .pUserData = counter_.get()};
+  const VkDebugUtilsMessengerCreateInfoEXT mci{
+      .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+      .messageSeverity =
+          VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+      .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
+      .pfnUserCallback = on_message,
+      .pUserData = counter_.get()};
   // Chained into the instance create info too, so vkCreateInstance/vkDestroyInstance are covered.
   instance_ = create_instance(o, o.validate ? &mci : nullptr);
-  try {
-    if (o.validate) {
-      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      if (!create) throw Error("vkCreateDebugUtilsMessengerEXT is not available");
-      check(create(instance_, &mci, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
-    }
-    std::vector<Candidate> all = evaluate_all(instance_);
-    chosen_ = choose(all, o.device_index);
-    devices_ = infos(all);
-    const Candidate& c = all[chosen_];
-    physical_ = c.device;
-    queue_family_ = c.queue_family;
-    driver_key_ = c.driver_key;
-    vkGetPhysicalDeviceProperties(physical_, &props_);
-    VkPhysicalDeviceFeatures supported{};
-    vkGetPhysicalDeviceFeatures(physical_, &supported);
-    features_.samplerAnisotropy = supported.samplerAnisotropy;  // used when present, not required
-
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
-                                .queueFamilyIndex = queue_family_,
-                                .queueCount = 1,
-                                .pQueuePriorities = &priority};
-    VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
-                                         .synchronization2 = VK_TRUE,
-                                         .dynamicRendering = VK_TRUE};
-    VkPhysicalDeviceFeatures2 f2{
-        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13, .features = features_};
-    VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
-                           .pNext = &f2,
-                           .queueCreateInfoCount = 1,
-                           .pQueueCreateInfos = &qci,
-                           .enabledExtensionCount = static_cast<std::uint32_t>(o.device_extensions.size()),
-                           .ppEnabledExtensionNames = o.device_extensions.data()};
-    check(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
-    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-Context::~Context() {
-  release();
-}
-
-void Context::release() {
-  if (device_) vkDestroyDevice(device_, nullptr);
-  device_ = VK_NULL_HANDLE;
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance_, messenger_, nullptr);
-  }
-  messenger_ = VK_NULL_HANDLE;
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-  instance_ = VK_NULL_HANDLE;
+  if (o.validate) messenger_ = create_messenger(instance_, mci);
+  std::vector<Candidate> all = evaluate_all(instance_);
+  chosen_ = choose(all, o.device_index);
+  devices_ = infos(all);
+  const Candidate& c = all[chosen_];
+  physical_ = c.device;
+  queue_family_ = c.queue_family;
+  driver_key_ = c.driver_key;
+  vkGetPhysicalDeviceProperties(physical_, &props_);
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(physical_, &supported);
+  features_.samplerAnisotropy = supported.samplerAnisotropy;  // used when present, not required
+  device_ = create_device(physical_, queue_family_, features_, o.device_extensions);
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 }
 
 VkSampleCountFlagBits Context::clamp_samples(std::uint32_t wanted) const {
@@ -376,23 +378,11 @@ VkSampleCountFlagBits Context::clamp_samples(std::uint32_t wanted) const {
 }
 
 std::vector<DeviceInfo> list_devices(int device_index) {
-  ContextOptions o;
-  VkInstance instance = create_instance(o, nullptr);
-  std::vector<DeviceInfo> out;
-  try {
-    std::vector<Candidate> all = evaluate_all(instance);
-    try {
-      choose(all, device_index);
-    } catch (const NoDeviceError&) {
-      // Listing still works when nothing is usable: the reasons are the point of the list.
-    }
-    out = infos(all);
-  } catch (...) {
-    vkDestroyInstance(instance, nullptr);
-    throw;
-  }
-  vkDestroyInstance(instance, nullptr);
-  return out;
+  const UniqueInstance instance = create_instance({}, nullptr);
+  std::vector<Candidate> all = evaluate_all(instance);
+  std::string why;
+  pick(all, device_index, why);  // listing works when nothing is usable: the reasons are the point
+  return infos(all);
 }
 
 void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "gpu/vk.h"
+#include "gpu/handle.h"
 
 namespace qs::gpu {
 
@@ -37,7 +37,6 @@ struct DeviceInfo {
 class Context {
  public:
   explicit Context(const ContextOptions& options);
-  ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
@@ -62,12 +61,13 @@ class Context {
   std::shared_ptr<const std::atomic<std::uint32_t>> validation_counter() const { return counter_; }
 
  private:
-  void release();  // destroys what exists; used by the destructor and a failed constructor
-
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // Declared in creation order, so destroyed device, messenger, instance; the counter, which the
+  // messenger writes into, last.
+  std::shared_ptr<std::atomic<std::uint32_t>> counter_ = std::make_shared<std::atomic<std::uint32_t>>(0);
+  UniqueInstance instance_;
+  UniqueMessenger messenger_;
+  UniqueDevice device_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queue_family_ = 0;
   VkPhysicalDeviceProperties props_{};
@@ -75,7 +75,6 @@ class Context {
   std::vector<DeviceInfo> devices_;
   std::size_t chosen_ = 0;
   std::string driver_key_;
-  std::shared_ptr<std::atomic<std::uint32_t>> counter_ = std::make_shared<std::atomic<std::uint32_t>>(0);
 };
 
 // Lists every device with the reason it can or cannot be used, without creating a logical device.

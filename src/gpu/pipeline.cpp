@@ -5,7 +5,7 @@
 
 namespace qs::gpu {
 
-VkShaderModule load_shader(VkDevice device, const std::filesystem::path& spv) {
+UniqueShaderModule load_shader(VkDevice device, const std::filesystem::path& spv) {
   std::ifstream in(spv, std::ios::binary);
   if (!in) throw Error(spv.string() + ": cannot open shader (was the build's qs_shaders target run?)");
   const std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -16,11 +16,11 @@ VkShaderModule load_shader(VkDevice device, const std::filesystem::path& spv) {
   VkShaderModuleCreateInfo ci{
       .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, .codeSize = bytes.size(), .pCode = words.data()};
   VkShaderModule m = VK_NULL_HANDLE;
-  check(vkCreateShaderModule(device, &ci, nullptr, &m), (spv.string() + ": vkCreateShaderModule").c_str());
-  return m;
+  VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, &m));
+  return {device, m};
 }
 
-VkPipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) {
+UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) {
   const VkPipelineShaderStageCreateInfo stages[] = {
       {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
        .stage = VK_SHADER_STAGE_VERTEX_BIT,
@@ -83,8 +83,8 @@ VkPipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) {
                                   .pDynamicState = &dy,
                                   .layout = d.layout};
   VkPipeline p = VK_NULL_HANDLE;
-  check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateGraphicsPipelines");
-  return p;
+  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p));
+  return {device, p};
 }
 
 }  // namespace qs::gpu

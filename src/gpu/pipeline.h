@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <vector>
 
-#include "gpu/vk.h"
+#include "gpu/handle.h"
 
 namespace qs::gpu {
 
 // Reads a .spv file; throws Error("FILE: ...") if it is missing or not SPIR-V.
-VkShaderModule load_shader(VkDevice device, const std::filesystem::path& spv);
+UniqueShaderModule load_shader(VkDevice device, const std::filesystem::path& spv);
 
+// Handles here are borrowed: the caller keeps them alive until create_graphics_pipeline returns.
 struct PipelineDesc {
   VkShaderModule vertex = VK_NULL_HANDLE;
   VkShaderModule fragment = VK_NULL_HANDLE;
@@ -26,6 +27,6 @@ struct PipelineDesc {
 };
 
 // Triangle list, depth test LESS with writes, no blending, viewport and scissor dynamic.
-VkPipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
+UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
 
 }  // namespace qs::gpu

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace qs::gpu {
 
@@ -48,7 +49,7 @@ class Swapchain {
   std::uint32_t min_image_count() const { return min_images_; }
   std::uint32_t image_count() const { return static_cast<std::uint32_t>(images_.size()); }
   const std::vector<VkImage>& images() const { return images_; }
-  const std::vector<VkImageView>& views() const { return views_; }
+  const std::vector<UniqueImageView>& views() const { return views_; }
   std::uint32_t image_index() const { return image_index_; }  // the last acquired image
   VkImage image() const { return images_[image_index_]; }
   VkSemaphore acquire_semaphore(std::uint32_t slot) const { return acquire_[slot]; }
@@ -56,22 +57,23 @@ class Swapchain {
   std::uint64_t recreations() const { return recreations_; }
 
  private:
-  void create(VkExtent2D framebuffer_extent, VkSwapchainKHR old);
-  void destroy_images();
-  void release();  // the destructor's work, also used by a failed constructor
+  // Replaces the swapchain (the current one is passed as oldSwapchain, then destroyed) and its views
+  // and per-image semaphores; the device must be idle.
+  void create(VkExtent2D framebuffer_extent);
+  void create_views();
 
   const Context& ctx_;
   VkSurfaceKHR surface_;
   SwapchainOptions options_;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkSurfaceFormatKHR format_{};
   VkPresentModeKHR present_mode_ = VK_PRESENT_MODE_FIFO_KHR;
   VkExtent2D extent_{};
   std::uint32_t min_images_ = 0;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkSemaphore> acquire_;   // per frame in flight
-  std::vector<VkSemaphore> finished_;  // per swapchain image
+  std::vector<UniqueSemaphore> acquire_;  // per frame in flight
+  UniqueSwapchain swapchain_;
+  std::vector<VkImage> images_;  // owned by swapchain_
+  std::vector<UniqueImageView> views_;
+  std::vector<UniqueSemaphore> finished_;  // per swapchain image
   std::uint32_t image_index_ = 0;
   std::uint64_t recreations_ = 0;
 };
@@ -82,6 +84,5 @@ class Swapchain {
 VkSurfaceFormatKHR choose_surface_format(const std::vector<VkSurfaceFormatKHR>& available);
 VkPresentModeKHR choose_present_mode(const std::vector<VkPresentModeKHR>& available, bool vsync);
 const char* present_mode_name(VkPresentModeKHR m);
-const char* format_name(VkFormat f);
 
 }  // namespace qs::gpu

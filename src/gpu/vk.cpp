@@ -1,36 +1,54 @@
+// VkResult / VkFormat names through vulkan.hpp's generated to_string (the only file that includes
+// vulkan.hpp: it costs seconds to compile), and the VK_CHECK failure path.
 #include "gpu/vk.h"
+
+#include <cctype>
+#include <string_view>
+
+#define VULKAN_HPP_NO_EXCEPTIONS
+#define VULKAN_HPP_NO_SMART_HANDLE
+#define VULKAN_HPP_NO_STRUCT_CONSTRUCTORS
+#include <vulkan/vulkan.hpp>
 
 namespace qs::gpu {
 
-const char* result_name(VkResult r) {
-  switch (r) {
-#define QS_CASE(x) \
-  case x:          \
-    return #x;
-    QS_CASE(VK_SUCCESS)
-    QS_CASE(VK_NOT_READY)
-    QS_CASE(VK_TIMEOUT)
-    QS_CASE(VK_INCOMPLETE)
-    QS_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
-    QS_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
-    QS_CASE(VK_ERROR_INITIALIZATION_FAILED)
-    QS_CASE(VK_ERROR_DEVICE_LOST)
-    QS_CASE(VK_ERROR_MEMORY_MAP_FAILED)
-    QS_CASE(VK_ERROR_LAYER_NOT_PRESENT)
-    QS_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
-    QS_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
-    QS_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
-    QS_CASE(VK_ERROR_TOO_MANY_OBJECTS)
-    QS_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
-    QS_CASE(VK_ERROR_FRAGMENTED_POOL)
-    QS_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
-    QS_CASE(VK_ERROR_SURFACE_LOST_KHR)
-    QS_CASE(VK_ERROR_OUT_OF_DATE_KHR)
-    QS_CASE(VK_SUBOPTIMAL_KHR)
-#undef QS_CASE
-    default:
-      return "VkResult (unknown)";
+std::string result_name(VkResult r) {
+  // vk::to_string drops the prefix and camel-cases ("ErrorOutOfDateKHR"); messages and the spec use
+  // the C name, which is that with an underscore before each capital that follows a lower-case letter
+  // or digit, upper-cased, after "VK_". Unknown values come back as "invalid ( 0x... )".
+  const std::string camel = vk::to_string(static_cast<vk::Result>(r));
+  if (camel.empty() || !std::isupper(static_cast<unsigned char>(camel[0])))
+    return "VkResult " + std::to_string(static_cast<int>(r));
+  std::string c = "VK_";
+  for (std::size_t i = 0; i < camel.size(); ++i) {
+    const unsigned char ch = static_cast<unsigned char>(camel[i]);
+    const unsigned char prev = i ? static_cast<unsigned char>(camel[i - 1]) : 0;
+    if (i && std::isupper(ch) && (std::islower(prev) || std::isdigit(prev))) c += '_';
+    c += static_cast<char>(std::toupper(ch));
   }
+  return c;
+}
+
+std::string format_name(VkFormat f) {
+  return vk::to_string(static_cast<vk::Format>(f));
+}
+
+namespace {
+// This file's path as the compiler saw it, minus "src/gpu/vk.cpp": the source tree's root, which is
+// cut from the file names in messages (they come out the same for every build directory).
+std::string_view source_root() {
+  constexpr std::string_view self = std::source_location::current().file_name();
+  constexpr std::string_view tail = "src/gpu/vk.cpp";
+  return self.ends_with(tail) ? self.substr(0, self.size() - tail.size()) : std::string_view{};
+}
+}  // namespace
+
+void throw_failed(VkResult r, const char* call, std::source_location where) {
+  std::string_view file = where.file_name();
+  if (file.starts_with(source_root())) file.remove_prefix(source_root().size());
+  throw Error(std::string(call) + " failed: " + result_name(r) + " (" + std::string(file) + ":" +
+                  std::to_string(where.line()) + ")",
+              r);
 }
 
 }  // namespace qs::gpu

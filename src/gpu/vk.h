@@ -1,6 +1,8 @@
-// Vulkan include, error types and the one checking helper every gpu/render file uses.
+// Vulkan include, error types and VK_CHECK, the one way every gpu/render file checks a VkResult.
 #pragma once
 
+#include <initializer_list>
+#include <source_location>
 #include <stdexcept>
 #include <string>
 
@@ -13,9 +15,15 @@
 
 namespace qs::gpu {
 
-// Any failed Vulkan call. what() names the call and the VkResult.
+// Any failed Vulkan call (then result() is its VkResult), or a Vulkan-side precondition that does not
+// hold (result() is VK_SUCCESS).
 struct Error : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& what, VkResult result = VK_SUCCESS)
+      : std::runtime_error(what), result_(result) {}
+  VkResult result() const { return result_; }
+
+ private:
+  VkResult result_;
 };
 
 // No Vulkan loader/driver, or no device that can run the renderer. The app maps this to exit code 3;
@@ -24,11 +32,35 @@ struct NoDeviceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-const char* result_name(VkResult r);
+// The C spelling of a VkResult ("VK_ERROR_OUT_OF_DEVICE_MEMORY"), or "VkResult -12345" for a value
+// this Vulkan header does not know.
+std::string result_name(VkResult r);
+// vk::to_string's name of a format, e.g. "B8G8R8A8Unorm".
+std::string format_name(VkFormat f);
 
-// Throws Error("<what>: VK_ERROR_...") unless r is VK_SUCCESS. Active in every build type.
-inline void check(VkResult r, const char* what) {
-  if (r != VK_SUCCESS) throw Error(std::string(what) + ": " + result_name(r));
+// Throws Error("<call> failed: <result> (<file>:<line>)"); the file is relative to the source tree.
+[[noreturn]] void throw_failed(VkResult r, const char* call, std::source_location where);
+
+// Throws unless r is VK_SUCCESS. Active in every build type. Use VK_CHECK, which supplies the call text.
+inline void check(VkResult r, const char* call,
+                  std::source_location where = std::source_location::current()) {
+  if (r != VK_SUCCESS) throw_failed(r, call, where);
+}
+
+// Returns r when it is VK_SUCCESS or one of `allowed`; throws as check() otherwise.
+inline VkResult check_allow(VkResult r, const char* call, std::initializer_list<VkResult> allowed,
+                            std::source_location where = std::source_location::current()) {
+  if (r == VK_SUCCESS) return r;
+  for (VkResult a : allowed)
+    if (r == a) return r;
+  throw_failed(r, call, where);
 }
 
 }  // namespace qs::gpu
+
+// VK_CHECK(vkCreateBuffer(dev, &ci, nullptr, &b)): the failure message quotes the call as written and
+// names the line it is on (niagara's idea, throwing instead of asserting).
+#define VK_CHECK(call) ::qs::gpu::check((call), #call)
+// VK_CHECK_ALLOW(vkAcquireNextImageKHR(...), VK_SUBOPTIMAL_KHR, VK_ERROR_OUT_OF_DATE_KHR): the same,
+// but the listed results are outcomes the caller handles and are returned.
+#define VK_CHECK_ALLOW(call, ...) ::qs::gpu::check_allow((call), #call, {__VA_ARGS__})

@@ -32,39 +32,31 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   const auto t0 = std::chrono::steady_clock::now();
   PngWriter writer;
   std::size_t done = 0;
-  bool failed = false;  // set when the loop throws: frames still in flight are drained, not written
-  // The readback buffer is only valid during the callback: copy it out (forcing alpha to 255) and let
-  // the worker encode it while the device renders the next frames.
+  // The readback buffer is only valid during the callback: copy it out and let the worker encode it
+  // while the device renders the next frames.
   OffscreenTarget target(
       ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-        if (failed) return;
-        assets::Image img{e.width, e.height,
-                          std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
-        for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-        writer.push(shots[tag].out, std::move(img), options.effort);
+        writer.push(shots[tag].out,
+                    {e.width, e.height, std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)},
+                    options.effort);
         ++done;
         if (options.progress) draw_progress(done, shots.size());
       });
+  // When the loop throws (a PNG write error rethrown by push from the sink, or a Vulkan error), the
+  // frames still in flight copy into the target's buffers: they must complete before the target is
+  // destroyed, and the renderer must not report them to it later.
+  const struct DiscardInFlight {
+    Renderer& renderer;
+    ~DiscardInFlight() { renderer.discard_in_flight(); }
+  } discard{renderer};
   CaptureStats stats;
   std::vector<double> cpu;
-  try {
-    for (std::size_t i = 0; i < shots.size(); ++i) {
-      renderer.render_frame(target, {shots[i].time, skull_world(clip, shots[i].time), i});
-      cpu.push_back(renderer.last_cpu_seconds());
-      stats.cpu_seconds += cpu.back();
-    }
-    renderer.finish(target);
-  } catch (...) {
-    // A PNG write error (rethrown by push from the sink) or a Vulkan error: frames still in flight
-    // copy into the target's readback buffers, so they must complete before the target is destroyed,
-    // and the renderer must not keep them pending for a target that no longer exists.
-    failed = true;
-    try {
-      renderer.finish(target);
-    } catch (...) {
-    }
-    throw;
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    renderer.render_frame(target, {shots[i].time, skull_world(clip, shots[i].time), i});
+    cpu.push_back(renderer.last_cpu_seconds());
+    stats.cpu_seconds += cpu.back();
   }
+  renderer.finish(target);
   if (!cpu.empty()) {
     std::nth_element(cpu.begin(), cpu.begin() + cpu.size() / 2, cpu.end());
     stats.cpu_seconds_median = cpu[cpu.size() / 2];

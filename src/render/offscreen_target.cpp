@@ -1,46 +1,34 @@
 #include "render/offscreen_target.h"
 
+#include "gpu/image_ops.h"
+
 namespace qs::render {
 
 OffscreenTarget::OffscreenTarget(const gpu::Context& ctx, VkExtent2D extent, Sink sink)
-    : ctx_(ctx), extent_(extent), sink_(std::move(sink)) {
-  if (!sink_) return;
-  const VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * 4;
-  try {
-    // Host cached where available: the CPU reads every byte of it (uncached reads are slow on GPUs).
-    const VkMemoryPropertyFlags host =
-        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    for (gpu::Buffer& b : readback_) {
-      try {
-        b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-      } catch (const gpu::Error&) {
-        b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, host);
-      }
-    }
-  } catch (...) {
-    for (gpu::Buffer& b : readback_) gpu::destroy(ctx.device(), b);
-    throw;
-  }
+    : extent_(extent), sink_(std::move(sink)) {
+  if (sink_) create_readback(ctx);
 }
 
-OffscreenTarget::~OffscreenTarget() {
-  for (gpu::Buffer& b : readback_) gpu::destroy(ctx_.device(), b);
+OffscreenTarget::OffscreenTarget(const gpu::Context& ctx, VkExtent2D extent) : extent_(extent) {
+  create_readback(ctx);
+}
+
+void OffscreenTarget::create_readback(const gpu::Context& ctx) {
+  const VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
+  // Host cached where available: the CPU reads every byte of it (uncached reads are slow on GPUs).
+  for (gpu::Buffer& b : readback_)
+    b = gpu::create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                           VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
 }
 
 void OffscreenTarget::record_output(VkCommandBuffer cmd, std::uint32_t slot, const gpu::Image& color) {
-  if (!sink_) return;
+  if (!readback_[slot].buffer) return;  // draw only
   // The buffers are sized for extent_: copying a larger image (a reconfigured renderer) would write past
   // them, a smaller one would read outside the image.
   if (color.extent.width != extent_.width || color.extent.height != extent_.height)
     throw gpu::Error("OffscreenTarget: the colour image's size differs from the readback buffers'");
-  gpu::barrier(cmd, {{.image = color.image,
-                      .src_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                      .src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                      .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
-                      .dst_access = VK_ACCESS_2_TRANSFER_READ_BIT,
-                      .old_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                      .new_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}});
+  gpu::transition_image(cmd, color.image, gpu::use::kColorAttachment, gpu::use::kCopySource);
   const VkBufferImageCopy region{.bufferOffset = 0,
                                  .bufferRowLength = 0,  // tightly packed
                                  .bufferImageHeight = 0,
@@ -55,7 +43,11 @@ void OffscreenTarget::record_output(VkCommandBuffer cmd, std::uint32_t slot, con
 }
 
 void OffscreenTarget::completed(std::uint32_t slot, std::uint64_t tag) {
-  if (sink_) sink_(tag, static_cast<const std::uint8_t*>(readback_[slot].mapped), extent_);
+  if (sink_) sink_(tag, pixels(slot), extent_);
+}
+
+const std::uint8_t* OffscreenTarget::pixels(std::uint32_t slot) const {
+  return static_cast<const std::uint8_t*>(readback_[slot].mapped);
 }
 
 }  // namespace qs::render

@@ -1,6 +1,7 @@
 // Headless target: no surface, no swapchain, no GLFW. With readback on, each frame's command buffer
-// copies the colour image into that frame slot's own host-visible buffer, and the pixels are handed to
-// a callback once the slot's fence has signalled, so reading frame N overlaps rendering N+1.
+// copies the colour image into that frame slot's own host-visible buffer, and the pixels can be read
+// once the slot's fence has signalled (a callback, or pixels(slot)), so reading frame N overlaps
+// rendering N+1.
 #pragma once
 
 #include <array>
@@ -20,15 +21,20 @@ class OffscreenTarget final : public Target {
 
   // sink == nullptr: nothing is copied (draw-only, for benchmarks).
   OffscreenTarget(const gpu::Context& ctx, VkExtent2D extent, Sink sink);
-  ~OffscreenTarget() override;
-  OffscreenTarget(const OffscreenTarget&) = delete;
-  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+  // Every frame is copied and no callback runs: the owner reads pixels(slot) after completed(slot).
+  OffscreenTarget(const gpu::Context& ctx, VkExtent2D extent);
 
   void record_output(VkCommandBuffer cmd, std::uint32_t slot, const gpu::Image& color) override;
   void completed(std::uint32_t slot, std::uint64_t tag) override;
 
+  // Slot `slot`'s tightly packed RGBA8 rows; valid from its completed() until the slot is recorded
+  // again. nullptr for a draw-only target.
+  const std::uint8_t* pixels(std::uint32_t slot) const;
+  VkExtent2D extent() const { return extent_; }
+
  private:
-  const gpu::Context& ctx_;
+  void create_readback(const gpu::Context& ctx);
+
   VkExtent2D extent_;
   Sink sink_;
   std::array<gpu::Buffer, kFramesInFlight> readback_{};

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
 #include "render/gpu_types.h"
 
@@ -25,52 +26,16 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
     return scene_.materials[scene_.items[a].material].texture <
            scene_.materials[scene_.items[b].material].texture;
   });
-  try {
-    create_targets();
-    create_geometry();
-    create_textures(textures);
-    create_descriptors();
-    create_pipeline(o.shader_dir);
-    create_frames();
-  } catch (...) {
-    release();
-    throw;
-  }
+  create_targets();
+  create_geometry();
+  create_textures(textures);
+  create_descriptors();
+  create_pipeline(o.shader_dir);
+  create_frames();
 }
 
 Renderer::~Renderer() {
-  release();
-}
-
-void Renderer::release() {
-  VkDevice dev = ctx_.device();
-  vkDeviceWaitIdle(dev);
-  for (Frame& f : frames_) {
-    if (f.fence) vkDestroyFence(dev, f.fence, nullptr);
-    if (f.pool) vkDestroyCommandPool(dev, f.pool, nullptr);
-    gpu::destroy(dev, f.pass);
-    gpu::destroy(dev, f.objects);
-    f = Frame{};
-  }
-  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
-  if (pipeline_layout_) vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
-  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
-  if (frame_layout_) vkDestroyDescriptorSetLayout(dev, frame_layout_, nullptr);
-  if (texture_layout_) vkDestroyDescriptorSetLayout(dev, texture_layout_, nullptr);
-  if (sampler_) vkDestroySampler(dev, sampler_, nullptr);
-  pipeline_ = VK_NULL_HANDLE;
-  pipeline_layout_ = VK_NULL_HANDLE;
-  pool_ = VK_NULL_HANDLE;
-  frame_layout_ = texture_layout_ = VK_NULL_HANDLE;
-  sampler_ = VK_NULL_HANDLE;
-  for (gpu::Image& t : textures_) gpu::destroy(dev, t);
-  textures_.clear();
-  gpu::destroy(dev, vertices_);
-  gpu::destroy(dev, indices_);
-  gpu::destroy(dev, materials_);
-  gpu::destroy(dev, color_);
-  gpu::destroy(dev, color_msaa_);
-  gpu::destroy(dev, depth_);
+  vkDeviceWaitIdle(ctx_.device());
 }
 
 void Renderer::create_targets() {
@@ -135,64 +100,86 @@ void Renderer::create_textures(const std::vector<assets::Image>& textures) {
       .anisotropyEnable = aniso ? VK_TRUE : VK_FALSE,
       .maxAnisotropy = aniso ? std::min(kMaxAnisotropy, ctx_.properties().limits.maxSamplerAnisotropy) : 1.0f,
       .maxLod = VK_LOD_CLAMP_NONE};
-  gpu::check(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler_), "vkCreateSampler");
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler));
+  sampler_ = {ctx_.device(), sampler};
 }
 
+namespace {
+gpu::UniqueDescriptorSetLayout create_set_layout(VkDevice dev, const VkDescriptorSetLayoutBinding* bindings,
+                                                 std::uint32_t count) {
+  const VkDescriptorSetLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                           .bindingCount = count,
+                                           .pBindings = bindings};
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &layout));
+  return {dev, layout};
+}
+
+VkDescriptorSet allocate_set(VkDevice dev, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+  const VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                       .descriptorPool = pool,
+                                       .descriptorSetCount = 1,
+                                       .pSetLayouts = &layout};
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+  return set;
+}
+}  // namespace
+
 void Renderer::create_descriptors() {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding frame_bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr}};
-  VkDescriptorSetLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                     .bindingCount = 3,
-                                     .pBindings = frame_bindings};
-  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &frame_layout_), "vkCreateDescriptorSetLayout");
+  frame_layout_ = create_set_layout(dev, frame_bindings, 3);
   const VkDescriptorSetLayoutBinding tex_binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                  VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  li.bindingCount = 1;
-  li.pBindings = &tex_binding;
-  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &texture_layout_), "vkCreateDescriptorSetLayout");
+  texture_layout_ = create_set_layout(dev, &tex_binding, 1);
 
   const std::uint32_t ntex = static_cast<std::uint32_t>(textures_.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ntex}};
-  VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                .maxSets = kFramesInFlight + ntex,
-                                .poolSizeCount = 3,
-                                .pPoolSizes = sizes};
-  gpu::check(vkCreateDescriptorPool(dev, &pi, nullptr, &pool_), "vkCreateDescriptorPool");
-  texture_sets_.resize(ntex);
-  for (std::uint32_t i = 0; i < ntex; ++i) {
-    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool_,
-                                   .descriptorSetCount = 1,
-                                   .pSetLayouts = &texture_layout_};
-    gpu::check(vkAllocateDescriptorSets(dev, &ai, &texture_sets_[i]), "vkAllocateDescriptorSets");
-    const VkDescriptorImageInfo ii{sampler_, textures_[i].view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                           .dstSet = texture_sets_[i],
-                           .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                           .pImageInfo = &ii};
+  const VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                      .maxSets = kFramesInFlight + ntex,
+                                      .poolSizeCount = 3,
+                                      .pPoolSizes = sizes};
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
+  pool_ = {dev, pool};
+  for (const gpu::Image& t : textures_) {
+    texture_sets_.push_back(allocate_set(dev, pool_, texture_layout_));
+    const VkDescriptorImageInfo ii{sampler_, t.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                 .dstSet = texture_sets_.back(),
+                                 .descriptorCount = 1,
+                                 .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                 .pImageInfo = &ii};
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
   }
 }
 
 void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkDescriptorSetLayout layouts[] = {frame_layout_, texture_layout_};
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                  sizeof(std::uint32_t)};
-  VkPipelineLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                .setLayoutCount = 2,
-                                .pSetLayouts = layouts,
-                                .pushConstantRangeCount = 1,
-                                .pPushConstantRanges = &push};
-  gpu::check(vkCreatePipelineLayout(dev, &li, nullptr, &pipeline_layout_), "vkCreatePipelineLayout");
+  const VkPipelineLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                      .setLayoutCount = 2,
+                                      .pSetLayouts = layouts,
+                                      .pushConstantRangeCount = 1,
+                                      .pPushConstantRanges = &push};
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(dev, &li, nullptr, &layout));
+  pipeline_layout_ = {dev, layout};
+  const gpu::UniqueShaderModule vertex = gpu::load_shader(dev, shader_dir / "scene.vert.spv");
+  const gpu::UniqueShaderModule fragment = gpu::load_shader(dev, shader_dir / "scene.frag.spv");
   gpu::PipelineDesc d;
+  d.vertex = vertex;
+  d.fragment = fragment;
   d.layout = pipeline_layout_;
   d.bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
@@ -203,46 +190,26 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
   d.samples = samples_;
   d.cull = VK_CULL_MODE_BACK_BIT;
   d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h
-  d.vertex = gpu::load_shader(dev, shader_dir / "scene.vert.spv");
-  try {
-    d.fragment = gpu::load_shader(dev, shader_dir / "scene.frag.spv");
-    pipeline_ = gpu::create_graphics_pipeline(dev, d);
-  } catch (...) {
-    vkDestroyShaderModule(dev, d.vertex, nullptr);
-    if (d.fragment) vkDestroyShaderModule(dev, d.fragment, nullptr);
-    throw;
-  }
-  vkDestroyShaderModule(dev, d.vertex, nullptr);
-  vkDestroyShaderModule(dev, d.fragment, nullptr);
+  pipeline_ = gpu::create_graphics_pipeline(dev, d);
 }
 
 void Renderer::create_frames() {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkMemoryPropertyFlags host =
       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   for (Frame& f : frames_) {
-    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                .queueFamilyIndex = ctx_.queue_family()};
-    gpu::check(vkCreateCommandPool(dev, &pci, nullptr, &f.pool), "vkCreateCommandPool");
-    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                   .commandPool = f.pool,
-                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                   .commandBufferCount = 1};
-    gpu::check(vkAllocateCommandBuffers(dev, &ai, &f.cmd), "vkAllocateCommandBuffers");
-    // Created signalled, so the first wait on every slot returns at once.
-    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
-                          .flags = VK_FENCE_CREATE_SIGNALED_BIT};
-    gpu::check(vkCreateFence(dev, &fci, nullptr, &f.fence), "vkCreateFence");
+    f.pool = gpu::create_command_pool(dev, ctx_.queue_family(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
+    const VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                         .commandPool = f.pool,
+                                         .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                         .commandBufferCount = 1};
+    VK_CHECK(vkAllocateCommandBuffers(dev, &ai, &f.cmd));
+    f.fence = gpu::create_fence(dev, false);
     f.pass = gpu::create_buffer(ctx_, sizeof(GpuPass), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, host);
     f.objects =
         gpu::create_buffer(ctx_, sizeof(GpuObject) * kMaxObjects, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, host);
     std::memset(f.objects.mapped, 0, f.objects.size);
-    VkDescriptorSetAllocateInfo si{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool_,
-                                   .descriptorSetCount = 1,
-                                   .pSetLayouts = &frame_layout_};
-    gpu::check(vkAllocateDescriptorSets(dev, &si, &f.set), "vkAllocateDescriptorSets");
+    f.set = allocate_set(dev, pool_, frame_layout_);
     const VkDescriptorBufferInfo bi[] = {{f.pass.buffer, 0, VK_WHOLE_SIZE},
                                          {f.objects.buffer, 0, VK_WHOLE_SIZE},
                                          {materials_.buffer, 0, VK_WHOLE_SIZE}};
@@ -291,71 +258,78 @@ void Renderer::update(Frame& f, const FrameInput& in) {
 
 void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
   VkCommandBuffer cmd = f.cmd;
-  gpu::check(vkResetCommandPool(ctx_.device(), f.pool, 0), "vkResetCommandPool");
-  VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-  gpu::check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer");
+  VK_CHECK(vkResetCommandPool(ctx_.device(), f.pool, 0));
+  const VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                    .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  begin_images(cmd);
+  begin_rendering(cmd);
+  draw_items(cmd, f);
+  vkCmdEndRendering(cmd);
+  target.record_output(cmd, slot, color_);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+}
 
+void Renderer::begin_images(VkCommandBuffer cmd) {
   // The previous frame's writes to our images and the target's reads of color_ (copy or blit) must be
   // done before this frame clears them; the old contents are discarded (UNDEFINED).
-  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
-  const gpu::ImageBarrier color_barrier{
-      .src_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-      .src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-      .dst_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-      .dst_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
-      .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
-      .new_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-  gpu::ImageBarrier resolve = color_barrier, multi = color_barrier;
-  resolve.image = color_.image;
-  multi.image = color_msaa_.image;
+  const gpu::ImageUse previous_color{VK_IMAGE_LAYOUT_UNDEFINED,
+                                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
   const VkPipelineStageFlags2 tests =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  const gpu::ImageBarrier depth{.image = depth_.image,
-                                .src_stage = tests,
-                                .src_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                                .dst_stage = tests,
-                                .dst_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                                .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
-                                .new_layout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                .aspect = VK_IMAGE_ASPECT_DEPTH_BIT};
-  if (msaa)
-    gpu::barrier(cmd, {resolve, multi, depth});
+  const gpu::ImageUse depth_attachment{
+      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests,
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+  const gpu::ImageBarrier resolve =
+      gpu::image_barrier(color_.image, previous_color, gpu::use::kColorAttachment);
+  const gpu::ImageBarrier depth = gpu::image_barrier(depth_.image, {VK_IMAGE_LAYOUT_UNDEFINED, tests,
+                                                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+                                                     depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT);
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    gpu::barrier(cmd, {resolve, gpu::image_barrier(color_msaa_.image, previous_color, gpu::use::kColorAttachment),
+                       depth});
   else
     gpu::barrier(cmd, {resolve, depth});
+}
 
+void Renderer::begin_rendering(VkCommandBuffer cmd) {
+  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
   const glm::vec4& c = scene_.clear_color;
-  VkRenderingAttachmentInfo color_att{
+  const VkRenderingAttachmentInfo color_att{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = msaa ? color_msaa_.view : color_.view,
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
       .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
-      .resolveImageView = msaa ? color_.view : VK_NULL_HANDLE,
+      .resolveImageView = msaa ? color_.view.get() : VK_NULL_HANDLE,
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
       .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
       .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
-  VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                      .imageView = depth_.view,
-                                      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                      .clearValue = {.depthStencil = {1.0f, 0}}};
-  VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                     .renderArea = {{0, 0}, extent_},
-                     .layerCount = 1,
-                     .colorAttachmentCount = 1,
-                     .pColorAttachments = &color_att,
-                     .pDepthAttachment = &depth_att};
+  const VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                            .imageView = depth_.view,
+                                            .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                            .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                            .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                            .clearValue = {.depthStencil = {1.0f, 0}}};
+  const VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                           .renderArea = {{0, 0}, extent_},
+                           .layerCount = 1,
+                           .colorAttachmentCount = 1,
+                           .pColorAttachments = &color_att,
+                           .pDepthAttachment = &depth_att};
   vkCmdBeginRendering(cmd, &ri);
+}
+
+void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f) {
   const VkViewport vp{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   const VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.buffer, &zero);
+  vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
   std::uint32_t bound_texture = ~0u;
@@ -372,47 +346,24 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
     const MeshRange& r = ranges_[it.mesh];
     vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
   }
-  vkCmdEndRendering(cmd);
-  target.record_output(cmd, slot, color_);
-  gpu::check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+}
+
+void Renderer::complete(Frame& f, std::uint32_t slot, Target& target) {
+  if (!f.pending) return;
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, f.fence.address(), VK_TRUE, UINT64_MAX));
+  f.pending = false;
+  target.completed(slot, f.tag);
 }
 
 bool Renderer::render_frame(Target& target, const FrameInput& in) {
   const std::uint32_t slot = static_cast<std::uint32_t>(frame_number_ % kFramesInFlight);
   Frame& f = frames_[slot];
-  gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-  if (f.pending) {
-    f.pending = false;
-    target.completed(slot, f.tag);
-  }
+  complete(f, slot, target);
   if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
   update(f, in);
   record(f, slot, target);
-  std::vector<VkSemaphoreSubmitInfo> wait, signal;
-  target.semaphores(slot, wait, signal);
-  const VkCommandBufferSubmitInfo cbi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
-                                      .commandBuffer = f.cmd};
-  VkSubmitInfo2 si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
-                   .waitSemaphoreInfoCount = static_cast<std::uint32_t>(wait.size()),
-                   .pWaitSemaphoreInfos = wait.data(),
-                   .commandBufferInfoCount = 1,
-                   .pCommandBufferInfos = &cbi,
-                   .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
-                   .pSignalSemaphoreInfos = signal.data()};
-  gpu::check(vkResetFences(ctx_.device(), 1, &f.fence), "vkResetFences");
-  const VkResult submitted = vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence);
-  if (submitted != VK_SUCCESS) {
-    // The reset fence would never signal and finish() would wait on it forever: replace it with a
-    // signalled one before reporting the error.
-    vkDestroyFence(ctx_.device(), f.fence, nullptr);
-    f.fence = VK_NULL_HANDLE;
-    const VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
-                                .flags = VK_FENCE_CREATE_SIGNALED_BIT};
-    vkCreateFence(ctx_.device(), &fci, nullptr, &f.fence);
-    gpu::check(submitted, "vkQueueSubmit2");
-  }
-  f.pending = true;
+  submit(f, slot, target);
   f.tag = in.tag;
   ++frame_number_;
   last_cpu_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -420,36 +371,51 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   return true;
 }
 
+void Renderer::submit(Frame& f, std::uint32_t slot, Target& target) {
+  std::vector<VkSemaphoreSubmitInfo> wait, signal;
+  target.semaphores(slot, wait, signal);
+  const VkCommandBufferSubmitInfo cbi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                      .commandBuffer = f.cmd};
+  const VkSubmitInfo2 si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                         .waitSemaphoreInfoCount = static_cast<std::uint32_t>(wait.size()),
+                         .pWaitSemaphoreInfos = wait.data(),
+                         .commandBufferInfoCount = 1,
+                         .pCommandBufferInfos = &cbi,
+                         .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
+                         .pSignalSemaphoreInfos = signal.data()};
+  // A fence is only waited on while its slot is pending, so a failed submission (fence reset, never
+  // signalled) cannot make finish() or the next frame in this slot wait forever.
+  VK_CHECK(vkResetFences(ctx_.device(), 1, f.fence.address()));
+  VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence));
+  f.pending = true;
+}
+
 void Renderer::finish(Target& target) {
   for (std::uint32_t k = 0; k < kFramesInFlight; ++k) {
     const std::uint32_t slot = static_cast<std::uint32_t>((frame_number_ + k) % kFramesInFlight);
-    Frame& f = frames_[slot];
-    if (!f.fence) continue;  // only after a failed submit whose replacement fence could not be made
-    gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    if (f.pending) {
-      f.pending = false;
-      target.completed(slot, f.tag);
-    }
+    complete(frames_[slot], slot, target);
   }
+}
+
+void Renderer::discard_in_flight() noexcept {
+  vkDeviceWaitIdle(ctx_.device());
+  for (Frame& f : frames_) f.pending = false;
 }
 
 void Renderer::reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa) {
   finish(target);
-  VkDevice dev = ctx_.device();
-  gpu::check(vkDeviceWaitIdle(dev), "vkDeviceWaitIdle");
+  VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
   const VkSampleCountFlagBits samples = ctx_.clamp_samples(msaa);
-  gpu::destroy(dev, color_);
-  gpu::destroy(dev, color_msaa_);
-  gpu::destroy(dev, depth_);
+  color_ = {};
+  color_msaa_ = {};
+  depth_ = {};
   extent_ = extent;
   const bool new_pipeline = samples != samples_;
   samples_ = samples;
   create_targets();
   if (new_pipeline) {
-    vkDestroyPipeline(dev, pipeline_, nullptr);
-    vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
-    pipeline_ = VK_NULL_HANDLE;
-    pipeline_layout_ = VK_NULL_HANDLE;
+    pipeline_ = {};
+    pipeline_layout_ = {};
     create_pipeline(shader_dir_);
   }
 }

@@ -36,7 +36,7 @@ class Renderer {
   // `textures` are RGBA8 images in the order of scene.textures.
   Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
            const RendererOptions& o);
-  ~Renderer();
+  ~Renderer();  // waits for the device: frames may still be in flight
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
@@ -45,6 +45,9 @@ class Renderer {
   bool render_frame(Target& target, const FrameInput& in);
   // Waits for every frame still in flight, oldest first, and reports each to target.completed.
   void finish(Target& target);
+  // Waits for the device and forgets the frames in flight without reporting them: for a caller whose
+  // target goes away after an error. Never throws.
+  void discard_in_flight() noexcept;
   // Window resize / MSAA toggle: finishes the frames in flight, then recreates the colour and depth
   // images at `extent` and, when the (clamped) sample count changes, the pipeline.
   void reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa);
@@ -62,13 +65,13 @@ class Renderer {
     std::int32_t vertex_offset = 0;
   };
   struct Frame {
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    gpu::Buffer pass;     // GpuPass, host visible
-    gpu::Buffer objects;  // GpuObject[kMaxObjects], host visible
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    bool pending = false;  // submitted and not yet reported as completed
+    gpu::UniqueCommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
+    gpu::UniqueFence fence;                // signals when the last submission of this slot is done
+    gpu::Buffer pass;                      // GpuPass, host visible
+    gpu::Buffer objects;                   // GpuObject[kMaxObjects], host visible
+    VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the descriptor pool
+    bool pending = false;  // submitted and not yet reported as completed: only then is the fence waited on
     std::uint64_t tag = 0;
   };
 
@@ -80,7 +83,12 @@ class Renderer {
   void create_frames();
   void update(Frame& f, const FrameInput& in);
   void record(Frame& f, std::uint32_t slot, Target& target);
-  void release();
+  void begin_images(VkCommandBuffer cmd);
+  void begin_rendering(VkCommandBuffer cmd);
+  void draw_items(VkCommandBuffer cmd, const Frame& f);
+  void submit(Frame& f, std::uint32_t slot, Target& target);
+  // Waits for the slot's submission, if any, and hands it to target.completed.
+  void complete(Frame& f, std::uint32_t slot, Target& target);
 
   const gpu::Context& ctx_;
   Scene scene_;
@@ -89,18 +97,20 @@ class Renderer {
   VkExtent2D extent_{};
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
 
+  // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
+  // device).
   gpu::Image color_;       // single-sampled result the target reads
   gpu::Image color_msaa_;  // only when samples_ > 1; resolved into color_
   gpu::Image depth_;
   gpu::Buffer vertices_, indices_, materials_;
   std::vector<MeshRange> ranges_;
   std::vector<gpu::Image> textures_;
-  VkSampler sampler_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE, texture_layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  gpu::UniqueSampler sampler_;
+  gpu::UniqueDescriptorSetLayout frame_layout_, texture_layout_;
+  gpu::UniqueDescriptorPool pool_;
   std::vector<VkDescriptorSet> texture_sets_;
-  VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  gpu::UniquePipelineLayout pipeline_layout_;
+  gpu::UniquePipeline pipeline_;
   std::array<Frame, kFramesInFlight> frames_{};
   std::filesystem::path shader_dir_;  // kept for reconfigure()
   std::uint64_t frame_number_ = 0;    // frames submitted so far; slot = frame_number_ % kFramesInFlight

@@ -25,7 +25,6 @@ class WindowTarget final : public Target {
   using Overlay = std::function<void(VkCommandBuffer cmd, std::uint32_t image_index)>;
 
   WindowTarget(const gpu::Context& ctx, gpu::Swapchain& swapchain);
-  ~WindowTarget() override;
   WindowTarget(const WindowTarget&) = delete;
   WindowTarget& operator=(const WindowTarget&) = delete;
 
@@ -52,7 +51,13 @@ class WindowTarget final : public Target {
     bool overlay = false;
   };
   void create_buffers();
-  void destroy_buffers();
+  // The capture asked for with capture_next, or none when it cannot be taken this frame (mid-resize).
+  SlotCapture take_capture(std::uint32_t slot, const gpu::Image& color);
+  // colour -> swapchain image (TRANSFER_DST_OPTIMAL); `copied`: colour is already a copy source.
+  void blit_to_swapchain(VkCommandBuffer cmd, const gpu::Image& color, bool copied);
+  // The overlay, or straight to PRESENT_SRC_KHR.
+  void finish_swapchain_image(VkCommandBuffer cmd);
+  void read_back_swapchain_image(VkCommandBuffer cmd, std::uint32_t slot);
 
   const gpu::Context& ctx_;
   gpu::Swapchain& swapchain_;
@@ -61,7 +66,6 @@ class WindowTarget final : public Target {
   std::array<gpu::Buffer, kFramesInFlight> overlay_readback_{};
   std::array<SlotCapture, kFramesInFlight> slot_capture_{};
   SlotCapture next_capture_;
-  const Capture* delivering_ = nullptr;  // the capture scene_capture_'s sink hands its pixels to
   VkExtent2D capture_extent_{};
   bool needs_recreate_ = false;
   std::uint64_t presented_ = 0;

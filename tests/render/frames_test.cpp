@@ -9,7 +9,7 @@
 #include "gpu/context.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
-#include "render/textures.h"
+#include "assets/textures.h"
 
 namespace {
 
@@ -60,7 +60,7 @@ TEST(Frames, FrontFacesOrientationDirtyObjectsAndReadbackOrder) {
   {
     const render::Scene scene = probe_scene();
     std::vector<std::string> notes;
-    const auto textures = render::load_textures(scene.textures, ".", notes);
+    const auto textures = assets::load_textures(scene.textures, ".", notes);
     render::Renderer renderer(ctx, scene, textures,
                               {.extent = extent, .msaa = 1, .shader_dir = QS_TEST_SHADER_DIR});
     render::OffscreenTarget target(

@@ -1,11 +1,12 @@
-#include "render/textures.h"
+#include "assets/textures.h"
 
+#include <algorithm>
 #include <functional>
 
-namespace qs::render {
+namespace qs::assets {
 
-assets::Image solid_image(std::uint32_t w, std::uint32_t h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  assets::Image img{w, h, {}};
+Image solid_image(std::uint32_t w, std::uint32_t h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  Image img{w, h, {}};
   img.rgba.resize(std::size_t(w) * h * 4);
   for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
     img.rgba[i] = r;
@@ -16,9 +17,9 @@ assets::Image solid_image(std::uint32_t w, std::uint32_t h, std::uint8_t r, std:
   return img;
 }
 
-assets::Image checker_image(std::uint32_t size, std::uint32_t cells, const std::uint8_t a[3],
-                            const std::uint8_t b[3]) {
-  assets::Image img = solid_image(size, size, 0, 0, 0);
+Image checker_image(std::uint32_t size, std::uint32_t cells, const std::uint8_t a[3],
+                    const std::uint8_t b[3]) {
+  Image img = solid_image(size, size, 0, 0, 0);
   const std::uint32_t cell = std::max<std::uint32_t>(1, size / cells);
   for (std::uint32_t y = 0; y < size; ++y)
     for (std::uint32_t x = 0; x < size; ++x) {
@@ -31,9 +32,9 @@ assets::Image checker_image(std::uint32_t size, std::uint32_t cells, const std::
   return img;
 }
 
-std::vector<assets::Image> load_textures(const std::vector<std::string>& names,
-                                         const std::filesystem::path& dir, std::vector<std::string>& notes) {
-  std::vector<assets::Image> out;
+std::vector<Image> load_textures(const std::vector<std::string>& names, const std::filesystem::path& dir,
+                                 std::vector<std::string>& notes) {
+  std::vector<Image> out;
   for (const std::string& name : names) {
     if (name == "white") {
       out.push_back(solid_image(1, 1, 255, 255, 255));
@@ -42,7 +43,7 @@ std::vector<assets::Image> load_textures(const std::vector<std::string>& names,
     const std::filesystem::path file = dir / (name + ".png");
     std::error_code ec;
     if (std::filesystem::exists(file, ec)) {
-      out.push_back(assets::load_png(file));
+      out.push_back(load_png(file));
       continue;
     }
     const std::size_t h = std::hash<std::string>{}(name);
@@ -55,4 +56,4 @@ std::vector<assets::Image> load_textures(const std::vector<std::string>& names,
   return out;
 }
 
-}  // namespace qs::render
+}  // namespace qs::assets
