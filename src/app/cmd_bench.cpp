@@ -95,7 +95,6 @@ int run_bench(const BenchCliOptions& o) {
       render::OffscreenTarget readback(
           ctx, ro.extent, [&](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
             sink_copy.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads it
-            for (std::size_t i = 3; i < sink_copy.size(); i += 4) sink_copy[i] = 255;
           });
       results.push_back(run_loop("full scene + readback", full, readback, a.clip, o, false));
     }

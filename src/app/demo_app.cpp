@@ -57,13 +57,12 @@ std::string screenshot_name() {
   return std::string(buf) + "-" + std::to_string(++n) + ".png";
 }
 
-// The capture path of `quatskull render`: the readback's RGBA rows, alpha forced opaque, written as
+// The capture path of `quatskull render`: the readback's RGBA rows (opaque as rendered), written as
 // PNG (atomically) by the PNG worker thread.
 render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string path, std::string* status) {
   return [&writer, path = std::move(path), status](const std::uint8_t* rgba, VkExtent2D e) {
     assets::Image img{e.width, e.height,
                       std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
-    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
     writer.push(path, std::move(img));
     std::fprintf(stderr, "window: screenshot %s (%ux%u)\n", path.c_str(), e.width, e.height);
     if (status) *status = "saved " + path;

@@ -39,3 +39,22 @@ add_test(NAME render.png_error_in_sequence_exit1
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/frame_0003.png\" && \"$0\" render --validate --frames 0:40:1 --size 160x120 --out \"$1\" >\"$1.log\" 2>&1; rc=$?; cat \"$1.log\"; test $rc -eq 1 && grep -q 'frame_0003.png' \"$1.log\" && ! grep -qi 'validation error' \"$1.log\""
   $<TARGET_FILE:quatskull> ${out}/pngerr)
 set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+
+# Opaque output without any CPU alpha forcing: the fragment shader writes alpha 1.0, the clear colour's
+# alpha is 1, an MSAA resolve averages ones, the blit into the window's BGRA swapchain image keeps
+# alpha, and ImGui blends alpha as src + dst * (1 - src), which stays 1 over an opaque image.
+add_executable(qs_png_opaque png_opaque.cpp)
+target_link_libraries(qs_png_opaque PRIVATE qs_assets)
+add_test(NAME render.opaque_png_msaa4
+  COMMAND sh -c "\"$0\" render --validate --time 3 --size 160x120 --msaa 4 --out \"$2/opaque_msaa4.png\" && \"$1\" \"$2/opaque_msaa4.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
+set_tests_properties(render.opaque_png_msaa4 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  # The overlay screenshot is read back from the B8G8R8A8 swapchain image after the ImGui pass.
+  add_test(NAME window.overlay_screenshot_opaque
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "rm -f \"$2/overlay.png\" && \"$0\" --size 320x240 --time 1 --paused --frames 5 --validate --screenshot-with-overlay \"$2/overlay.png\" && \"$1\" \"$2/overlay.png\""
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
+  set_tests_properties(window.overlay_screenshot_opaque PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+endif()

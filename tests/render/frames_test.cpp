@@ -100,4 +100,37 @@ TEST(Frames, FrontFacesOrientationDirtyObjectsAndReadbackOrder) {
   EXPECT_EQ(ctx.validation_messages(), 0u);
 }
 
+// No code forces alpha to 255 any more: the readback itself must be opaque, in the background (clear
+// colour alpha 1) and on the spheres (the shader writes 1.0), with and without the MSAA resolve.
+class Opaque : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(Opaque, ReadbackAlphaIs255Everywhere) {
+  gpu::Context ctx({.validate = true});
+  const VkExtent2D extent{160, 120};
+  std::size_t pixels = 0, translucent = 0, bright = 0;
+  {
+    render::Scene scene = probe_scene();
+    std::vector<std::string> notes;
+    const auto textures = assets::load_textures(scene.textures, ".", notes);
+    render::Renderer renderer(ctx, scene, textures,
+                              {.extent = extent, .msaa = GetParam(), .shader_dir = QS_TEST_SHADER_DIR});
+    ASSERT_EQ(renderer.samples(), static_cast<VkSampleCountFlagBits>(GetParam()));
+    render::OffscreenTarget target(ctx, extent, [&](std::uint64_t, const std::uint8_t* rgba, VkExtent2D e) {
+      for (std::size_t i = 0; i < std::size_t(e.width) * e.height * 4; i += 4) {
+        ++pixels;
+        translucent += rgba[i + 3] != 255;
+        bright += rgba[i] >= 200 && rgba[i + 1] >= 200 && rgba[i + 2] >= 200;
+      }
+    });
+    renderer.render_frame(target, {.skull_world = glm::translate(glm::mat4(1), {-1.5f, 2, -10})});
+    renderer.finish(target);
+  }
+  EXPECT_EQ(pixels, std::size_t(extent.width) * extent.height);
+  EXPECT_GT(bright, 100u) << "the spheres are missing: only the background would be checked";
+  EXPECT_EQ(translucent, 0u);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Msaa, Opaque, ::testing::Values(1u, 4u));
+
 }  // namespace
