@@ -23,9 +23,9 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/render_setup.h"
+#include "assets/textures.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
-#include "assets/textures.h"
 
 namespace qs::app {
 namespace {

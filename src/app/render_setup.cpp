@@ -7,9 +7,9 @@
 #include "app/paths.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
+#include "assets/textures.h"
 #include "io/keyframes_json.h"
 #include "render/config.h"
-#include "assets/textures.h"
 
 namespace qs::app {
 

@@ -110,12 +110,13 @@ struct Candidate {
   std::string driver_key;
 };
 
-Candidate evaluate(VkPhysicalDevice pd, int index) {
+// Name, type, versions and driver of `pd`, and its score and driver key.
+Candidate describe(VkPhysicalDevice pd, int index) {
   Candidate c;
   c.device = pd;
   c.info.index = index;
   // Driver properties are core only from Vulkan 1.2: ask for them only on devices that have it (chaining
-  // the struct for an older device is invalid usage). Such devices are rejected below anyway.
+  // the struct for an older device is invalid usage). Such devices are rejected anyway.
   VkPhysicalDeviceProperties base{};
   vkGetPhysicalDeviceProperties(pd, &base);
   VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
@@ -134,32 +135,30 @@ Candidate evaluate(VkPhysicalDevice pd, int index) {
   c.info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
   c.score = type_score(p.deviceType);
   c.driver_key = make_driver_key(driver);
+  return c;
+}
 
-  auto reject = [&](std::string why) {
-    c.info.suitable = false;
-    c.info.reason = std::move(why);
-    return c;
-  };
-  if (p.apiVersion < VK_API_VERSION_1_3) return reject("Vulkan " + c.info.api_version + " < 1.3");
+// Why `pd` cannot run the renderer, or "" when it can (then `queue_family` is its graphics queue).
+std::string why_unsuitable(VkPhysicalDevice pd, const DeviceInfo& info, std::uint32_t& queue_family) {
+  VkPhysicalDeviceProperties p{};
+  vkGetPhysicalDeviceProperties(pd, &p);
+  if (p.apiVersion < VK_API_VERSION_1_3) return "Vulkan " + info.api_version + " < 1.3";
 
   VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 f{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13};
   vkGetPhysicalDeviceFeatures2(pd, &f);
-  if (!f13.dynamicRendering) return reject("no dynamicRendering");
-  if (!f13.synchronization2) return reject("no synchronization2");
+  if (!f13.dynamicRendering) return "no dynamicRendering";
+  if (!f13.synchronization2) return "no synchronization2";
 
   std::uint32_t n = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
   std::vector<VkQueueFamilyProperties> families(n);
   vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
-  bool found = false;
-  for (std::uint32_t i = 0; i < n && !found; ++i) {
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
-      c.queue_family = i;
-      found = true;
-    }
-  }
-  if (!found) return reject("no graphics queue");
+  const auto graphics = std::find_if(families.begin(), families.end(), [](const VkQueueFamilyProperties& q) {
+    return (q.queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0;
+  });
+  if (graphics == families.end()) return "no graphics queue";
+  queue_family = static_cast<std::uint32_t>(graphics - families.begin());
 
   VkFormatProperties fp{};
   vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_R8G8B8A8_UNORM, &fp);
@@ -167,12 +166,17 @@ Candidate evaluate(VkPhysicalDevice pd, int index) {
                                           VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   if ((fp.optimalTilingFeatures & need_color) != need_color)
-    return reject("R8G8B8A8_UNORM cannot be rendered/read back");
+    return "R8G8B8A8_UNORM cannot be rendered/read back";
   vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_D32_SFLOAT, &fp);
   if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-    return reject("no D32_SFLOAT depth");
+    return "no D32_SFLOAT depth";
+  return "";
+}
 
-  c.info.suitable = true;
+Candidate evaluate(VkPhysicalDevice pd, int index) {
+  Candidate c = describe(pd, index);
+  c.info.reason = why_unsuitable(pd, c.info, c.queue_family);
+  c.info.suitable = c.info.reason.empty();
   return c;
 }
 
@@ -283,7 +287,8 @@ std::optional<std::size_t> pick(std::vector<Candidate>& all, int wanted, std::st
     if (all[i].info.suitable && (best == all.size() || all[i].score > all[best].score)) best = i;
   if (best == all.size()) {
     std::string reasons;
-    for (const Candidate& c : all) reasons += (reasons.empty() ? "" : "; ") + c.info.name + ": " + c.info.reason;
+    for (const Candidate& c : all)
+      reasons += (reasons.empty() ? "" : "; ") + c.info.name + ": " + c.info.reason;
     why = "no Vulkan 1.3 device can run the renderer (" + reasons +
           "): install an up-to-date driver, e.g. `sudo apt install mesa-vulkan-drivers`";
     return std::nullopt;
@@ -319,7 +324,8 @@ UniqueMessenger create_messenger(VkInstance instance, const VkDebugUtilsMessenge
 
 // One graphics queue; synchronization2 and dynamic rendering required, `features` enabled as given.
 UniqueDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
-                           const VkPhysicalDeviceFeatures& features, const std::vector<const char*>& extensions) {
+                           const VkPhysicalDeviceFeatures& features,
+                           const std::vector<const char*>& extensions) {
   const float priority = 1.0f;
   const VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
                                     .queueFamilyIndex = queue_family,
@@ -347,7 +353,8 @@ Context::Context(const ContextOptions& o) {
       .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
       .messageSeverity =
           VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
-      .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+      .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
       .pfnUserCallback = on_message,
       .pUserData = counter_.get()};

@@ -20,6 +20,37 @@ UniqueShaderModule load_shader(VkDevice device, const std::filesystem::path& spv
   return {device, m};
 }
 
+namespace {
+// The pipeline states that point to nothing else.
+struct FixedStates {
+  VkPipelineInputAssemblyStateCreateInfo ia;
+  VkPipelineViewportStateCreateInfo vp;
+  VkPipelineRasterizationStateCreateInfo rs;
+  VkPipelineMultisampleStateCreateInfo ms;
+  VkPipelineDepthStencilStateCreateInfo ds;
+};
+
+FixedStates fixed_states(const PipelineDesc& d) {
+  FixedStates f;
+  f.ia = {.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+          .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+  f.vp = {
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
+  f.rs = {.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+          .polygonMode = VK_POLYGON_MODE_FILL,
+          .cullMode = d.cull,
+          .frontFace = d.front_face,
+          .lineWidth = 1.0f};
+  f.ms = {.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+          .rasterizationSamples = d.samples};
+  f.ds = {.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+          .depthTestEnable = VK_TRUE,
+          .depthWriteEnable = VK_TRUE,
+          .depthCompareOp = VK_COMPARE_OP_LESS};
+  return f;
+}
+}  // namespace
+
 UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) {
   const VkPipelineShaderStageCreateInfo stages[] = {
       {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
@@ -36,24 +67,7 @@ UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) 
       .pVertexBindingDescriptions = d.bindings.data(),
       .vertexAttributeDescriptionCount = static_cast<std::uint32_t>(d.attributes.size()),
       .pVertexAttributeDescriptions = d.attributes.data()};
-  VkPipelineInputAssemblyStateCreateInfo ia{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  VkPipelineViewportStateCreateInfo vp{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, .viewportCount = 1, .scissorCount = 1};
-  VkPipelineRasterizationStateCreateInfo rs{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .cullMode = d.cull,
-      .frontFace = d.front_face,
-      .lineWidth = 1.0f};
-  VkPipelineMultisampleStateCreateInfo ms{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-                                          .rasterizationSamples = d.samples};
-  VkPipelineDepthStencilStateCreateInfo ds{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-      .depthTestEnable = VK_TRUE,
-      .depthWriteEnable = VK_TRUE,
-      .depthCompareOp = VK_COMPARE_OP_LESS};
+  const FixedStates fixed = fixed_states(d);
   VkPipelineColorBlendAttachmentState att{
       .blendEnable = VK_FALSE,
       .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
@@ -74,11 +88,11 @@ UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) 
                                   .stageCount = 2,
                                   .pStages = stages,
                                   .pVertexInputState = &vi,
-                                  .pInputAssemblyState = &ia,
-                                  .pViewportState = &vp,
-                                  .pRasterizationState = &rs,
-                                  .pMultisampleState = &ms,
-                                  .pDepthStencilState = &ds,
+                                  .pInputAssemblyState = &fixed.ia,
+                                  .pViewportState = &fixed.vp,
+                                  .pRasterizationState = &fixed.rs,
+                                  .pMultisampleState = &fixed.ms,
+                                  .pDepthStencilState = &fixed.ds,
                                   .pColorBlendState = &cb,
                                   .pDynamicState = &dy,
                                   .layout = d.layout};

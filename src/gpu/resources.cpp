@@ -28,6 +28,24 @@ UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMem
   VK_CHECK(vkAllocateMemory(ctx.device(), &ai, nullptr, &mem));
   return {ctx.device(), mem};
 }
+
+// New memory for `buffer` / `image`, bound at offset 0.
+UniqueMemory bind_new_memory(const Context& ctx, VkBuffer buffer, VkMemoryPropertyFlags props,
+                             VkMemoryPropertyFlags preferred) {
+  VkMemoryRequirements req{};
+  vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
+  UniqueMemory mem = allocate(ctx, req, props, preferred);
+  VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, mem, 0));
+  return mem;
+}
+
+UniqueMemory bind_new_memory(const Context& ctx, VkImage image, VkMemoryPropertyFlags props) {
+  VkMemoryRequirements req{};
+  vkGetImageMemoryRequirements(ctx.device(), image, &req);
+  UniqueMemory mem = allocate(ctx, req, props, 0);
+  VK_CHECK(vkBindImageMemory(ctx.device(), image, mem, 0));
+  return mem;
+}
 }  // namespace
 
 Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
@@ -42,10 +60,7 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
   VkBuffer buffer = VK_NULL_HANDLE;
   VK_CHECK(vkCreateBuffer(dev, &ci, nullptr, &buffer));
   b.buffer = {dev, buffer};
-  VkMemoryRequirements req{};
-  vkGetBufferMemoryRequirements(dev, buffer, &req);
-  b.memory = allocate(ctx, req, props, preferred);
-  VK_CHECK(vkBindBufferMemory(dev, buffer, b.memory, 0));
+  b.memory = bind_new_memory(ctx, buffer, props, preferred);
   if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
     VK_CHECK(vkMapMemory(dev, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // unmapped by vkFreeMemory
   return b;
@@ -73,10 +88,7 @@ Image create_image(const Context& ctx, const ImageDesc& d) {
   VkImage image = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImage(dev, &ci, nullptr, &image));
   img.image = {dev, image};
-  VkMemoryRequirements req{};
-  vkGetImageMemoryRequirements(dev, image, &req);
-  img.memory = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
-  VK_CHECK(vkBindImageMemory(dev, image, img.memory, 0));
+  img.memory = bind_new_memory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   const VkImageViewCreateInfo vi{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                  .image = image,
                                  .viewType = VK_IMAGE_VIEW_TYPE_2D,

@@ -158,8 +158,8 @@ SwapResult swap_result(VkResult r) {
 
 SwapResult Swapchain::acquire(std::uint32_t slot) {
   if (!swapchain_) return SwapResult::kRecreate;
-  const VkResult r = VK_CHECK_ALLOW(vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, acquire_[slot],
-                                                          VK_NULL_HANDLE, &image_index_),
+  const VkResult r = VK_CHECK_ALLOW(vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX,
+                                                          acquire_[slot], VK_NULL_HANDLE, &image_index_),
                                     VK_ERROR_OUT_OF_DATE_KHR, VK_SUBOPTIMAL_KHR);
   return swap_result(r);
 }
@@ -171,7 +171,8 @@ SwapResult Swapchain::present() {
                             .swapchainCount = 1,
                             .pSwapchains = swapchain_.address(),
                             .pImageIndices = &image_index_};
-  return swap_result(VK_CHECK_ALLOW(vkQueuePresentKHR(ctx_.queue(), &pi), VK_ERROR_OUT_OF_DATE_KHR, VK_SUBOPTIMAL_KHR));
+  return swap_result(
+      VK_CHECK_ALLOW(vkQueuePresentKHR(ctx_.queue(), &pi), VK_ERROR_OUT_OF_DATE_KHR, VK_SUBOPTIMAL_KHR));
 }
 
 }  // namespace qs::gpu

@@ -36,9 +36,10 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   // while the device renders the next frames.
   OffscreenTarget target(
       ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-        writer.push(shots[tag].out,
-                    {e.width, e.height, std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)},
-                    options.effort);
+        writer.push(
+            shots[tag].out,
+            {e.width, e.height, std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)},
+            options.effort);
         ++done;
         if (options.progress) draw_progress(done, shots.size());
       });

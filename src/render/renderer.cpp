@@ -273,10 +273,10 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
 void Renderer::begin_images(VkCommandBuffer cmd) {
   // The previous frame's writes to our images and the target's reads of color_ (copy or blit) must be
   // done before this frame clears them; the old contents are discarded (UNDEFINED).
-  const gpu::ImageUse previous_color{VK_IMAGE_LAYOUT_UNDEFINED,
-                                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+  const gpu::ImageUse previous_color{
+      VK_IMAGE_LAYOUT_UNDEFINED,
+      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
   const VkPipelineStageFlags2 tests =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   const gpu::ImageUse depth_attachment{
@@ -284,12 +284,13 @@ void Renderer::begin_images(VkCommandBuffer cmd) {
       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
   const gpu::ImageBarrier resolve =
       gpu::image_barrier(color_.image, previous_color, gpu::use::kColorAttachment);
-  const gpu::ImageBarrier depth = gpu::image_barrier(depth_.image, {VK_IMAGE_LAYOUT_UNDEFINED, tests,
-                                                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-                                                     depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT);
+  const gpu::ImageBarrier depth = gpu::image_barrier(
+      depth_.image, {VK_IMAGE_LAYOUT_UNDEFINED, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+      depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT);
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
-    gpu::barrier(cmd, {resolve, gpu::image_barrier(color_msaa_.image, previous_color, gpu::use::kColorAttachment),
-                       depth});
+    gpu::barrier(
+        cmd,
+        {resolve, gpu::image_barrier(color_msaa_.image, previous_color, gpu::use::kColorAttachment), depth});
   else
     gpu::barrier(cmd, {resolve, depth});
 }

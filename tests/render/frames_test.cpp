@@ -6,10 +6,10 @@
 #include <glm/ext/matrix_transform.hpp>
 
 #include "assets/shapes.h"
+#include "assets/textures.h"
 #include "gpu/context.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
-#include "assets/textures.h"
 
 namespace {
 
