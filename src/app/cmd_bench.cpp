@@ -23,9 +23,9 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/render_setup.h"
+#include "assets/textures.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
-#include "render/textures.h"
 
 namespace qs::app {
 namespace {
@@ -95,7 +95,6 @@ int run_bench(const BenchCliOptions& o) {
       render::OffscreenTarget readback(
           ctx, ro.extent, [&](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
             sink_copy.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads it
-            for (std::size_t i = 3; i < sink_copy.size(); i += 4) sink_copy[i] = 255;
           });
       results.push_back(run_loop("full scene + readback", full, readback, a.clip, o, false));
     }
@@ -135,7 +134,7 @@ int run_bench(const BenchCliOptions& o) {
           std::clamp<std::uint64_t>((scene_tris + skull_tris / 2) / skull_tris, 1, render::kMaxObjects);
       for (std::uint64_t i = 0; i < copies; ++i)
         bare.items.push_back({.mesh = 0, .material = 0, .animated = true});
-      render::Renderer r(ctx, bare, {render::solid_image(1, 1, 255, 255, 255)}, ro);
+      render::Renderer r(ctx, bare, {assets::solid_image(1, 1, 255, 255, 255)}, ro);
       render::OffscreenTarget draw_only(ctx, ro.extent, nullptr);
       results.push_back(
           run_loop("bare: skull x" + std::to_string(copies) + ", 1 fence", r, draw_only, a.clip, o, true));
