@@ -223,6 +223,40 @@ TEST(SkullGlb, NormalsAreUnitAndAgreeWithWinding) {
   EXPECT_EQ(disagree, 0u) << "triangles whose winding points against their vertex normals";
 }
 
+// The indices are in vertex-cache order (skullgen runs meshopt_optimizeVertexCache): simulated here with
+// a plain 16-entry FIFO post-transform cache, the marching-cubes scan order misses 1.12 vertices per
+// triangle; cache-ordered meshes of this kind land near 0.7.
+TEST(SkullGlb, IndicesAreInVertexCacheOrder) {
+  const Loaded& s = skull();
+  constexpr std::size_t kCache = 16;
+  std::vector<std::uint32_t> fifo;
+  std::size_t misses = 0;
+  for (std::uint32_t i : s.idx) {
+    if (std::find(fifo.begin(), fifo.end(), i) != fifo.end()) continue;
+    ++misses;
+    fifo.push_back(i);
+    if (fifo.size() > kCache) fifo.erase(fifo.begin());
+  }
+  ASSERT_FALSE(s.idx.empty());
+  const double acmr = static_cast<double>(misses) / static_cast<double>(s.idx.size() / 3);
+  EXPECT_LT(acmr, 0.8) << "average cache miss ratio (16-entry FIFO)";
+}
+
+// ... and the vertices in the order the indices first use them (meshopt_optimizeVertexFetch).
+TEST(SkullGlb, VerticesAreInFirstUseOrder) {
+  const Loaded& s = skull();
+  std::uint32_t next = 0;
+  std::size_t out_of_order = 0;
+  for (std::uint32_t i : s.idx) {
+    if (i == next)
+      ++next;
+    else if (i > next)
+      ++out_of_order;
+  }
+  EXPECT_EQ(out_of_order, 0u);
+  EXPECT_EQ(next, s.pos.size()) << "vertices no triangle uses";
+}
+
 TEST(SkullGlb, FaceLooksTowardMinusZ) {
   const Loaded& s = skull();
   // Eye sockets are open on the -z side; the same spots mirrored to +z are solid braincase.

@@ -8,8 +8,10 @@ add_executable(skullgen
   skull_sdf.cpp
   teeth.cpp
   glb_writer.cpp
+  gpu_order.cpp
   preview.cpp)
-target_link_libraries(skullgen PRIVATE qs_assets glm::glm)
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(skullgen PRIVATE qs_assets glm::glm meshoptimizer::meshoptimizer)
 set_target_properties(skullgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_custom_target(regen_skull

@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 
 #include "glb_writer.h"
+#include "gpu_order.h"
 #include "marching_cubes.h"
 #include "mesh_ops.h"
 #include "preview.h"
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
     const TriMesh jaw = mesh_part(mandible_sdf);
     const std::size_t jaw_pieces = count_pieces(jaw);
     skull.append(jaw);
+    order_for_gpu(skull);
     write_glb(out, skull);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     glm::vec3 lo = skull.positions[0], hi = lo;

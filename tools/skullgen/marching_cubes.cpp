@@ -10,6 +10,26 @@
 
 namespace qs::skullgen {
 
+namespace {
+
+// Exact samples are needed only near the surface: the field is a distance estimate, so a block of
+// kBlock^3 voxels whose corners are all further than kSafety block diagonals from the surface lies
+// wholly on one side of it, and its inner samples only need the right sign.
+constexpr int kBlock = 4;
+constexpr float kSafety = 2.0f;
+
+float sample_at(const Field& f, const Grid& g, int i, int j, int k, float eps) {
+  const glm::vec3 p =
+      g.origin + g.h * glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
+  float v = f(p);
+  if (std::abs(v) < eps) v = eps;
+  // The outermost layer is forced outside so the surface is always closed.
+  if (i == 0 || j == 0 || k == 0 || i == g.nx - 1 || j == g.ny - 1 || k == g.nz - 1) v = std::max(v, eps);
+  return v;
+}
+
+}  // namespace
+
 Grid sample(const Field& f, glm::vec3 lo, glm::vec3 hi, float h) {
   Grid g;
   g.h = h;
@@ -18,19 +38,42 @@ Grid sample(const Field& f, glm::vec3 lo, glm::vec3 hi, float h) {
   g.nx = static_cast<int>(std::ceil(ext.x / h)) + 3;
   g.ny = static_cast<int>(std::ceil(ext.y / h)) + 3;
   g.nz = static_cast<int>(std::ceil(ext.z / h)) + 3;
-  g.values.resize(static_cast<std::size_t>(g.nx) * g.ny * g.nz);
+  g.values.assign(static_cast<std::size_t>(g.nx) * g.ny * g.nz, 0.0f);
+  std::vector<bool> done(g.values.size(), false);
   const float eps = 0.02f * h;
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        const glm::vec3 p =
-            g.origin + h * glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
-        float v = f(p);
-        if (std::abs(v) < eps) v = eps;
-        // The outermost layer is forced outside so the surface is always closed.
-        if (i == 0 || j == 0 || k == 0 || i == g.nx - 1 || j == g.ny - 1 || k == g.nz - 1)
-          v = std::max(v, eps);
-        g.values[g.index(i, j, k)] = v;
+  auto at = [&](int i, int j, int k) {
+    const std::size_t n = g.index(i, j, k);
+    if (!done[n]) {
+      g.values[n] = sample_at(f, g, i, j, k, eps);
+      done[n] = true;
+    }
+    return g.values[n];
+  };
+  const float far = kSafety * std::sqrt(3.0f) * static_cast<float>(kBlock) * h;
+  for (int k0 = 0; k0 + 1 < g.nz; k0 += kBlock)
+    for (int j0 = 0; j0 + 1 < g.ny; j0 += kBlock)
+      for (int i0 = 0; i0 + 1 < g.nx; i0 += kBlock) {
+        const int i1 = std::min(i0 + kBlock, g.nx - 1), j1 = std::min(j0 + kBlock, g.ny - 1),
+                  k1 = std::min(k0 + kBlock, g.nz - 1);
+        float lo_v = std::numeric_limits<float>::max(), hi_v = -lo_v;
+        for (int c = 0; c < 8; ++c) {
+          const float v = at(c & 1 ? i1 : i0, c & 2 ? j1 : j0, c & 4 ? k1 : k0);
+          lo_v = std::min(lo_v, v);
+          hi_v = std::max(hi_v, v);
+        }
+        const bool outside = lo_v > far, inside = hi_v < -far;
+        for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+              const std::size_t n = g.index(i, j, k);
+              if (done[n]) continue;
+              if (outside || inside) {
+                g.values[n] = outside ? far : -far;
+                done[n] = true;
+              } else {
+                at(i, j, k);
+              }
+            }
       }
   return g;
 }

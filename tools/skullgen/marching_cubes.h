@@ -21,9 +21,10 @@ struct Grid {
   std::size_t index(int i, int j, int k) const { return (static_cast<std::size_t>(k) * ny + j) * nx + i; }
 };
 
-// Samples f on the grid covering [lo, hi] (plus one voxel of padding each side). Values within a
-// small fraction of a voxel of zero are pushed outside so no surface vertex lands on a grid corner,
-// which keeps every triangle well away from zero area.
+// Samples f on the grid covering [lo, hi] (plus one voxel of padding each side). f must be a
+// distance estimate (|gradient| <= 2): far from the surface only the sign is kept, and f is evaluated
+// exactly only in blocks near it. Values within a small fraction of a voxel of zero are pushed
+// outside so no surface vertex lands on a grid corner, which keeps every triangle away from zero area.
 Grid sample(const Field& f, glm::vec3 lo, glm::vec3 hi, float h);
 
 // Triangulates the zero set (negative = inside). One vertex per crossed grid edge, so vertices
