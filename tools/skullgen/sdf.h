@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -56,6 +57,34 @@ inline float oriented_box(glm::vec3 p, glm::vec3 c, glm::vec3 u, glm::vec3 v, gl
                           float r) {
   const glm::vec3 d = p - c;
   return round_box(glm::vec3(glm::dot(d, u), glm::dot(d, v), glm::dot(d, w)), b, r);
+}
+
+// Signed distance to a closed polygon in the plane (Inigo Quilez's winding-number form).
+template <std::size_t N>
+float polygon(glm::vec2 p, const std::array<glm::vec2, N>& v) {
+  float d = glm::dot(p - v[0], p - v[0]);
+  float s = 1.0f;
+  for (std::size_t i = 0, j = N - 1; i < N; j = i, ++i) {
+    const glm::vec2 e = v[j] - v[i], w = p - v[i];
+    const glm::vec2 b = w - e * std::clamp(glm::dot(w, e) / glm::dot(e, e), 0.0f, 1.0f);
+    d = std::min(d, glm::dot(b, b));
+    const bool c0 = p.y >= v[i].y, c1 = p.y < v[j].y, c2 = e.x * w.y > e.y * w.x;
+    if ((c0 && c1 && c2) || (!c0 && !c1 && !c2)) s = -s;
+  }
+  return s * std::sqrt(d);
+}
+
+// A planar shape of signed distance d2 (in its plane) extruded to half thickness `half` across it,
+// edges rounded by r.
+inline float extrude(float d2, float across, float half, float r) {
+  const glm::vec2 d(d2 + r, std::abs(across) - half + r);
+  return glm::length(glm::max(d, glm::vec2(0.0f))) + std::min(std::max(d.x, d.y), 0.0f) - r;
+}
+
+// Distance to an elliptic ring: the ellipse (u / a)^2 + (v / b)^2 = 1 in the plane w = 0, tube radius r.
+inline float ellipse_ring(glm::vec3 q, float a, float b, float r) {
+  const float k = glm::length(glm::vec2(q.x / a, q.y / b));
+  return glm::length(glm::vec2((k - 1.0f) * std::min(a, b), q.z)) - r;
 }
 
 // Polynomial smooth minimum: blends two shapes with a fillet about k wide.
