@@ -77,14 +77,15 @@ float braincase(vec3 q) {
   // Cranial base: level under the middle (the sides tuck in above it).
   d = smax(d, 2.45f - q.y, 0.5f);
   // Temporal fossa: the side of the head above the zygomatic arch is hollowed.
-  d = carve(d, ellipsoid(q, {3.3f, 3.75f, -1.4f}, {0.8f, 1.1f, 1.7f}), 0.6f);
+  d = carve(d, ellipsoid(q, {3.25f, 3.85f, -1.3f}, {0.85f, 1.2f, 1.8f}), 0.5f);
   // External occipital protuberance.
   return smin(d, sphere(q, {0, 3.65f, 4.3f}, 0.2f), 0.3f);
 }
 
 // Temporal bone below the vault: mastoid process, ear canal, the joint surface the condyle meets.
 float temporal(float d, vec3 q) {
-  d = smin(d, ellipsoid(q, {2.3f, 2.72f, 0.8f}, {0.33f, 0.5f, 0.42f}), 0.5f);
+  d = smin(d, ellipsoid(q, {2.35f, 2.95f, 0.9f}, {0.4f, 0.55f, 0.6f}), 0.5f);
+  d = smin(d, ellipsoid(q, {2.3f, 2.55f, 0.78f}, {0.22f, 0.33f, 0.27f}), 0.35f);
   d = smin(d, ellipsoid(q, {2.3f, 3.2f, -0.1f}, {0.55f, 0.24f, 0.42f}), 0.3f);
   return carve(d, capsule(q, {3.1f, 3.1f, 0.38f}, {2.3f, 3.1f, 0.38f}, 0.15f), 0.06f);
 }
@@ -99,6 +100,8 @@ float foramen(float d, vec3 q) {
 float face(float d, vec3 q) {
   d = smin(d, ellipsoid(q, {0, 3.55f, -3.0f}, {2.15f, 1.15f, 1.4f}), 0.5f);
   d = smin(d, ellipsoid(q, {0, 2.5f, -3.05f}, {1.75f, 0.75f, 1.35f}), 0.5f);
+  // Sphenoid and the backs of the orbits, between the face and the cranial base.
+  d = smin(d, ellipsoid(q, {0, 3.1f, -1.9f}, {1.5f, 0.7f, 1.1f}), 0.5f);
   const Arch& a = kUpperArch;
   const float ridge = elliptic_slab(q, {0, 2.0f, a.z_center}, a.half_width + 0.1f, a.depth + 0.08f, 0.24f, 0.12f);
   return smin(d, smax(ridge, q.z + 1.55f, 0.2f), 0.35f);
@@ -122,45 +125,64 @@ float orbits(float d, vec3 q) {
   const float brow = smin(capsule(q, {0.0f, 4.38f, -4.25f}, {1.15f, 4.45f, -4.1f}, 0.17f),
                           capsule(q, {1.15f, 4.45f, -4.1f}, {2.05f, 4.3f, -3.45f}, 0.16f), 0.15f);
   d = smin(d, brow, 0.3f);
-  const vec3 w = glm::normalize(vec3(-0.25f, -0.2f, 1.0f));
-  const vec3 u = glm::normalize(glm::cross(vec3(0, 1, 0), w)), v = glm::cross(w, u);
+  // The socket axis runs back, in and down, so from the front one looks at its roof, which faces
+  // away from the (overhead) lights; the opening's outer side sits lower.
+  const vec3 w = glm::normalize(vec3(-0.15f, -0.35f, 1.0f));
+  const vec3 u0 = glm::normalize(glm::cross(vec3(0, 1, 0), w)), v0 = glm::cross(w, u0);
+  const vec3 u = 0.99f * u0 - 0.139f * v0, v = glm::cross(w, u);
   const vec3 opening{1.22f, 3.72f, -3.9f};
-  d = smin(d, ellipse_ring(local(q, opening, u, v, w), 0.86f, 0.7f, 0.06f), 0.08f);
-  // The socket: a rounded rectangle at the rim, narrowing like a cone toward the back.
+  d = smin(d, ellipse_ring(local(q, opening, u, v, w), 0.86f, 0.72f, 0.06f), 0.08f);
+  // The socket: a rounded square at the rim, narrowing like a cone toward the back.
   const vec3 o = local(q, opening, u, v, w);
-  const float taper = 1.0f - 0.45f * std::clamp(o.z / 1.8f, 0.0f, 1.0f);
-  const float socket = taper * round_box(vec3(o.x / taper, o.y / taper, o.z - 0.6f), {0.84f, 0.68f, 1.6f}, 0.45f);
+  const float taper = 1.0f - 0.45f * std::clamp(o.z / 1.6f, 0.0f, 1.0f);
+  const float socket = taper * round_box(vec3(o.x / taper, o.y / taper, o.z - 0.35f), {0.82f, 0.7f, 1.25f}, 0.5f);
   return carve(d, socket, 0.12f);
 }
 
-// Pear-shaped nasal aperture under the nasal bones, the cavity behind it, septum and conchae.
+// Pear-shaped nasal aperture under the nasal bones, the cavity behind it and the conchae.
 float nose(float d, vec3 q) {
   const vec3 v = glm::normalize(vec3(0, 1, 0.35f)), w = glm::cross(vec3(1, 0, 0), v);
-  const float aperture = smin(ellipsoid(local(q, {0, 2.7f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.55f, 0.45f, 1.1f}),
-                              ellipsoid(local(q, {0, 3.25f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.3f, 0.5f, 1.1f}),
-                              0.25f);
-  d = carve(d, smin(aperture, ellipsoid(q, {0, 2.75f, -3.2f}, {0.55f, 0.6f, 1.0f}), 0.2f), 0.1f);
-  d = std::min(d, round_box(q - vec3(0, 2.8f, -2.9f), {0.07f, 0.5f, 0.6f}, 0.05f));
+  const float aperture = smin(ellipsoid(local(q, {0, 2.66f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.5f, 0.38f, 1.1f}),
+                              ellipsoid(local(q, {0, 3.2f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.2f, 0.5f, 1.1f}),
+                              0.35f);
+  d = carve(d, smin(aperture, ellipsoid(q, {0, 2.6f, -3.2f}, {0.45f, 0.5f, 1.0f}), 0.2f), 0.1f);
   d = smin(d, ellipsoid(q, {0.5f, 2.55f, -3.55f}, {0.12f, 0.13f, 0.5f}), 0.1f);
-  d = smin(d, capsule(q, {0.1f, 4.0f, -4.18f}, {0.13f, 3.45f, -4.38f}, 0.13f), 0.15f);
+  d = smin(d, capsule(q, {0.1f, 4.0f, -4.2f}, {0.13f, 3.42f, -4.45f}, 0.13f), 0.15f);
   return smin(d, capsule(q, {0, 2.4f, -4.25f}, {0, 2.42f, -4.5f}, 0.06f), 0.08f);
 }
 
 // Ramus: the plate from the angle up to the condyle behind and the coronoid process in front,
 // with the mandibular notch between them (drawn in the zy plane, slightly splayed in x).
 float ramus(vec3 q) {
-  static const std::array<vec2, 10> outline{{{-0.25f, 1.0f},
-                                            {-0.1f, 2.65f},
-                                            {-0.35f, 2.65f},
-                                            {-0.65f, 2.3f},
-                                            {-0.95f, 2.8f},
-                                            {-1.1f, 2.8f},
-                                            {-1.25f, 2.0f},
-                                            {-1.55f, 1.25f},
-                                            {-1.5f, 0.65f},
-                                            {-0.55f, 0.75f}}};
+  static const std::array<vec2, 14> outline{{{-0.2f, 1.1f},
+                                            {-0.05f, 2.0f},
+                                            {-0.12f, 2.6f},
+                                            {-0.38f, 2.62f},
+                                            {-0.62f, 2.35f},
+                                            {-0.85f, 2.55f},
+                                            {-1.0f, 2.78f},
+                                            {-1.12f, 2.7f},
+                                            {-1.25f, 2.2f},
+                                            {-1.45f, 1.55f},
+                                            {-1.6f, 1.0f},
+                                            {-1.4f, 0.6f},
+                                            {-0.6f, 0.68f},
+                                            {-0.3f, 0.8f}}};
   const float d2 = polygon(vec2(q.z, q.y), outline) - 0.12f;
-  return extrude(d2, q.x - (2.3f + 0.08f * (q.z + 0.7f)), 0.13f, 0.1f);
+  return extrude(d2, q.x - (2.3f + 0.08f * (q.z + 0.7f)), 0.11f, 0.1f);
+}
+
+// Body: a U along half an ellipse from the chin back to the angle, under the lower teeth; its lower
+// border rises toward the angle. Round in section.
+float mandible_body(vec3 q) {
+  constexpr float a = 2.0f, b = 3.68f, zc = -0.3f, half = 0.21f, r = 0.18f;
+  const float k = glm::length(vec2(q.x / a, (q.z - zc) / b));
+  const float back = std::clamp((q.z + 4.0f) / 3.35f, 0.0f, 1.0f);  // 0 at the chin, 1 at the angle
+  const float lo = 0.75f * back * back, hi = 1.2f + 0.1f * back;
+  const float across = (k - 1.0f) * a;
+  const vec2 e(std::abs(across) - half + r, std::abs(q.y - 0.5f * (lo + hi)) - 0.5f * (hi - lo) + r);
+  const float d = glm::length(glm::max(e, vec2(0.0f))) + std::min(std::max(e.x, e.y), 0.0f) - r;
+  return smax(d, q.z + 0.55f, 0.3f);  // the ramus takes over behind the angle
 }
 
 }  // namespace
@@ -179,20 +201,13 @@ float cranium_sdf(vec3 p) {
 
 float mandible_sdf(vec3 p) {
   const vec3 q = mirror(p);
-  // Body: a U of plates from the chin back to the angle, under the lower teeth.
-  const std::array<PlateEnd, 6> body{{{{0, 0, -3.98f}, 0.0f, 1.2f, 0.22f},
-                                      {{0.8f, 0, -3.78f}, 0.02f, 1.18f, 0.22f},
-                                      {{1.33f, 0, -3.2f}, 0.1f, 1.2f, 0.22f},
-                                      {{1.6f, 0, -2.4f}, 0.22f, 1.24f, 0.22f},
-                                      {{1.85f, 0, -1.6f}, 0.38f, 1.28f, 0.2f},
-                                      {{2.2f, 0, -0.65f}, 0.72f, 1.3f, 0.17f}}};
-  float d = plate_chain(q, body, 0.19f, 0.3f);
+  float d = mandible_body(q);
   // Chin: the mental protuberance and tubercles.
-  d = smin(d, ellipsoid(q, {0, 0.32f, -4.12f}, {0.55f, 0.32f, 0.22f}), 0.25f);
-  d = smin(d, sphere(q, {0.45f, 0.2f, -4.02f}, 0.15f), 0.15f);
+  d = smin(d, ellipsoid(q, {0, 0.28f, -4.02f}, {0.7f, 0.3f, 0.22f}), 0.3f);
+  d = smin(d, sphere(q, {0.42f, 0.16f, -3.98f}, 0.15f), 0.2f);
   d = smin(d, ramus(q), 0.25f);
   // Condyle on its neck, meeting the joint surface under the skull.
-  d = smin(d, capsule(q, {2.3f, 2.45f, -0.2f}, {2.35f, 2.85f, -0.15f}, 0.14f), 0.15f);
+  d = smin(d, capsule(q, {2.3f, 2.45f, -0.2f}, {2.35f, 2.85f, -0.15f}, 0.12f), 0.15f);
   d = smin(d, ellipsoid(q, {2.38f, 2.92f, -0.15f}, {0.42f, 0.17f, 0.2f}), 0.12f);
   return smin(d, teeth_sdf(lower_teeth(), q), 0.06f);
 }
