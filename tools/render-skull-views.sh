@@ -1,22 +1,32 @@
 #!/usr/bin/env bash
-# Renders the skull from the front, three-quarter and side with `quatskull render` and joins the views
-# into docs/skull-views.png (the contact sheet the README shows). Needs a build (tools/demo.sh or
+# Renders the skull from the front, three-quarter, side and top with `quatskull render` and joins the
+# views into docs/skull-views.png (the contact sheet the README shows). Needs a build (tools/demo.sh or
 # tools/test.sh) and ImageMagick's `convert` (apt-get install imagemagick).
+#   tools/render-skull-views.sh [MODEL [OUT.png]]   (default: the bundled skull, docs/skull-views.png)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=build/bin/quatskull
+model=${1:-assets/models/skull.glb}
+out=${2:-docs/skull-views.png}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for view in "front 0" "threequarter 35" "side 90"; do
-  set -- $view
-  # One key: the skull 6.5 units in front of the camera, turned $2 degrees about y, half size.
-  cat > "$tmp/$1.json" <<JSON
+# name, rotation axis, degrees, translation. The camera sits at (0, 2, -15) looking along +z; the skull
+# stands 8.5 units in front of it at half size. The top view tips the crown toward the camera (face
+# at the bottom of the picture) and moves the skull back so it fills the frame like the others.
+views=("front 0,1,0 0 0,-0.2,-6.5" "threequarter 0,1,0 35 0,-0.2,-6.5" "side 0,1,0 90 0,-0.2,-6.5"
+       "top 1,0,0 -80 0,1.2,-4.5")
+files=()
+for view in "${views[@]}"; do
+  read -r name axis degrees at <<<"$view"
+  cat > "$tmp/$name.json" <<JSON
 {"version": 1, "loop": false, "keyframes": [
-  {"time": 0, "translation": [0, -0.2, -6.5], "scale": 0.5, "rotation": {"axis": [0, 1, 0], "degrees": $2}}
+  {"time": 0, "translation": [$at], "scale": 0.5, "rotation": {"axis": [$axis], "degrees": $degrees}}
 ]}
 JSON
   VK_DRIVER_FILES=${VK_DRIVER_FILES:-/usr/share/vulkan/icd.d/lvp_icd.x86_64.json} \
-    "$exe" render --keyframes "$tmp/$1.json" --time 0 --size 480x400 --msaa 4 --out "$tmp/$1.png"
+    "$exe" render --model "$model" --keyframes "$tmp/$name.json" --time 0 --size 480x400 --msaa 4 \
+    --out "$tmp/$name.png"
+  files+=("$tmp/$name.png")
 done
-convert "$tmp/front.png" "$tmp/threequarter.png" "$tmp/side.png" +append -resize 75% docs/skull-views.png
-echo "wrote docs/skull-views.png"
+convert "${files[@]}" +append -resize 75% "$out"
+echo "wrote $out"

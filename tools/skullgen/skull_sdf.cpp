@@ -76,8 +76,9 @@ float braincase(vec3 q) {
   d = smin(d, dome(q, {0, 3.9f, 2.4f}, {2.35f, 1.5f, 2.05f}, 1.1f), 0.6f);
   // Cranial base: level under the middle (the sides tuck in above it).
   d = smax(d, 2.45f - q.y, 0.5f);
-  // Temporal fossa: the side of the head above the zygomatic arch is hollowed.
-  d = carve(d, ellipsoid(q, {3.25f, 3.85f, -1.3f}, {0.85f, 1.2f, 1.8f}), 0.5f);
+  // Temporal fossa: the side of the head above the zygomatic arch is flattened, bounded above by a
+  // crisp temporal line arching from behind the orbit to above the ear.
+  d = carve(d, ellipsoid(q, {3.5f, 3.75f, -0.9f}, {0.95f, 1.5f, 2.3f}), 0.15f);
   // External occipital protuberance.
   return smin(d, sphere(q, {0, 3.65f, 4.3f}, 0.2f), 0.3f);
 }
