@@ -105,7 +105,7 @@ float face(float d, vec3 q) {
   d = smin(d, ellipsoid(q, {0, 3.1f, -1.9f}, {1.5f, 0.7f, 1.1f}), 0.5f);
   const Arch& a = kUpperArch;
   const float ridge = elliptic_slab(q, {0, 2.0f, a.z_center}, a.half_width + 0.1f, a.depth + 0.08f, 0.24f, 0.12f);
-  return smin(d, smax(ridge, q.z + 1.55f, 0.2f), 0.35f);
+  return smin(d, smax(ridge, q.z + 1.6f, 0.45f), 0.35f);
 }
 
 // Cheekbone, lateral orbital rim and the zygomatic arch, a free bridge back to the temporal bone.
