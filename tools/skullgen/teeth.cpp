@@ -15,8 +15,8 @@ struct KindSize {
   ToothKind kind;
   float width, height, depth;  // along the arch, crown height, radial thickness (model units)
 };
-// From the middle backwards; proportions of adult crowns, widened a little where a voxel would
-// otherwise close the gap between two lower incisors.
+// From the middle backwards, in the proportions of adult upper crowns. The lower row reuses them
+// scaled (Arch::scale), which makes its incisors wider than real ones so a voxel still separates them.
 constexpr std::array<KindSize, 8> kRow{{{ToothKind::Incisor, 0.39f, 0.46f, 0.28f},
                                         {ToothKind::Incisor, 0.31f, 0.42f, 0.27f},
                                         {ToothKind::Canine, 0.35f, 0.52f, 0.33f},
