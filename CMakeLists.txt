@@ -15,13 +15,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-# GLM conventions for the whole project (set once, here): Vulkan's [0,1] depth and radians everywhere.
-add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
-
-add_compile_options(-Wall -Wextra)
-if(QS_WERROR)
-  add_compile_options(-Werror)
-endif()
+# Warnings and the GLM conventions are usage requirements (qs_defaults, qs_glm in cmake/defaults.cmake),
+# linked by the project's own targets only. The sanitizers stay global: they must cover everything linked.
 if(QS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -44,6 +39,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(QS_DATA_DIR_NAME "${CMAKE_INSTALL_DATADIR}/quatskull")
 set(QS_BUILD_DATA_DIR "${CMAKE_BINARY_DIR}/${QS_DATA_DIR_NAME}")
 
+include(cmake/defaults.cmake)
+
 add_subdirectory(src)
 include(cmake/imgui.cmake)  # the window's overlay; links into quatskull
 add_subdirectory(shaders)
@@ -60,3 +57,8 @@ if(QS_BUILD_BENCH)
 endif()
 
 install(DIRECTORY assets/ DESTINATION ${QS_DATA_DIR_NAME}/assets)
+# The documents `quatskull --help` points to, with the licence; docs/ kept so the README's links hold.
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES docs/keyframes-format.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
+qs_check_defaults()

@@ -1,6 +1,5 @@
-file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src ${bench_srcs})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE qs_anim benchmark::benchmark)
+# Google Benchmark programs, one executable per source.
+foreach(name anim_bench)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE qs_defaults qs_anim benchmark::benchmark)
 endforeach()

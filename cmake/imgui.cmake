@@ -36,8 +36,7 @@ add_library(qs_imgui STATIC ${qs_imgui_srcs})
 # The backend headers live in /usr/include/imgui/backends; the sources include them by bare name.
 target_include_directories(qs_imgui PUBLIC ${IMGUI_INCLUDE_DIRS} ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(qs_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
-# Third-party code: keep its warnings out of our -Werror build.
-target_compile_options(qs_imgui PRIVATE -w)
+# Third-party code: it does not link qs_defaults, so our -Wall -Wextra -Werror never reach it.
 
 # Only the window uses it (src/app/overlay*.cpp); the headless layers never see ImGui.
 if(TARGET quatskull)

@@ -1,16 +1,18 @@
 # GLSL -> SPIR-V with glslangValidator at build time; outputs go to build/share/quatskull/shaders.
-file(GLOB shader_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
-file(GLOB shader_includes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
+# glslangValidator writes a depfile listing the files each shader #includes (scene_common.glsl), so
+# editing an include rebuilds every shader that uses it.
+set(shader_srcs scene.vert scene.frag)
 set(spv_dir ${QS_BUILD_DATA_DIR}/shaders)
 set(spv_files)
-foreach(src ${shader_srcs})
-  get_filename_component(name ${src} NAME)
+foreach(name ${shader_srcs})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   set(out ${spv_dir}/${name}.spv)
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${spv_dir}
-    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -I${CMAKE_CURRENT_SOURCE_DIR} -o ${out} ${src}
-    DEPENDS ${src} ${shader_includes}
+    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -I${CMAKE_CURRENT_SOURCE_DIR}
+            --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d -o ${out} ${src}
+    MAIN_DEPENDENCY ${src}
+    DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
     COMMENT "glslangValidator ${name}"
     VERBATIM)
   list(APPEND spv_files ${out})

@@ -1,35 +1,36 @@
 # One static library per layer; dependencies go one way: base <- math <- anim <- io/assets <- gpu/render <- app.
-# Sources are globbed per layer so each layer's files can be added without touching this file.
+# qs_layer(<name> SOURCES <files in <name>/> [DEPS <public deps>] [PRIVATE_DEPS <deps only its .cpp use>])
+# makes qs_<name>. DEPS are the libraries the layer's own files include (headers: DEPS; .cpp only:
+# PRIVATE_DEPS), not what arrives through another layer.
 function(qs_layer name)
-  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
-  if(srcs)
-    add_library(qs_${name} STATIC ${srcs})
-  else()
-    add_library(qs_${name} INTERFACE)
-  endif()
-  get_target_property(type qs_${name} TYPE)
-  if(type STREQUAL "INTERFACE_LIBRARY")
-    target_include_directories(qs_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(qs_${name} INTERFACE ${L_DEPS})
-  else()
-    target_include_directories(qs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(qs_${name} PUBLIC ${L_DEPS})
-  endif()
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  list(TRANSFORM L_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/)
+  add_library(qs_${name} STATIC ${L_SOURCES})
+  target_include_directories(qs_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(qs_${name} PUBLIC ${L_DEPS} PRIVATE qs_defaults ${L_PRIVATE_DEPS})
 endfunction()
 
-qs_layer(base)
-qs_layer(math DEPS glm::glm)
-qs_layer(anim DEPS qs_math)
-qs_layer(io DEPS qs_anim qs_base)
-qs_layer(assets DEPS qs_base qs_math TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
-qs_layer(gpu DEPS qs_math Vulkan::Vulkan)
-qs_layer(render DEPS qs_gpu qs_assets qs_anim PkgConfig::SPNG Threads::Threads)
+qs_layer(base SOURCES atomic_file.cpp)
+qs_layer(math SOURCES quat.cpp DEPS qs_glm)
+qs_layer(anim SOURCES clip.cpp default_clip.cpp keyframe.cpp playback.cpp DEPS qs_math)
+qs_layer(io
+  SOURCES diagnostic.cpp json.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
+  DEPS qs_anim
+  PRIVATE_DEPS qs_base qs_math)
+qs_layer(assets
+  SOURCES gltf_loader.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp
+  DEPS qs_glm
+  PRIVATE_DEPS qs_base TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
+qs_layer(gpu SOURCES context.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp DEPS Vulkan::Vulkan)
+qs_layer(render
+  SOURCES capture.cpp offscreen_target.cpp png_writer.cpp renderer.cpp scene.cpp textures.cpp window_target.cpp
+  DEPS qs_gpu qs_assets qs_anim qs_glm
+  PRIVATE_DEPS Threads::Threads)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(quatskull ${app_srcs})
 target_include_directories(quatskull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatskull PRIVATE qs_io qs_render qs_anim CLI11::CLI11 glfw)
+target_link_libraries(quatskull PRIVATE qs_defaults qs_io qs_render qs_anim CLI11::CLI11 glfw)
 target_compile_definitions(quatskull PRIVATE
   QS_VERSION="${PROJECT_VERSION}"
   QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")

@@ -1,7 +1,3 @@
-# Asset generators: each subfolder with a CMakeLists.txt is a tool.
-file(GLOB tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(d ${tool_dirs})
-  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
-    add_subdirectory(${d})
-  endif()
-endforeach()
+# Asset generators, one subfolder each.
+add_subdirectory(skullgen)
+add_subdirectory(texgen)

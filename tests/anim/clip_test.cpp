@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/clip.h"
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::anim {
 namespace {

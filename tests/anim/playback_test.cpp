@@ -45,17 +45,15 @@ TEST(Playback, ClockAdvancesPausesAndChangesSpeed) {
   EXPECT_EQ(clock.time(), 0.0f);
 }
 
-TEST(Playback, OriginalResetDriftsButOursDoesNot) {
-  // The original: t += dt; if (t >= end) t = 0. With dt = 0.3 over a 1 s clip the overshoot is lost.
-  float original = 0;
-  PlaybackClock ours(0, 1, true);
+TEST(Playback, ClockKeepsTheOvershootAcrossLoops) {
+  // dt = 0.3 s over a 1 s clip overshoots the end by 0.2, 0.1 and 0.0 s: resetting to 0 at the end (the
+  // book's loop) would lose those, so after ten steps (3.0 s, exactly three loops) the clock is back at 0.
+  const float expected[] = {0.3f, 0.6f, 0.9f, 0.2f, 0.5f, 0.8f, 0.1f, 0.4f, 0.7f, 0.0f};
+  PlaybackClock clock(0, 1, true);
   for (int i = 0; i < 10; ++i) {
-    original += 0.3f;
-    if (original >= 1.0f) original = 0.0f;
-    ours.advance(0.3);
+    clock.advance(0.3);
+    EXPECT_NEAR(clock.time(), expected[i], 1e-5f) << "after step " << i + 1;
   }
-  EXPECT_NEAR(ours.time(), 0.0f, 1e-5f);  // 3.0 s is exactly three loops
-  EXPECT_GT(original, 0.5f);              // the reset dropped 0.2 s every loop
 }
 
 TEST(Playback, FixedStepIsReproducible) {

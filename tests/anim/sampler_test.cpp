@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "anim/clip.h"
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::anim {
 namespace {

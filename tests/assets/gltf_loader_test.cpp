@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-#include "gltf_builder.h"
-#include "test_util.h"
+#include "support/files.h"
+#include "support/gltf_builder.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "test_util.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {

@@ -2,7 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_util.h"
+#include "support/files.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {

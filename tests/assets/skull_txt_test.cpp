@@ -2,10 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
-#include "test_util.h"
+#include "support/files.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {
@@ -26,13 +24,6 @@ const char* kTriangle =
     "{\r\n"
     "\t0 1 2 \r\n"
     "}\r\n";
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(SkullTxt, ParsesToleratingWindowsText) {
   const Mesh m = parse_skull_txt(kTriangle, "tri.txt");
@@ -56,10 +47,8 @@ TEST(SkullTxt, RoundTripKeepsGeometryExactly) {
   const auto path = dir.path() / "sphere.txt";
   write_skull_txt(path, in);
   // Only the file itself: the atomic write's temporary is gone.
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1u);
-  const std::string text = read(path);
+  EXPECT_EQ(dir.entry_count(), 1u);
+  const std::string text = test::read_file(path);
   EXPECT_EQ(text.rfind("VertexCount: 642\nTriangleCount: 1280\nVertexList (pos, normal)\n{\n", 0), 0u);
   const Mesh out = load_skull_txt(path);
   EXPECT_EQ(out.positions, in.positions);

@@ -1,22 +1,19 @@
 // The committed textures must be exactly what tools/texgen produces now, and must tile.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
+#include <string>
+#include <vector>
 
 #include "assets/image.h"
+#include "support/files.h"
 #include "textures.h"
 
 namespace qs::texgen {
 namespace {
 
 const std::filesystem::path kDir = std::filesystem::path(QS_SOURCE_DIR) / "assets/textures";
-
-std::vector<std::uint8_t> read(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Mean absolute RGB difference between column (or row) a and b.
 double line_diff(const qs::assets::Image& img, std::uint32_t a, std::uint32_t b, bool columns) {
@@ -34,13 +31,10 @@ TEST(Textures, CommittedPngsMatchFreshOutput) {
     const qs::assets::Image fresh = t.make();
     ASSERT_EQ(fresh.width, 512u);
     ASSERT_EQ(fresh.height, 512u);
-    EXPECT_EQ(qs::assets::encode_png(fresh), read(kDir / t.file))
+    const std::vector<std::uint8_t> png = qs::assets::encode_png(fresh);
+    EXPECT_TRUE(std::string(png.begin(), png.end()) == qs::test::read_file(kDir / t.file))
         << t.file << " differs from texgen output: run the regen_textures target and commit";
   }
-}
-
-TEST(Textures, DeterministicAcrossRuns) {
-  for (const Texture& t : all_textures()) EXPECT_EQ(t.make().rgba, t.make().rgba) << t.file;
 }
 
 TEST(Textures, WrapSeamlessly) {

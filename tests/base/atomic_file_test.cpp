@@ -5,13 +5,12 @@
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "base/atomic_file.h"
+#include "support/files.h"
 
 namespace qs::base {
 namespace {
@@ -20,37 +19,21 @@ namespace fs = std::filesystem;
 
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("qs_atomic_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++n;
-    return n;
-  }
-  fs::path dir_;
+  const test::ScratchDir scratch_{"atomic"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(AtomicFile, CreatesAndReplaces) {
   const fs::path f = dir_ / "a.txt";
   write_file_atomically(f, "first");
-  EXPECT_EQ(read(f), "first");
+  EXPECT_EQ(test::read_file(f), "first");
   EXPECT_EQ(fs::status(f).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
   ::chmod(f.c_str(), 0600);
   write_file_atomically(f, "second, longer", Sync::Fast);
-  EXPECT_EQ(read(f), "second, longer");
+  EXPECT_EQ(test::read_file(f), "second, longer");
   EXPECT_EQ(fs::status(f).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
-  EXPECT_EQ(entries(), 1u);
+  EXPECT_EQ(scratch_.entry_count(), 1u);
 }
 
 TEST_F(AtomicFile, FailedWriteKeepsTheOldFile) {
@@ -73,8 +56,8 @@ TEST_F(AtomicFile, FailedWriteKeepsTheOldFile) {
   ::setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, handler);
   EXPECT_TRUE(threw);
-  EXPECT_EQ(read(f), "original");
-  EXPECT_EQ(entries(), 1u);
+  EXPECT_EQ(test::read_file(f), "original");
+  EXPECT_EQ(scratch_.entry_count(), 1u);
 }
 
 TEST_F(AtomicFile, FailedRenameKeepsTheTargetAndNoTemporary) {
@@ -82,7 +65,7 @@ TEST_F(AtomicFile, FailedRenameKeepsTheTargetAndNoTemporary) {
   fs::create_directories(d / "inside");  // a non-empty directory where the file should go
   EXPECT_THROW(write_file_atomically(d, "x"), std::runtime_error);
   EXPECT_TRUE(fs::is_directory(d / "inside"));
-  EXPECT_EQ(entries(), 1u);
+  EXPECT_EQ(scratch_.entry_count(), 1u);
   EXPECT_THROW(write_file_atomically(dir_ / "no" / "such" / "dir.txt", "x"), std::runtime_error);
 }
 

@@ -3,14 +3,14 @@
 # index.html) go to <build>/golden-out/<driver key>/<case>/. CTest never writes goldens; the
 # rebaseline_goldens target does, for the current driver key only.
 add_library(qs_golden_compare STATIC compare.cpp)
-target_link_libraries(qs_golden_compare PUBLIC qs_assets)
+target_link_libraries(qs_golden_compare PUBLIC qs_assets PRIVATE qs_defaults)
 target_include_directories(qs_golden_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(qs_golden golden_tool.cpp)
-target_link_libraries(qs_golden PRIVATE qs_golden_compare CLI11::CLI11)
+target_link_libraries(qs_golden PRIVATE qs_defaults qs_golden_compare qs_assets CLI11::CLI11)
 
 add_executable(golden_compare_tests compare_test.cpp)
-target_link_libraries(golden_compare_tests PRIVATE qs_golden_compare GTest::gtest_main)
+target_link_libraries(golden_compare_tests PRIVATE qs_defaults qs_golden_compare GTest::gtest_main)
 gtest_discover_tests(golden_compare_tests PROPERTIES LABELS unit)
 
 set(golden_args --quatskull $<TARGET_FILE:quatskull> --cases ${CMAKE_CURRENT_SOURCE_DIR}/cases.txt

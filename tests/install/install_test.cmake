@@ -4,6 +4,18 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
+# The documents `--help` points to, next to the README and the licence.
+foreach(doc README.md LICENSE docs/keyframes-format.md)
+  set(installed ${PREFIX}/share/doc/quatskull/${doc})
+  if(NOT EXISTS ${installed})
+    message(FATAL_ERROR "cmake --install did not install ${installed}")
+  endif()
+  file(SHA256 ${installed} got)
+  file(SHA256 ${SOURCE_DIR}/${doc} want)
+  if(NOT got STREQUAL want)
+    message(FATAL_ERROR "${installed} differs from ${SOURCE_DIR}/${doc}")
+  endif()
+endforeach()
 foreach(args "--version" "pose;--time;1" "render;--time;1;--size;64x48;--out;f.png")
   execute_process(COMMAND ${PREFIX}/bin/quatskull ${args} WORKING_DIRECTORY ${WORK}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

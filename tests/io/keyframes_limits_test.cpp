@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/keyframes_json.h"
+#include "support/files.h"
 
 namespace {
 
@@ -24,12 +25,6 @@ constexpr double kFast = 3.0;
 std::string only_message(const qs::io::LoadResult& r) {
   return r.diagnostics.size() == 1 ? r.diagnostics[0].to_string()
                                    : "(" + std::to_string(r.diagnostics.size()) + " diagnostics)";
-}
-
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("qs_io_limits_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
 }
 
 TEST(KeyframesLimits, HundredThousandOpenBrackets) {
@@ -67,7 +62,8 @@ TEST(KeyframesLimits, ThreeThousandKeysLoadFast) {
             std::to_string(i % 360) + "}}";
   }
   text += "\n]}\n";
-  const fs::path p = temp_dir() / "many.json";
+  const qs::test::ScratchDir dir("io_many");
+  const fs::path p = dir.path() / "many.json";
   std::ofstream(p) << text;
   const auto t0 = Clock::now();
   const auto r = qs::io::load_keyframes(p);
@@ -76,18 +72,17 @@ TEST(KeyframesLimits, ThreeThousandKeysLoadFast) {
   EXPECT_EQ(r.clip->size(), 3000u);
   EXPECT_EQ(r.clip->end_time(), 2999.0f);
   EXPECT_FALSE(r.clip->loop());
-  fs::remove_all(p.parent_path());
 }
 
 TEST(KeyframesLimits, FileOverTheSizeLimit) {
-  const fs::path p = temp_dir() / "huge.json";
+  const qs::test::ScratchDir dir("io_huge");
+  const fs::path p = dir.path() / "huge.json";
   { std::ofstream(p) << " "; }
   fs::resize_file(p, qs::io::kMaxKeyframesFileBytes + 1);  // sparse: costs no disk
   const auto t0 = Clock::now();
   const auto r = qs::io::load_keyframes(p);
   EXPECT_LT(seconds_since(t0), kFast);
   EXPECT_EQ(only_message(r), p.string() + ": file is too large (the limit is 64 MiB)");
-  fs::remove_all(p.parent_path());
 }
 
 TEST(KeyframesLimits, MissingFileAndDirectory) {

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "io/keyframes_json.h"
+#include "support/files.h"
 
 namespace {
 
@@ -30,19 +30,6 @@ void expect_bit_equal(const Clip& a, const Clip& b) {
     EXPECT_EQ(p.rotation.w, q.rotation.w);
     EXPECT_EQ(p.interpolation, q.interpolation);
   }
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("qs_io_roundtrip_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
 }
 
 const fs::path kSkull = fs::path(QS_SOURCE_DIR) / "assets/animations/skull.json";
@@ -134,32 +121,30 @@ TEST(Writer, RandomClipsRoundTripBitExactly) {
 }
 
 TEST(Save, LoadSaveLoadIsExact) {
-  const fs::path p = temp_dir() / "saved.json";
+  const qs::test::ScratchDir dir("io_save");
+  const fs::path p = dir.path() / "saved.json";
   const auto first = qs::io::load_keyframes(kSkull);
   ASSERT_TRUE(first.clip);
   qs::io::save_keyframes(p, *first.clip);
-  EXPECT_EQ(read(p), qs::io::to_json(*first.clip));
+  EXPECT_EQ(qs::test::read_file(p), qs::io::to_json(*first.clip));
   const auto second = qs::io::load_keyframes(p);
   ASSERT_TRUE(second.clip);
   expect_bit_equal(*second.clip, *first.clip);
   // Saving again replaces the file in place.
   qs::io::save_keyframes(p, qs::anim::Clip::build(std::vector<Keyframe>(1), false));
   EXPECT_FALSE(qs::io::load_keyframes(p).clip->loop());
-  fs::remove_all(p.parent_path());
 }
 
 TEST(Save, FailureKeepsTheOriginalAndLeavesNoTemporary) {
-  const fs::path d = temp_dir() / "fail";
+  const qs::test::ScratchDir dir("io_save_fail");
+  const fs::path d = dir.path();
   fs::create_directories(d / "target.json");  // a directory where the file should go: rename() fails
   std::ofstream(d / "target.json" / "inside") << "keep";
   EXPECT_THROW(qs::io::save_keyframes(d / "target.json", qs::anim::default_clip()), std::runtime_error);
-  EXPECT_EQ(read(d / "target.json" / "inside"), "keep");
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++entries;
-  EXPECT_EQ(entries, 1u);  // only target.json: the temporary was removed
+  EXPECT_EQ(qs::test::read_file(d / "target.json" / "inside"), "keep");
+  EXPECT_EQ(dir.entry_count(), 1u);  // only target.json: the temporary was removed
   EXPECT_THROW(qs::io::save_keyframes(d / "no/such/dir/x.json", qs::anim::default_clip()),
                std::runtime_error);
-  fs::remove_all(temp_dir());
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::math {
 namespace {

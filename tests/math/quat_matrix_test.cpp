@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::math {
 namespace {

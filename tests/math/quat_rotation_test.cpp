@@ -7,7 +7,7 @@
 
 #include <glm/gtx/rotate_vector.hpp>
 
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::math {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::math {
 namespace {

@@ -1,7 +1,8 @@
 # The procedural skull: the committed assets/models/skull.glb must be exactly what skullgen makes,
 # and must be a clean, closed, correctly wound mesh of the book's size. No Vulkan: label unit.
 add_executable(skullgen_tests skull_glb_test.cpp)
-target_link_libraries(skullgen_tests PRIVATE TinyGLTF::TinyGLTF glm::glm GTest::gtest_main)
+target_link_libraries(skullgen_tests PRIVATE
+  qs_defaults qs_glm qs_test_support TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_definitions(skullgen_tests PRIVATE
   QS_SKULLGEN_EXE="$<TARGET_FILE:skullgen>"
   QS_SKULL_GLB="${PROJECT_SOURCE_DIR}/assets/models/skull.glb")

@@ -2,7 +2,6 @@
 // it is read back with tinygltf, and every property is measured here from the raw arrays.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,29 +9,26 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <numeric>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "support/files.h"
+
 namespace {
 
-std::vector<char> read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 struct Loaded {
+  tinygltf::Model model;
+  std::string error;  // why the file could not be read; empty when it could
   std::vector<glm::vec3> pos, nrm;
   std::vector<std::uint32_t> idx;
-  glm::vec3 acc_min{0.0f}, acc_max{0.0f};
-  std::vector<std::string> attributes;
 };
 
 template <typename T>
@@ -43,44 +39,41 @@ std::vector<T> accessor_data(const tinygltf::Model& m, int accessor, int compone
   const std::size_t stride = v.byteStride ? v.byteStride : sizeof(T) * components;
   std::vector<T> out(a.count * components);
   for (std::size_t i = 0; i < a.count; ++i)
-    std::memcpy(&out[i * components], &b.data[v.byteOffset + a.byteOffset + i * stride],
+    std::memcpy(&out[i * components], &b.data.at(v.byteOffset + a.byteOffset + i * stride),
                 sizeof(T) * components);
   return out;
 }
 
+// Reads the committed file once for all tests. Checks nothing: what it finds is the tests' business.
 const Loaded& skull() {
   static const Loaded loaded = [] {
     Loaded l;
     tinygltf::TinyGLTF loader;
-    tinygltf::Model model;
-    std::string err, warn;
-    const bool ok = loader.LoadBinaryFromFile(&model, &err, &warn, QS_SKULL_GLB);
-    EXPECT_TRUE(ok) << err;
-    if (!ok) return l;
-    EXPECT_EQ(model.meshes.size(), 1u);
-    EXPECT_EQ(model.meshes.at(0).primitives.size(), 1u);
-    const tinygltf::Primitive& prim = model.meshes.at(0).primitives.at(0);
-    EXPECT_EQ(prim.mode, TINYGLTF_MODE_TRIANGLES);
-    for (const auto& [name, id] : prim.attributes) l.attributes.push_back(name);
-    const tinygltf::Accessor& pa = model.accessors.at(prim.attributes.at("POSITION"));
-    EXPECT_EQ(pa.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
-    EXPECT_EQ(pa.minValues.size(), 3u);
-    EXPECT_EQ(pa.maxValues.size(), 3u);
-    if (pa.minValues.size() == 3 && pa.maxValues.size() == 3) {
-      l.acc_min = glm::vec3(pa.minValues[0], pa.minValues[1], pa.minValues[2]);
-      l.acc_max = glm::vec3(pa.maxValues[0], pa.maxValues[1], pa.maxValues[2]);
+    std::string warn;
+    if (!loader.LoadBinaryFromFile(&l.model, &l.error, &warn, QS_SKULL_GLB)) {
+      if (l.error.empty()) l.error = "tinygltf failed without a message";
+      return l;
     }
-    EXPECT_EQ(model.accessors.at(prim.attributes.at("NORMAL")).componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
-    EXPECT_EQ(model.accessors.at(prim.indices).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-    const auto p = accessor_data<float>(model, prim.attributes.at("POSITION"), 3);
-    const auto n = accessor_data<float>(model, prim.attributes.at("NORMAL"), 3);
-    for (std::size_t i = 0; i + 2 < p.size(); i += 3) l.pos.emplace_back(p[i], p[i + 1], p[i + 2]);
-    for (std::size_t i = 0; i + 2 < n.size(); i += 3) l.nrm.emplace_back(n[i], n[i + 1], n[i + 2]);
-    l.idx = accessor_data<std::uint32_t>(model, prim.indices, 1);
+    try {
+      const tinygltf::Primitive& prim = l.model.meshes.at(0).primitives.at(0);
+      const auto p = accessor_data<float>(l.model, prim.attributes.at("POSITION"), 3);
+      const auto n = accessor_data<float>(l.model, prim.attributes.at("NORMAL"), 3);
+      for (std::size_t i = 0; i + 2 < p.size(); i += 3) l.pos.emplace_back(p[i], p[i + 1], p[i + 2]);
+      for (std::size_t i = 0; i + 2 < n.size(); i += 3) l.nrm.emplace_back(n[i], n[i + 1], n[i + 2]);
+      l.idx = accessor_data<std::uint32_t>(l.model, prim.indices, 1);
+    } catch (const std::out_of_range& e) {
+      l.error = std::string("no mesh, POSITION, NORMAL or indices where expected (") + e.what() + ")";
+    }
     return l;
   }();
   return loaded;
 }
+
+// Every test reads the committed skull; a file that cannot be read fails each of them here.
+class SkullGlb : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_EQ(skull().error, "") << QS_SKULL_GLB; }
+};
 
 glm::vec3 lo_of(const std::vector<glm::vec3>& v) {
   glm::vec3 lo(1e30f);
@@ -128,29 +121,46 @@ bool inside(const Loaded& s, glm::vec3 o) {
   return hits % 2 == 1;
 }
 
-TEST(SkullGlb, RegeneratesByteIdentical) {
-  const std::filesystem::path tmp =
-      std::filesystem::temp_directory_path() / ("skullgen_test_" + std::to_string(getpid()) + ".glb");
-  const std::string cmd = std::string("\"") + QS_SKULLGEN_EXE + "\" \"" + tmp.string() + "\"";
+TEST_F(SkullGlb, RegeneratesByteIdentical) {
+  const qs::test::ScratchDir dir("skullgen");
+  const std::filesystem::path fresh = dir.path() / "skull.glb";
+  const std::string cmd = std::string("\"") + QS_SKULLGEN_EXE + "\" \"" + fresh.string() + "\"";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const auto fresh = read_bytes(tmp), committed = read_bytes(QS_SKULL_GLB);
-  std::filesystem::remove(tmp);
+  const std::string fresh_bytes = qs::test::read_file(fresh), committed = qs::test::read_file(QS_SKULL_GLB);
   ASSERT_FALSE(committed.empty()) << QS_SKULL_GLB;
-  EXPECT_EQ(fresh.size(), committed.size());
-  EXPECT_TRUE(fresh == committed) << "assets/models/skull.glb is stale: rebuild target regen_skull";
+  EXPECT_EQ(fresh_bytes.size(), committed.size());
+  EXPECT_TRUE(fresh_bytes == committed) << "assets/models/skull.glb is stale: rebuild target regen_skull";
 }
 
-TEST(SkullGlb, HasPositionsNormalsIndicesOnly) {
+TEST_F(SkullGlb, IsOneTrianglePrimitiveOfFloatsAndUint32Indices) {
+  const tinygltf::Model& model = skull().model;
+  ASSERT_EQ(model.meshes.size(), 1u);
+  ASSERT_EQ(model.meshes[0].primitives.size(), 1u);
+  const tinygltf::Primitive& prim = model.meshes[0].primitives[0];
+  EXPECT_EQ(prim.mode, TINYGLTF_MODE_TRIANGLES);
+  EXPECT_EQ(model.accessors.at(prim.attributes.at("POSITION")).componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  EXPECT_EQ(model.accessors.at(prim.attributes.at("NORMAL")).componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  EXPECT_EQ(model.accessors.at(prim.indices).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+}
+
+TEST_F(SkullGlb, HasPositionsNormalsIndicesOnly) {
   const Loaded& s = skull();
-  EXPECT_EQ(s.attributes, (std::vector<std::string>{"NORMAL", "POSITION"}));
+  const tinygltf::Primitive& prim = s.model.meshes[0].primitives[0];
+  std::vector<std::string> attributes;
+  for (const auto& [name, id] : prim.attributes) attributes.push_back(name);
+  EXPECT_EQ(attributes, (std::vector<std::string>{"NORMAL", "POSITION"}));
   EXPECT_EQ(s.nrm.size(), s.pos.size());
   EXPECT_EQ(s.idx.size() % 3, 0u);
   for (std::uint32_t i : s.idx) ASSERT_LT(i, s.pos.size());
-  EXPECT_EQ(s.acc_min, lo_of(s.pos));
-  EXPECT_EQ(s.acc_max, hi_of(s.pos));
+  // The accessor's bounds are the positions' bounds.
+  const tinygltf::Accessor& pa = s.model.accessors.at(prim.attributes.at("POSITION"));
+  ASSERT_EQ(pa.minValues.size(), 3u);
+  ASSERT_EQ(pa.maxValues.size(), 3u);
+  EXPECT_EQ(glm::vec3(pa.minValues[0], pa.minValues[1], pa.minValues[2]), lo_of(s.pos));
+  EXPECT_EQ(glm::vec3(pa.maxValues[0], pa.maxValues[1], pa.maxValues[2]), hi_of(s.pos));
 }
 
-TEST(SkullGlb, MatchesTheBooksSizeAndCounts) {
+TEST_F(SkullGlb, MatchesTheBooksSizeAndCounts) {
   const Loaded& s = skull();
   const glm::vec3 lo = lo_of(s.pos), hi = hi_of(s.pos), ext = hi - lo;
   EXPECT_NEAR(ext.x, 6.2f, 0.3f);
@@ -165,7 +175,7 @@ TEST(SkullGlb, MatchesTheBooksSizeAndCounts) {
   EXPECT_LE(s.idx.size() / 3, 70000u);
 }
 
-TEST(SkullGlb, EveryEdgeHasExactlyTwoOppositeTriangles) {
+TEST_F(SkullGlb, EveryEdgeHasExactlyTwoOppositeTriangles) {
   const Loaded& s = skull();
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
   for (std::size_t t = 0; t + 2 < s.idx.size(); t += 3)
@@ -178,7 +188,7 @@ TEST(SkullGlb, EveryEdgeHasExactlyTwoOppositeTriangles) {
   EXPECT_EQ(bad, 0u) << "edges not shared by exactly two consistently wound triangles";
 }
 
-TEST(SkullGlb, IsTwoClosedPartsWithPositiveVolume) {
+TEST_F(SkullGlb, IsTwoClosedPartsWithPositiveVolume) {
   const Loaded& s = skull();
   const auto id = pieces(s);
   std::map<std::uint32_t, double> volume;  // signed volume per piece (divergence theorem)
@@ -190,7 +200,7 @@ TEST(SkullGlb, IsTwoClosedPartsWithPositiveVolume) {
   for (const auto& [piece, v] : volume) EXPECT_GT(v, 1.0) << "piece " << piece << " is inside out";
 }
 
-TEST(SkullGlb, NoDegenerateTrianglesAndWeldedVertices) {
+TEST_F(SkullGlb, NoDegenerateTrianglesAndWeldedVertices) {
   const Loaded& s = skull();
   std::size_t degenerate = 0;
   for (std::size_t t = 0; t + 2 < s.idx.size(); t += 3) {
@@ -209,7 +219,7 @@ TEST(SkullGlb, NoDegenerateTrianglesAndWeldedVertices) {
   EXPECT_EQ(duplicates, 0u) << "vertices at the same position are not welded";
 }
 
-TEST(SkullGlb, NormalsAreUnitAndAgreeWithWinding) {
+TEST_F(SkullGlb, NormalsAreUnitAndAgreeWithWinding) {
   const Loaded& s = skull();
   std::size_t not_unit = 0, disagree = 0;
   for (const auto& n : s.nrm) not_unit += std::abs(glm::length(n) - 1.0f) > 1e-4f;
@@ -223,7 +233,7 @@ TEST(SkullGlb, NormalsAreUnitAndAgreeWithWinding) {
   EXPECT_EQ(disagree, 0u) << "triangles whose winding points against their vertex normals";
 }
 
-TEST(SkullGlb, FaceLooksTowardMinusZ) {
+TEST_F(SkullGlb, FaceLooksTowardMinusZ) {
   const Loaded& s = skull();
   // Eye sockets are open on the -z side; the same spots mirrored to +z are solid braincase.
   for (float x : {-1.25f, 1.25f}) {

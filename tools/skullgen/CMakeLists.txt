@@ -9,7 +9,7 @@ add_executable(skullgen
   teeth.cpp
   glb_writer.cpp
   preview.cpp)
-target_link_libraries(skullgen PRIVATE qs_assets glm::glm)
+target_link_libraries(skullgen PRIVATE qs_defaults qs_base qs_assets qs_glm)
 set_target_properties(skullgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_custom_target(regen_skull

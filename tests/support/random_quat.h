@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "math/quat.h"
 
 namespace qs::test {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace qs::assets::test {
+namespace qs::test {
 
 inline std::string base64(const std::string& in) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -77,4 +77,4 @@ struct GltfBuilder {
   }
 };
 
-}  // namespace qs::assets::test
+}  // namespace qs::test

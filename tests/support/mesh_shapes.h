@@ -1,26 +1,23 @@
-// Helpers for the asset tests: a procedurally built icosphere and a per-test scratch directory.
+// Meshes for the mesh tests: a procedurally built icosphere, and how much of a mesh is wound outwards.
 #pragma once
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <cstdint>
 #include <map>
-#include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "assets/mesh.h"
 
-namespace qs::assets::test {
+namespace qs::test {
 
 // Unit icosphere around `centre`, triangles counter-clockwise seen from outside (cross(b−a, c−a) points
 // outwards), normals = direction from the centre. Built here so no asset file is needed.
-inline Mesh icosphere(int subdivisions, glm::vec3 centre = glm::vec3(0.0f), float radius = 1.0f) {
+inline assets::Mesh icosphere(int subdivisions, glm::vec3 centre = glm::vec3(0.0f), float radius = 1.0f) {
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
   std::vector<glm::vec3> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
                               {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
@@ -49,7 +46,7 @@ inline Mesh icosphere(int subdivisions, glm::vec3 centre = glm::vec3(0.0f), floa
     }
     f = std::move(g);
   }
-  Mesh m;
+  assets::Mesh m;
   for (const glm::vec3& v : p) {
     m.positions.push_back(centre + radius * v);
     m.normals.push_back(v);
@@ -58,32 +55,8 @@ inline Mesh icosphere(int subdivisions, glm::vec3 centre = glm::vec3(0.0f), floa
   return m;
 }
 
-// A fresh directory under the system temp dir, removed when the object goes away.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& tag)
-      : path_(std::filesystem::temp_directory_path() /
-              ("qs_assets_" + tag + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path write(const std::string& name, const std::string& bytes) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
 // Fraction of triangles whose cross(b − a, c − a) agrees with the mean of their vertex normals.
-inline double outward_fraction(const Mesh& m) {
+inline double outward_fraction(const assets::Mesh& m) {
   std::size_t good = 0;
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
     const std::uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
@@ -93,4 +66,4 @@ inline double outward_fraction(const Mesh& m) {
   return m.indices.empty() ? 0.0 : double(good) / double(m.indices.size() / 3);
 }
 
-}  // namespace qs::assets::test
+}  // namespace qs::test
