@@ -7,7 +7,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev
-  xvfb xauth python3
+  xvfb xauth python3 clang-format
 )
 missing=()
 for p in "${packages[@]}"; do
