@@ -57,13 +57,12 @@ std::string screenshot_name() {
   return std::string(buf) + "-" + std::to_string(++n) + ".png";
 }
 
-// The capture path of `quatskull render`: the readback's RGBA rows, alpha forced opaque, written as
+// The capture path of `quatskull render`: the readback's RGBA rows (opaque as rendered), written as
 // PNG (atomically) by the PNG worker thread.
 render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string path, std::string* status) {
   return [&writer, path = std::move(path), status](const std::uint8_t* rgba, VkExtent2D e) {
     assets::Image img{e.width, e.height,
                       std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
-    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
     writer.push(path, std::move(img));
     std::fprintf(stderr, "window: screenshot %s (%ux%u)\n", path.c_str(), e.width, e.height);
     if (status) *status = "saved " + path;
@@ -94,7 +93,7 @@ class Demo {
         ctx, surface_->surface, win.framebuffer_size(),
         gpu::SwapchainOptions{.vsync = !o.no_vsync, .frames_in_flight = render::kFramesInFlight});
     std::fprintf(stderr, "window: swapchain %ux%u %s %s, %u images\n", swapchain_->extent().width,
-                 swapchain_->extent().height, gpu::format_name(swapchain_->format()),
+                 swapchain_->extent().height, gpu::format_name(swapchain_->format()).c_str(),
                  gpu::present_mode_name(swapchain_->present_mode()), swapchain_->image_count());
     render::RendererOptions ro = renderer_options(o.scene);
     if (swapchain_->valid()) ro.extent = swapchain_->extent();
