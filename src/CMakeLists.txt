@@ -19,11 +19,14 @@ qs_layer(io
   PRIVATE_DEPS qs_base qs_math)
 qs_layer(assets
   SOURCES gltf_loader.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp
+          textures.cpp
   DEPS qs_glm
   PRIVATE_DEPS qs_base TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
-qs_layer(gpu SOURCES context.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp DEPS Vulkan::Vulkan)
+qs_layer(gpu
+  SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
+  DEPS Vulkan::Vulkan)
 qs_layer(render
-  SOURCES capture.cpp offscreen_target.cpp png_writer.cpp renderer.cpp scene.cpp textures.cpp window_target.cpp
+  SOURCES capture.cpp offscreen_target.cpp png_writer.cpp renderer.cpp scene.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
   PRIVATE_DEPS Threads::Threads)
 

@@ -2,12 +2,12 @@
 # vk_check_test provokes real failures on lavapipe (label render, pinned to the lavapipe ICD) and
 # checks result names against the C names in this machine's vulkan_core.h.
 add_executable(gpu_handle_tests handle_test.cpp)
-target_link_libraries(gpu_handle_tests PRIVATE qs_gpu GTest::gtest_main)
+target_link_libraries(gpu_handle_tests PRIVATE qs_defaults qs_gpu GTest::gtest_main)
 gtest_discover_tests(gpu_handle_tests PROPERTIES LABELS unit)
 
 find_file(QS_VULKAN_CORE_H vulkan/vulkan_core.h HINTS ${Vulkan_INCLUDE_DIRS} REQUIRED)
 add_executable(gpu_vk_check_tests vk_check_test.cpp)
-target_link_libraries(gpu_vk_check_tests PRIVATE qs_gpu GTest::gtest_main)
+target_link_libraries(gpu_vk_check_tests PRIVATE qs_defaults qs_gpu GTest::gtest_main)
 target_compile_definitions(gpu_vk_check_tests PRIVATE QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            QS_VULKAN_CORE_H="${QS_VULKAN_CORE_H}")
 gtest_discover_tests(gpu_vk_check_tests PROPERTIES LABELS render

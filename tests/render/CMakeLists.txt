@@ -44,7 +44,7 @@ set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render
 # alpha is 1, an MSAA resolve averages ones, the blit into the window's BGRA swapchain image keeps
 # alpha, and ImGui blends alpha as src + dst * (1 - src), which stays 1 over an opaque image.
 add_executable(qs_png_opaque png_opaque.cpp)
-target_link_libraries(qs_png_opaque PRIVATE qs_assets)
+target_link_libraries(qs_png_opaque PRIVATE qs_defaults qs_assets)
 add_test(NAME render.opaque_png_msaa4
   COMMAND sh -c "\"$0\" render --validate --time 3 --size 160x120 --msaa 4 --out \"$2/opaque_msaa4.png\" && \"$1\" \"$2/opaque_msaa4.png\""
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
