@@ -11,7 +11,7 @@ add_executable(skullgen
   gpu_order.cpp
   preview.cpp)
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(skullgen PRIVATE qs_assets glm::glm meshoptimizer::meshoptimizer)
+target_link_libraries(skullgen PRIVATE qs_defaults qs_base qs_assets qs_glm meshoptimizer::meshoptimizer)
 set_target_properties(skullgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_custom_target(regen_skull
