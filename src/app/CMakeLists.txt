@@ -18,7 +18,9 @@ add_library(qs_app_core STATIC
   core/window_state.cpp)
 target_include_directories(qs_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # glfw: only its key codes, for the script hook's key names (core opens no window).
-target_link_libraries(qs_app_core PUBLIC qs_io qs_render qs_anim CLI11::CLI11 PRIVATE glfw)
+target_link_libraries(qs_app_core
+  PUBLIC qs_anim qs_assets qs_gpu qs_io qs_render CLI11::CLI11
+  PRIVATE qs_defaults qs_base qs_math glfw)
 target_compile_definitions(qs_app_core PRIVATE QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")
 
 add_library(qs_app_window STATIC
@@ -27,7 +29,7 @@ add_library(qs_app_window STATIC
   window/overlay_panels.cpp
   window/overlay_path.cpp
   window/window_app.cpp)
-target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_imgui glfw)
+target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_defaults qs_imgui glfw)
 
 add_executable(quatskull
   cli/cmd_bench.cpp
@@ -36,7 +38,7 @@ add_executable(quatskull
   cli/cmd_render.cpp
   cli/cmd_window.cpp
   cli/main.cpp)
-target_link_libraries(quatskull PRIVATE qs_app_core qs_app_window)
+target_link_libraries(quatskull PRIVATE qs_defaults qs_app_core qs_app_window)
 target_compile_definitions(quatskull PRIVATE QS_VERSION="${PROJECT_VERSION}")
 # The executable lives in build/bin so that ../share/quatskull is its data both in the build
 # tree and after install.

@@ -3,18 +3,18 @@
 # (not label unit: they need X and Vulkan).
 add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp
   file_watcher_test.cpp live_keyframes_test.cpp window_controls_test.cpp window_report_test.cpp)
-target_link_libraries(window_unit_tests PRIVATE qs_app_core GTest::gtest_main)
+target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
 # Screenshot comparison with the golden suite's tolerance (its comparator, compiled here too so this
 # suite also works when only "window" is configured).
 if(TARGET qs_golden_compare)
   add_executable(qs_window_compare png_compare.cpp)
-  target_link_libraries(qs_window_compare PRIVATE qs_golden_compare)
+  target_link_libraries(qs_window_compare PRIVATE qs_defaults qs_golden_compare)
 else()
   add_executable(qs_window_compare png_compare.cpp ${PROJECT_SOURCE_DIR}/tests/golden/compare.cpp)
   target_include_directories(qs_window_compare PRIVATE ${PROJECT_SOURCE_DIR}/tests/golden)
-  target_link_libraries(qs_window_compare PRIVATE qs_assets)
+  target_link_libraries(qs_window_compare PRIVATE qs_defaults qs_assets)
 endif()
 
 # Window tests (window_test.py): the real executable, asserted on through its --report JSON. Those

@@ -1,8 +1,6 @@
 // FileWatcher on real temporary files with a synthetic clock: in-place rewrites, replacement by rename,
 // deletion, throttling, and a file still being written. A change is reported at the first check that
 // finds the same state as the check before it, so a change shows on the second check after it.
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "app/core/file_watcher.h"
+#include "support/files.h"
 
 namespace {
 
@@ -21,14 +20,9 @@ using namespace std::chrono_literals;
 class FileWatcherTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("qs_watch_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    file_ = dir_ / "keys.json";
+    file_ = dir_.path() / "keys.json";
     write(file_, "one");
   }
-  void TearDown() override { fs::remove_all(dir_); }
   static void write(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
   }
@@ -36,7 +30,9 @@ class FileWatcherTest : public ::testing::Test {
   FileWatcher watcher(const fs::path& p, std::chrono::milliseconds interval) {
     return FileWatcher(p, interval, [this] { return now_; });
   }
-  fs::path dir_, file_;
+  qs::test::ScratchDir dir_{std::string("watch_") +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name()};
+  fs::path file_;
   FileWatcher::Clock::time_point now_{};  // the synthetic clock: starts at the epoch
 };
 
@@ -69,7 +65,7 @@ TEST_F(FileWatcherTest, SeesASameSizeRewrite) {
 
 TEST_F(FileWatcherTest, SeesReplacementByRename) {
   FileWatcher w = watcher(file_, 0ms);
-  const fs::path tmp = dir_ / "keys.json.tmp";
+  const fs::path tmp = dir_.path() / "keys.json.tmp";
   write(tmp, "new");
   fs::rename(tmp, file_);
   EXPECT_FALSE(w.poll());
@@ -145,7 +141,7 @@ TEST_F(FileWatcherTest, RebaselineRestartsTheInterval) {
 }
 
 TEST_F(FileWatcherTest, MissingFileAtStartIsNotAChangeUntilItAppears) {
-  const fs::path missing = dir_ / "later.json";
+  const fs::path missing = dir_.path() / "later.json";
   FileWatcher w = watcher(missing, 0ms);
   EXPECT_FALSE(w.poll());
   write(missing, "{}");

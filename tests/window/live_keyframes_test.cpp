@@ -15,6 +15,7 @@
 
 #include "app/core/live_keyframes.h"
 #include "io/keyframes_json.h"
+#include "support/files.h"
 
 namespace {
 
@@ -42,21 +43,18 @@ const char* kInvalid = R"({"version": 1, "keyframes": [
   {"time": "two", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}
 )";
 
+std::string test_name() {
+  return ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 class LiveKeyframesTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("qs_live_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    file_ = dir_ / "keys.json";
+    file_ = dir_.path() / "keys.json";
     write(kThreeKeys);
     log_ = std::tmpfile();
   }
-  void TearDown() override {
-    std::fclose(log_);
-    fs::remove_all(dir_);
-  }
+  void TearDown() override { std::fclose(log_); }
   void write(const std::string& text) { std::ofstream(file_, std::ios::binary | std::ios::trunc) << text; }
   std::string log_text() {
     std::fflush(log_);
@@ -66,7 +64,8 @@ class LiveKeyframesTest : public ::testing::Test {
     while (std::fgets(buf, sizeof buf, log_)) s += buf;
     return s;
   }
-  fs::path dir_, file_;
+  qs::test::ScratchDir dir_{"live_" + test_name()};
+  fs::path file_;
   std::FILE* log_ = nullptr;
 };
 
@@ -244,7 +243,7 @@ TEST_F(LiveKeyframesTest, SaveWritesWhatTheLoaderReadsBack) {
   EXPECT_EQ(back.clip->keys()[3].translation, glm::vec3(-1.5f, 0.25f, 9.0f));
   // No temporary files left beside it.
   int files = 0;
-  for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+  for (const auto& e : fs::directory_iterator(dir_.path())) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
 }
 
@@ -265,7 +264,7 @@ TEST_F(LiveKeyframesTest, SaveFailureKeepsTheOriginal) {
   EXPECT_FALSE(saved);
   EXPECT_NE(k.error().find("save:"), std::string::npos);
   EXPECT_EQ(qs::io::load_keyframes(file_).clip->size(), 3u);
-  for (const auto& e : fs::directory_iterator(dir_))
+  for (const auto& e : fs::directory_iterator(dir_.path()))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
         << "temporary left behind: " << e.path();
 }

@@ -24,9 +24,9 @@
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
+#include "assets/textures.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
-#include "render/textures.h"
 
 namespace qs::app {
 namespace {
@@ -100,7 +100,6 @@ Result readback_case(const Bench& b, render::Renderer& full) {
   render::OffscreenTarget readback(
       b.ctx, b.ro.extent, [&](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
         sink_copy.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads it
-        for (std::size_t i = 3; i < sink_copy.size(); i += 4) sink_copy[i] = 255;
       });
   return run_loop("full scene + readback", full, readback, b.a.clip, b.o, false);
 }
@@ -143,7 +142,7 @@ Result bare_case(const Bench& b, std::uint64_t scene_tris) {
       std::clamp<std::uint64_t>((scene_tris + skull_tris / 2) / skull_tris, 1, render::kMaxObjects);
   for (std::uint64_t i = 0; i < copies; ++i)
     bare.items.push_back({.mesh = 0, .material = 0, .animated = true});
-  render::Renderer r(b.ctx, bare, {render::solid_image(1, 1, 255, 255, 255)}, b.ro);
+  render::Renderer r(b.ctx, bare, {assets::solid_image(1, 1, 255, 255, 255)}, b.ro);
   render::OffscreenTarget draw_only(b.ctx, b.ro.extent, nullptr);
   return run_loop("bare: skull x" + std::to_string(copies) + ", 1 fence", r, draw_only, b.a.clip, b.o, true);
 }
