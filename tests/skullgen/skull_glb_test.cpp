@@ -233,11 +233,10 @@ TEST_F(SkullGlb, NormalsAreUnitAndAgreeWithWinding) {
   EXPECT_EQ(disagree, 0u) << "triangles whose winding points against their vertex normals";
 }
 
-<<<<<<< HEAD
 // The indices are in vertex-cache order (skullgen runs meshopt_optimizeVertexCache): simulated here with
 // a plain 16-entry FIFO post-transform cache, the marching-cubes scan order misses 1.12 vertices per
 // triangle; cache-ordered meshes of this kind land near 0.7.
-TEST(SkullGlb, IndicesAreInVertexCacheOrder) {
+TEST_F(SkullGlb, IndicesAreInVertexCacheOrder) {
   const Loaded& s = skull();
   constexpr std::size_t kCache = 16;
   std::vector<std::uint32_t> fifo;
@@ -254,7 +253,7 @@ TEST(SkullGlb, IndicesAreInVertexCacheOrder) {
 }
 
 // ... and the vertices in the order the indices first use them (meshopt_optimizeVertexFetch).
-TEST(SkullGlb, VerticesAreInFirstUseOrder) {
+TEST_F(SkullGlb, VerticesAreInFirstUseOrder) {
   const Loaded& s = skull();
   std::uint32_t next = 0;
   std::size_t out_of_order = 0;
@@ -268,10 +267,7 @@ TEST(SkullGlb, VerticesAreInFirstUseOrder) {
   EXPECT_EQ(next, s.pos.size()) << "vertices no triangle uses";
 }
 
-TEST(SkullGlb, FaceLooksTowardMinusZ) {
-=======
 TEST_F(SkullGlb, FaceLooksTowardMinusZ) {
->>>>>>> build
   const Loaded& s = skull();
   // Eye sockets are open on the -z side; the same spots mirrored to +z are solid braincase.
   for (float x : {-1.25f, 1.25f}) {
