@@ -31,7 +31,7 @@ class FileWatcherTest : public ::testing::Test {
     return FileWatcher(p, interval, [this] { return now_; });
   }
   qs::test::ScratchDir dir_{std::string("watch_") +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name()};
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   fs::path file_;
   FileWatcher::Clock::time_point now_{};  // the synthetic clock: starts at the epoch
 };

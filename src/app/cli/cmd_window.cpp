@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "app/cli/commands.h"
-#include "app/window/window_app.h"
 #include "app/window/overlay_panels.h"
+#include "app/window/window_app.h"
 
 namespace qs::app {
 

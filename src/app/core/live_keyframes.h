@@ -75,7 +75,7 @@ class LiveKeyframes {
 
  private:
   void adopt(anim::Clip c);  // new clip from the file: keys, rows and generation
-  bool rebuild();               // clip from keys_ after an edit
+  bool rebuild();            // clip from keys_ after an edit
 
   std::filesystem::path path_;
   std::FILE* log_;

@@ -6,9 +6,9 @@
 #include <glm/mat4x4.hpp>
 
 #include "anim/clip.h"
+#include "app/core/file_watcher.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
-#include "app/core/file_watcher.h"
 
 namespace qs::app {
 

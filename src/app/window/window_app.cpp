@@ -77,7 +77,8 @@ render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string
 // that fails is left to gpu::Swapchain, whose VK_CHECK reports the call.
 bool can_present(const gpu::Context& ctx, VkSurfaceKHR surface) {
   VkBool32 present = VK_FALSE;
-  const VkResult r = vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical(), ctx.queue_family(), surface, &present);
+  const VkResult r =
+      vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical(), ctx.queue_family(), surface, &present);
   return r != VK_SUCCESS || present == VK_TRUE;
 }
 
