@@ -2,8 +2,10 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
-#include <fstream>
+#include <optional>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,7 +14,10 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "assets/gltf_scan.h"
 #include "assets/mesh_utils.h"
+#include "assets/model_file.h"
+#include "base/read_file.h"
 
 namespace qs::assets {
 namespace {
@@ -289,33 +294,107 @@ class Builder {
   bool all_uvs_ = true;
 };
 
-bool has_glb_magic(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
-  return in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+// What tinygltf may read besides the model file: regular files inside the allowed folders, each at
+// most kMaxModelFileBytes. data: URIs never get here (tinygltf decodes them itself).
+struct ExternalFiles {
+  std::vector<std::filesystem::path> roots;  // canonical
+};
+
+bool inside(const std::filesystem::path& file, const std::filesystem::path& root) {
+  const auto [r, f] = std::mismatch(root.begin(), root.end(), file.begin(), file.end());
+  return r == root.end();
+}
+
+// Said yes for any name, so that read_external gets to say why a file is refused (tinygltf would
+// report every refusal as "File not found").
+bool any_file_exists(const std::string&, void*) {
+  return true;
+}
+std::string same_path(const std::string& path, void*) {
+  return path;  // tinygltf's default expands ~ and $VARS; a model's URI should mean what it says
+}
+bool no_writing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  *err = "loading never writes files";
+  return false;
+}
+
+bool read_external(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  const auto& files = *static_cast<const ExternalFiles*>(user);
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
+  bool allowed = false;
+  for (const auto& root : files.roots) allowed = allowed || (!ec && inside(real, root));
+  if (!allowed) {
+    *err = "refused: outside the model's folder";
+    return false;
+  }
+  std::string error;
+  const std::optional<std::string> bytes = base::read_regular_file(real, kMaxModelFileBytes, error);
+  if (!bytes) {
+    *err = error;
+    return false;
+  }
+  out->assign(bytes->begin(), bytes->end());
+  return true;
+}
+
+// Required extensions that change how geometry is stored; without them the accessors are empty.
+const char* unsupported_geometry_extension(const std::vector<std::string>& required) {
+  for (const std::string& e : required) {
+    if (e == "KHR_draco_mesh_compression") return "KHR_draco_mesh_compression (Draco mesh compression)";
+    if (e == "EXT_meshopt_compression") return "EXT_meshopt_compression (meshoptimizer compression)";
+  }
+  return nullptr;
+}
+
+// Refuses what tinygltf must not see: JSON nested too deep, glTF 1.0 (its own wording is about
+// fields 1.0 did not have).
+void check_json(std::string_view json, const std::string& name) {
+  const JsonOutline o = scan_json_outline(json);
+  if (o.too_deep_at)
+    throw LoadError(name + ": JSON nested deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels (line " +
+                    std::to_string(o.too_deep_at->first) + ", column " + std::to_string(o.too_deep_at->second) +
+                    ")");
+  if (!o.asset_version.empty() && o.asset_version.rfind("2.", 0) != 0)
+    throw LoadError(name + ": glTF version " + o.asset_version.substr(0, 20) +
+                    " is not supported; only glTF 2.0 is (convert 1.0 files, e.g. with gltf-pipeline)");
 }
 
 }  // namespace
 
-Mesh load_gltf(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw LoadError(name + ": cannot open file");
-  const bool binary = has_glb_magic(path);
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".glb" && !binary) throw LoadError(name + ": not a GLB file (wrong magic, expected 'glTF')");
+Mesh parse_gltf(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+                std::span<const std::filesystem::path> extra_roots) {
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  std::string error;
+  if (binary) {
+    const std::optional<std::string_view> json = glb_json_chunk(bytes, error);
+    if (!json) throw LoadError(name + ": " + error);
+    check_json(*json, name);
+  } else {
+    check_json(bytes, name);
+  }
 
+  ExternalFiles files;
+  std::error_code ec;
+  files.roots.push_back(std::filesystem::weakly_canonical(base_dir.empty() ? "." : base_dir, ec));
+  for (const auto& r : extra_roots) files.roots.push_back(std::filesystem::weakly_canonical(r, ec));
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&ignore_image, nullptr);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{&any_file_exists, &same_path, &read_external, &no_writing, &files});
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, name)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, name);
+  const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                           reinterpret_cast<const unsigned char*>(bytes.data()), size, dir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, dir);
   if (!ok) {
     err = trim(err);
     throw LoadError(name + ": " + (err.empty() ? std::string("not a readable glTF file") : err));
   }
+  if (const char* ext = unsupported_geometry_extension(model.extensionsRequired))
+    throw LoadError(name + ": requires " + ext + ", which is not supported");
   if (model.scenes.empty()) throw LoadError(name + ": glTF file has no scene");
   if (model.defaultScene >= 0 && std::size_t(model.defaultScene) >= model.scenes.size())
     throw LoadError(name + ": default scene " + std::to_string(model.defaultScene) + " does not exist");
@@ -327,6 +406,16 @@ Mesh load_gltf(const std::filesystem::path& path) {
   if (!all_uvs) mesh.uvs.clear();
   finalize_mesh(name, mesh);
   return mesh;
+}
+
+Mesh load_gltf(const std::filesystem::path& path, std::span<const std::filesystem::path> extra_roots) {
+  const std::string name = path.string();
+  const std::string bytes = read_model_file(path, name);
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb" && (bytes.size() < 4 || std::memcmp(bytes.data(), "glTF", 4) != 0))
+    throw LoadError(name + ": not a GLB file (wrong magic, expected 'glTF')");
+  return parse_gltf(bytes, name, path.parent_path(), extra_roots);
 }
 
 }  // namespace qs::assets

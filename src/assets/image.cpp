@@ -2,9 +2,8 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -13,6 +12,7 @@
 
 #include "assets/mesh.h"
 #include "base/atomic_file.h"
+#include "base/read_file.h"
 
 namespace qs::assets {
 namespace {
@@ -23,14 +23,35 @@ struct CtxDeleter {
 using Ctx = std::unique_ptr<spng_ctx, CtxDeleter>;
 
 constexpr std::uint32_t kMaxSide = 16384;
+constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t(256) << 20;  // 64 megapixels of RGBA8
+constexpr std::uintmax_t kMaxPngFileBytes = std::uintmax_t(256) << 20;
+// Deflate never expands more than 1032:1 (258-byte matches coded in about 2 bits).
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+std::uint64_t bits_per_pixel(const spng_ihdr& h) {
+  const std::uint64_t channels = h.color_type == SPNG_COLOR_TYPE_TRUECOLOR         ? 3
+                                 : h.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2
+                                 : h.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ? 4
+                                                                                   : 1;
+  return channels * h.bit_depth;
+}
+
+// What the header promises, checked before the pixel buffer is allocated: the size limit, and that
+// the file's bytes can hold the compressed rows at all (a 69-byte file that claims 16384x16384 is a
+// lie, caught here instead of after a 1 GiB allocation).
+void check_header(const spng_ihdr& h, std::size_t file_bytes, const std::string& name) {
+  const std::string dims = std::to_string(h.width) + "x" + std::to_string(h.height);
+  if (std::uint64_t(h.width) * h.height * 4 > kMaxDecodedBytes)
+    throw LoadError(name + ": " + dims + " is larger than the 64-megapixel limit");
+  const std::uint64_t min_raw = std::uint64_t(h.width) * h.height * bits_per_pixel(h) / 8;
+  if (min_raw > std::uint64_t(file_bytes) * kMaxDeflateRatio)
+    throw LoadError(name + ": header claims " + dims + ", more than the file's " + std::to_string(file_bytes) +
+                    " bytes can hold (truncated or corrupt PNG)");
+}
 
 }  // namespace
 
-Image load_png(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(name + ": cannot open file");
-  const std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+Image decode_png(std::string_view bytes, const std::string& name) {
   Ctx ctx(spng_ctx_new(0));
   if (!ctx) throw LoadError(name + ": out of memory");
   spng_set_image_limits(ctx.get(), kMaxSide, kMaxSide);
@@ -39,6 +60,7 @@ Image load_png(const std::filesystem::path& path) {
   spng_ihdr ihdr{};
   if (!err) err = spng_get_ihdr(ctx.get(), &ihdr);
   if (err) throw LoadError(name + ": not a readable PNG (" + spng_strerror(err) + ")");
+  check_header(ihdr, bytes.size(), name);
   std::size_t size = 0;
   err = spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size);
   if (err) throw LoadError(name + ": " + spng_strerror(err));
@@ -49,6 +71,14 @@ Image load_png(const std::filesystem::path& path) {
   err = spng_decode_image(ctx.get(), img.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS);
   if (err) throw LoadError(name + ": corrupt PNG data (" + spng_strerror(err) + ")");
   return img;
+}
+
+Image load_png(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::string error;
+  const std::optional<std::string> bytes = base::read_regular_file(path, kMaxPngFileBytes, error);
+  if (!bytes) throw LoadError(name + ": " + error);
+  return decode_png(*bytes, name);
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort) {

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace qs::assets {
@@ -12,8 +14,11 @@ struct Image {
   std::vector<std::uint8_t> rgba;  // width*height*4 bytes, rows top to bottom
 };
 
-// Reads any PNG as RGBA8. Throws LoadError("FILE: what is wrong"); refuses images over 16384 px a side.
+// Reads any PNG as RGBA8. Throws LoadError("FILE: what is wrong"); refuses images over 16384 px a side
+// or 64 megapixels, files over 256 MiB, and headers that claim more pixels than the file could hold.
 Image load_png(const std::filesystem::path& path);
+// The same from bytes in memory; `name` labels the errors.
+Image decode_png(std::string_view bytes, const std::string& name);
 // How hard zlib works. Small: libspng's defaults (adaptive filters, level 6). Fast: level 1 with the
 // SUB filter, about 5x faster for rendered frames and ~12% larger (frame sequences use it).
 enum class PngEffort { Small, Fast };

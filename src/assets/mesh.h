@@ -28,7 +28,14 @@ struct Mesh {
   std::vector<glm::vec2> uvs;          // same count as positions
   std::vector<std::uint32_t> indices;  // triangle list
   Bounds bounds;
+  // What the loader repaired, one line each ("FILE: what was wrong; what was done"), for the caller
+  // to print. The mesh is usable as it is.
+  std::vector<std::string> warnings;
 };
+
+// The most any loader reads from one model file (and from each file a glTF names): the limit is
+// checked before reading, so a hostile size costs nothing.
+inline constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t(1) << 30;  // 1 GiB
 
 // Thrown by every loader; what() is "FILE: what is wrong".
 struct LoadError : std::runtime_error {

@@ -41,7 +41,34 @@ PosKey key_of(const glm::vec3& p) {
   return k;
 }
 
+bool usable_normal(const glm::vec3& v) {
+  const float len = glm::length(v);
+  return finite(v) && len > 1e-12f && std::isfinite(len);
+}
+
 }  // namespace
+
+void repair_normals(const std::string& name, Mesh& mesh) {
+  std::size_t bad = 0, first_bad = 0;
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+    if (usable_normal(mesh.normals[i])) {
+      mesh.normals[i] = glm::normalize(mesh.normals[i]);
+    } else if (bad++ == 0) {
+      first_bad = i;
+    }
+  }
+  if (bad == 0) return;
+  // Real-world files have the odd zero or NaN normal; one of them is no reason to refuse the mesh.
+  Mesh computed;
+  computed.positions = mesh.positions;
+  computed.indices = mesh.indices;
+  compute_normals(computed);
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+    if (!usable_normal(mesh.normals[i])) mesh.normals[i] = computed.normals[i];
+  mesh.warnings.push_back(name + ": " + std::to_string(bad) + " of " + std::to_string(mesh.normals.size()) +
+                          " vertex normals are invalid (zero, NaN or Inf; the first is vertex " +
+                          std::to_string(first_bad) + "); recomputed them from the triangles");
+}
 
 Bounds compute_bounds(const Mesh& mesh) {
   if (mesh.positions.empty()) return {};
@@ -113,13 +140,7 @@ void finalize_mesh(const std::string& name, Mesh& mesh) {
       throw LoadError(name + ": vertex " + std::to_string(i) + " has a non-finite position (NaN or Inf)");
   if (!mesh.normals.empty()) {
     if (mesh.normals.size() != n) throw LoadError(name + ": normal count differs from vertex count");
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec3 v = mesh.normals[i];
-      const float len = glm::length(v);
-      if (!finite(v) || !(len > 1e-12f) || !std::isfinite(len))
-        throw LoadError(name + ": vertex " + std::to_string(i) + " has an invalid normal (zero, NaN or Inf)");
-      mesh.normals[i] = v / len;
-    }
+    repair_normals(name, mesh);
   } else {
     compute_normals(mesh);
   }

@@ -22,11 +22,15 @@ void compute_normals(Mesh& mesh);
 // A vertex exactly at c gets (0.5, 0.5). Uses mesh.bounds, so compute the bounds first.
 void spherical_uvs(Mesh& mesh);
 
+// Renormalises given normals; those that are zero, NaN or Inf are replaced by compute_normals' value
+// for that vertex, with one warning in mesh.warnings ("NAME: 3 of 1200 vertex normals are invalid ...").
+void repair_normals(const std::string& name, Mesh& mesh);
+
 // The common last step of every loader. Checks what the renderer relies on and throws
 // LoadError("NAME: what is wrong") otherwise: at least one triangle, index count a multiple of 3,
-// every index in range, finite positions, normals/uvs either absent or one per vertex and finite,
-// no zero-length normal. Then fills what is missing: normals (compute_normals) when absent,
-// renormalises given normals, bounds, and spherical UVs when absent.
+// every index in range, finite positions, normals/uvs either absent or one per vertex, finite UVs.
+// Then fills what is missing: normals (compute_normals) when absent, repairs given normals
+// (repair_normals), bounds, and spherical UVs when absent.
 void finalize_mesh(const std::string& name, Mesh& mesh);
 
 }  // namespace qs::assets

@@ -2,9 +2,14 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <sstream>
+#include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "assets/mesh_utils.h"
+#include "assets/model_file.h"
 
 namespace qs::assets {
 namespace {
@@ -29,27 +34,38 @@ std::string trim(std::string s) {
   return s;
 }
 
-}  // namespace
-
-Mesh load_obj(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw LoadError(name + ": cannot open file");
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(name, config)) {
-    const std::string err = trim(reader.Error());
-    throw LoadError(name + ": " + (err.empty() ? std::string("not a readable OBJ file") : err));
+// The lines the mesh is made of (v, vn, vt, f, o, g); every other line is blanked, byte for byte, so
+// tinyobjloader's line numbers stay right. Dropped: mtllib (it would open any path the file names:
+// /dev/zero grows memory without bound, a FIFO hangs), usemtl, and statements whose parsing is unsafe
+// or costly in tinyobjloader 2.0: vw (a float-to-int overflow on 1e308), t (8192-entry tags per line).
+std::string geometry_lines(std::string_view text) {
+  std::string out(text);
+  std::size_t start = 0;
+  while (start < out.size()) {
+    std::size_t end = out.find_first_of("\r\n", start);
+    if (end == std::string::npos) end = out.size();
+    std::size_t i = start;
+    while (i < end && (out[i] == ' ' || out[i] == '\t')) ++i;
+    std::size_t j = i;
+    while (j < end && out[j] != ' ' && out[j] != '\t') ++j;
+    const std::string_view word(out.data() + i, j - i);
+    const bool keep = word == "v" || word == "vn" || word == "vt" || word == "f" || word == "o" || word == "g";
+    if (!keep) std::fill(out.begin() + std::ptrdiff_t(start), out.begin() + std::ptrdiff_t(end), ' ');
+    start = end + 1;
   }
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  return out;
+}
+
+// Merges every shape's triangles; corners with the same index triple become one vertex.
+Mesh build_mesh(const std::string& name, const tinyobj::attrib_t& attrib,
+                const std::vector<tinyobj::shape_t>& shapes) {
   const std::size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3,
                     nt = attrib.texcoords.size() / 2;
 
   Mesh mesh;
   bool all_normals = true, all_uvs = true;
   std::unordered_map<tinyobj::index_t, std::uint32_t, CornerHash, CornerEq> seen;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  for (const tinyobj::shape_t& shape : shapes) {
     std::size_t offset = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const std::size_t corners = shape.mesh.num_face_vertices[f];
@@ -96,6 +112,29 @@ Mesh load_obj(const std::filesystem::path& path) {
   if (!all_uvs) mesh.uvs.clear();
   finalize_mesh(name, mesh);
   return mesh;
+}
+
+}  // namespace
+
+Mesh parse_obj(std::string_view text, const std::string& name) {
+  std::string kept = geometry_lines(text);
+  std::istringstream in(std::move(kept));
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  // No MaterialReader: mtllib lines are gone anyway, and tinyobjloader then never opens a file.
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, /*triangulate=*/true,
+                        /*default_vcols_fallback=*/false)) {
+    err = trim(err);
+    throw LoadError(name + ": " + (err.empty() ? std::string("not a readable OBJ file") : err));
+  }
+  return build_mesh(name, attrib, shapes);
+}
+
+Mesh load_obj(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  return parse_obj(read_model_file(path, name), name);
 }
 
 }  // namespace qs::assets

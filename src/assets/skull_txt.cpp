@@ -1,11 +1,10 @@
 #include "assets/skull_txt.h"
 
 #include <charconv>
-#include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "assets/mesh_utils.h"
+#include "assets/model_file.h"
 #include "base/atomic_file.h"
 
 namespace qs::assets {
@@ -15,7 +14,6 @@ namespace {
 // that claims more entries than the rest of the file could hold is a lie, caught before allocating.
 constexpr std::size_t kMinVertexBytes = 12;
 constexpr std::size_t kMinTriangleBytes = 6;
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 30;
 
 // Whitespace-separated tokens with line numbers for the error messages.
 class Tokens {
@@ -133,15 +131,7 @@ Mesh parse_skull_txt(std::string_view text, const std::string& name) {
 
 Mesh load_skull_txt(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) throw LoadError(name + ": cannot open file");
-  if (size > kMaxFileBytes) throw LoadError(name + ": file is larger than 1 GiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(name + ": cannot open file");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw LoadError(name + ": read error");
-  return parse_skull_txt(text, name);
+  return parse_skull_txt(read_model_file(path, name), name);
 }
 
 void write_skull_txt(const std::filesystem::path& path, const Mesh& mesh) {

@@ -23,7 +23,7 @@ std::optional<std::string> read_regular_file(const std::filesystem::path& path, 
   // check below then refuses it. On a regular file the flag changes nothing.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
-    error = std::string("cannot open: ") + std::strerror(errno);
+    error = std::string("cannot read: ") + std::strerror(errno);
     return std::nullopt;
   }
   struct stat st;

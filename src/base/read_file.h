@@ -11,7 +11,7 @@
 namespace qs::base {
 
 // The file's bytes, or nullopt with `error` set to what went wrong, worded to follow "PATH: ":
-// "cannot open: No such file or directory", "is a directory, not a file", "is not a regular file",
+// "cannot read: No such file or directory", "is a directory, not a file", "is not a regular file",
 // "is larger than the 1 GiB limit", "cannot read: ...". Symlinks are followed.
 std::optional<std::string> read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
                                              std::string& error);

@@ -121,14 +121,34 @@ TEST(MeshUtils, FinalizeRejectsBrokenMeshes) {
   m.positions[2].x = std::numeric_limits<float>::infinity();
   expect_error(m, "non-finite position");
   m = triangle();
-  m.normals = {{0, 0, 1}, {0, 0, 0}, {0, 0, 1}};
-  expect_error(m, "invalid normal");
-  m = triangle();
   m.normals = {{0, 0, 1}};
   expect_error(m, "normal count");
   m = triangle();
   m.uvs = {{0, 0}, {0, std::nanf("")}, {1, 1}};
   expect_error(m, "non-finite UV");
+}
+
+// One bad normal does not refuse the mesh: it is recomputed from the triangles, with one warning.
+TEST(MeshUtils, InvalidNormalsAreRecomputedWithAWarning) {
+  Mesh m = test::icosphere(1);
+  const std::vector<glm::vec3> given = m.normals;
+  m.normals[5] = glm::vec3(0.0f);
+  m.normals[9] = glm::vec3(std::nanf(""), 0.0f, 1.0f);
+  m.normals[20] = glm::vec3(0.0f, std::numeric_limits<float>::infinity(), 0.0f);
+  m.normals[7] *= 3.0f;  // merely unnormalised: kept, normalised
+  finalize_mesh("spider.obj", m);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0],
+            "spider.obj: 3 of 42 vertex normals are invalid (zero, NaN or Inf; the first is vertex 5); "
+            "recomputed them from the triangles");
+  // The sphere's true normal is the direction from the centre; computed ones are close to it.
+  for (std::size_t i : {5u, 9u, 20u}) EXPECT_GT(glm::dot(m.normals[i], given[i]), 0.98f) << i;
+  EXPECT_FLOAT_EQ(glm::length(m.normals[7]), 1.0f);
+  EXPECT_NEAR(glm::distance(m.normals[7], given[7]), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(m.normals[0], given[0]), 0.0f, 1e-6f);
+  Mesh clean = test::icosphere(1);
+  finalize_mesh("clean", clean);
+  EXPECT_TRUE(clean.warnings.empty());
 }
 
 }  // namespace

@@ -107,7 +107,6 @@ TEST(SkullTxt, BadFilesGiveClearErrors) {
       {"garbage number", head + "0 0 zero 0 0 -1\n" + verts.substr(13) + tris, "expected a number"},
       {"nan position", head + "nan 0 0 0 0 -1\n" + verts.substr(13) + tris, "non-finite position"},
       {"inf position", head + "0 inf 0 0 0 -1\n" + verts.substr(13) + tris, "non-finite position"},
-      {"zero normal", head + "0 0 0 0 0 0\n" + verts.substr(13) + tris, "invalid normal"},
       {"no triangles",
        "VertexCount: 3\nTriangleCount: 0\nVertexList (pos, normal)\n{\n" + verts + "TriangleList\n{\n}\n",
        "no triangles"},
@@ -123,6 +122,16 @@ TEST(SkullTxt, BadFilesGiveClearErrors) {
       EXPECT_NE(what.find(c.fragment), std::string::npos) << c.label << ": " << what;
     }
   }
+}
+
+TEST(SkullTxt, ZeroNormalIsRecomputedWithAWarning) {
+  const std::string text = "VertexCount: 3\nTriangleCount: 1\nVertexList (pos, normal)\n{\n"
+                           "0 0 0 0 0 0\n0 1 0 0 0 -1\n1 0 0 0 0 -1\n}\nTriangleList\n{\n0 1 2\n}\n";
+  const Mesh m = parse_skull_txt(text, "zero.txt");
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("zero.txt: 1 of 3 vertex normals are invalid"), std::string::npos);
+  // cross(b − a, c − a) of (0,0,0), (0,1,0), (1,0,0) is −z, the way the file's other normals point.
+  EXPECT_EQ(m.normals[0], glm::vec3(0, 0, -1));
 }
 
 TEST(SkullTxt, MissingFile) {

@@ -57,7 +57,7 @@ TEST_F(ReadFile, NotRegularFilesAreRefusedWithoutBlocking) {
   EXPECT_EQ(outcome(fifo, 100), "is not a regular file");  // would block forever without O_NONBLOCK
   EXPECT_EQ(outcome("/dev/zero", 100), "is not a regular file");
   EXPECT_EQ(outcome(dir_, 100), "is a directory, not a file");
-  EXPECT_EQ(outcome(dir_ / "missing", 100), "cannot open: No such file or directory");
+  EXPECT_EQ(outcome(dir_ / "missing", 100), "cannot read: No such file or directory");
 }
 
 TEST(ByteSizeText, PicksTheLargestExactUnit) {
