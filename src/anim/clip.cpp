@@ -13,6 +13,9 @@ namespace {
 bool finite3(glm::vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+bool bounded3(glm::vec3 v) {
+  return std::fabs(v.x) <= kMaxMagnitude && std::fabs(v.y) <= kMaxMagnitude && std::fabs(v.z) <= kMaxMagnitude;
+}
 
 std::string key_name(std::size_t i) {
   return "keyframes[" + std::to_string(i) + "]";
@@ -39,13 +42,23 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
     if (i > 0 && !(k.time > keys[i - 1].time))
       throw ClipError(name + ".time: must be greater than " + key_name(i - 1) + ".time (" + num(k.time) +
                       " <= " + num(keys[i - 1].time) + ")");
+    // A gap that overflows (−3e38 to 3e38) would make 1/Δt zero and (t − t0)·0 NaN.
+    if (i > 0 && !std::isfinite(k.time - keys[i - 1].time))
+      throw ClipError(name + ".time: too far from " + key_name(i - 1) + ".time (" + num(k.time) + " - " +
+                      num(keys[i - 1].time) + " is beyond the float range)");
     // Denormal gaps (≲ 3e-39 s) would make the segment's 1/Δt infinite and every sample in it NaN.
     if (i > 0 && !std::isfinite(1.0f / (k.time - keys[i - 1].time)))
       throw ClipError(name + ".time: too close to " + key_name(i - 1) + ".time (" + num(k.time) + " - " +
                       num(keys[i - 1].time) + " is below the float range)");
     if (!finite3(k.translation)) throw ClipError(name + ".translation: must be finite");
+    if (!bounded3(k.translation))
+      throw ClipError(name + ".translation: every component must be within ±" + num(kMaxMagnitude) +
+                      " (so that interpolation stays finite)");
     if (!finite3(k.scale) || !(k.scale.x > 0.0f && k.scale.y > 0.0f && k.scale.z > 0.0f))
       throw ClipError(name + ".scale: every component must be finite and greater than 0");
+    if (!bounded3(k.scale))
+      throw ClipError(name + ".scale: every component must be at most " + num(kMaxMagnitude) +
+                      " (so that interpolation stays finite)");
     const float n = math::norm(k.rotation);
     if (!std::isfinite(n) || !(n > 0.0f))
       throw ClipError(name + ".rotation: must be a non-zero finite quaternion");

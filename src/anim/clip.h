@@ -20,8 +20,10 @@ class Clip {
  public:
   Clip() = default;  // the empty clip: samples to the identity pose
 
-  // Validates and precomputes. Requirements: finite values, times strictly increasing, scale
-  // components > 0, rotations non-zero (they are normalized here). 0, 1 and 2+ keys are all valid.
+  // Validates and precomputes. Requirements: finite values, times strictly increasing with finite
+  // gaps, scale components > 0, translation and scale components within ±kMaxMagnitude, rotations
+  // non-zero (they are normalized here). 0, 1 and 2+ keys are all valid. A built clip samples to
+  // finite poses and world matrices at every time.
   static Clip build(std::vector<Keyframe> keys, bool loop = true);
 
   std::span<const Keyframe> keys() const { return keys_; }

@@ -2,6 +2,7 @@
 // No Vulkan, no JSON here: the JSON format lives in src/io.
 #pragma once
 
+#include <cfloat>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -12,6 +13,11 @@
 #include "math/quat.h"
 
 namespace qs::anim {
+
+// Largest |component| of a key's translation or scale. Interpolation computes k0 + u·(k1 − k0) with
+// u ∈ [0, 1]: with both keys within ±FLT_MAX/4 the difference, the product and the sum all stay below
+// FLT_MAX, so every sampled pose and its world matrix are finite (3e38 would interpolate to inf).
+inline constexpr float kMaxMagnitude = FLT_MAX / 4;  // about 8.5e37
 
 // How the segment that *starts* at a key is interpolated.
 enum class Interpolation { Linear, Step };

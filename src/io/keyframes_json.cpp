@@ -28,6 +28,8 @@ using json::Value;
 // unit); up to kQuatWarn they are normalized with a warning; beyond that they are an error.
 constexpr double kQuatSilent = 1e-6;
 constexpr double kQuatWarn = 1e-3;
+// Degrees are converted with deg·π/180 in float: beyond this deg·π overflows.
+constexpr float kMaxDegrees = 1e38f;
 
 // Six digits (%.6g, but locale-independent): enough to see how far off a length is, without float
 // noise like 1.00199997.
@@ -141,6 +143,15 @@ class Validator {
     return ok;
   }
 
+  // Translation and scale components: beyond anim::kMaxMagnitude interpolation could overflow.
+  bool bounded(const Value& v, const std::string& path, float f) {
+    if (std::fabs(f) <= anim::kMaxMagnitude) return true;
+    error(v.pos, path,
+          v.text + " is too large (translation and scale components must be within ±" +
+              fmt(anim::kMaxMagnitude) + " so that interpolating between keys stays finite)");
+    return false;
+  }
+
   std::optional<glm::vec3> scale(const Value& v, const std::string& path) {
     if (v.is(Type::Number)) {
       const std::optional<float> s = number(v, path);
@@ -149,6 +160,7 @@ class Validator {
         error(v.pos, path, "must be greater than 0 (got " + v.text + ")");
         return std::nullopt;
       }
+      if (!bounded(v, path, *s)) return std::nullopt;
       return glm::vec3(*s);
     }
     if (!v.is(Type::Array)) {
@@ -163,6 +175,8 @@ class Validator {
       if (s[i] <= 0.0f) {
         error(v.items[i].pos, index(path, i), "must be greater than 0 (got " + v.items[i].text + ")");
         ok = false;
+      } else {
+        ok = bounded(v.items[i], index(path, i), s[i]) && ok;
       }
     }
     if (!ok) return std::nullopt;
@@ -199,9 +213,15 @@ class Validator {
       return std::nullopt;
     }
     if (!deg) return std::nullopt;
+    const float degrees = deg.value();
+    if (std::fabs(degrees) > kMaxDegrees) {
+      error(deg_v->pos, join(path, "degrees"),
+            deg_v->text + " is too large (at most " + fmt(kMaxDegrees) + " in magnitude)");
+      return std::nullopt;
+    }
     try {
       // Same degree conversion as anim::default_clip(), so skull.json reproduces it bit for bit.
-      return math::from_axis_angle(axis, *deg * std::numbers::pi_v<float> / 180.0f);
+      return math::from_axis_angle(axis, degrees * std::numbers::pi_v<float> / 180.0f);
     } catch (const std::domain_error& e) {
       error(axis_v->pos, join(path, "axis"), e.what());
       return std::nullopt;
@@ -278,7 +298,10 @@ class Validator {
     }
     if (const Value* t = required(v, path, "translation")) {
       float c[3];
-      const bool tr_ok = numbers(*t, join(path, "translation"), 3, c, "[x, y, z]");
+      const std::string tp = join(path, "translation");
+      bool tr_ok = numbers(*t, tp, 3, c, "[x, y, z]");
+      if (tr_ok)
+        for (std::size_t i = 0; i < 3; ++i) tr_ok = bounded(t->items[i], index(tp, i), c[i]) && tr_ok;
       if (tr_ok) k.translation = glm::vec3(c[0], c[1], c[2]);
       ok = ok && tr_ok;
     } else {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -169,6 +171,60 @@ TEST(Clip, RejectsBadKeys) {
     FAIL();
   } catch (const ClipError& e) {
     EXPECT_STREQ(e.what(), "keyframes[1].time: must be greater than keyframes[0].time (1 <= 1.0000001)");
+  }
+}
+
+std::string build_error(std::vector<Keyframe> keys) {
+  try {
+    Clip::build(std::move(keys));
+  } catch (const ClipError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Issue 11: translations of ±3e38 passed validation and interpolated to inf.
+TEST(Clip, ValuesThatWouldInterpolateToInfinityAreRefused) {
+  const Quat id = math::identity();
+  EXPECT_EQ(build_error({key(0, {3e38f, 0, 0}, 1, id), key(1, {-3e38f, 0, 0}, 1, id)}),
+            "keyframes[0].translation: every component must be within ±8.5070587e+37 (so that interpolation "
+            "stays finite)");
+  EXPECT_EQ(build_error({key(0, {}, 1, id), key(1, {}, 3e38f, id)}),
+            "keyframes[1].scale: every component must be at most 8.5070587e+37 (so that interpolation stays "
+            "finite)");
+  // A gap between times that overflows float: 1/Δt would be 0 and (t − t0)·0 NaN.
+  EXPECT_EQ(build_error({key(-3e38f, {}, 1, id), key(3e38f, {}, 1, id)}),
+            "keyframes[1].time: too far from keyframes[0].time (3e+38 - -3e+38 is beyond the float range)");
+}
+
+bool finite_pose(const Pose& p) {
+  const glm::mat4 m = world_matrix(p);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+         std::isfinite(p.rotation.w);
+}
+
+// Everything build() accepts samples to finite poses and matrices: the extremes it allows, at the keys,
+// just below and above them, and between, with both the stateless sample and the Sampler.
+TEST(Clip, ExtremeAcceptedKeysSampleFiniteEverywhere) {
+  const float m = kMaxMagnitude;
+  const Quat a = math::from_axis_angle({0, 1, 0}, 3.0f), b = math::from_axis_angle({1, 0, 0}, -3.0f);
+  const Clip c = Clip::build({key(0, {m, -m, m}, m, a), key(1e-30f, {-m, m, -m}, 1e-30f, b),
+                              key(2, {m, m, -m}, m, a), key(3e38f, {-m, -m, m}, m, b)});
+  Sampler s(c);
+  std::vector<float> times;
+  for (const float t : c.times()) {
+    times.insert(times.end(), {t, std::nextafter(t, -1.0f), std::nextafter(t, std::numeric_limits<float>::infinity())});
+  }
+  for (std::size_t i = 0; i + 1 < c.times().size(); ++i) {
+    const float t0 = c.times()[i], t1 = c.times()[i + 1];
+    for (const float u : {0.001f, 0.25f, 0.5f, 0.75f, 0.999f}) times.push_back(t0 + u * (t1 - t0));
+  }
+  for (const float t : times) {
+    EXPECT_TRUE(finite_pose(c.sample(t))) << t;
+    EXPECT_TRUE(finite_pose(s.sample(t))) << t;
   }
 }
 
