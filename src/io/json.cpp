@@ -1,18 +1,105 @@
 #include "io/json.h"
 
 #include <charconv>
-#include <cstdint>
 #include <cstdio>
 #include <utility>
 
 namespace qs::io::json {
 
-const Member* Value::find(std::string_view key) const {
-  for (const Member& m : members) {
-    if (m.key == key) return &m;
+namespace {
+
+// Positions are kept every this many bytes of text, so finding one scans at most this far.
+constexpr std::uint32_t kCheckpointBytes = 4096;
+
+// Thrown inside the parser only; parse() turns it into a SyntaxError.
+struct Failure {
+  Position pos;
+  std::string message;
+};
+
+// The line:column bookkeeping of one byte (columns count code points: continuation bytes don't).
+void advance(Position& p, unsigned char c) {
+  if (c == '\n') {
+    ++p.line;
+    p.column = 1;
+  } else if ((c & 0xC0) != 0x80 && c != '\r') {
+    ++p.column;
   }
-  return nullptr;
 }
+
+std::size_t bom_length(std::string_view s) {
+  return s.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+}
+
+void append_utf8(std::string& out, std::uint32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+
+std::uint32_t hex_value(std::string_view s) {
+  std::uint32_t v = 0;
+  for (char c : s) v = v * 16 + std::uint32_t(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);
+  return v;
+}
+
+// Decodes the body of a string the parser has already checked (escapes well formed, UTF-8 valid).
+std::string decode(std::string_view raw) {
+  std::string out;
+  out.reserve(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] != '\\') {
+      out += raw[i];
+      continue;
+    }
+    const char c = raw[++i];
+    switch (c) {
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'u': {
+        std::uint32_t cp = hex_value(raw.substr(i + 1, 4));
+        i += 4;
+        if (cp >= 0xD800 && cp <= 0xDBFF) {  // the parser made sure a low surrogate follows
+          cp = 0x10000 + ((cp - 0xD800) << 10) + (hex_value(raw.substr(i + 3, 4)) - 0xDC00);
+          i += 6;
+        }
+        append_utf8(out, cp);
+        break;
+      }
+      default:  // " \ /
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 const char* type_name(Type t) {
   switch (t) {
@@ -32,29 +119,110 @@ const char* type_name(Type t) {
   return "?";
 }
 
-namespace {
+// ---- Value ----
 
-// Thrown inside the parser only; parse() turns it into a SyntaxError.
-struct Failure {
-  Position pos;
-  std::string message;
-};
+const detail::Node& Value::node() const {
+  return doc_->nodes_[index_];
+}
+
+std::uint32_t Value::next() const {
+  const detail::Node& n = node();
+  return n.type == Type::Array || n.type == Type::Object ? n.extent : index_ + 1;
+}
+
+Position Value::pos() const {
+  return doc_->position(node().offset);
+}
+
+double Value::number() const {
+  const detail::Node& n = node();
+  double v = 0.0;
+  if (n.type != Type::Number || (n.flags & detail::kOutOfRange)) return v;
+  const char* first = doc_->text_.data() + n.offset;
+  std::from_chars(first, first + n.extent, v);
+  return v;
+}
+
+std::string Value::text() const {
+  const detail::Node& n = node();
+  if (n.type == Type::Number) return std::string(doc_->text_.substr(n.offset, n.extent));
+  if (n.type != Type::String) return {};
+  const std::string_view raw = doc_->text_.substr(n.offset + 1, n.extent);
+  return (n.flags & detail::kEscaped) ? decode(raw) : std::string(raw);
+}
+
+bool Value::text_equals(std::string_view s) const {
+  const detail::Node& n = node();
+  if (n.type != Type::String) return false;
+  if (n.flags & detail::kEscaped) return text() == s;
+  return doc_->text_.substr(n.offset + 1, n.extent) == s;
+}
+
+Value::Items Value::items() const {
+  if (type() != Type::Array) return {doc_, 0, 0};
+  return {doc_, index_ + 1, node().extent};
+}
+
+Value::Members Value::members() const {
+  if (type() != Type::Object) return {doc_, 0, 0};
+  return {doc_, index_ + 1, node().extent};
+}
+
+std::size_t Value::size() const {
+  std::size_t n = 0;
+  if (is(Type::Array))
+    for (auto it = items().begin(); it != items().end(); ++it) ++n;
+  if (is(Type::Object))
+    for (auto it = members().begin(); it != members().end(); ++it) ++n;
+  return n;
+}
+
+Value Value::item(std::size_t i) const {
+  auto it = items().begin();
+  for (; i > 0; --i) ++it;
+  return *it;
+}
+
+std::optional<Member> Value::find(std::string_view key) const {
+  for (const Member m : members())
+    if (m.key.text_equals(key)) return m;
+  return std::nullopt;
+}
+
+// ---- Document ----
+
+Position Document::position(std::uint32_t offset) const {
+  // The last checkpoint at or before offset (there is always one at the start of the text).
+  std::size_t lo = 0, hi = checkpoints_.size();
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    (checkpoints_[mid].offset <= offset ? lo : hi) = mid;
+  }
+  const Checkpoint& c = checkpoints_[lo];
+  Position p = c.pos;
+  for (std::uint32_t i = c.offset; i < offset && i < text_.size(); ++i)
+    advance(p, static_cast<unsigned char>(text_[i]));
+  return p;
+}
+
+// ---- Parser ----
 
 class Parser {
  public:
-  Parser(std::string_view s, int max_depth) : s_(s), max_depth_(max_depth) {
-    if (s_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;  // UTF-8 byte-order mark
+  Parser(Document& doc, int max_depth) : doc_(doc), s_(doc.text_), max_depth_(max_depth) {
+    i_ = bom_length(s_);
+    doc_.checkpoints_.push_back({std::uint32_t(i_), pos_});
   }
 
-  Value parse_document() {
+  void parse_document() {
     skip_ws();
-    Value v = parse_value(0);
+    parse_value(0);
     skip_ws();
     if (!at_end()) fail("unexpected " + describe() + " after the JSON value");
-    return v;
   }
 
  private:
+  Document& doc_;
   std::string_view s_;
   std::size_t i_ = 0;
   Position pos_;
@@ -63,20 +231,20 @@ class Parser {
   bool at_end() const { return i_ >= s_.size(); }
   unsigned char peek() const { return at_end() ? 0 : static_cast<unsigned char>(s_[i_]); }
 
-  // Advances one byte, keeping line:column (columns count code points: continuation bytes don't).
+  // Advances one byte, keeping line:column and a checkpoint every kCheckpointBytes.
   void bump() {
-    const unsigned char c = peek();
+    advance(pos_, peek());
     ++i_;
-    if (c == '\n') {
-      ++pos_.line;
-      pos_.column = 1;
-    } else if ((c & 0xC0) != 0x80 && c != '\r') {
-      ++pos_.column;
-    }
+    if (i_ % kCheckpointBytes == 0) doc_.checkpoints_.push_back({std::uint32_t(i_), pos_});
   }
 
   [[noreturn]] void fail(std::string message) const { throw Failure{pos_, std::move(message)}; }
   [[noreturn]] void fail_at(Position p, std::string message) const { throw Failure{p, std::move(message)}; }
+
+  std::uint32_t add(Type type, std::uint8_t flags = 0) {
+    doc_.nodes_.push_back({std::uint32_t(i_), 0, type, flags});
+    return std::uint32_t(doc_.nodes_.size() - 1);
+  }
 
   std::string describe() const {
     if (at_end()) return "end of input";
@@ -105,29 +273,30 @@ class Parser {
 
   bool starts_with(std::string_view word) const { return s_.substr(i_, word.size()) == word; }
 
-  Value parse_value(int depth) {
-    Value v;
-    v.pos = pos_;
+  void parse_value(int depth) {
     const unsigned char c = peek();
     if (c == '{' || c == '[') {
       if (depth >= max_depth_) fail("nesting deeper than " + std::to_string(max_depth_) + " levels");
+      const std::uint32_t at = add(c == '{' ? Type::Object : Type::Array);
       if (c == '{') {
-        parse_object(v, depth + 1);
+        parse_object(depth + 1);
       } else {
-        parse_array(v, depth + 1);
+        parse_array(depth + 1);
       }
+      doc_.nodes_[at].extent = std::uint32_t(doc_.nodes_.size());
     } else if (c == '"') {
-      v.type = Type::String;
-      v.text = parse_string();
+      parse_string();
     } else if (c == '-' || (c >= '0' && c <= '9')) {
-      parse_number(v);
-    } else if (literal("true")) {
-      v.type = Type::Boolean;
-      v.boolean = true;
-    } else if (literal("false")) {
-      v.type = Type::Boolean;
-    } else if (literal("null")) {
-      v.type = Type::Null;
+      parse_number();
+    } else if (starts_with("true")) {
+      add(Type::Boolean, detail::kTrue);
+      literal("true");
+    } else if (starts_with("false")) {
+      add(Type::Boolean);
+      literal("false");
+    } else if (starts_with("null")) {
+      add(Type::Null);
+      literal("null");
     } else if (c == '\'') {
       fail("strings must use double quotes");
     } else if (starts_with("NaN") || starts_with("Infinity")) {
@@ -135,7 +304,6 @@ class Parser {
     } else {
       fail("expected a value, got " + describe());
     }
-    return v;
   }
 
   bool literal(std::string_view word) {
@@ -144,8 +312,7 @@ class Parser {
     return true;
   }
 
-  void parse_array(Value& v, int depth) {
-    v.type = Type::Array;
+  void parse_array(int depth) {
     bump();  // [
     skip_ws();
     if (peek() == ']') {
@@ -155,7 +322,7 @@ class Parser {
     for (;;) {
       skip_ws();
       if (peek() == ']') fail("trailing comma before ']'");
-      v.items.push_back(parse_value(depth));
+      parse_value(depth);
       skip_ws();
       if (peek() == ',') {
         bump();
@@ -168,8 +335,7 @@ class Parser {
     }
   }
 
-  void parse_object(Value& v, int depth) {
-    v.type = Type::Object;
+  void parse_object(int depth) {
     bump();  // {
     skip_ws();
     if (peek() == '}') {
@@ -183,15 +349,15 @@ class Parser {
         fail(peek() == '\'' ? "strings must use double quotes"
                             : "expected a string key in double quotes, got " + describe());
       }
-      Member m;
-      m.key_pos = pos_;
-      m.key = parse_string();
+      const std::uint32_t key = parse_string();
       skip_ws();
-      if (peek() != ':') fail("expected ':' after the key \"" + m.key + "\", got " + describe());
+      if (peek() != ':') {
+        const Value k(&doc_, key);
+        fail("expected ':' after the key \"" + k.text() + "\", got " + describe());
+      }
       bump();
       skip_ws();
-      m.value = parse_value(depth);
-      v.members.push_back(std::move(m));
+      parse_value(depth);
       skip_ws();
       if (peek() == ',') {
         bump();
@@ -204,8 +370,8 @@ class Parser {
     }
   }
 
-  void parse_number(Value& v) {
-    v.type = Type::Number;
+  void parse_number() {
+    const std::uint32_t at = add(Type::Number);
     const Position start_pos = pos_;
     const std::size_t start = i_;
     auto digits = [&] {
@@ -232,28 +398,11 @@ class Parser {
       if (peek() == '+' || peek() == '-') bump();
       if (digits() == 0) fail("expected a digit in the exponent");
     }
-    v.text = std::string(s_.substr(start, i_ - start));
-    const char* first = v.text.data();
-    const auto r = std::from_chars(first, first + v.text.size(), v.number);
-    if (r.ec == std::errc::result_out_of_range) v.out_of_range = true;
-  }
-
-  static void append_utf8(std::string& out, std::uint32_t cp) {
-    if (cp < 0x80) {
-      out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += static_cast<char>(0xE0 | (cp >> 12));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-      out += static_cast<char>(0xF0 | (cp >> 18));
-      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
+    detail::Node& n = doc_.nodes_[at];
+    n.extent = std::uint32_t(i_ - start);
+    double v;
+    const auto r = std::from_chars(s_.data() + start, s_.data() + i_, v);
+    if (r.ec == std::errc::result_out_of_range) n.flags |= detail::kOutOfRange;
   }
 
   std::uint32_t hex4() {
@@ -276,47 +425,15 @@ class Parser {
     return v;
   }
 
-  void parse_escape(std::string& out) {
+  void parse_escape() {
     const Position esc = pos_;
     bump();  // backslash
     const unsigned char c = peek();
-    const char* simple = nullptr;
-    switch (c) {
-      case '"':
-        simple = "\"";
-        break;
-      case '\\':
-        simple = "\\";
-        break;
-      case '/':
-        simple = "/";
-        break;
-      case 'b':
-        simple = "\b";
-        break;
-      case 'f':
-        simple = "\f";
-        break;
-      case 'n':
-        simple = "\n";
-        break;
-      case 'r':
-        simple = "\r";
-        break;
-      case 't':
-        simple = "\t";
-        break;
-      case 'u':
-        break;
-      default:
-        fail_at(esc, "invalid escape sequence in string");
-    }
+    if (std::string_view("\"\\/bfnrtu").find(char(c)) == std::string_view::npos || c == 0)
+      fail_at(esc, "invalid escape sequence in string");
     bump();
-    if (simple) {
-      out += simple;
-      return;
-    }
-    std::uint32_t cp = hex4();
+    if (c != 'u') return;
+    const std::uint32_t cp = hex4();
     if (cp >= 0xDC00 && cp <= 0xDFFF) fail_at(esc, "unpaired UTF-16 surrogate in \\u escape");
     if (cp >= 0xD800 && cp <= 0xDBFF) {
       if (!starts_with("\\u")) fail_at(esc, "unpaired UTF-16 surrogate in \\u escape");
@@ -324,13 +441,11 @@ class Parser {
       bump();
       const std::uint32_t lo = hex4();
       if (lo < 0xDC00 || lo > 0xDFFF) fail_at(esc, "unpaired UTF-16 surrogate in \\u escape");
-      cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
     }
-    append_utf8(out, cp);
   }
 
-  // Copies one raw UTF-8 sequence, rejecting overlong forms, surrogates and code points > U+10FFFF.
-  void copy_utf8(std::string& out) {
+  // Checks one raw UTF-8 sequence, rejecting overlong forms, surrogates and code points > U+10FFFF.
+  void check_utf8() {
     const unsigned char c = peek();
     int extra;
     std::uint32_t cp, min;
@@ -344,7 +459,6 @@ class Parser {
       fail("invalid UTF-8 in string");
     }
     const Position p = pos_;
-    const std::size_t start = i_;
     bump();
     for (int k = 0; k < extra; ++k) {
       if ((peek() & 0xC0) != 0x80) fail_at(p, "invalid UTF-8 in string");
@@ -352,46 +466,72 @@ class Parser {
       bump();
     }
     if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) fail_at(p, "invalid UTF-8 in string");
-    out.append(s_.substr(start, i_ - start));
   }
 
-  std::string parse_string() {
+  // Checks one string and records it; the text is decoded only when someone asks for it.
+  std::uint32_t parse_string() {
+    const std::uint32_t at = add(Type::String);
     const Position open = pos_;
     bump();  // opening quote
-    std::string out;
+    const std::size_t body = i_;
+    bool escaped = false;
     for (;;) {
       if (at_end()) fail_at(open, "unterminated string");
       const unsigned char c = peek();
       if (c == '"') {
+        detail::Node& n = doc_.nodes_[at];
+        n.extent = std::uint32_t(i_ - body);
+        if (escaped) n.flags |= detail::kEscaped;
         bump();
-        return out;
+        return at;
       }
       if (c == '\\') {
-        parse_escape(out);
+        parse_escape();
+        escaped = true;
       } else if (c < 0x20) {
         fail(c == '\n' ? "unterminated string (raw newline inside a string)"
                        : "control character in string (escape it)");
       } else if (c < 0x80) {
-        out += static_cast<char>(c);
         bump();
       } else {
-        copy_utf8(out);
+        check_utf8();
       }
     }
   }
 };
 
-}  // namespace
-
 ParseResult parse(std::string_view text, int max_depth) {
   ParseResult r;
+  if (text.size() >= 0xFFFFFFFFu) {
+    r.error = SyntaxError{{1, 1}, "the text is 4 GiB or larger (the limit of this reader)"};
+    return r;
+  }
+  Document doc(text);
   try {
-    Parser p(text, max_depth);
-    r.value = p.parse_document();
+    Parser p(doc, max_depth);
+    p.parse_document();
   } catch (const Failure& f) {
     r.error = SyntaxError{f.pos, f.message};
+    return r;
   }
+  r.document.emplace(std::move(doc));
   return r;
+}
+
+std::optional<Type> leading_type(std::string_view text, Position& pos) {
+  pos = Position{};
+  std::size_t i = bom_length(text);
+  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
+    advance(pos, static_cast<unsigned char>(text[i++]));
+  if (i == text.size()) return std::nullopt;
+  const char c = text[i];
+  if (c == '{') return Type::Object;
+  if (c == '[') return Type::Array;
+  if (c == '"') return Type::String;
+  if (c == '-' || (c >= '0' && c <= '9')) return Type::Number;
+  if (c == 't' || c == 'f') return Type::Boolean;
+  if (c == 'n') return Type::Null;
+  return std::nullopt;
 }
 
 }  // namespace qs::io::json

@@ -36,8 +36,10 @@ LoadResult load_keyframes(const std::filesystem::path& path) {
 
   std::FILE* f = std::fopen(name.c_str(), "rb");
   if (!f) return file_error(name, std::string("cannot open: ") + std::strerror(errno));
-  // Read at most limit + 1 bytes, so pipes and special files are bounded too.
+  // Read at most limit + 1 bytes, so pipes and special files are bounded too. A regular file's size
+  // is known: reserving it keeps the text at 1x its size (growing by doubling peaks at 1.5x).
   std::string text;
+  if (!ec) text.reserve(std::size_t(size) + 1);
   char buf[1 << 16];
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {

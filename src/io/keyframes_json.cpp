@@ -57,7 +57,11 @@ class Validator {
  public:
   explicit Validator(std::string file) : file_(std::move(file)) {}
 
-  std::vector<Diagnostic> take() { return std::move(ds_); }
+  std::vector<Diagnostic> take() {
+    if (warnings_ > kMaxWarnings)
+      ds_.push_back({file_, 0, 0, "", std::to_string(warnings_ - kMaxWarnings) + " more warnings not shown", true});
+    return std::move(ds_);
+  }
   bool failed() const { return errors_ > 0; }
 
   void error(Position p, const std::string& path, std::string message) {
@@ -70,30 +74,32 @@ class Validator {
     ds_.push_back({file_, p.line, p.column, path, std::move(message), false});
   }
   void warning(Position p, const std::string& path, std::string message) {
-    ds_.push_back({file_, p.line, p.column, path, std::move(message), true});
+    if (warnings_++ < kMaxWarnings) ds_.push_back({file_, p.line, p.column, path, std::move(message), true});
   }
 
   // Reports unknown fields (with a suggestion) and duplicates. True when `v` is an object.
   bool object(const Value& v, const std::string& path, std::initializer_list<std::string_view> known) {
     if (!v.is(Type::Object)) {
-      error(v.pos, path, std::string("must be an object, got ") + json::type_name(v.type));
+      error(v.pos(), path, std::string("must be an object, got ") + json::type_name(v.type()));
       return false;
     }
-    for (std::size_t i = 0; i < v.members.size(); ++i) {
-      const json::Member& m = v.members[i];
+    const auto members = v.members();
+    for (auto it = members.begin(); it != members.end(); ++it) {
+      const json::Member m = *it;
+      const std::string name = m.key.text();
       bool is_known = false;
-      for (std::string_view k : known) is_known = is_known || k == m.key;
+      for (std::string_view k : known) is_known = is_known || k == name;
       if (!is_known) {
         std::string msg = "unknown field";
-        const std::string guess = closest_match(m.key, known);
+        const std::string guess = closest_match(name, known);
         if (!guess.empty()) msg += " (did you mean " + in_quotes(guess) + "?)";
-        error(m.key_pos, join(path, m.key), msg);
+        error(m.key.pos(), join(path, name), msg);
         continue;
       }
-      for (std::size_t j = 0; j < i; ++j) {
-        if (v.members[j].key == m.key) {
-          const Position f = v.members[j].key_pos;
-          error(m.key_pos, join(path, m.key),
+      for (auto earlier = members.begin(); earlier != it; ++earlier) {
+        if ((*earlier).key.text_equals(name)) {
+          const Position f = (*earlier).key.pos();
+          error(m.key.pos(), join(path, name),
                 "duplicate field (first given at " + std::to_string(f.line) + ":" + std::to_string(f.column) +
                     ")");
           break;
@@ -103,40 +109,41 @@ class Validator {
     return true;
   }
 
-  const Value* required(const Value& obj, const std::string& path, std::string_view field) {
-    const json::Member* m = obj.find(field);
-    if (!m) error(obj.pos, path, "missing required field " + in_quotes(field));
-    return m ? &m->value : nullptr;
+  std::optional<Value> required(const Value& obj, const std::string& path, std::string_view field) {
+    const std::optional<json::Member> m = obj.find(field);
+    if (!m) error(obj.pos(), path, "missing required field " + in_quotes(field));
+    return m ? std::optional<Value>(m->value) : std::nullopt;
   }
 
   // A finite number that fits a 32-bit float.
   std::optional<float> number(const Value& v, const std::string& path) {
     if (!v.is(Type::Number)) {
-      error(v.pos, path, std::string("must be a number, got ") + json::type_name(v.type));
+      error(v.pos(), path, std::string("must be a number, got ") + json::type_name(v.type()));
       return std::nullopt;
     }
-    if (v.out_of_range || !std::isfinite(v.number) || std::fabs(v.number) > FLT_MAX) {
-      error(v.pos, path, v.text + " is out of range (a 32-bit float holds at most about 3.4e38)");
+    if (v.out_of_range() || !std::isfinite(v.number()) || std::fabs(v.number()) > FLT_MAX) {
+      error(v.pos(), path, v.text() + " is out of range (a 32-bit float holds at most about 3.4e38)");
       return std::nullopt;
     }
-    return static_cast<float>(v.number);
+    return static_cast<float>(v.number());
   }
 
   // An array of exactly n numbers; each bad element is reported on its own.
   bool numbers(const Value& v, const std::string& path, std::size_t n, float* out, const char* shape) {
     if (!v.is(Type::Array)) {
-      error(v.pos, path, std::string("must be an array ") + shape + ", got " + json::type_name(v.type));
+      error(v.pos(), path, std::string("must be an array ") + shape + ", got " + json::type_name(v.type()));
       return false;
     }
-    if (v.items.size() != n) {
+    const std::size_t count = v.size();
+    if (count != n) {
       error(
-          v.pos, path,
-          "must have " + std::to_string(n) + " numbers " + shape + ", got " + std::to_string(v.items.size()));
+          v.pos(), path,
+          "must have " + std::to_string(n) + " numbers " + shape + ", got " + std::to_string(count));
       return false;
     }
     bool ok = true;
     for (std::size_t i = 0; i < n; ++i) {
-      const std::optional<float> f = number(v.items[i], index(path, i));
+      const std::optional<float> f = number(v.item(i), index(path, i));
       if (f) out[i] = *f;
       ok = ok && f.has_value();
     }
@@ -146,8 +153,8 @@ class Validator {
   // Translation and scale components: beyond anim::kMaxMagnitude interpolation could overflow.
   bool bounded(const Value& v, const std::string& path, float f) {
     if (std::fabs(f) <= anim::kMaxMagnitude) return true;
-    error(v.pos, path,
-          v.text + " is too large (translation and scale components must be within ±" +
+    error(v.pos(), path,
+          v.text() + " is too large (translation and scale components must be within ±" +
               fmt(anim::kMaxMagnitude) + " so that interpolating between keys stays finite)");
     return false;
   }
@@ -157,15 +164,15 @@ class Validator {
       const std::optional<float> s = number(v, path);
       if (!s) return std::nullopt;
       if (*s <= 0.0f) {
-        error(v.pos, path, "must be greater than 0 (got " + v.text + ")");
+        error(v.pos(), path, "must be greater than 0 (got " + v.text() + ")");
         return std::nullopt;
       }
       if (!bounded(v, path, *s)) return std::nullopt;
       return glm::vec3(*s);
     }
     if (!v.is(Type::Array)) {
-      error(v.pos, path,
-            std::string("must be a number or an array [x, y, z], got ") + json::type_name(v.type));
+      error(v.pos(), path,
+            std::string("must be a number or an array [x, y, z], got ") + json::type_name(v.type()));
       return std::nullopt;
     }
     float s[3];
@@ -173,10 +180,10 @@ class Validator {
     bool ok = true;
     for (std::size_t i = 0; i < 3; ++i) {
       if (s[i] <= 0.0f) {
-        error(v.items[i].pos, index(path, i), "must be greater than 0 (got " + v.items[i].text + ")");
+        error(v.item(i).pos(), index(path, i), "must be greater than 0 (got " + v.item(i).text() + ")");
         ok = false;
       } else {
-        ok = bounded(v.items[i], index(path, i), s[i]) && ok;
+        ok = bounded(v.item(i), index(path, i), s[i]) && ok;
       }
     }
     if (!ok) return std::nullopt;
@@ -185,22 +192,22 @@ class Validator {
 
   std::optional<math::Quat> rotation(const Value& v, const std::string& path) {
     if (!object(v, path, {"axis", "degrees", "quaternion"})) return std::nullopt;
-    const bool has_q = v.find("quaternion") != nullptr;
-    const bool has_axis = v.find("axis") != nullptr || v.find("degrees") != nullptr;
+    const bool has_q = v.find("quaternion").has_value();
+    const bool has_axis = v.find("axis").has_value() || v.find("degrees").has_value();
     if (has_q && has_axis) {
-      error(v.pos, path, "give either 'quaternion' or 'axis' and 'degrees', not both");
+      error(v.pos(), path, "give either 'quaternion' or 'axis' and 'degrees', not both");
       return std::nullopt;
     }
     if (!has_q && !has_axis) {
-      error(v.pos, path, "missing 'quaternion', or 'axis' and 'degrees'");
+      error(v.pos(), path, "missing 'quaternion', or 'axis' and 'degrees'");
       return std::nullopt;
     }
     return has_q ? quaternion(v.find("quaternion")->value, join(path, "quaternion")) : axis_angle(v, path);
   }
 
   std::optional<math::Quat> axis_angle(const Value& v, const std::string& path) {
-    const Value* axis_v = required(v, path, "axis");
-    const Value* deg_v = required(v, path, "degrees");
+    const std::optional<Value> axis_v = required(v, path, "axis");
+    const std::optional<Value> deg_v = required(v, path, "degrees");
     float a[3];
     const bool axis_ok = axis_v && numbers(*axis_v, join(path, "axis"), 3, a, "[x, y, z]");
     const std::optional<float> deg = deg_v ? number(*deg_v, join(path, "degrees")) : std::nullopt;
@@ -208,22 +215,22 @@ class Validator {
     const glm::vec3 axis(a[0], a[1], a[2]);
     const float len = glm::length(axis);
     if (!(len > 0.0f) || !std::isfinite(len)) {
-      error(axis_v->pos, join(path, "axis"),
+      error(axis_v->pos(), join(path, "axis"),
             len > 0.0f ? "is too long to normalize" : "must not be the zero vector");
       return std::nullopt;
     }
     if (!deg) return std::nullopt;
     const float degrees = deg.value();
     if (std::fabs(degrees) > kMaxDegrees) {
-      error(deg_v->pos, join(path, "degrees"),
-            deg_v->text + " is too large (at most " + fmt(kMaxDegrees) + " in magnitude)");
+      error(deg_v->pos(), join(path, "degrees"),
+            deg_v->text() + " is too large (at most " + fmt(kMaxDegrees) + " in magnitude)");
       return std::nullopt;
     }
     try {
       // Same degree conversion as anim::default_clip(), so skull.json reproduces it bit for bit.
       return math::from_axis_angle(axis, degrees * std::numbers::pi_v<float> / 180.0f);
     } catch (const std::domain_error& e) {
-      error(axis_v->pos, join(path, "axis"), e.what());
+      error(axis_v->pos(), join(path, "axis"), e.what());
       return std::nullopt;
     }
   }
@@ -234,18 +241,18 @@ class Validator {
     const double n =
         std::sqrt(double(c[0]) * c[0] + double(c[1]) * c[1] + double(c[2]) * c[2] + double(c[3]) * c[3]);
     if (n == 0.0) {
-      error(v.pos, path, "must not be zero (a rotation quaternion has length 1)");
+      error(v.pos(), path, "must not be zero (a rotation quaternion has length 1)");
       return std::nullopt;
     }
     const double dev = std::fabs(n - 1.0);
     if (dev > kQuatWarn) {
-      error(v.pos, path,
+      error(v.pos(), path,
             "must have length 1, got " + fmt(n) + " (normalize it, or give 'axis' and 'degrees' instead)");
       return std::nullopt;
     }
     math::Quat q{c[0], c[1], c[2], c[3]};
     if (dev > kQuatSilent) {
-      warning(v.pos, path, "has length " + fmt(n) + ", not 1; normalized");
+      warning(v.pos(), path, "has length " + fmt(n) + ", not 1; normalized");
       q = math::Quat{float(c[0] / n), float(c[1] / n), float(c[2] / n), float(c[3] / n)};
     }
     return q;
@@ -253,15 +260,15 @@ class Validator {
 
   std::optional<anim::Interpolation> interpolation(const Value& v, const std::string& path) {
     if (!v.is(Type::String)) {
-      error(v.pos, path, std::string("must be a string, got ") + json::type_name(v.type));
+      error(v.pos(), path, std::string("must be a string, got ") + json::type_name(v.type()));
       return std::nullopt;
     }
-    if (v.text == "linear") return anim::Interpolation::Linear;
-    if (v.text == "step") return anim::Interpolation::Step;
-    std::string msg = "unknown interpolation " + in_quotes(v.text);
-    const std::string guess = closest_match(v.text, {"linear", "step"});
+    if (v.text() == "linear") return anim::Interpolation::Linear;
+    if (v.text() == "step") return anim::Interpolation::Step;
+    std::string msg = "unknown interpolation " + in_quotes(v.text());
+    const std::string guess = closest_match(v.text(), {"linear", "step"});
     if (!guess.empty()) msg += " (did you mean " + in_quotes(guess) + "?)";
-    error(v.pos, path, msg + "; expected 'linear' or 'step'");
+    error(v.pos(), path, msg + "; expected 'linear' or 'step'");
     return std::nullopt;
   }
 
@@ -269,7 +276,7 @@ class Validator {
   struct PrevTime {
     std::size_t index;
     float value;
-    const Value* v;
+    Value v;
   };
 
   std::optional<anim::Keyframe> key(const Value& v, const std::string& path, std::optional<PrevTime>& prev,
@@ -277,51 +284,51 @@ class Validator {
     if (!object(v, path, {"time", "translation", "scale", "rotation", "interpolation"})) return std::nullopt;
     anim::Keyframe k;
     bool ok = true;
-    if (const Value* t = required(v, path, "time")) {
+    if (const std::optional<Value> t = required(v, path, "time")) {
       const std::string tp = join(path, "time");
       const std::optional<float> time = number(*t, tp);
       ok = ok && time.has_value();
       if (time && *time < 0.0f) {
-        error(t->pos, tp, "must not be negative (got " + t->text + ")");
+        error(t->pos(), tp, "must not be negative (got " + t->text() + ")");
         ok = false;
       } else if (time && prev && *time <= prev->value) {
         const std::string other = index("keyframes", prev->index) + ".time";
-        std::string msg = "must be greater than " + other + " (" + t->text + " <= " + prev->v->text + ")";
-        if (t->number > prev->v->number) msg += " at 32-bit float precision";
-        error(t->pos, tp, msg);
+        std::string msg = "must be greater than " + other + " (" + t->text() + " <= " + prev->v.text() + ")";
+        if (t->number() > prev->v.number()) msg += " at 32-bit float precision";
+        error(t->pos(), tp, msg);
         ok = false;
       }
-      if (time && *time >= 0.0f) prev = PrevTime{i, *time, t};
+      if (time && *time >= 0.0f) prev = PrevTime{i, *time, *t};
       if (time) k.time = *time;
     } else {
       ok = false;
     }
-    if (const Value* t = required(v, path, "translation")) {
+    if (const std::optional<Value> t = required(v, path, "translation")) {
       float c[3];
       const std::string tp = join(path, "translation");
       bool tr_ok = numbers(*t, tp, 3, c, "[x, y, z]");
       if (tr_ok)
-        for (std::size_t i = 0; i < 3; ++i) tr_ok = bounded(t->items[i], index(tp, i), c[i]) && tr_ok;
+        for (std::size_t i = 0; i < 3; ++i) tr_ok = bounded(t->item(i), index(tp, i), c[i]) && tr_ok;
       if (tr_ok) k.translation = glm::vec3(c[0], c[1], c[2]);
       ok = ok && tr_ok;
     } else {
       ok = false;
     }
-    if (const Value* s = required(v, path, "scale")) {
+    if (const std::optional<Value> s = required(v, path, "scale")) {
       const std::optional<glm::vec3> sc = scale(*s, join(path, "scale"));
       if (sc) k.scale = *sc;
       ok = ok && sc.has_value();
     } else {
       ok = false;
     }
-    if (const Value* r = required(v, path, "rotation")) {
+    if (const std::optional<Value> r = required(v, path, "rotation")) {
       const std::optional<math::Quat> q = rotation(*r, join(path, "rotation"));
       if (q) k.rotation = *q;
       ok = ok && q.has_value();
     } else {
       ok = false;
     }
-    if (const json::Member* m = v.find("interpolation")) {
+    if (const std::optional<json::Member> m = v.find("interpolation")) {
       const std::optional<anim::Interpolation> in = interpolation(m->value, join(path, "interpolation"));
       if (in) k.interpolation = *in;
       ok = ok && in.has_value();
@@ -332,46 +339,48 @@ class Validator {
 
   std::optional<anim::Clip> document(const Value& root) {
     if (!root.is(Type::Object)) {
-      error(root.pos, "", std::string("must be an object, got ") + json::type_name(root.type));
+      error(root.pos(), "", std::string("must be an object, got ") + json::type_name(root.type()));
       return std::nullopt;
     }
     // The version comes first: another version may have other fields and rules, so stop rather than
     // report misleading errors.
-    if (const Value* ver = required(root, "", "version")) {
+    if (const std::optional<Value> ver = required(root, "", "version")) {
       if (!ver->is(Type::Number)) {
-        error(ver->pos, "version", std::string("must be a number, got ") + json::type_name(ver->type));
-      } else if (ver->out_of_range || ver->number != kKeyframesFormatVersion) {
-        error(ver->pos, "version",
-              "unsupported version " + ver->text + " (this program reads version " +
+        error(ver->pos(), "version", std::string("must be a number, got ") + json::type_name(ver->type()));
+      } else if (ver->out_of_range() || ver->number() != kKeyframesFormatVersion) {
+        error(ver->pos(), "version",
+              "unsupported version " + ver->text() + " (this program reads version " +
                   std::to_string(kKeyframesFormatVersion) + ")");
         return std::nullopt;
       }
     }
     object(root, "", {"version", "loop", "keyframes"});
     bool loop = true;
-    if (const json::Member* m = root.find("loop")) {
+    if (const std::optional<json::Member> m = root.find("loop")) {
       if (m->value.is(Type::Boolean)) {
-        loop = m->value.boolean;
+        loop = m->value.boolean();
       } else {
-        error(m->value.pos, "loop",
-              std::string("must be true or false, got ") + json::type_name(m->value.type));
+        error(m->value.pos(), "loop",
+              std::string("must be true or false, got ") + json::type_name(m->value.type()));
       }
     }
-    const Value* keys_v = required(root, "", "keyframes");
+    const std::optional<Value> keys_v = required(root, "", "keyframes");
     if (!keys_v) return std::nullopt;
     if (!keys_v->is(Type::Array)) {
-      error(keys_v->pos, "keyframes", std::string("must be an array, got ") + json::type_name(keys_v->type));
+      error(keys_v->pos(), "keyframes", std::string("must be an array, got ") + json::type_name(keys_v->type()));
       return std::nullopt;
     }
-    if (keys_v->items.empty()) {
-      error(keys_v->pos, "keyframes", "must not be empty (give at least one keyframe)");
+    if (keys_v->items().empty()) {
+      error(keys_v->pos(), "keyframes", "must not be empty (give at least one keyframe)");
       return std::nullopt;
     }
+    // Not reserved by the item count: `[0, 0, ...]` has 2 bytes per item and a Keyframe 48.
     std::vector<anim::Keyframe> keys;
-    keys.reserve(keys_v->items.size());
     std::optional<PrevTime> prev;
-    for (std::size_t i = 0; i < keys_v->items.size(); ++i) {
-      std::optional<anim::Keyframe> k = key(keys_v->items[i], index("keyframes", i), prev, i);
+    std::size_t i = 0;
+    for (const Value item : keys_v->items()) {
+      std::optional<anim::Keyframe> k = key(item, index("keyframes", i), prev, i);
+      ++i;
       if (k) keys.push_back(*k);
     }
     if (failed()) return std::nullopt;
@@ -379,7 +388,7 @@ class Validator {
       return anim::Clip::build(std::move(keys), loop);
     } catch (const anim::ClipError& e) {
       // Every rule build() enforces is checked above; this is a safety net with a position.
-      error(keys_v->pos, "", e.what());
+      error(keys_v->pos(), "", e.what());
       return std::nullopt;
     }
   }
@@ -388,12 +397,20 @@ class Validator {
   std::string file_;
   std::vector<Diagnostic> ds_;
   std::size_t errors_ = 0;
+  std::size_t warnings_ = 0;
 };
 
 }  // namespace
 
 LoadResult parse_keyframes(std::string_view text, std::string file_name) {
   LoadResult r;
+  // Refuse by shape before building anything: only an object can be a keyframes document.
+  json::Position lead;
+  if (const std::optional<json::Type> t = json::leading_type(text, lead); t && *t != json::Type::Object) {
+    r.diagnostics.push_back({std::move(file_name), lead.line, lead.column, "",
+                             std::string("must be an object, got ") + json::type_name(*t), false});
+    return r;
+  }
   const json::ParseResult parsed = json::parse(text, kMaxJsonDepth);
   if (parsed.error) {
     r.diagnostics.push_back(
@@ -402,7 +419,7 @@ LoadResult parse_keyframes(std::string_view text, std::string file_name) {
   }
   Validator v(std::move(file_name));
   try {
-    r.clip = v.document(*parsed.value);
+    r.clip = v.document(parsed.document->root());
   } catch (const TooManyErrors&) {
   }
   r.diagnostics = v.take();

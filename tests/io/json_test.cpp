@@ -12,7 +12,7 @@ using qs::io::json::Type;
 void expect_error(std::string_view text, int line, int column, const std::string& message) {
   const auto r = parse(text);
   ASSERT_TRUE(r.error.has_value()) << text;
-  EXPECT_FALSE(r.value.has_value());
+  EXPECT_FALSE(r.document.has_value());
   EXPECT_EQ(r.error->pos.line, line) << text;
   EXPECT_EQ(r.error->pos.column, column) << text;
   EXPECT_EQ(r.error->message, message) << text;
@@ -20,50 +20,51 @@ void expect_error(std::string_view text, int line, int column, const std::string
 
 TEST(Json, ScalarsAndContainers) {
   const auto r = parse(R"({"a": [1, -2.5e1, true, false, null, "x\n\u00e9\ud83d\ude00"], "b": {}})");
-  ASSERT_TRUE(r.value) << r.error->message;
-  const auto& root = *r.value;
-  ASSERT_EQ(root.type, Type::Object);
-  ASSERT_EQ(root.members.size(), 2u);
-  const auto& a = root.members[0].value;
-  ASSERT_EQ(a.items.size(), 6u);
-  EXPECT_EQ(a.items[0].number, 1.0);
-  EXPECT_EQ(a.items[1].number, -25.0);
-  EXPECT_EQ(a.items[1].text, "-2.5e1");
-  EXPECT_TRUE(a.items[2].boolean);
-  EXPECT_EQ(a.items[3].type, Type::Boolean);
-  EXPECT_FALSE(a.items[3].boolean);
-  EXPECT_EQ(a.items[4].type, Type::Null);
-  EXPECT_EQ(a.items[5].text, "x\n\xC3\xA9\xF0\x9F\x98\x80");
-  EXPECT_EQ(root.find("b")->value.type, Type::Object);
-  EXPECT_EQ(root.find("c"), nullptr);
+  ASSERT_TRUE(r.document) << r.error->message;
+  const auto root = r.document->root();
+  ASSERT_EQ(root.type(), Type::Object);
+  ASSERT_EQ(root.size(), 2u);
+  const auto a = (*root.members().begin()).value;
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(a.item(0).number(), 1.0);
+  EXPECT_EQ(a.item(1).number(), -25.0);
+  EXPECT_EQ(a.item(1).text(), "-2.5e1");
+  EXPECT_TRUE(a.item(2).boolean());
+  EXPECT_EQ(a.item(3).type(), Type::Boolean);
+  EXPECT_FALSE(a.item(3).boolean());
+  EXPECT_EQ(a.item(4).type(), Type::Null);
+  EXPECT_EQ(a.item(5).text(), "x\n\xC3\xA9\xF0\x9F\x98\x80");
+  EXPECT_EQ(root.find("b")->value.type(), Type::Object);
+  EXPECT_FALSE(root.find("c").has_value());
 }
 
 TEST(Json, PositionsOfValuesAndKeys) {
   // Line 2 has a tab (one column) and line 3 a two-byte character (one column), then CRLF.
   const std::string text = "{\n\t\"k\": [10,\n \"\xC3\xA9\", 7],\r\n  \"m\":true}";
   const auto r = parse(text);
-  ASSERT_TRUE(r.value) << r.error->message;
-  const auto& m0 = r.value->members[0];
-  EXPECT_EQ(m0.key_pos.line, 2);
-  EXPECT_EQ(m0.key_pos.column, 2);
-  EXPECT_EQ(m0.value.pos.line, 2);
-  EXPECT_EQ(m0.value.pos.column, 7);
-  EXPECT_EQ(m0.value.items[0].pos.column, 8);
-  EXPECT_EQ(m0.value.items[1].pos.line, 3);
-  EXPECT_EQ(m0.value.items[1].pos.column, 2);
-  EXPECT_EQ(m0.value.items[2].pos.column, 7);
-  const auto& m1 = r.value->members[1];
-  EXPECT_EQ(m1.key_pos.line, 4);
-  EXPECT_EQ(m1.key_pos.column, 3);
-  EXPECT_EQ(m1.value.pos.column, 7);
+  ASSERT_TRUE(r.document) << r.error->message;
+  auto it = r.document->root().members().begin();
+  const auto m0 = *it++;
+  EXPECT_EQ(m0.key.pos().line, 2);
+  EXPECT_EQ(m0.key.pos().column, 2);
+  EXPECT_EQ(m0.value.pos().line, 2);
+  EXPECT_EQ(m0.value.pos().column, 7);
+  EXPECT_EQ(m0.value.item(0).pos().column, 8);
+  EXPECT_EQ(m0.value.item(1).pos().line, 3);
+  EXPECT_EQ(m0.value.item(1).pos().column, 2);
+  EXPECT_EQ(m0.value.item(2).pos().column, 7);
+  const auto m1 = *it;
+  EXPECT_EQ(m1.key.pos().line, 4);
+  EXPECT_EQ(m1.key.pos().column, 3);
+  EXPECT_EQ(m1.value.pos().column, 7);
 }
 
 TEST(Json, OutOfRangeNumberIsKeptNotRejected) {
   const auto r = parse("[1e999, -1e999, 1e-999]");
-  ASSERT_TRUE(r.value);
-  EXPECT_TRUE(r.value->items[0].out_of_range);
-  EXPECT_TRUE(r.value->items[1].out_of_range);
-  EXPECT_EQ(r.value->items[0].text, "1e999");
+  ASSERT_TRUE(r.document);
+  EXPECT_TRUE(r.document->root().item(0).out_of_range());
+  EXPECT_TRUE(r.document->root().item(1).out_of_range());
+  EXPECT_EQ(r.document->root().item(0).text(), "1e999");
 }
 
 TEST(Json, SyntaxErrors) {
@@ -100,14 +101,64 @@ TEST(Json, SyntaxErrors) {
 
 TEST(Json, ByteOrderMarkIsSkipped) {
   const auto r = parse("\xEF\xBB\xBF[1]");
-  ASSERT_TRUE(r.value);
-  EXPECT_EQ(r.value->items.size(), 1u);
+  ASSERT_TRUE(r.document);
+  EXPECT_EQ(r.document->root().size(), 1u);
 }
 
 TEST(Json, DepthLimit) {
-  EXPECT_TRUE(parse(std::string(64, '[') + std::string(64, ']')).value);
+  EXPECT_TRUE(parse(std::string(64, '[') + std::string(64, ']')).document);
   expect_error(std::string(65, '[') + std::string(65, ']'), 1, 65, "nesting deeper than 64 levels");
   expect_error("{\"a\":" + std::string(64, '['), 1, 69, "nesting deeper than 64 levels");
+}
+
+// Positions come from checkpoints every few KiB plus a scan: check them far into a long text, where
+// the expected line:column is known by construction (every item line is `  "é",`, so item i sits on
+// line i + 2, column 3, with a two-byte character that counts as one column before each comma).
+TEST(Json, PositionsFarIntoALongText) {
+  std::string text = "[\n";
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) text += std::string("  \"\xC3\xA9\"") + (i + 1 < n ? ",\n" : "\n");
+  text += "]";
+  const auto r = parse(text);
+  ASSERT_TRUE(r.document) << r.error->message;
+  int i = 0;
+  for (const auto v : r.document->root().items()) {
+    if (i % 997 == 0 || i == n - 1) {
+      EXPECT_EQ(v.pos(), (qs::io::json::Position{i + 2, 3})) << i;
+      EXPECT_EQ(v.text(), "\xC3\xA9");
+    }
+    ++i;
+  }
+  EXPECT_EQ(i, n);
+  // Looked up out of order, too.
+  EXPECT_EQ(r.document->root().item(n - 1).pos().line, n + 1);
+  EXPECT_EQ(r.document->root().item(3).pos().line, 5);
+}
+
+TEST(Json, EscapedStringsAndKeysDecodeOnDemand) {
+  const auto r = parse(R"({"a\u0062": "\"\\\/\b\f\n\r\t\u00e9\ud83d\ude00", "ab": 2, "plain": "x"})");
+  ASSERT_TRUE(r.document);
+  const auto root = r.document->root();
+  const auto m = *root.members().begin();
+  EXPECT_EQ(m.key.text(), "ab");
+  EXPECT_TRUE(m.key.text_equals("ab"));
+  EXPECT_EQ(m.value.text(), "\"\\/\b\f\n\r\t\xC3\xA9\xF0\x9F\x98\x80");
+  // find() returns the first of duplicate keys, however they are spelled.
+  EXPECT_EQ(root.find("ab")->value.type(), qs::io::json::Type::String);
+  EXPECT_EQ(root.size(), 3u);
+  EXPECT_EQ(root.find("plain")->value.text(), "x");
+  EXPECT_FALSE(root.find("a").has_value());
+}
+
+// The bound the memory guarantee rests on: at most (n + 1) / 2 values in n bytes.
+TEST(Json, AtMostOneValuePerTwoBytes) {
+  for (const std::string text : {"0", "[0,0,0,0]", "{\"\":0,\"\":[]}", "[[],[[]],{}]", "[1,\"\",true,null]"}) {
+    const auto r = parse(text);
+    ASSERT_TRUE(r.document) << text;
+    EXPECT_LE(r.document->value_count(), (text.size() + 1) / 2) << text;
+  }
+  EXPECT_EQ(parse("[0,0,0,0]").document->value_count(), 5u);
+  EXPECT_EQ(parse("{\"a\":[1,{}]}").document->value_count(), 5u);  // object, key, array, 1, {}
 }
 
 }  // namespace

@@ -34,10 +34,23 @@ fs::path temp_dir() {
 
 TEST(KeyframesLimits, HundredThousandOpenBrackets) {
   const auto t0 = Clock::now();
-  const auto r = qs::io::parse_keyframes(std::string(100000, '['), "deep.json");
+  const auto r = qs::io::parse_keyframes("{\"a\":" + std::string(100000, '['), "deep.json");
   EXPECT_LT(seconds_since(t0), kFast);
   EXPECT_FALSE(r.clip);
-  EXPECT_EQ(only_message(r), "deep.json:1:65: nesting deeper than 64 levels");
+  EXPECT_EQ(only_message(r), "deep.json:1:69: nesting deeper than 64 levels");
+}
+
+// Issue 11: a top level that is not an object is refused before any of it is parsed (a 64 MiB
+// `[0,0,...]` used to build a 3.77 GB tree first).
+TEST(KeyframesLimits, TopLevelThatIsNotAnObjectIsRefusedAtOnce) {
+  EXPECT_EQ(only_message(qs::io::parse_keyframes(std::string(100000, '['), "deep.json")),
+            "deep.json:1:1: must be an object, got an array");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("\xEF\xBB\xBF \r\n\t 12 junk", "n.json")),
+            "n.json:2:3: must be an object, got a number");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("  \"s", "s.json")), "s.json:1:3: must be an object, got a string");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("nul", "z.json")), "z.json:1:1: must be an object, got null");
+  // Not a value at all: the parser's own message.
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("  }", "c.json")), "c.json:1:3: expected a value, got character '}'");
 }
 
 TEST(KeyframesLimits, DeepObjectsInsideAKey) {
@@ -94,6 +107,21 @@ TEST(KeyframesLimits, MissingFileAndDirectory) {
   EXPECT_EQ(only_message(qs::io::load_keyframes("/nonexistent/x.json")),
             "/nonexistent/x.json: cannot open: No such file or directory");
   EXPECT_EQ(only_message(qs::io::load_keyframes("/tmp")), "/tmp: is a directory, not a keyframes file");
+}
+
+TEST(KeyframesLimits, WarningsAfterTheFiftiethAreOnlyCounted) {
+  std::string text = "{\"version\": 1, \"keyframes\": [\n";
+  for (int i = 0; i < 60; ++i)
+    text += (i ? ",\n" : "") + std::string("{\"time\": ") + std::to_string(i) +
+            ", \"translation\": [0, 0, 0], \"scale\": 1, \"rotation\": {\"quaternion\": [0, 0, 0, 1.0005]}}";
+  text += "\n]}\n";
+  const auto r = qs::io::parse_keyframes(text, "w.json");
+  ASSERT_TRUE(r.clip);
+  EXPECT_EQ(r.clip->size(), 60u);
+  ASSERT_EQ(r.diagnostics.size(), qs::io::kMaxWarnings + 1);
+  EXPECT_EQ(r.diagnostics[49].to_string(),
+            "w.json:51:79: warning: keyframes[49].rotation.quaternion: has length 1.0005, not 1; normalized");
+  EXPECT_EQ(r.diagnostics[50].to_string(), "w.json: warning: 10 more warnings not shown");
 }
 
 TEST(KeyframesLimits, BinaryGarbage) {
