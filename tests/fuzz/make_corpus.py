@@ -1,0 +1,217 @@
+#!/usr/bin/env python3
+"""Writes the fuzz targets' seed corpora (tests/fuzz/corpus/<target>/seed_*) and dictionaries.
+
+Run from anywhere: python3 tests/fuzz/make_corpus.py. Seeds are small, valid or nearly valid inputs
+that reach deep into each parser; files named crash_* in the corpus folders are inputs a fuzzer once
+crashed on, kept as regression tests, and are never touched by this script.
+"""
+import json
+import os
+import struct
+import zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def write(target, name, data):
+    d = os.path.join(HERE, "corpus", target)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "seed_" + name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def clear_seeds():
+    for target in os.listdir(os.path.join(HERE, "corpus")) if os.path.isdir(os.path.join(HERE, "corpus")) else []:
+        d = os.path.join(HERE, "corpus", target)
+        for f in os.listdir(d):
+            if f.startswith("seed_"):
+                os.remove(os.path.join(d, f))
+
+
+def key(t, tr=(0, 0, 0), scale=1, rot=None, interp=None):
+    k = {"time": t, "translation": list(tr), "scale": scale,
+         "rotation": rot or {"quaternion": [0, 0, 0, 1]}}
+    if interp:
+        k["interpolation"] = interp
+    return k
+
+
+def keyframes_seeds():
+    with open(os.path.join(ROOT, "assets/animations/skull.json"), "rb") as f:
+        write("keyframes", "skull.json", f.read())
+    for name in ("two_keys.json", "warn.json", "bad.json"):
+        with open(os.path.join(ROOT, "tests/cli/data", name), "rb") as f:
+            write("keyframes", name, f.read())
+    doc = {"version": 1, "loop": False, "keyframes": [
+        key(0, (1, 2, 3), [1, 2, 4]),
+        key(0.5, (-8.5e37, 0, 8.5e37), 0.25, {"axis": [1, 1, 0], "degrees": 90}, "step"),
+        key(2, (0, 0, 0), 3, {"quaternion": [0, 0.7071068, 0, 0.7071068]})]}
+    write("keyframes", "mixed.json", json.dumps(doc, indent=1))
+    write("keyframes", "one.json", json.dumps({"version": 1, "keyframes": [key(0)]}))
+    write("keyframes", "errors.json", '{"version": 1, "lop": true, "keyframes": [{"time": -1, "scale": 0,'
+          ' "rotation": {"quaternion": [0, 0, 0, 2]}, "interpolation": "lineer"}]}')
+
+
+def json_seeds():
+    write("json", "values.json", '{"a": [1, -2.5e1, true, false, null, "x\\n\\u00e9\\ud83d\\ude00"], "b": {}}')
+    write("json", "numbers.json", "[0, -0, 1e308, 1e309, 2e-324, 18446744073709551616, 0.1e-1]")
+    write("json", "strings.json", '["\\"\\\\\\/\\b\\f\\n\\r\\t", "\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80", ""]')
+    write("json", "deep.json", "[" * 64 + "]" * 64)
+    write("json", "dupes.json", '{"a": 1, "a": [2], "\\u0061": {"b": null}}')
+    write("json", "bom.json", "\xef\xbb\xbf {\n\t\"k\" : [ ]\r\n}")
+
+
+OBJ_TRI = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+
+
+def obj_seeds():
+    write("obj", "triangle.obj", OBJ_TRI + "f 1 2 3\n")
+    write("obj", "quad.obj", "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+          "vn 0 0 1\nf 1/1/1 2/2/1 3/3/1 4/4/1\n")
+    write("obj", "negative.obj", OBJ_TRI + "f -3 -2 -1\ng g1\nv 0 0 1\nf 1 2 -1\n")
+    write("obj", "materials.obj", "mtllib m.mtl\nusemtl red\n" + OBJ_TRI + "s 1\nf 1//1 2//1 3//1\nvn 0 0 1\n")
+    write("obj", "unused.obj", OBJ_TRI + "vw 0 1 0.5\nt crease 2/1/0 1 2 0.5\nl 1 2\np 3\nvp 0.5\nf 1 2 3\n")
+    write("obj", "badnormals.obj", OBJ_TRI + "vn 0 0 0\nvn 0 0 1\nvn 1e999 0 0\nf 1//1 2//2 3//3\r\n")
+    write("obj", "polygon.obj", "v 0 0 0\nv 2 0 0\nv 3 1 0\nv 2 2 0\nv 0 2 0\nv -1 1 0\nf 1 2 3 4 5 6\n")
+
+
+def gltf_doc(bin_bytes, uri, rest):
+    buf = {"byteLength": len(bin_bytes)}
+    if uri == "data":
+        import base64
+        buf["uri"] = "data:application/octet-stream;base64," + base64.b64encode(bin_bytes).decode()
+    elif uri:
+        buf["uri"] = uri
+    doc = {"asset": {"version": "2.0"}, "buffers": [buf]}
+    doc.update(rest)
+    return doc
+
+
+def triangle_model():
+    pos = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    nrm = struct.pack("<9f", 0, 0, 1, 0, 0, 1, 0, 0, 1)
+    uv = struct.pack("<6H", 0, 0, 65535, 0, 0, 65535)
+    idx = struct.pack("<3H", 0, 1, 2) + b"\0\0"
+    bin_bytes = pos + nrm + uv + b"\0\0\0\0" + idx
+    views = [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+             {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+             {"buffer": 0, "byteOffset": 72, "byteLength": 12},
+             {"buffer": 0, "byteOffset": 88, "byteLength": 6}]
+    accessors = [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                  "min": [0, 0, 0], "max": [1, 1, 0]},
+                 {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+                 {"bufferView": 2, "componentType": 5123, "count": 3, "type": "VEC2", "normalized": True},
+                 {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"}]
+    rest = {"bufferViews": views, "accessors": accessors,
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                                        "indices": 3, "mode": 4}]}],
+            "nodes": [{"rotation": [0, 0.7071068, 0, 0.7071068], "children": [1], "extras": {"a": [[1], {}]}},
+                      {"mesh": 0, "translation": [0, 0, 5], "scale": [-2, 1, 1]}],
+            "scenes": [{"nodes": [0]}], "scene": 0}
+    return bin_bytes, rest
+
+
+def glb(doc, bin_bytes):
+    j = json.dumps(doc, separators=(",", ":")).encode()
+    j += b" " * (-len(j) % 4)
+    b = bin_bytes + b"\0" * (-len(bin_bytes) % 4)
+    bin_chunk = struct.pack("<I", len(b)) + b"BIN\0" + b if b else b""
+    total = 12 + 8 + len(j) + len(bin_chunk)
+    return b"glTF" + struct.pack("<II", 2, total) + struct.pack("<I", len(j)) + b"JSON" + j + bin_chunk
+
+
+def gltf_seeds():
+    bin_bytes, rest = triangle_model()
+    write("gltf", "triangle.gltf", json.dumps(gltf_doc(bin_bytes, "data", rest)))
+    matrix = dict(rest, nodes=[{"mesh": 0, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]}])
+    write("gltf", "matrix.gltf", json.dumps(gltf_doc(bin_bytes, "data", matrix), indent=1))
+    sparse = json.loads(json.dumps(rest))
+    sparse["accessors"][0]["sparse"] = {"count": 1, "indices": {"bufferView": 3, "componentType": 5123},
+                                        "values": {"bufferView": 0}}
+    write("gltf", "sparse.gltf", json.dumps(gltf_doc(bin_bytes, "data", sparse)))
+    ext = dict(rest, extensionsUsed=["KHR_draco_mesh_compression"], extensionsRequired=["KHR_materials_unlit"],
+               images=[{"uri": "data:image/png;base64,AAAA"}], textures=[{"source": 0}])
+    write("gltf", "extensions.gltf", json.dumps(gltf_doc(bin_bytes, "data", ext)))
+    write("gltf", "external.gltf", json.dumps(gltf_doc(bin_bytes, "model.bin", rest)))
+    write("gltf", "v1.gltf", '{"asset":{"version":"1.0"},"scenes":{"s":{"nodes":["n"]}},"nodes":{"n":{}}}')
+    doc = gltf_doc(bin_bytes, "", rest)
+    write("glb", "triangle.glb", glb(doc, bin_bytes))
+    write("glb", "nobin.glb", glb({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}]}, b""))
+    with open(os.path.join(ROOT, "assets/models/skull.glb"), "rb") as f:
+        skull = f.read()
+    if len(skull) < 200000:
+        write("glb", "skull.glb", skull)
+
+
+def skull_txt_seeds():
+    head = "VertexCount: 3\nTriangleCount: 1\nVertexList (pos, normal)\n{\n"
+    verts = "0 0 0 0 0 -1\n0 1 0 0 0 -1\n1 0 0 0 0 -1\n}\n"
+    tris = "TriangleList\n{\n0 1 2\n}\n"
+    write("skull_txt", "triangle.txt", head + verts + tris)
+    write("skull_txt", "crlf.txt", (head + "\t0.5 -2.0857e-005 +1 0 0 -1\n0 1 0 0 0 0\n1 0 0 nan 0 1\n}\n" +
+                                    tris).replace("\n", "\r\n"))
+    write("skull_txt", "two.txt", "VertexCount: 4\nTriangleCount: 2\nVertexList (pos, normal)\n{\n"
+          "0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n}\nTriangleList\n{\n0 1 2\n0 2 3\n}\n")
+
+
+def png(width, height, depth, color, rows, interlace=0, extra=b""):
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    ihdr = struct.pack(">IIBBBBB", width, height, depth, color, 0, 0, interlace)
+    raw = b"".join(b"\0" + r for r in rows)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + extra + chunk(b"IDAT", zlib.compress(raw)) + \
+        chunk(b"IEND", b"")
+
+
+def png_seeds():
+    write("png", "rgba_2x2.png", png(2, 2, 8, 6, [b"\xff\0\0\xff\0\xff\0\x80", b"\0\0\xff\xff\xff\xff\xff\0"]))
+    write("png", "gray1_8x2.png", png(8, 2, 1, 0, [b"\xa5", b"\x5a"]))
+    palette = struct.pack(">I", 6) + b"PLTE" + b"\xff\0\0\0\xff\0" + struct.pack(">I", zlib.crc32(b"PLTE\xff\0\0\0\xff\0"))
+    trns = struct.pack(">I", 1) + b"tRNS\x80" + struct.pack(">I", zlib.crc32(b"tRNS\x80"))
+    write("png", "palette_4x1.png", png(4, 1, 8, 3, [b"\0\1\0\1"], extra=palette + trns))
+    write("png", "rgb16_1x1.png", png(1, 1, 16, 2, [b"\x12\x34\x56\x78\x9a\xbc"]))
+    write("png", "interlaced_1x1.png", png(1, 1, 8, 4, [b"\x80\xff"], interlace=1))  # Adam7: pass 1 only
+
+
+DICTS = {
+    "json.dict": ['"{"', '"}"', '"["', '"]"', '","', '":"', '"\\""', '"true"', '"false"', '"null"', '"-"',
+                  '"0"', '"e+"', '"E-"', '"."', '"\\\\u"', '"\\\\ud83d\\\\ude00"', '"\\xc3\\xa9"',
+                  '"\\xef\\xbb\\xbf"', '"1e999"', '"version"', '"loop"', '"keyframes"', '"time"',
+                  '"translation"', '"scale"', '"rotation"', '"quaternion"', '"axis"', '"degrees"',
+                  '"interpolation"', '"linear"', '"step"', '"8.5e37"', '"3e38"'],
+    "gltf.dict": ['"{"', '"}"', '"["', '"]"', '","', '":"', '"asset"', '"version"', '"2.0"', '"1.0"',
+                  '"buffers"', '"bufferViews"', '"accessors"', '"meshes"', '"primitives"', '"attributes"',
+                  '"POSITION"', '"NORMAL"', '"TEXCOORD_0"', '"indices"', '"mode"', '"nodes"', '"children"',
+                  '"mesh"', '"matrix"', '"translation"', '"rotation"', '"scale"', '"scenes"', '"scene"',
+                  '"buffer"', '"byteOffset"', '"byteLength"', '"byteStride"', '"bufferView"',
+                  '"componentType"', '"count"', '"type"', '"SCALAR"', '"VEC2"', '"VEC3"', '"normalized"',
+                  '"sparse"', '"extras"', '"extensions"', '"extensionsRequired"', '"extensionsUsed"',
+                  '"KHR_draco_mesh_compression"', '"uri"', '"data:application/octet-stream;base64,"',
+                  '"images"', '"5126"', '"5123"', '"5125"', '"5121"', '"glTF"', '"JSON"', '"BIN\\x00"',
+                  '"\\x02\\x00\\x00\\x00"'],
+    "obj.dict": ['"v "', '"vn "', '"vt "', '"f "', '"o "', '"g "', '"s "', '"l "', '"p "', '"mtllib "',
+                 '"usemtl "', '"vw "', '"t "', '"/"', '"//"', '"-1"', '"1e308"', '"nan"', '"\\x0d\\x0a"'],
+    "skull_txt.dict": ['"VertexCount:"', '"TriangleCount:"', '"VertexList"', '"(pos, normal)"',
+                       '"TriangleList"', '"{"', '"}"', '"e-005"', '"nan"', '"inf"', '"4294967295"'],
+    "png.dict": ['"\\x89PNG\\x0d\\x0a\\x1a\\x0a"', '"IHDR"', '"IDAT"', '"IEND"', '"PLTE"', '"tRNS"',
+                 '"gAMA"', '"iCCP"', '"zTXt"', '"\\x00\\x00\\x40\\x00"'],
+}
+
+
+def dictionaries():
+    for name, tokens in DICTS.items():
+        with open(os.path.join(HERE, name), "w") as f:
+            f.write("# libFuzzer dictionary, written by make_corpus.py\n")
+            f.write("\n".join(tokens) + "\n")
+
+
+if __name__ == "__main__":
+    clear_seeds()
+    keyframes_seeds()
+    json_seeds()
+    obj_seeds()
+    gltf_seeds()
+    skull_txt_seeds()
+    png_seeds()
+    dictionaries()
