@@ -8,7 +8,11 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev
   xvfb xauth python3
+  clang-14 libclang-rt-14-dev llvm-14
 )
+# clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime
+# library package; the separate libfuzzer-14-dev is not needed); llvm-14: llvm-symbolizer for
+# readable sanitizer stacks.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

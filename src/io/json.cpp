@@ -258,17 +258,22 @@ class Parser {
     return buf;
   }
 
+  // The same bookkeeping as bump(), in one tight loop: whitespace is most of many files.
   void skip_ws() {
-    for (;;) {
-      const unsigned char c = peek();
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-        bump();
-      } else if (c == '/' && !at_end()) {
-        fail("comments are not allowed in JSON");
-      } else {
-        return;
+    const std::size_t n = s_.size();
+    while (i_ < n) {
+      const char c = s_[i_];
+      if (c == ' ' || c == '\t') {
+        ++pos_.column;
+      } else if (c == '\n') {
+        ++pos_.line;
+        pos_.column = 1;
+      } else if (c != '\r') {
+        break;
       }
+      if (++i_ % kCheckpointBytes == 0) doc_.checkpoints_.push_back({std::uint32_t(i_), pos_});
     }
+    if (peek() == '/') fail("comments are not allowed in JSON");
   }
 
   bool starts_with(std::string_view word) const { return s_.substr(i_, word.size()) == word; }

@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -110,6 +111,14 @@ TEST(HostileGltf, BuffersOnlyFromRegularFilesInsideTheModelsFolder) {
     const std::string what = error_of([&] { load_gltf(p); });
     EXPECT_EQ(what.rfind(p.string() + ": ", 0), 0u) << what;
     EXPECT_NE(what.find(c.fragment), std::string::npos) << c.file << ": " << what;
+  }
+  // A buffer file over the size limit is refused before anything is read (sparse: costs no disk).
+  {
+    std::ofstream(dir.path() / "model" / "huge.bin") << "x";
+    fs::resize_file(dir.path() / "model" / "huge.bin", kMaxModelFileBytes + 1);
+    const fs::path p = model("huge.gltf", "huge.bin");
+    const std::string what = error_of([&] { load_gltf(p); });
+    EXPECT_NE(what.find("huge.bin : is larger than the 1 GiB limit"), std::string::npos) << what;
   }
   // A folder the caller allows explicitly.
   const fs::path up = model("up2.gltf", "../outside.bin");

@@ -7,9 +7,11 @@ Expected values are computed here independently (Python doubles), never taken fr
 import json
 import math
 import os
+import stat
 import subprocess
 import sys
 import tempfile
+import threading
 import unittest
 
 QS = DATA = SKULL = None
@@ -181,6 +183,52 @@ class GeneralTest(Helpers):
             self.assertEqual(code, 0, args)
             self.assertNotEqual(out, "", args)
         self.assertIn("clamped", run("pose", "--help")[1])
+
+    def render_to(self, out):
+        """`render --out OUT` of a small frame on lavapipe; returns the process (stdout as bytes)."""
+        lvp = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+        if not os.path.exists(lvp):
+            self.skipTest("lavapipe is not installed")
+        env = dict(os.environ, VK_DRIVER_FILES=lvp, VK_ICD_FILENAMES=lvp)
+        return subprocess.run([QS, "render", "--time", "1", "--size", "32x24", "--out", out],
+                              env=env, capture_output=True, timeout=120)
+
+    def test_render_out_keeps_links_fifos_and_streams_to_stdout(self):
+        """Issue 11: the output path is written through what it is, never replaced by a plain file."""
+        png = b"\x89PNG\r\n\x1a\n"
+        with tempfile.TemporaryDirectory() as d:
+            real, link = os.path.join(d, "real.png"), os.path.join(d, "link.png")
+            with open(real, "wb") as f:
+                f.write(b"old")
+            os.symlink("real.png", link)
+            p = self.render_to(link)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertTrue(os.path.islink(link))
+            with open(real, "rb") as f:
+                self.assertEqual(f.read(8), png)
+            self.assertEqual(sorted(os.listdir(d)), ["link.png", "real.png"])  # no temporary left
+
+            fifo = os.path.join(d, "pipe.png")
+            os.mkfifo(fifo)
+            got = []
+            reader = threading.Thread(target=lambda: got.append(open(fifo, "rb").read()))
+            reader.start()
+            p = self.render_to(fifo)
+            reader.join(timeout=120)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
+            self.assertEqual(got[0][:8], png)
+
+        p = self.render_to("/dev/stdout")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout[:8], png)
+        self.assertTrue(p.stdout.endswith(b"IEND\xaeB`\x82"))
+
+    def test_render_out_directory_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = self.render_to(d)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn(b"is a directory", p.stderr)
 
 
 if __name__ == "__main__":

@@ -2,8 +2,9 @@
 """Writes the fuzz targets' seed corpora (tests/fuzz/corpus/<target>/seed_*) and dictionaries.
 
 Run from anywhere: python3 tests/fuzz/make_corpus.py. Seeds are small, valid or nearly valid inputs
-that reach deep into each parser; files named crash_* in the corpus folders are inputs a fuzzer once
-crashed on, kept as regression tests, and are never touched by this script.
+that reach deep into each parser; issue11_* are the hostile inputs of issue 11's review (each crashed,
+hung or over-allocated before its fix). Files named crash_* are inputs a fuzzer crashed on, copied in
+by hand as regression tests; this script never touches them.
 """
 import json
 import os
@@ -21,11 +22,17 @@ def write(target, name, data):
         f.write(data if isinstance(data, bytes) else data.encode())
 
 
-def clear_seeds():
-    for target in os.listdir(os.path.join(HERE, "corpus")) if os.path.isdir(os.path.join(HERE, "corpus")) else []:
-        d = os.path.join(HERE, "corpus", target)
+def write_issue(target, name, data):
+    with open(os.path.join(HERE, "corpus", target, "issue11_" + name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def clear_generated():
+    corpus = os.path.join(HERE, "corpus")
+    for target in os.listdir(corpus) if os.path.isdir(corpus) else []:
+        d = os.path.join(corpus, target)
         for f in os.listdir(d):
-            if f.startswith("seed_"):
+            if f.startswith("seed_") or f.startswith("issue11_"):
                 os.remove(os.path.join(d, f))
 
 
@@ -199,6 +206,27 @@ DICTS = {
 }
 
 
+def issue11_inputs():
+    bin_bytes, rest = triangle_model()
+    deep = dict(rest)
+    deep["nodes"] = [dict(rest["nodes"][0], extras="@DEEP@"), rest["nodes"][1]]
+    text = json.dumps(gltf_doc(bin_bytes, "data", deep)).replace('"@DEEP@"', "[" * 15000 + "]" * 15000)
+    write_issue("gltf", "deep_extras.gltf", text)
+    good = glb(gltf_doc(bin_bytes, "", rest), bin_bytes)
+    (json_len,) = struct.unpack_from("<I", good, 12)
+    bin_at = 20 + json_len
+    overrun = bytearray(good)
+    struct.pack_into("<I", overrun, bin_at, len(good) - bin_at)  # BIN chunk claiming its own header too
+    write_issue("glb", "bin_chunk_overrun.glb", bytes(overrun))
+    write_issue("obj", "vw_1e308.obj", OBJ_TRI + "vw 0 1e308 1\nf 1 2 3\n")
+    write_issue("obj", "mtllib_dev_zero.obj", "mtllib ../../../../dev/zero\n" + OBJ_TRI + "f 1 2 3\n")
+    header = png(16384, 16384, 8, 6, [])[:33]
+    write_issue("png", "16384x16384_in_69_bytes.png", header + b"\0" * (69 - len(header)))
+    write_issue("keyframes", "translation_3e38.json",
+                json.dumps({"version": 1, "keyframes": [key(0, (3e38, 0, 0)), key(1, (-3e38, 0, 0))]}))
+    write_issue("keyframes", "top_level_array.json", "[" + "0," * 2000 + "0]")
+
+
 def dictionaries():
     for name, tokens in DICTS.items():
         with open(os.path.join(HERE, name), "w") as f:
@@ -207,11 +235,12 @@ def dictionaries():
 
 
 if __name__ == "__main__":
-    clear_seeds()
+    clear_generated()
     keyframes_seeds()
     json_seeds()
     obj_seeds()
     gltf_seeds()
     skull_txt_seeds()
     png_seeds()
+    issue11_inputs()
     dictionaries()

@@ -100,7 +100,7 @@ class Generator {
 
 // Byte-level mutants of s: replace, insert, delete, duplicate a range, truncate.
 std::string mutate(const std::string& s, std::mt19937& rng) {
-  static const std::string kBytes = std::string("[]{},:\"\\0-+eE.tfnu \n\x80\xBF\xC3\xED\xF0\xF4\x01", 30) + '\0';
+  static const std::string kBytes = std::string("[]{},:\"\\0-+eE.tfnu \n\x80\xBF\xC3\xED\xF0\xF4\x01") + '\0';
   auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
   std::string m = s;
   const int edits = 1 + int(pick(3));
