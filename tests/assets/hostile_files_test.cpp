@@ -18,6 +18,7 @@
 #include "assets/load_mesh.h"
 #include "assets/obj_loader.h"
 #include "support/gltf_builder.h"
+#include "support/files.h"
 #include "support/mesh_shapes.h"
 
 namespace qs::assets {

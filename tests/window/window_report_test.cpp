@@ -1,5 +1,7 @@
 // The window's --report JSON: read back with the project's JSON reader (io::json, not the code under
 // test), every field present with the values put in, strings escaped, absent values as null.
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,29 +14,37 @@ namespace {
 using qs::app::WindowReport;
 namespace json = qs::io::json;
 
-const json::Value& field(const json::Value& object, const char* key) {
-  const json::Member* m = object.find(key);
+json::Value field(const json::Value object, const char* key) {
+  const std::optional<json::Member> m = object.find(key);
   if (!m) throw std::runtime_error(std::string("missing field ") + key);
   return m->value;
 }
 
-json::Value parsed(const WindowReport& r) {
-  const std::string text = qs::app::to_json(r);
+// The parsed report: the Document refers to its text, so both live here.
+struct Parsed {
+  std::string text;
+  json::Document doc;
+  json::Value root() const { return doc.root(); }
+};
+
+Parsed parse_report(const WindowReport& r) {
+  std::string text = qs::app::to_json(r);
   json::ParseResult p = json::parse(text);
-  if (!p.value) throw std::runtime_error("not JSON: " + p.error->message + "\n" + text);
-  return std::move(*p.value);
+  if (!p.document) throw std::runtime_error("not JSON: " + p.error->message + "\n" + text);
+  return Parsed{std::move(text), std::move(*p.document)};
 }
 
 TEST(WindowReport, ASnapshotHasEveryFieldWithNullsForWhatIsNotKnownYet) {
-  const json::Value v = parsed(WindowReport{});
+  const Parsed report = parse_report(WindowReport{});
+  const json::Value v = report.root();
   ASSERT_TRUE(v.is(json::Type::Object));
-  EXPECT_FALSE(field(v, "complete").boolean);
+  EXPECT_FALSE(field(v, "complete").boolean());
   EXPECT_TRUE(field(v, "exit_code").is(json::Type::Null));
   EXPECT_TRUE(field(v, "validation_messages").is(json::Type::Null));
   for (const char* list : {"swapchain_recreations", "minimised_episodes", "reloads", "rejections",
                            "screenshots", "msaa_changes"})
-    EXPECT_TRUE(field(v, list).is(json::Type::Array) && field(v, list).items.empty()) << list;
-  EXPECT_EQ(field(v, "frames_presented").number, 0.0);
+    EXPECT_TRUE(field(v, list).is(json::Type::Array) && field(v, list).items().empty()) << list;
+  EXPECT_EQ(field(v, "frames_presented").number(), 0.0);
 }
 
 TEST(WindowReport, CarriesTheValuesPutIn) {
@@ -58,48 +68,50 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   d.path = "keyframes[1].time";
   d.message = "expected a number";
   r.rejections = {{20, 1.5, 3, {d}}};
-  const json::Value v = parsed(r);
-  EXPECT_TRUE(field(v, "complete").boolean);
-  EXPECT_EQ(field(v, "exit_code").number, 1.0);
-  EXPECT_EQ(field(v, "frames_presented").number, 60.0);
-  const json::Value& sizes = field(v, "swapchain_recreations");
-  ASSERT_EQ(sizes.items.size(), 2u);
-  EXPECT_EQ(field(sizes.items[1], "width").number, 640.0);
-  EXPECT_EQ(field(sizes.items[1], "height").number, 480.0);
-  EXPECT_EQ(field(v, "minimised_waits").number, 7.0);
-  EXPECT_EQ(field(v, "minimised_episodes").items.at(1).number, 4.0);
-  EXPECT_EQ(field(v, "validation_messages").number, 0.0);
-  EXPECT_EQ(field(v, "animation_time").number, 2.5);
-  EXPECT_EQ(field(field(v, "final_size"), "width").number, 640.0);
-  EXPECT_EQ(field(field(v, "msaa_changes").items.at(0), "samples").number, 4.0);
-  const json::Value& shot = field(v, "screenshots").items.at(0);
-  EXPECT_EQ(field(shot, "path").text, "shot.png");
-  EXPECT_FALSE(field(shot, "overlay").boolean);
-  EXPECT_EQ(field(field(v, "reloads").items.at(0), "keys").number, 3.0);
-  EXPECT_TRUE(field(field(v, "reloads").items.at(0), "errors").items.empty());
-  const json::Value& rejection = field(v, "rejections").items.at(0);
-  EXPECT_EQ(field(rejection, "frame").number, 20.0);
-  EXPECT_EQ(field(rejection, "animation_time").number, 1.5);
-  const json::Value& error = field(rejection, "errors").items.at(0);
-  EXPECT_EQ(field(error, "file").text, "dir/keys.json");
-  EXPECT_EQ(field(error, "line").number, 6.0);
-  EXPECT_EQ(field(error, "column").number, 14.0);
-  EXPECT_EQ(field(error, "path").text, "keyframes[1].time");
-  EXPECT_EQ(field(error, "message").text, "expected a number");
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
+  EXPECT_TRUE(field(v, "complete").boolean());
+  EXPECT_EQ(field(v, "exit_code").number(), 1.0);
+  EXPECT_EQ(field(v, "frames_presented").number(), 60.0);
+  const json::Value sizes = field(v, "swapchain_recreations");
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(field(sizes.item(1), "width").number(), 640.0);
+  EXPECT_EQ(field(sizes.item(1), "height").number(), 480.0);
+  EXPECT_EQ(field(v, "minimised_waits").number(), 7.0);
+  EXPECT_EQ(field(v, "minimised_episodes").item(1).number(), 4.0);
+  EXPECT_EQ(field(v, "validation_messages").number(), 0.0);
+  EXPECT_EQ(field(v, "animation_time").number(), 2.5);
+  EXPECT_EQ(field(field(v, "final_size"), "width").number(), 640.0);
+  EXPECT_EQ(field(field(v, "msaa_changes").item(0), "samples").number(), 4.0);
+  const json::Value shot = field(v, "screenshots").item(0);
+  EXPECT_EQ(field(shot, "path").text(), "shot.png");
+  EXPECT_FALSE(field(shot, "overlay").boolean());
+  EXPECT_EQ(field(field(v, "reloads").item(0), "keys").number(), 3.0);
+  EXPECT_TRUE(field(field(v, "reloads").item(0), "errors").items().empty());
+  const json::Value rejection = field(v, "rejections").item(0);
+  EXPECT_EQ(field(rejection, "frame").number(), 20.0);
+  EXPECT_EQ(field(rejection, "animation_time").number(), 1.5);
+  const json::Value error = field(rejection, "errors").item(0);
+  EXPECT_EQ(field(error, "file").text(), "dir/keys.json");
+  EXPECT_EQ(field(error, "line").number(), 6.0);
+  EXPECT_EQ(field(error, "column").number(), 14.0);
+  EXPECT_EQ(field(error, "path").text(), "keyframes[1].time");
+  EXPECT_EQ(field(error, "message").text(), "expected a number");
 }
 
 TEST(WindowReport, EscapesStrings) {
   WindowReport r;
   const std::string odd = "a \"quoted\" back\\slash\nnew line\ttab \x01 \xc3\xa9";
   r.screenshots = {{odd, {1, 1}, true}};
-  const json::Value v = parsed(r);
-  EXPECT_EQ(field(field(v, "screenshots").items.at(0), "path").text, odd);
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
+  EXPECT_EQ(field(field(v, "screenshots").item(0), "path").text(), odd);
 }
 
 TEST(WindowReport, TimesReadBackExactly) {
   WindowReport r;
   r.animation_time = static_cast<double>(0.1f);
-  EXPECT_EQ(static_cast<float>(field(parsed(r), "animation_time").number), 0.1f);
+  EXPECT_EQ(static_cast<float>(field(parse_report(r).root(), "animation_time").number()), 0.1f);
 }
 
 }  // namespace
