@@ -87,6 +87,22 @@ void copy_image_to_image(VkCommandBuffer cmd, VkImage src, VkExtent2D src_size, 
   vkCmdBlitImage2(cmd, &bi);
 }
 
+void copy_whole_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D size,
+                      VkImageAspectFlags aspect) {
+  const VkImageCopy2 region{.sType = VK_STRUCTURE_TYPE_IMAGE_COPY_2,
+                            .srcSubresource = {aspect, 0, 0, 1},
+                            .dstSubresource = {aspect, 0, 0, 1},
+                            .extent = {size.width, size.height, 1}};
+  const VkCopyImageInfo2 ci{.sType = VK_STRUCTURE_TYPE_COPY_IMAGE_INFO_2,
+                            .srcImage = src,
+                            .srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                            .dstImage = dst,
+                            .dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                            .regionCount = 1,
+                            .pRegions = &region};
+  vkCmdCopyImage2(cmd, &ci);
+}
+
 void generate_mipmaps(VkCommandBuffer cmd, VkImage image, VkExtent2D size, std::uint32_t mip_levels) {
   // Level i is blitted from level i-1, which first becomes a blit source.
   for (std::uint32_t i = 1; i < mip_levels; ++i) {

@@ -34,6 +34,14 @@ inline constexpr ImageUse kBlitTarget{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_P
 inline constexpr ImageUse kTransferTarget{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                                           VK_ACCESS_2_TRANSFER_WRITE_BIT};
+// Copied into (vkCmdCopyImage).
+inline constexpr ImageUse kCopyTarget{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                      VK_ACCESS_2_TRANSFER_WRITE_BIT};
+// Depth-tested and written (loads, clears and stores happen in the fragment test stages too).
+inline constexpr ImageUse kDepthAttachment{
+    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
 inline constexpr ImageUse kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
@@ -75,6 +83,10 @@ void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAcce
 void copy_image_to_image(VkCommandBuffer cmd, VkImage src, VkExtent2D src_size, VkImage dst,
                          VkExtent2D dst_size, VkFilter filter, std::uint32_t src_mip = 0,
                          std::uint32_t dst_mip = 0);
+// Copies all of level 0 of `src` (TRANSFER_SRC_OPTIMAL) into `dst` (TRANSFER_DST_OPTIMAL): the same
+// size, format and sample count (a multisampled image copies every sample), texel for texel.
+void copy_whole_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D size,
+                      VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT);
 // Fills levels 1..mip_levels-1 of a colour image by halving linear blits, each from the level above.
 // In: every level TRANSFER_DST_OPTIMAL, level 0 written by a transfer. Out: every level sampled
 // (SHADER_READ_ONLY_OPTIMAL, visible to fragment shaders).

@@ -68,10 +68,7 @@ UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& d) 
       .vertexAttributeDescriptionCount = static_cast<std::uint32_t>(d.attributes.size()),
       .pVertexAttributeDescriptions = d.attributes.data()};
   const FixedStates fixed = fixed_states(d);
-  VkPipelineColorBlendAttachmentState att{
-      .blendEnable = VK_FALSE,
-      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                        VK_COLOR_COMPONENT_A_BIT};
+  VkPipelineColorBlendAttachmentState att{.blendEnable = VK_FALSE, .colorWriteMask = d.color_write_mask};
   VkPipelineColorBlendStateCreateInfo cb{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                          .attachmentCount = 1,
                                          .pAttachments = &att};

@@ -24,9 +24,12 @@ struct PipelineDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  VkColorComponentFlags color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
 };
 
-// Triangle list, depth test LESS with writes, no blending, viewport and scissor dynamic.
+// Triangle list, depth test LESS with writes, no blending (colour channels per color_write_mask),
+// viewport and scissor dynamic.
 UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
 
 }  // namespace qs::gpu

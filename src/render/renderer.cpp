@@ -16,6 +16,7 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
       scene_(std::move(scene)),
       extent_(o.extent),
       samples_(ctx.clamp_samples(o.msaa)),
+      static_cache_(o.static_cache),
       shader_dir_(o.shader_dir) {
   if (scene_.items.size() > kMaxObjects) throw gpu::Error("scene has more than kMaxObjects render items");
   if (textures.size() != scene_.textures.size()) throw gpu::Error("one image is needed per scene texture");
@@ -23,9 +24,13 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
   order_.resize(scene_.items.size());
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return scene_.materials[scene_.items[a].material].texture <
-           scene_.materials[scene_.items[b].material].texture;
+    const RenderItem &ia = scene_.items[a], &ib = scene_.items[b];
+    if (ia.animated != ib.animated) return ib.animated;
+    return scene_.materials[ia.material].texture < scene_.materials[ib.material].texture;
   });
+  const auto animated = [&](std::uint32_t i) { return scene_.items[i].animated; };
+  first_animated_ =
+      static_cast<std::size_t>(std::find_if(order_.begin(), order_.end(), animated) - order_.begin());
   create_targets();
   create_geometry();
   create_textures(textures);
@@ -39,22 +44,29 @@ Renderer::~Renderer() {
 }
 
 void Renderer::create_targets() {
+  // With the cache the multisampled colour and the depth are copied into; otherwise they only live
+  // within a pass (transient).
+  const VkImageUsageFlags filled = static_cache_ ? VkImageUsageFlags{VK_IMAGE_USAGE_TRANSFER_DST_BIT}
+                                                 : VkImageUsageFlags{VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT};
+  const VkImageUsageFlags copied = static_cache_ && samples_ == VK_SAMPLE_COUNT_1_BIT
+                                       ? VkImageUsageFlags{VK_IMAGE_USAGE_TRANSFER_DST_BIT}
+                                       : VkImageUsageFlags{0};
   color_ = gpu::create_image(
       ctx_, {.format = kColorFormat,
              .extent = extent_,
-             .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+             .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | copied});
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
-    color_msaa_ = gpu::create_image(
-        ctx_, {.format = kColorFormat,
-               .extent = extent_,
-               .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-               .samples = samples_});
-  depth_ = gpu::create_image(
-      ctx_, {.format = kDepthFormat,
-             .extent = extent_,
-             .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-             .samples = samples_,
-             .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
+    color_msaa_ = gpu::create_image(ctx_, {.format = kColorFormat,
+                                           .extent = extent_,
+                                           .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | filled,
+                                           .samples = samples_});
+  depth_ = gpu::create_image(ctx_, {.format = kDepthFormat,
+                                    .extent = extent_,
+                                    .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | filled,
+                                    .samples = samples_,
+                                    .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
+  static_.reset();
+  if (static_cache_) static_.emplace(ctx_, extent_, samples_);
 }
 
 void Renderer::create_geometry() {
@@ -88,8 +100,12 @@ void Renderer::create_textures(const std::vector<assets::Image>& textures) {
       throw gpu::Error("texture image is empty or not RGBA8");
     textures_.push_back(gpu::create_texture(ctx_, img.width, img.height, img.rgba.data()));
   }
-  const bool aniso = ctx_.features().samplerAnisotropy;
-  VkSamplerCreateInfo si{
+  create_sampler(ctx_.features().samplerAnisotropy, sampler_);
+  create_sampler(false, trilinear_sampler_);
+}
+
+void Renderer::create_sampler(bool aniso, gpu::UniqueSampler& out) {
+  const VkSamplerCreateInfo si{
       .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
       .magFilter = VK_FILTER_LINEAR,
       .minFilter = VK_FILTER_LINEAR,
@@ -102,7 +118,7 @@ void Renderer::create_textures(const std::vector<assets::Image>& textures) {
       .maxLod = VK_LOD_CLAMP_NONE};
   VkSampler sampler = VK_NULL_HANDLE;
   VK_CHECK(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler));
-  sampler_ = {ctx_.device(), sampler};
+  out = {ctx_.device(), sampler};
 }
 
 namespace {
@@ -125,6 +141,19 @@ VkDescriptorSet allocate_set(VkDevice dev, VkDescriptorPool pool, VkDescriptorSe
   VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
   return set;
 }
+
+VkDescriptorSet texture_set(VkDevice dev, VkDescriptorPool pool, VkDescriptorSetLayout layout,
+                            VkSampler sampler, VkImageView view) {
+  const VkDescriptorSet set = allocate_set(dev, pool, layout);
+  const VkDescriptorImageInfo ii{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = set,
+                               .descriptorCount = 1,
+                               .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                               .pImageInfo = &ii};
+  vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+  return set;
+}
 }  // namespace
 
 void Renderer::create_descriptors() {
@@ -142,23 +171,20 @@ void Renderer::create_descriptors() {
   const std::uint32_t ntex = static_cast<std::uint32_t>(textures_.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ntex}};
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * ntex}};
   const VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                      .maxSets = kFramesInFlight + ntex,
+                                      .maxSets = kFramesInFlight + 2 * ntex,
                                       .poolSizeCount = 3,
                                       .pPoolSizes = sizes};
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
   pool_ = {dev, pool};
   for (const gpu::Image& t : textures_) {
-    texture_sets_.push_back(allocate_set(dev, pool_, texture_layout_));
-    const VkDescriptorImageInfo ii{sampler_, t.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                 .dstSet = texture_sets_.back(),
-                                 .descriptorCount = 1,
-                                 .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                 .pImageInfo = &ii};
-    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+    // A 1x1 texture is a constant: every filter returns its texel, and the anisotropic one costs most.
+    const bool constant = t.extent.width == 1 && t.extent.height == 1;
+    texture_sets_.push_back(
+        texture_set(dev, pool_, texture_layout_, constant ? trilinear_sampler_ : sampler_, t.view));
+    trilinear_texture_sets_.push_back(texture_set(dev, pool_, texture_layout_, trilinear_sampler_, t.view));
   }
 }
 
@@ -190,6 +216,9 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
   d.samples = samples_;
   d.cull = VK_CULL_MODE_BACK_BIT;
   d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h
+  // The shader writes alpha 1; with an opaque clear colour every pixel's alpha is 1 without writing it.
+  if (scene_.clear_color.a == 1.0f)
+    d.color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT;
   pipeline_ = gpu::create_graphics_pipeline(dev, d);
 }
 
@@ -232,7 +261,7 @@ std::uint64_t Renderer::triangles_per_frame() const {
   return n;
 }
 
-void Renderer::update(Frame& f, const FrameInput& in) {
+StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   const float aspect = float(extent_.width) / float(extent_.height);
   const Camera& cam = in.camera ? *in.camera : scene_.camera;
   GpuPass p{};
@@ -243,6 +272,7 @@ void Renderer::update(Frame& f, const FrameInput& in) {
   p.ambient = scene_.ambient;
   for (std::size_t i = 0; i < 3; ++i)
     p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
+  const StaticKey key{p, in.trilinear};
   p.time = glm::vec4(in.time, 0.0f, 0.0f, 0.0f);
   std::memcpy(f.pass.mapped, &p, sizeof p);
 
@@ -254,17 +284,25 @@ void Renderer::update(Frame& f, const FrameInput& in) {
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
+  return key;
 }
 
-void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
+void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear) {
   VkCommandBuffer cmd = f.cmd;
   VK_CHECK(vkResetCommandPool(ctx_.device(), f.pool, 0));
   const VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                     .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
   VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
-  begin_images(cmd);
-  begin_rendering(cmd);
-  draw_items(cmd, f);
+  if (path == FramePath::kDirect) {
+    begin_images(cmd);
+    begin_rendering(cmd, frame_pass(false));
+    draw_items(cmd, f, 0, order_.size(), trilinear);
+  } else {
+    if (path == FramePath::kRebuilt) draw_static_layer(cmd, f, trilinear);
+    load_static_layer(cmd);
+    begin_rendering(cmd, frame_pass(true));
+    draw_items(cmd, f, first_animated_, order_.size(), trilinear);
+  }
   vkCmdEndRendering(cmd);
   target.record_output(cmd, slot, color_);
   VK_CHECK(vkEndCommandBuffer(cmd));
@@ -273,46 +311,67 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
 void Renderer::begin_images(VkCommandBuffer cmd) {
   // The previous frame's writes to our images and the target's reads of color_ (copy or blit) must be
   // done before this frame clears them; the old contents are discarded (UNDEFINED).
-  const gpu::ImageUse previous_color{
-      VK_IMAGE_LAYOUT_UNDEFINED,
-      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-  const VkPipelineStageFlags2 tests =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  const gpu::ImageUse depth_attachment{
-      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests,
-      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
   const gpu::ImageBarrier resolve =
-      gpu::image_barrier(color_.image, previous_color, gpu::use::kColorAttachment);
-  const gpu::ImageBarrier depth = gpu::image_barrier(
-      depth_.image, {VK_IMAGE_LAYOUT_UNDEFINED, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-      depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT);
+      gpu::image_barrier(color_.image, kFrameColorWrites, gpu::use::kColorAttachment);
+  const gpu::ImageBarrier depth = gpu::image_barrier(depth_.image, kFrameDepthWrites,
+                                                     gpu::use::kDepthAttachment, VK_IMAGE_ASPECT_DEPTH_BIT);
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
     gpu::barrier(
-        cmd,
-        {resolve, gpu::image_barrier(color_msaa_.image, previous_color, gpu::use::kColorAttachment), depth});
+        cmd, {resolve, gpu::image_barrier(color_msaa_.image, kFrameColorWrites, gpu::use::kColorAttachment),
+              depth});
   else
     gpu::barrier(cmd, {resolve, depth});
 }
 
-void Renderer::begin_rendering(VkCommandBuffer cmd) {
+void Renderer::draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear) {
+  static_->begin_draw(cmd);
+  begin_rendering(cmd, {.color = static_->color().view,
+                        .depth = static_->depth().view,
+                        .store_color = true,
+                        .store_depth = true});
+  draw_items(cmd, f, 0, first_animated_, trilinear);
+  vkCmdEndRendering(cmd);
+  static_->end_draw(cmd);
+}
+
+void Renderer::load_static_layer(VkCommandBuffer cmd) {
+  // With MSAA the saved samples go into the multisampled attachment and the resolve target only has to
+  // wait for the previous frame, as in a one-pass frame.
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    gpu::transition_image(cmd, color_.image, kFrameColorWrites, gpu::use::kColorAttachment);
+  static_->copy_into(cmd, samples_ != VK_SAMPLE_COUNT_1_BIT ? color_msaa_.image : color_.image, depth_.image);
+}
+
+Renderer::PassImages Renderer::frame_pass(bool load) const {
   const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
+  return {.color = msaa ? color_msaa_.view : color_.view,
+          .resolve = msaa ? color_.view.get() : VK_NULL_HANDLE,
+          .depth = depth_.view,
+          .load = load,
+          .store_color = !msaa};
+}
+
+void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
   const glm::vec4& c = scene_.clear_color;
+  const VkAttachmentLoadOp load = p.load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  const auto store = [](bool keep) {
+    return keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  };
   const VkRenderingAttachmentInfo color_att{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-      .imageView = msaa ? color_msaa_.view : color_.view,
+      .imageView = p.color,
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
-      .resolveImageView = msaa ? color_.view.get() : VK_NULL_HANDLE,
+      .resolveMode = p.resolve ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
+      .resolveImageView = p.resolve,
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+      .loadOp = load,
+      .storeOp = store(p.store_color),
       .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
   const VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                            .imageView = depth_.view,
+                                            .imageView = p.depth,
                                             .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                            .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                            .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                            .loadOp = load,
+                                            .storeOp = store(p.store_depth),
                                             .clearValue = {.depthStencil = {1.0f, 0}}};
   const VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                            .renderArea = {{0, 0}, extent_},
@@ -323,7 +382,8 @@ void Renderer::begin_rendering(VkCommandBuffer cmd) {
   vkCmdBeginRendering(cmd, &ri);
 }
 
-void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f) {
+void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last,
+                          bool trilinear) {
   const VkViewport vp{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(cmd, 0, 1, &vp);
@@ -333,13 +393,15 @@ void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f) {
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
+  const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
-  for (std::uint32_t i : order_) {
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = order_[k];
     const RenderItem& it = scene_.items[i];
     const std::uint32_t tex = scene_.materials[it.material].texture;
     if (tex != bound_texture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1,
-                              &texture_sets_[tex], 0, nullptr);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &sets[tex], 0,
+                              nullptr);
       bound_texture = tex;
     }
     vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -362,9 +424,12 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   complete(f, slot, target);
   if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
-  update(f, in);
-  record(f, slot, target);
+  const StaticKey key = update(f, in);
+  const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
+  record(f, slot, target, path, in.trilinear);
   submit(f, slot, target);
+  if (static_) static_->submitted(key, path);
+  last_path_ = path;
   f.tag = in.tag;
   ++frame_number_;
   last_cpu_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -410,6 +475,7 @@ void Renderer::reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa
   color_ = {};
   color_msaa_ = {};
   depth_ = {};
+  static_.reset();
   extent_ = extent;
   const bool new_pipeline = samples != samples_;
   samples_ = samples;

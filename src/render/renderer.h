@@ -2,17 +2,21 @@
 // each frame to a Target. Frame resources follow Luna's FrameResource: each frame owns its command
 // pool + buffer, fence, per-pass uniform buffer and per-object buffer; static objects are written
 // only while their dirty count (initially kFramesInFlight) is above zero, the skull every frame.
+// With the static-layer cache (render/static_layer.h) the static objects are drawn once per camera and
+// each frame draws only the animated ones onto a copy of them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "assets/image.h"
 #include "gpu/resources.h"
 #include "render/config.h"
 #include "render/scene.h"
+#include "render/static_layer.h"
 #include "render/target.h"
 
 namespace qs::render {
@@ -21,6 +25,9 @@ struct RendererOptions {
   VkExtent2D extent{kDefaultWidth, kDefaultHeight};
   std::uint32_t msaa = 1;  // clamped to what the device supports (1 or 4 on lavapipe)
   std::filesystem::path shader_dir;
+  // false (--no-static-cache): every object is drawn every frame, the renderer before the cache, for
+  // comparison. Both give the same bytes.
+  bool static_cache = true;
 };
 
 // What changes per frame.
@@ -29,6 +36,9 @@ struct FrameInput {
   glm::mat4 skull_world{1.0f};     // world matrix of every animated item
   std::uint64_t tag = 0;           // handed back to Target::completed for this frame
   const Camera* camera = nullptr;  // the window's moving camera; nullptr: the scene's fixed camera
+  // Trilinear instead of anisotropic filtering: about half the frame time on lavapipe, a blurrier floor
+  // far away. Only for the window while its camera moves; headless output never sets it.
+  bool trilinear = false;
 };
 
 class Renderer {
@@ -57,6 +67,8 @@ class Renderer {
   VkExtent2D extent() const { return extent_; }
   VkSampleCountFlagBits samples() const { return samples_; }
   std::uint64_t triangles_per_frame() const;
+  // How the last render_frame drew (the static-layer cache's decision).
+  FramePath last_path() const { return last_path_; }
   const gpu::Image& color() const { return color_; }
 
  private:
@@ -81,34 +93,55 @@ class Renderer {
   void create_descriptors();
   void create_pipeline(const std::filesystem::path& shader_dir);
   void create_frames();
-  void update(Frame& f, const FrameInput& in);
-  void record(Frame& f, std::uint32_t slot, Target& target);
+  // One dynamic-rendering pass: where it draws and whether it starts from the images' contents.
+  struct PassImages {
+    VkImageView color = VK_NULL_HANDLE, resolve = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
+    bool load = false;         // LOAD (a cached frame) or CLEAR
+    bool store_color = false;  // colour and depth are kept only where they are read afterwards
+    bool store_depth = false;
+  };
+  void create_sampler(bool anisotropic, gpu::UniqueSampler& out);
+  // Writes the frame's pass and object data; returns what the static pixels depend on.
+  StaticKey update(Frame& f, const FrameInput& in);
+  void record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear);
   void begin_images(VkCommandBuffer cmd);
-  void begin_rendering(VkCommandBuffer cmd);
-  void draw_items(VkCommandBuffer cmd, const Frame& f);
+  PassImages frame_pass(bool load) const;
+  void begin_rendering(VkCommandBuffer cmd, const PassImages& p);
+  // order_[first, last): static objects first, then the animated ones.
+  void draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last, bool trilinear);
+  void draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear);
+  void load_static_layer(VkCommandBuffer cmd);
   void submit(Frame& f, std::uint32_t slot, Target& target);
   // Waits for the slot's submission, if any, and hands it to target.completed.
   void complete(Frame& f, std::uint32_t slot, Target& target);
 
   const gpu::Context& ctx_;
   Scene scene_;
-  std::vector<int> dirty_;            // per item: frames whose object data still has to be written
-  std::vector<std::uint32_t> order_;  // items sorted by texture (fewer descriptor binds)
+  std::vector<int> dirty_;  // per item: frames whose object data still has to be written
+  // Items static first, animated last (so the cached and the one-pass frame draw in the same order),
+  // each group sorted by texture (fewer descriptor binds); order_[first_animated_..] are animated.
+  std::vector<std::uint32_t> order_;
+  std::size_t first_animated_ = 0;
   VkExtent2D extent_{};
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+  bool static_cache_ = true;
+  FramePath last_path_ = FramePath::kDirect;
 
   // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
   // device).
   gpu::Image color_;       // single-sampled result the target reads
   gpu::Image color_msaa_;  // only when samples_ > 1; resolved into color_
   gpu::Image depth_;
+  std::optional<StaticLayer> static_;  // with the static-layer cache
   gpu::Buffer vertices_, indices_, materials_;
   std::vector<MeshRange> ranges_;
   std::vector<gpu::Image> textures_;
-  gpu::UniqueSampler sampler_;
+  gpu::UniqueSampler sampler_;            // anisotropic where the device has it (Luna's diffuse sampler)
+  gpu::UniqueSampler trilinear_sampler_;  // FrameInput::trilinear, and every 1x1 texture
   gpu::UniqueDescriptorSetLayout frame_layout_, texture_layout_;
   gpu::UniqueDescriptorPool pool_;
-  std::vector<VkDescriptorSet> texture_sets_;
+  std::vector<VkDescriptorSet> texture_sets_;            // per texture, with sampler_
+  std::vector<VkDescriptorSet> trilinear_texture_sets_;  // per texture, with trilinear_sampler_
   gpu::UniquePipelineLayout pipeline_layout_;
   gpu::UniquePipeline pipeline_;
   std::array<Frame, kFramesInFlight> frames_{};

@@ -5,9 +5,14 @@
 
 #include <glm/ext/matrix_transform.hpp>
 
+#include <cstring>
+
+#include "anim/clip.h"
+#include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
+#include "render/capture.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 
@@ -132,5 +137,159 @@ TEST_P(Opaque, ReadbackAlphaIs255Everywhere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Msaa, Opaque, ::testing::Values(1u, 4u));
+
+// ---- Static-layer cache: the cached renderer must give the bytes of the one-pass renderer. ----
+
+// The QuatDemo scene with the project's skull and textures (the anisotropic floor is what the cache
+// saves, so the real textures are used).
+struct DemoScene {
+  render::Scene scene =
+      render::make_quat_demo_scene(assets::load_mesh(QS_TEST_ASSET_DIR "/models/skull.glb"));
+  std::vector<assets::Image> textures;
+  anim::Clip clip = anim::default_clip();
+  DemoScene() {
+    std::vector<std::string> notes;
+    textures = assets::load_textures(scene.textures, QS_TEST_ASSET_DIR "/textures", notes);
+  }
+};
+
+struct Frame {
+  float time = 0.0f;
+  const render::Camera* camera = nullptr;  // nullptr: the scene's camera
+  bool trilinear = false;
+};
+
+struct Rendered {
+  std::vector<std::vector<std::uint8_t>> pixels;  // per frame, in order
+  std::vector<render::FramePath> paths;
+};
+
+// Renders `frames` in order through one renderer (frames in flight, readback of every frame).
+Rendered render_sequence(const gpu::Context& ctx, const DemoScene& d, const std::vector<Frame>& frames,
+                         VkExtent2D extent, std::uint32_t msaa, bool cache) {
+  Rendered out;
+  out.pixels.resize(frames.size());
+  render::Renderer renderer(
+      ctx, d.scene, d.textures,
+      {.extent = extent, .msaa = msaa, .shader_dir = QS_TEST_SHADER_DIR, .static_cache = cache});
+  render::OffscreenTarget target(ctx, extent, [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+    out.pixels[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
+  });
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    renderer.render_frame(target, {.time = f.time,
+                                   .skull_world = render::skull_world(d.clip, f.time),
+                                   .tag = i,
+                                   .camera = f.camera,
+                                   .trilinear = f.trilinear});
+    out.paths.push_back(renderer.last_path());
+  }
+  renderer.finish(target);
+  return out;
+}
+
+std::size_t differing_pixels(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  if (a.size() != b.size()) return std::max(a.size(), b.size()) / 4;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); i += 4) n += std::memcmp(&a[i], &b[i], 4) != 0;
+  return n;
+}
+
+void expect_same_frames(const Rendered& cached, const Rendered& direct) {
+  ASSERT_EQ(cached.pixels.size(), direct.pixels.size());
+  for (std::size_t i = 0; i < cached.pixels.size(); ++i) {
+    ASSERT_FALSE(cached.pixels[i].empty()) << "frame " << i << " was not read back";
+    EXPECT_EQ(differing_pixels(cached.pixels[i], direct.pixels[i]), 0u) << "frame " << i;
+  }
+}
+
+using FramePath = render::FramePath;
+
+// A whole `render --frames`-style sequence with the fixed camera over the loop (near, far, left and right
+// skull): the static layer is drawn once, every later frame is cached, and every frame's bytes equal the
+// one-pass renderer's; with 4x MSAA too (the multisampled images are cached, the resolve comes last).
+class CachedSequence : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(CachedSequence, EveryFrameHasTheBytesOfTheUncachedRenderer) {
+  gpu::Context ctx({.validate = true});
+  const DemoScene d;
+  std::vector<Frame> frames;
+  for (int i = 0; i < 17; ++i) frames.push_back({.time = 0.5f * float(i)});
+  const VkExtent2D extent{200, 150};
+  const Rendered cached = render_sequence(ctx, d, frames, extent, GetParam(), true);
+  const Rendered direct = render_sequence(ctx, d, frames, extent, GetParam(), false);
+  expect_same_frames(cached, direct);
+  EXPECT_EQ(cached.paths[0], FramePath::kRebuilt);
+  for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(cached.paths[i], FramePath::kCached) << i;
+  for (FramePath p : direct.paths) EXPECT_EQ(p, FramePath::kDirect);
+  // The skull moves: a cache that froze the whole frame would give equal frames.
+  EXPECT_GT(differing_pixels(cached.pixels[0], cached.pixels[4]), 100u);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Msaa, CachedSequence, ::testing::Values(1u, 4u));
+
+// Camera changes invalidate the cache: a moving camera draws in one pass (no rebuild per frame), the
+// first still frame rebuilds, a return to an older pose rebuilds again, and every frame matches the
+// uncached renderer's bytes. Trilinear filtering is part of the key: it changes the picture while on,
+// and the frame after it is switched off is the exact picture again.
+TEST(StaticCache, CameraAndFilterChangesInvalidateTheCache) {
+  gpu::Context ctx({.validate = true});
+  const DemoScene d;
+  render::Camera a = d.scene.camera, b = a, c = a;
+  b.eye.x += 0.5f;
+  c.eye.x += 1.0f;
+  c.look = glm::normalize(glm::vec3(-0.05f, 0.0f, 1.0f));
+  const std::vector<Frame> frames = {{0.0f, &a},        {0.5f, &a},       {1.0f, &b},       {1.5f, &c},
+                                     {2.0f, &c},        {2.5f, &c},       {3.0f, &a},       {3.5f, &a},
+                                     {4.0f, &a, true},  {4.5f, &a, true}, {5.0f, &a, true}, {5.5f, &a, false},
+                                     {6.0f, &a, false}, {6.5f, nullptr}};
+  const Rendered cached = render_sequence(ctx, d, frames, {200, 150}, 1, true);
+  const Rendered direct = render_sequence(ctx, d, frames, {200, 150}, 1, false);
+  expect_same_frames(cached, direct);
+  const std::vector<FramePath> want = {
+      FramePath::kRebuilt, FramePath::kCached, FramePath::kDirect,  FramePath::kDirect, FramePath::kRebuilt,
+      FramePath::kCached,  FramePath::kDirect, FramePath::kRebuilt, FramePath::kDirect, FramePath::kRebuilt,
+      FramePath::kCached,  FramePath::kDirect, FramePath::kRebuilt, FramePath::kCached};  // nullptr: a's pose
+  EXPECT_EQ(cached.paths, want);
+  // Same skull time would be needed to compare pictures across the filter switch: render it again.
+  const std::vector<Frame> filters = {{4.0f, &a, false}, {4.0f, &a, true}, {4.0f, &a, false}};
+  const Rendered f = render_sequence(ctx, d, filters, {200, 150}, 1, true);
+  EXPECT_GT(differing_pixels(f.pixels[0], f.pixels[1]), 100u) << "trilinear gave the anisotropic picture";
+  EXPECT_EQ(differing_pixels(f.pixels[0], f.pixels[2]), 0u);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+}
+
+// Size and MSAA changes (Renderer::reconfigure, which the window calls on every swapchain change) start
+// a new cache: the first frame after one rebuilds and has the bytes of a renderer made at that size.
+TEST(StaticCache, ReconfigureRebuildsAtTheNewSizeAndSampleCount) {
+  gpu::Context ctx({.validate = true});
+  const DemoScene d;
+  std::vector<std::uint8_t> got;
+  std::vector<FramePath> paths;
+  {
+    render::Renderer renderer(ctx, d.scene, d.textures,
+                              {.extent = {200, 150}, .shader_dir = QS_TEST_SHADER_DIR});
+    render::OffscreenTarget small(ctx, {200, 150}, nullptr);
+    for (int i = 0; i < 3; ++i) {
+      renderer.render_frame(small, {.time = 1.0f, .skull_world = render::skull_world(d.clip, 1.0f)});
+      paths.push_back(renderer.last_path());
+    }
+    renderer.reconfigure(small, {160, 120}, 4);
+    render::OffscreenTarget big(ctx, {160, 120}, [&](std::uint64_t, const std::uint8_t* rgba, VkExtent2D e) {
+      got.assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
+    });
+    for (int i = 0; i < 2; ++i) {
+      renderer.render_frame(big, {.time = 2.0f, .skull_world = render::skull_world(d.clip, 2.0f)});
+      paths.push_back(renderer.last_path());
+    }
+    renderer.finish(big);
+  }
+  EXPECT_EQ(paths, (std::vector<FramePath>{FramePath::kRebuilt, FramePath::kCached, FramePath::kCached,
+                                           FramePath::kRebuilt, FramePath::kCached}));
+  const Rendered want = render_sequence(ctx, d, {{2.0f}}, {160, 120}, 4, false);
+  EXPECT_EQ(differing_pixels(got, want.pixels[0]), 0u);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+}
 
 }  // namespace
