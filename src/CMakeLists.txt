@@ -24,7 +24,7 @@ qs_layer(anim DEPS qs_math)
 qs_layer(io DEPS qs_anim qs_base)
 qs_layer(assets DEPS qs_base qs_math TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu DEPS qs_math Vulkan::Vulkan)
-qs_layer(render DEPS qs_gpu qs_assets qs_anim PkgConfig::SPNG Threads::Threads)
+qs_layer(render DEPS qs_gpu qs_assets qs_anim PkgConfig::DEFLATE Threads::Threads)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(quatskull ${app_srcs})

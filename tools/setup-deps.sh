@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-  libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev
+  libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev
   xvfb xauth python3
 )
 missing=()

@@ -1,6 +1,7 @@
 #include "render/png_writer.h"
 
 #include "render/config.h"
+#include "render/png_encode.h"
 
 namespace qs::render {
 
@@ -47,7 +48,7 @@ void PngWriter::run() {
     changed_.notify_all();  // a slot in the queue is free
     std::exception_ptr err;
     try {
-      assets::save_png(job.path, job.image, job.effort);
+      save_frame_png(job.path, job.image, job.effort);
     } catch (...) {
       err = std::current_exception();
     }

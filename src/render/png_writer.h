@@ -1,4 +1,4 @@
-// Writes PNGs on a worker thread so a capture's render loop does not wait for zlib. The queue is
+// Writes PNGs on a worker thread so a capture's render loop does not wait for the encoder. The queue is
 // bounded (kPngQueueDepth): push() blocks while it is full, so memory stays bounded.
 #pragma once
 
@@ -20,7 +20,7 @@ class PngWriter {
   PngWriter(const PngWriter&) = delete;
   PngWriter& operator=(const PngWriter&) = delete;
 
-  // Queues one file (written atomically by assets::save_png). Rethrows an earlier write's error.
+  // Queues one file (written atomically by save_frame_png). Rethrows an earlier write's error.
   void push(std::filesystem::path path, assets::Image image,
             assets::PngEffort effort = assets::PngEffort::Small);
   // Waits until every queued file is written; rethrows the first write error.

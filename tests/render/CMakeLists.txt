@@ -1,8 +1,14 @@
-# Renderer tests. scene_tests needs no GPU (label unit); frames_tests renders on lavapipe with
+# Renderer tests. scene_tests and png_tests need no GPU (label unit); frames_tests renders on lavapipe with
 # validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
 add_executable(render_scene_tests scene_test.cpp)
 target_link_libraries(render_scene_tests PRIVATE qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
+
+add_executable(render_png_tests png_encode_test.cpp)
+target_link_libraries(render_png_tests PRIVATE qs_render GTest::gtest_main)
+target_compile_definitions(render_png_tests PRIVATE
+                           QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
+gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
 
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)

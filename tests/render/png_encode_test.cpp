@@ -1,0 +1,101 @@
+// The libdeflate PNG encoder (render/png_encode.h): every file decodes (with libspng, the reader the
+// project uses) to exactly the pixels that were encoded, for every filter the encoder picks, as RGB
+// when every pixel is opaque and RGBA otherwise.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "assets/image.h"
+#include "render/png_encode.h"
+
+namespace {
+
+using qs::assets::Image;
+using qs::assets::PngEffort;
+
+// Noise, flat areas and gradients, so that the per-row filter choice uses more than one filter.
+Image test_image(std::uint32_t w, std::uint32_t h, bool opaque, std::uint32_t seed) {
+  Image img{w, h, std::vector<std::uint8_t>(std::size_t(w) * h * 4)};
+  std::mt19937 rng(seed);
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x) {
+      std::uint8_t* p = &img.rgba[(std::size_t(y) * w + x) * 4];
+      const std::uint32_t band = y % 4;
+      for (int c = 0; c < 3; ++c)
+        p[c] = band == 0   ? std::uint8_t(rng())
+               : band == 1 ? std::uint8_t(x * (c + 1) + y)
+               : band == 2 ? std::uint8_t(200)
+                           : std::uint8_t((x * x + y * c) >> 2);
+      p[3] = opaque ? 255 : std::uint8_t(rng());
+    }
+  return img;
+}
+
+// Colour type in the IHDR chunk: 8 bytes signature, 4 length, 4 "IHDR", 4 width, 4 height, 1 depth.
+int colour_type(const std::vector<std::uint8_t>& png) {
+  return png.size() > 25 ? png[25] : -1;
+}
+
+Image decode(const std::vector<std::uint8_t>& png, const std::string& name) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("qs_png_encode_" + name + ".png");
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    EXPECT_NE(f, nullptr);
+    if (!f) return {};
+    std::fwrite(png.data(), 1, png.size(), f);
+    std::fclose(f);
+  }
+  Image img = qs::assets::load_png(path);
+  std::filesystem::remove(path);
+  return img;
+}
+
+class PngEncode : public ::testing::TestWithParam<PngEffort> {};
+
+TEST_P(PngEncode, OpaqueImagesAreRgbAndDecodeToTheSamePixels) {
+  for (auto [w, h] : {std::pair{1u, 1u}, std::pair{37u, 23u}, std::pair{256u, 9u}}) {
+    const Image img = test_image(w, h, true, w * 31 + h);
+    const std::vector<std::uint8_t> png = qs::render::encode_frame_png(img, GetParam());
+    EXPECT_EQ(colour_type(png), 2) << w << "x" << h;
+    const Image back = decode(png, "rgb");
+    EXPECT_EQ(back.width, w);
+    EXPECT_EQ(back.height, h);
+    EXPECT_TRUE(back.rgba == img.rgba) << w << "x" << h << ": decoded pixels differ";
+  }
+}
+
+TEST_P(PngEncode, TranslucentImagesKeepAlpha) {
+  const Image img = test_image(41, 17, false, 7);
+  const std::vector<std::uint8_t> png = qs::render::encode_frame_png(img, GetParam());
+  EXPECT_EQ(colour_type(png), 6);
+  EXPECT_TRUE(decode(png, "rgba").rgba == img.rgba);
+}
+
+// A reviewed golden frame (what the renderer writes): same pixels back, and smaller than libspng's file
+// at the same effort, which is what replacing it is for.
+TEST_P(PngEncode, RenderedFrameRoundTripsAndIsSmallerThanLibspng) {
+  const Image frame = qs::assets::load_png(QS_TEST_GOLDEN_DIR "/t1.png");
+  const std::vector<std::uint8_t> png = qs::render::encode_frame_png(frame, GetParam());
+  EXPECT_TRUE(decode(png, "frame").rgba == frame.rgba);
+  EXPECT_LT(png.size(), qs::assets::encode_png(frame, GetParam()).size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Effort, PngEncode, ::testing::Values(PngEffort::Fast, PngEffort::Small));
+
+TEST(PngEncodeErrors, MismatchedBufferAndUnwritablePathAreReported) {
+  Image bad{4, 4, std::vector<std::uint8_t>(15)};
+  EXPECT_THROW(qs::render::encode_frame_png(bad), std::invalid_argument);
+  EXPECT_THROW(qs::render::encode_frame_png(Image{}), std::invalid_argument);
+  const std::filesystem::path path = "/nonexistent-dir/qs/frame.png";
+  try {
+    qs::render::save_frame_png(path, test_image(2, 2, true, 1));
+    ADD_FAILURE() << "no error for an unwritable path";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
