@@ -1,18 +1,18 @@
 # Renderer tests. scene_tests and png_tests need no GPU (label unit); frames_tests renders on lavapipe with
 # validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
 add_executable(render_scene_tests scene_test.cpp)
-target_link_libraries(render_scene_tests PRIVATE qs_render GTest::gtest_main)
+target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
 
 add_executable(render_png_tests png_encode_test.cpp)
-target_link_libraries(render_png_tests PRIVATE qs_render GTest::gtest_main)
+target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 target_compile_definitions(render_png_tests PRIVATE
                            QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
 gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
 
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)
-target_link_libraries(render_frames_tests PRIVATE qs_render GTest::gtest_main)
+target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
                                                       QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_frames_tests qs_shaders)
@@ -51,7 +51,7 @@ set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render
 # alpha is 1, an MSAA resolve averages ones, the blit into the window's BGRA swapchain image keeps
 # alpha, and ImGui blends alpha as src + dst * (1 - src), which stays 1 over an opaque image.
 add_executable(qs_png_opaque png_opaque.cpp)
-target_link_libraries(qs_png_opaque PRIVATE qs_assets)
+target_link_libraries(qs_png_opaque PRIVATE qs_defaults qs_assets)
 add_test(NAME render.opaque_png_msaa4
   COMMAND sh -c "\"$0\" render --validate --time 3 --size 160x120 --msaa 4 --out \"$2/opaque_msaa4.png\" && \"$1\" \"$2/opaque_msaa4.png\""
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
