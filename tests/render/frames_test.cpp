@@ -6,13 +6,16 @@
 #include <glm/ext/matrix_transform.hpp>
 
 #include <cstring>
+#include <filesystem>
 
 #include "anim/clip.h"
+#include "assets/image.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
 #include "render/capture.h"
+#include "render/frame_bench.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 
@@ -290,6 +293,53 @@ TEST(StaticCache, ReconfigureRebuildsAtTheNewSizeAndSampleCount) {
   const Rendered want = render_sequence(ctx, d, {{2.0f}}, {160, 120}, 4, false);
   EXPECT_EQ(differing_pixels(got, want.pixels[0]), 0u);
   EXPECT_EQ(ctx.validation_messages(), 0u);
+}
+
+// The bench's cases run interleaved under validation: every case has one figure per round, ratios to
+// their baselines, the capture and encode cases write decodable PNGs, and the frame list covers the
+// whole clip in every round.
+TEST(FrameBench, EveryCaseRunsEveryRoundOverTheWholeClip) {
+  gpu::Context ctx({.validate = true});
+  const DemoScene d;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "qs_frame_bench_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const render::FrameBenchReport rep = render::run_frame_bench(
+      ctx, d.scene, d.textures, d.clip, {.extent = {96, 72}, .shader_dir = QS_TEST_SHADER_DIR},
+      {.chunk = 4, .rounds = 3, .dir = dir});
+  ASSERT_EQ(rep.cases.size(), 5u);
+  const std::vector<std::string> names = {"full", "cached", "readback", "capture", "encode"};
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const render::FrameBenchCase& k = rep.cases[c];
+    EXPECT_EQ(k.name, names[c]);
+    ASSERT_EQ(k.ms_per_frame.size(), 3u) << k.name;
+    for (double ms : k.ms_per_frame) EXPECT_GT(ms, 0.0) << k.name;
+    EXPECT_EQ(k.ratio.size(), c == 0 ? 0u : 3u) << k.name;
+    EXPECT_EQ(k.baseline.empty(), c == 0) << k.name;
+  }
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_DOUBLE_EQ(rep.cases[1].ratio[k], rep.cases[1].ms_per_frame[k] / rep.cases[0].ms_per_frame[k]);
+  ASSERT_EQ(rep.times.size(), 12u);
+  const float step = d.clip.duration() / 4;
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_LT(rep.times[k * 4], d.clip.start_time() + step) << "round " << k;
+    EXPECT_GT(rep.times[k * 4 + 3], d.clip.end_time() - 2 * step) << "round " << k;
+  }
+  for (const char* f : {"capture_3.png", "encode_3.png"}) {
+    const assets::Image img = assets::load_png(dir / f);
+    EXPECT_EQ(img.width, 96u) << f;
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+}
+
+TEST(FrameBench, SpreadIsMedianMinMax) {
+  const render::Spread odd = render::spread({5.0, 1.0, 3.0});
+  EXPECT_EQ(odd.median, 3.0);
+  EXPECT_EQ(odd.min, 1.0);
+  EXPECT_EQ(odd.max, 5.0);
+  EXPECT_EQ(render::spread({4.0, 1.0, 2.0, 10.0}).median, 3.0);
+  EXPECT_EQ(render::spread({}).median, 0.0);
 }
 
 }  // namespace

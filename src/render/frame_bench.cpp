@@ -1,0 +1,192 @@
+#include "render/frame_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+
+#include "render/capture.h"
+#include "render/offscreen_target.h"
+#include "render/png_encode.h"
+
+namespace qs::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Chunk {
+  double seconds = 0.0;
+  double cpu_us = 0.0;  // median of the chunk's frames
+};
+using RunChunk = std::function<Chunk(const std::vector<float>& times)>;
+
+// Draws `times` in order with frames in flight; the device is idle before and after.
+Chunk draw_chunk(Renderer& r, Target& target, const anim::Clip& clip, const std::vector<float>& times) {
+  std::vector<double> cpu;
+  const Clock::time_point t0 = Clock::now();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    r.render_frame(target, {times[i], skull_world(clip, times[i]), i});
+    cpu.push_back(r.last_cpu_seconds());
+  }
+  r.finish(target);
+  return {seconds_since(t0), 1e6 * spread(cpu).median};
+}
+
+// Round k's times: chunk frames evenly over the clip, shifted by k / rounds of a step, so every chunk
+// sees near and far skull and the rounds together sample the loop chunk * rounds times.
+std::vector<std::vector<float>> round_times(const anim::Clip& clip, int chunk, int rounds) {
+  std::vector<std::vector<float>> out(static_cast<std::size_t>(rounds));
+  const double step = double(clip.duration()) / chunk;
+  for (int k = 0; k < rounds; ++k)
+    for (int i = 0; i < chunk; ++i)
+      out[k].push_back(clip.start_time() + float(step * (i + double(k) / rounds)));
+  return out;
+}
+
+// Every frame the encode case compresses, rendered once up front (cached renderer + readback).
+std::vector<std::vector<assets::Image>> render_frames(const gpu::Context& ctx, Renderer& r,
+                                                      const anim::Clip& clip,
+                                                      const std::vector<std::vector<float>>& rounds) {
+  std::vector<std::vector<assets::Image>> out;
+  for (const std::vector<float>& times : rounds) {
+    std::vector<assets::Image> frames(times.size());
+    OffscreenTarget target(ctx, r.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+      frames[tag] = {e.width, e.height,
+                     std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+    });
+    draw_chunk(r, target, clip, times);
+    out.push_back(std::move(frames));
+  }
+  return out;
+}
+
+enum CaseId : std::size_t { kFull, kCached, kReadback, kCapture, kEncode, kCaseCount };
+
+// The renderers, targets and frames the cases share; run(c, k) runs case c on round k's frames.
+class Bench {
+ public:
+  Bench(const gpu::Context& ctx, const Scene& scene, const std::vector<assets::Image>& textures,
+        const anim::Clip& clip, const RendererOptions& ro, const FrameBenchOptions& o)
+      : ctx_(ctx),
+        clip_(clip),
+        o_(o),
+        full_(ctx, scene, textures, with_cache(ro, false)),
+        cached_(ctx, scene, textures, with_cache(ro, true)),
+        times_(round_times(clip, o.chunk, o.rounds)),
+        frames_(render_frames(ctx, cached_, clip, times_)),
+        draw_only_(ctx, ro.extent, nullptr),
+        readback_(ctx, ro.extent, [this](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
+          sink_copy_.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads every byte
+        }) {}
+
+  const std::vector<std::vector<float>>& times() const { return times_; }
+  VkSampleCountFlagBits samples() const { return full_.samples(); }
+
+  Chunk run(std::size_t c, std::size_t k) {
+    const std::vector<float>& t = times_[k];
+    switch (c) {
+      case kFull:
+        return draw_chunk(full_, draw_only_, clip_, t);
+      case kCached:
+        return draw_chunk(cached_, draw_only_, clip_, t);
+      case kReadback:
+        return draw_chunk(loop(), readback_, clip_, t);
+      case kCapture: {
+        std::vector<Shot> shots;
+        for (std::size_t i = 0; i < t.size(); ++i)
+          shots.push_back({t[i], o_.dir / ("capture_" + std::to_string(i) + ".png")});
+        const CaptureStats s = capture(ctx_, loop(), clip_, shots, {.effort = assets::PngEffort::Fast});
+        return {s.seconds, 1e6 * s.cpu_seconds_median};
+      }
+      default: {
+        const Clock::time_point t0 = Clock::now();
+        for (std::size_t i = 0; i < frames_[k].size(); ++i)
+          save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames_[k][i],
+                         assets::PngEffort::Fast);
+        return {seconds_since(t0), 0.0};
+      }
+    }
+  }
+
+ private:
+  static RendererOptions with_cache(RendererOptions ro, bool cache) {
+    ro.static_cache = cache;
+    return ro;
+  }
+  Renderer& loop() { return o_.static_cache ? cached_ : full_; }  // what `render --frames` uses
+
+  const gpu::Context& ctx_;
+  const anim::Clip& clip_;
+  FrameBenchOptions o_;
+  Renderer full_, cached_;
+  std::vector<std::vector<float>> times_;
+  std::vector<std::vector<assets::Image>> frames_;  // the encode case's input, per round
+  std::vector<std::uint8_t> sink_copy_;
+  OffscreenTarget draw_only_, readback_;
+};
+
+std::vector<FrameBenchCase> describe_cases(bool static_cache) {
+  const std::string loop = static_cache ? "cached" : "full";
+  std::vector<FrameBenchCase> c(kCaseCount);
+  c[kFull] = {"full", "every object drawn every frame (--no-static-cache), nothing read back", "", {}, {},
+              {}};
+  c[kCached] = {"cached", "static layer copied in, only the skull drawn, nothing read back", "full", {}, {},
+                {}};
+  c[kReadback] = {"readback", loop + ", each frame copied to host memory and read", loop, {}, {}, {}};
+  c[kCapture] = {"capture",
+                 "the render --frames path: " + loop + ", readback, PNG files on the worker thread",
+                 "max(" + loop + ", encode)",
+                 {},
+                 {},
+                 {}};
+  c[kEncode] = {
+      "encode", "PNG encode + file write of the same frames, one thread, no rendering", "cached", {}, {}, {}};
+  return c;
+}
+
+// Each round's ratio of every case to its baseline in that round.
+void add_ratios(std::vector<FrameBenchCase>& c, bool static_cache) {
+  const std::size_t loop = static_cache ? kCached : kFull;
+  for (std::size_t k = 0; k < c[kFull].ms_per_frame.size(); ++k) {
+    const auto ms = [&](std::size_t id) { return c[id].ms_per_frame[k]; };
+    c[kCached].ratio.push_back(ms(kCached) / ms(kFull));
+    c[kReadback].ratio.push_back(ms(kReadback) / ms(loop));
+    c[kCapture].ratio.push_back(ms(kCapture) / std::max(ms(loop), ms(kEncode)));
+    c[kEncode].ratio.push_back(ms(kEncode) / ms(kCached));
+  }
+}
+
+}  // namespace
+
+Spread spread(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return {median, v.front(), v.back()};
+}
+
+FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
+                                 const std::vector<assets::Image>& textures, const anim::Clip& clip,
+                                 const RendererOptions& renderer, const FrameBenchOptions& o) {
+  Bench bench(ctx, scene, textures, clip, renderer, o);
+  FrameBenchReport rep{
+      renderer.extent, bench.samples(), o.chunk, o.rounds, {}, describe_cases(o.static_cache)};
+  for (const std::vector<float>& t : bench.times()) rep.times.insert(rep.times.end(), t.begin(), t.end());
+  for (std::size_t c = 0; c < kCaseCount; ++c) bench.run(c, 0);  // warm-up: caches built, files created
+  for (std::size_t k = 0; k < bench.times().size(); ++k) {
+    for (std::size_t j = 0; j < kCaseCount; ++j) {
+      const std::size_t c = k % 2 == 0 ? j : kCaseCount - 1 - j;  // alternate the direction
+      const Chunk ch = bench.run(c, k);
+      rep.cases[c].ms_per_frame.push_back(1e3 * ch.seconds / double(bench.times()[k].size()));
+      rep.cases[c].cpu_us.push_back(ch.cpu_us);
+    }
+  }
+  add_ratios(rep.cases, o.static_cache);
+  return rep;
+}
+
+}  // namespace qs::render

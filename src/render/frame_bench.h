@@ -1,0 +1,58 @@
+// The cases behind `quatskull bench`, run so that their ratios hold on a busy machine: every case runs
+// a chunk of frames in turn, the order alternating direction from one round to the next (a load swing
+// then hits every case alike), for several rounds in one process; each round gives every case's
+// ms/frame and its ratio to a named baseline in the same round, and the report takes medians and
+// ranges over the rounds. Frames spread over the whole clip (near and far skull), each chunk covering
+// all of it. No printing here: the caller formats the report.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "anim/clip.h"
+#include "render/renderer.h"
+
+namespace qs::render {
+
+struct FrameBenchOptions {
+  int chunk = 10;             // frames per case per round
+  int rounds = 5;             // measured rounds, after one unmeasured warm-up round
+  bool static_cache = true;   // for the readback and capture cases (full and cached are fixed)
+  std::filesystem::path dir;  // an empty directory for the capture and encode cases' PNG files
+};
+
+// One case's figures, one entry per measured round.
+struct FrameBenchCase {
+  std::string name;      // full, cached, readback, capture, encode
+  std::string what;      // one line: what a frame of this case does
+  std::string baseline;  // what `ratio` divides by ("" for the reference case itself)
+  std::vector<double> ms_per_frame;
+  std::vector<double> ratio;   // ms_per_frame / the baseline's in the same round
+  std::vector<double> cpu_us;  // median update + record + submit of the round's frames (0: no renderer)
+};
+
+struct FrameBenchReport {
+  VkExtent2D extent{};
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  int chunk = 0, rounds = 0;
+  std::vector<float> times;  // every animation time a round's chunks use, in order
+  std::vector<FrameBenchCase> cases;
+};
+
+// Contract: `renderer` holds the extent, MSAA and shader directory for every case's renderer (its
+// static_cache is ignored); `scene`, `textures` and `clip` are the demo's. chunk >= 1, rounds >= 1.
+// Returns the cases in the order listed in FrameBenchCase::name. Throws gpu::Error on Vulkan failures
+// and std::runtime_error when a PNG cannot be written.
+FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
+                                 const std::vector<assets::Image>& textures, const anim::Clip& clip,
+                                 const RendererOptions& renderer, const FrameBenchOptions& options);
+
+// Median and range of a list of figures (the bench's summary of its rounds).
+struct Spread {
+  double median = 0.0, min = 0.0, max = 0.0;
+};
+Spread spread(std::vector<double> v);
+
+}  // namespace qs::render
