@@ -26,9 +26,10 @@ using RunChunk = std::function<Chunk(const std::vector<float>& times)>;
 // Draws `times` in order with frames in flight; the device is idle before and after.
 Chunk draw_chunk(Renderer& r, Target& target, const anim::Clip& clip, const std::vector<float>& times) {
   std::vector<double> cpu;
+  anim::Sampler sampler(clip);  // a chunk's times run forward, as in a sequence
   const Clock::time_point t0 = Clock::now();
   for (std::size_t i = 0; i < times.size(); ++i) {
-    r.render_frame(target, {times[i], skull_world(clip, times[i]), i});
+    r.render_frame(target, {times[i], sampler.sample_world(times[i]), i});
     cpu.push_back(r.last_cpu_seconds());
   }
   r.finish(target);

@@ -14,7 +14,6 @@
 #include "assets/shapes.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
-#include "render/capture.h"
 #include "render/frame_bench.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
@@ -181,7 +180,7 @@ Rendered render_sequence(const gpu::Context& ctx, const DemoScene& d, const std:
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
     renderer.render_frame(target, {.time = f.time,
-                                   .skull_world = render::skull_world(d.clip, f.time),
+                                   .skull_world = anim::world_matrix(d.clip.sample(f.time)),
                                    .tag = i,
                                    .camera = f.camera,
                                    .trilinear = f.trilinear});
@@ -275,7 +274,7 @@ TEST(StaticCache, ReconfigureRebuildsAtTheNewSizeAndSampleCount) {
                               {.extent = {200, 150}, .shader_dir = QS_TEST_SHADER_DIR});
     render::OffscreenTarget small(ctx, {200, 150}, nullptr);
     for (int i = 0; i < 3; ++i) {
-      renderer.render_frame(small, {.time = 1.0f, .skull_world = render::skull_world(d.clip, 1.0f)});
+      renderer.render_frame(small, {.time = 1.0f, .skull_world = anim::world_matrix(d.clip.sample(1.0f))});
       paths.push_back(renderer.last_path());
     }
     renderer.reconfigure(small, {160, 120}, 4);
@@ -283,7 +282,7 @@ TEST(StaticCache, ReconfigureRebuildsAtTheNewSizeAndSampleCount) {
       got.assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
     });
     for (int i = 0; i < 2; ++i) {
-      renderer.render_frame(big, {.time = 2.0f, .skull_world = render::skull_world(d.clip, 2.0f)});
+      renderer.render_frame(big, {.time = 2.0f, .skull_world = anim::world_matrix(d.clip.sample(2.0f))});
       paths.push_back(renderer.last_path());
     }
     renderer.finish(big);
