@@ -17,9 +17,6 @@ target_link_libraries(qs_defaults INTERFACE qs_glm)
 
 # Targets built from third-party sources: they must not get our warnings.
 set(QS_THIRD_PARTY_TARGETS qs_imgui)
-# Not yet converted (tests/window/CMakeLists.txt is being rewritten on another branch): they still get
-# the GLM defines through qs_math but no warnings. Empty this list once they link qs_defaults.
-set(QS_TARGETS_WITHOUT_DEFAULTS_YET window_unit_tests qs_window_compare)
 
 # Appends to `out` every target defined in `dir` and the directories below it.
 function(qs_collect_targets dir out)
@@ -40,7 +37,7 @@ function(qs_check_defaults)
   foreach(t ${targets})
     get_target_property(type ${t} TYPE)
     if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$"
-       OR t IN_LIST QS_THIRD_PARTY_TARGETS OR t IN_LIST QS_TARGETS_WITHOUT_DEFAULTS_YET)
+       OR t IN_LIST QS_THIRD_PARTY_TARGETS)
       continue()
     endif()
     get_target_property(libs ${t} LINK_LIBRARIES)

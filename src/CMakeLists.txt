@@ -1,7 +1,8 @@
 # One static library per layer; dependencies go one way: base <- math <- anim <- io/assets <- gpu/render <- app.
 # qs_layer(<name> SOURCES <files in <name>/> [DEPS <public deps>] [PRIVATE_DEPS <deps only its .cpp use>])
 # makes qs_<name>. DEPS are the libraries the layer's own files include (headers: DEPS; .cpp only:
-# PRIVATE_DEPS), not what arrives through another layer.
+# PRIVATE_DEPS), not what arrives through another layer. The app (a core library and two front ends)
+# has its own src/app/CMakeLists.txt.
 function(qs_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   list(TRANSFORM L_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/)
@@ -11,8 +12,8 @@ function(qs_layer name)
 endfunction()
 
 qs_layer(base SOURCES atomic_file.cpp)
-qs_layer(math SOURCES quat.cpp DEPS qs_glm)
-qs_layer(anim SOURCES clip.cpp default_clip.cpp keyframe.cpp playback.cpp DEPS qs_math)
+qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
+qs_layer(anim SOURCES clip.cpp default_clip.cpp playback.cpp DEPS qs_math)
 qs_layer(io
   SOURCES diagnostic.cpp json.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim
@@ -31,17 +32,8 @@ qs_layer(render
   DEPS qs_gpu qs_assets qs_anim qs_glm
   PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE)
 
-file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(quatskull ${app_srcs})
-target_include_directories(quatskull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatskull PRIVATE qs_defaults qs_io qs_render qs_anim CLI11::CLI11 glfw)
-target_compile_definitions(quatskull PRIVATE
-  QS_VERSION="${PROJECT_VERSION}"
-  QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")
-# The executable lives in build/bin so that ../share/quatskull is its data both in the build
-# tree and after install.
-set_target_properties(quatskull PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-install(TARGETS quatskull RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The app: a core library, the CLI front end (the quatskull executable) and the window front end.
+add_subdirectory(app)
 
 # Make build/share/quatskull/assets point at the source assets so edits are picked up at once.
 file(MAKE_DIRECTORY ${QS_BUILD_DATA_DIR})

@@ -1,0 +1,74 @@
+#include "app/core/window_script.h"
+
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <GLFW/glfw3.h>
+
+namespace qs::app {
+
+namespace {
+long long number(const std::string& s, const std::string& step) {
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < 0 || v > 100000000)
+    throw std::invalid_argument("--script-window: bad number '" + s + "' in '" + step + "'");
+  return v;
+}
+int key_code(const std::string& name, const std::string& step) {
+  static const std::pair<const char*, int> kKeys[] = {
+      {"F2", GLFW_KEY_F2},           {"F12", GLFW_KEY_F12},      {"M", GLFW_KEY_M},
+      {"Tab", GLFW_KEY_TAB},         {"Space", GLFW_KEY_SPACE},  {"Home", GLFW_KEY_HOME},
+      {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},  {"[", GLFW_KEY_LEFT_BRACKET},
+      {"]", GLFW_KEY_RIGHT_BRACKET}, {"Escape", GLFW_KEY_ESCAPE}};
+  for (const auto& [n, code] : kKeys)
+    if (name == n) return code;
+  throw std::invalid_argument("--script-window: unknown key '" + name + "' in '" + step + "'");
+}
+}  // namespace
+
+std::vector<ScriptStep> parse_script(const std::string& text) {
+  std::vector<ScriptStep> out;
+  std::stringstream ss(text);
+  std::string step;
+  while (std::getline(ss, step, ',')) {
+    if (step.empty()) continue;
+    const std::size_t colon = step.find(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument("--script-window: expected FRAME:ACTION, got '" + step + "'");
+    ScriptStep s;
+    s.frame = number(step.substr(0, colon), step);
+    const std::string action = step.substr(colon + 1);
+    if (action == "restore") {
+      s.kind = ScriptStep::Kind::kRestore;
+    } else if (action.rfind("key=", 0) == 0) {
+      s.kind = ScriptStep::Kind::kKey;
+      s.key = key_code(action.substr(4), step);
+    } else if (action.rfind("iconify", 0) == 0) {
+      s.kind = ScriptStep::Kind::kIconify;
+      s.milliseconds = 500;
+      if (action.size() > 7) {
+        if (action[7] != '=')
+          throw std::invalid_argument("--script-window: expected iconify=MS, got '" + step + "'");
+        s.milliseconds = static_cast<int>(number(action.substr(8), step));
+      }
+    } else {
+      const std::size_t x = action.find('x');
+      if (x == std::string::npos)
+        throw std::invalid_argument("--script-window: unknown action '" + action + "'");
+      s.kind = ScriptStep::Kind::kResize;
+      s.width = static_cast<int>(number(action.substr(0, x), step));
+      s.height = static_cast<int>(number(action.substr(x + 1), step));
+      if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192)
+        throw std::invalid_argument("--script-window: size out of range in '" + step + "'");
+    }
+    if (!out.empty() && s.frame < out.back().frame)
+      throw std::invalid_argument("--script-window: frames must not decrease ('" + step + "')");
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace qs::app
