@@ -9,7 +9,9 @@ add_library(qs_app_core STATIC
   core/camera.cpp
   core/cli_options.cpp
   core/file_watcher.cpp
+  core/frame_times.cpp
   core/gpu_run.cpp
+  core/json_out.cpp
   core/live_keyframes.cpp
   core/paths.cpp
   core/scene_assets.cpp

@@ -47,26 +47,22 @@ std::vector<std::vector<float>> round_times(const anim::Clip& clip, int chunk, i
   return out;
 }
 
-// Every frame the encode case compresses, rendered once up front (cached renderer + readback).
-std::vector<std::vector<assets::Image>> render_frames(const gpu::Context& ctx, Renderer& r,
-                                                      const anim::Clip& clip,
-                                                      const std::vector<std::vector<float>>& rounds) {
-  std::vector<std::vector<assets::Image>> out;
-  for (const std::vector<float>& times : rounds) {
-    std::vector<assets::Image> frames(times.size());
-    OffscreenTarget target(ctx, r.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-      frames[tag] = {e.width, e.height,
-                     std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
-    });
-    draw_chunk(r, target, clip, times);
-    out.push_back(std::move(frames));
-  }
-  return out;
+// The frames the encode case compresses in a round, rendered before the round (cached renderer +
+// readback, unmeasured): the same pixels the other cases draw, one round's worth in memory.
+std::vector<assets::Image> render_frames(const gpu::Context& ctx, Renderer& r, const anim::Clip& clip,
+                                         const std::vector<float>& times) {
+  std::vector<assets::Image> frames(times.size());
+  OffscreenTarget target(ctx, r.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+    frames[tag] = {e.width, e.height,
+                   std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+  });
+  draw_chunk(r, target, clip, times);
+  return frames;
 }
 
 enum CaseId : std::size_t { kFull, kCached, kReadback, kCapture, kEncode, kCaseCount };
 
-// The renderers, targets and frames the cases share; run(c, k) runs case c on round k's frames.
+// The renderers, targets and frames the cases share. start_round(k), then run(c) for each case.
 class Bench {
  public:
   Bench(const gpu::Context& ctx, const Scene& scene, const std::vector<assets::Image>& textures,
@@ -77,7 +73,6 @@ class Bench {
         full_(ctx, scene, textures, with_cache(ro, false)),
         cached_(ctx, scene, textures, with_cache(ro, true)),
         times_(round_times(clip, o.chunk, o.rounds)),
-        frames_(render_frames(ctx, cached_, clip, times_)),
         draw_only_(ctx, ro.extent, nullptr),
         readback_(ctx, ro.extent, [this](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
           sink_copy_.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads every byte
@@ -86,8 +81,26 @@ class Bench {
   const std::vector<std::vector<float>>& times() const { return times_; }
   VkSampleCountFlagBits samples() const { return full_.samples(); }
 
-  Chunk run(std::size_t c, std::size_t k) {
-    const std::vector<float>& t = times_[k];
+  void start_round(std::size_t k) {
+    round_ = k;
+    frames_.clear();  // before the new ones: one round's frames in memory at a time
+    frames_ = render_frames(ctx_, cached_, clip_, times_[k]);
+  }
+  // Case c on the round's frames.
+  Chunk run(std::size_t c) { return run(c, times_[round_], frames_); }
+  // Case c on n of the round's frames, taken over and over (the warm-up).
+  Chunk warm_up(std::size_t c, std::size_t n) {
+    std::vector<float> t;
+    std::vector<assets::Image> f;
+    for (std::size_t i = 0; i < n; ++i) {
+      t.push_back(times_[round_][i % times_[round_].size()]);
+      if (c == kEncode) f.push_back(frames_[i % frames_.size()]);
+    }
+    return run(c, t, f);
+  }
+
+ private:
+  Chunk run(std::size_t c, const std::vector<float>& t, const std::vector<assets::Image>& frames) {
     switch (c) {
       case kFull:
         return draw_chunk(full_, draw_only_, clip_, t);
@@ -104,15 +117,14 @@ class Bench {
       }
       default: {
         const Clock::time_point t0 = Clock::now();
-        for (std::size_t i = 0; i < frames_[k].size(); ++i)
-          save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames_[k][i],
+        for (std::size_t i = 0; i < frames.size(); ++i)
+          save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames[i],
                          assets::PngEffort::Fast);
         return {seconds_since(t0), 0.0};
       }
     }
   }
 
- private:
   static RendererOptions with_cache(RendererOptions ro, bool cache) {
     ro.static_cache = cache;
     return ro;
@@ -124,7 +136,8 @@ class Bench {
   FrameBenchOptions o_;
   Renderer full_, cached_;
   std::vector<std::vector<float>> times_;
-  std::vector<std::vector<assets::Image>> frames_;  // the encode case's input, per round
+  std::size_t round_ = 0;
+  std::vector<assets::Image> frames_;  // the encode case's input in this round
   std::vector<std::uint8_t> sink_copy_;
   OffscreenTarget draw_only_, readback_;
 };
@@ -177,11 +190,14 @@ FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
   FrameBenchReport rep{
       renderer.extent, bench.samples(), o.chunk, o.rounds, {}, describe_cases(o.static_cache)};
   for (const std::vector<float>& t : bench.times()) rep.times.insert(rep.times.end(), t.begin(), t.end());
-  for (std::size_t c = 0; c < kCaseCount; ++c) bench.run(c, 0);  // warm-up: caches built, files created
+  bench.start_round(0);
+  if (o.warmup > 0)
+    for (std::size_t c = 0; c < kCaseCount; ++c) bench.warm_up(c, static_cast<std::size_t>(o.warmup));
   for (std::size_t k = 0; k < bench.times().size(); ++k) {
+    if (k > 0) bench.start_round(k);
     for (std::size_t j = 0; j < kCaseCount; ++j) {
       const std::size_t c = k % 2 == 0 ? j : kCaseCount - 1 - j;  // alternate the direction
-      const Chunk ch = bench.run(c, k);
+      const Chunk ch = bench.run(c);
       rep.cases[c].ms_per_frame.push_back(1e3 * ch.seconds / double(bench.times()[k].size()));
       rep.cases[c].cpu_us.push_back(ch.cpu_us);
     }

@@ -18,7 +18,8 @@ namespace qs::render {
 
 struct FrameBenchOptions {
   int chunk = 10;             // frames per case per round
-  int rounds = 5;             // measured rounds, after one unmeasured warm-up round
+  int rounds = 5;             // measured rounds
+  int warmup = 10;            // unmeasured frames per case before the first round (caches built etc.)
   bool static_cache = true;   // for the readback and capture cases (full and cached are fixed)
   std::filesystem::path dir;  // an empty directory for the capture and encode cases' PNG files
 };
@@ -41,8 +42,10 @@ struct FrameBenchReport {
   std::vector<FrameBenchCase> cases;
 };
 
+// Holds one round's frames (chunk x extent x 4 bytes) in memory for the encode case.
 // Contract: `renderer` holds the extent, MSAA and shader directory for every case's renderer (its
-// static_cache is ignored); `scene`, `textures` and `clip` are the demo's. chunk >= 1, rounds >= 1.
+// static_cache is ignored); `scene`, `textures` and `clip` are the demo's. chunk >= 1, rounds >= 1,
+// warmup >= 0.
 // Returns the cases in the order listed in FrameBenchCase::name. Throws gpu::Error on Vulkan failures
 // and std::runtime_error when a PNG cannot be written.
 FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,

@@ -189,7 +189,8 @@ class GeneralTest(Helpers):
         options = [([], "--time"), ([], "--frames"), ([], "--device"), ([], "--msaa"),
                    (["render"], "--time"), (["render"], "--fps"), (["render"], "--device"),
                    (["render"], "--msaa"),
-                   (["bench"], "--frames"), (["bench"], "--warmup"), (["bench"], "--device"),
+                   (["bench"], "--frames"), (["bench"], "--warmup"), (["bench"], "--rounds"),
+                   (["bench"], "--device"),
                    (["pose"], "--time")]
         for command, option in options:
             for value in ("nan", "inf", "-inf", "1e999"):

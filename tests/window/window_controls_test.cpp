@@ -83,12 +83,17 @@ TEST(WindowScript, ParsesEveryAction) {
   EXPECT_EQ(steps[4].kind, qs::app::ScriptStep::Kind::kKey);
   EXPECT_EQ(steps[4].key, GLFW_KEY_F2);
   EXPECT_EQ(steps[5].key, GLFW_KEY_LEFT_BRACKET);
+  const std::vector<qs::app::ScriptStep> move = qs::app::parse_script("3:move=12,4:key=I");
+  ASSERT_EQ(move.size(), 2u);
+  EXPECT_EQ(move[0].kind, qs::app::ScriptStep::Kind::kMove);
+  EXPECT_EQ(move[0].frames, 12);
+  EXPECT_EQ(move[1].key, GLFW_KEY_I);
   EXPECT_TRUE(qs::app::parse_script("").empty());
 }
 
 TEST(WindowScript, RejectsMalformedSteps) {
   for (const char* bad : {"5", "x:640x480", "5:640", "5:0x480", "5:iconify=-1", "5:iconify250", "5:key=Q",
-                          "10:640x480,5:800x600", "5:jump"})
+                          "10:640x480,5:800x600", "5:jump", "5:move=x", "5:move=-2"})
     EXPECT_THROW(qs::app::parse_script(bad), std::invalid_argument) << bad;
 }
 

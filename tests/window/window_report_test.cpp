@@ -35,6 +35,8 @@ TEST(WindowReport, ASnapshotHasEveryFieldWithNullsForWhatIsNotKnownYet) {
                            "screenshots", "msaa_changes"})
     EXPECT_TRUE(field(v, list).is(json::Type::Array) && field(v, list).items.empty()) << list;
   EXPECT_EQ(field(v, "frames_presented").number, 0.0);
+  EXPECT_TRUE(field(v, "static_cache").boolean);
+  EXPECT_EQ(field(field(v, "frame_time"), "frames").number, 0.0);
 }
 
 TEST(WindowReport, CarriesTheValuesPutIn) {
@@ -58,6 +60,12 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   d.path = "keyframes[1].time";
   d.message = "expected a number";
   r.rejections = {{20, 1.5, 3, {d}}};
+  r.static_cache = false;
+  r.interactive = false;
+  r.frame_time = {120, 31.5};
+  r.frame_time_still = {100, 12.25};
+  r.frame_time_moving = {20, 40.75};
+  r.scene_frames = {90, 2, 28, 19};
   const json::Value v = parsed(r);
   EXPECT_TRUE(field(v, "complete").boolean);
   EXPECT_EQ(field(v, "exit_code").number, 1.0);
@@ -86,6 +94,19 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(error, "column").number, 14.0);
   EXPECT_EQ(field(error, "path").text, "keyframes[1].time");
   EXPECT_EQ(field(error, "message").text, "expected a number");
+  EXPECT_FALSE(field(v, "static_cache").boolean);
+  EXPECT_FALSE(field(v, "interactive").boolean);
+  EXPECT_EQ(field(field(v, "frame_time"), "frames").number, 120.0);
+  EXPECT_EQ(field(field(v, "frame_time"), "median_ms").number, 31.5);
+  EXPECT_EQ(field(field(v, "frame_time_still_camera"), "frames").number, 100.0);
+  EXPECT_EQ(field(field(v, "frame_time_still_camera"), "median_ms").number, 12.25);
+  EXPECT_EQ(field(field(v, "frame_time_moving_camera"), "frames").number, 20.0);
+  EXPECT_EQ(field(field(v, "frame_time_moving_camera"), "median_ms").number, 40.75);
+  const json::Value& scene = field(v, "scene_frames");
+  EXPECT_EQ(field(scene, "cached").number, 90.0);
+  EXPECT_EQ(field(scene, "static_redrawn").number, 2.0);
+  EXPECT_EQ(field(scene, "direct").number, 28.0);
+  EXPECT_EQ(field(scene, "trilinear").number, 19.0);
 }
 
 TEST(WindowReport, EscapesStrings) {

@@ -225,6 +225,66 @@ class QuitWhileMinimisedTest(unittest.TestCase):
         self.assertTrue(1 <= r["minimised_waits"] <= 100, r["minimised_waits"])
 
 
+class StaticCacheTest(unittest.TestCase):
+    """How the window draws, from the report's scene_frames and frame_time: with a still camera the
+    static layer is drawn once and copied into every later frame, --no-static-cache draws every object
+    every frame, both give the headless render's exact bytes; a moving camera (the move hook) draws
+    every object, with trilinear filtering in interactive mode (on by default, off with
+    --no-interactive), and the cache comes back once the camera stops. Frame times are counted per
+    frame interval (still / moving), not judged: timings are the benchmark's business."""
+
+    def still(self, name, *extra):
+        w = Window(self, name)
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "320x240", "--time", "1", "--paused", "--frames", "30", "--validate",
+                      "--screenshot", shot, *extra)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["frame_time"]["frames"], 29)  # every interval after the first frame
+        self.assertEqual(r["frame_time_still_camera"]["frames"], 29)
+        self.assertEqual(r["frame_time_moving_camera"]["frames"], 0)
+        self.assertGreater(r["frame_time"]["median_ms"], 0)
+        return w, shot, r
+
+    def test_still_camera_cached_and_uncached_give_the_headless_bytes(self):
+        _, cached_shot, cached = self.still("cache_on")
+        self.assertTrue(cached["static_cache"])
+        self.assertEqual(cached["scene_frames"], {"cached": 29, "static_redrawn": 1, "direct": 0, "trilinear": 0})
+        w, direct_shot, direct = self.still("cache_off", "--no-static-cache")
+        self.assertFalse(direct["static_cache"])
+        self.assertEqual(direct["scene_frames"], {"cached": 0, "static_redrawn": 0, "direct": 30, "trilinear": 0})
+        headless = os.path.join(w.dir, "headless.png")
+        p = subprocess.run([QS, "render", "--time", "1", "--size", "320x240", "--out", headless],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for png in (cached_shot, direct_shot):
+            c = subprocess.run([COMPARE, headless, png], capture_output=True, text=True)
+            self.assertEqual(c.returncode, 0, c.stdout + c.stderr)
+            self.assertIn("exact yes", c.stdout, f"{png}: {c.stdout}")
+
+    def moving(self, name, *extra):
+        w = Window(self, name)
+        rc, r = w.run("--size", "320x240", "--time", "1", "--paused", "--frames", "40", "--validate",
+                      "--script-window", "10:move=10", *extra)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["frame_time_moving_camera"]["frames"], 10)
+        self.assertEqual(r["frame_time_still_camera"]["frames"], 29)
+        self.assertGreater(r["frame_time_moving_camera"]["median_ms"], 0)
+        return r
+
+    def test_moving_camera_draws_uncached_and_trilinear_in_interactive_mode(self):
+        # Frame 0 draws the cache, 1-9 copy it; 10-19 move (one pass, trilinear); 20 is still but exact
+        # filtering again (a new key: one pass), 21 redraws the cache, 22-39 copy it.
+        r = self.moving("moving_interactive")
+        self.assertTrue(r["interactive"])
+        self.assertEqual(r["scene_frames"], {"cached": 27, "static_redrawn": 2, "direct": 11, "trilinear": 10})
+        # Without interactive mode the frame after the camera stops already redraws the cache.
+        r = self.moving("moving_exact", "--no-interactive")
+        self.assertFalse(r["interactive"])
+        self.assertEqual(r["scene_frames"], {"cached": 28, "static_redrawn": 2, "direct": 10, "trilinear": 0})
+
+
 class NoDisplayTest(unittest.TestCase):
     """Without a display the window exits 4 with a clear message (and writes no report); the headless
     path needs no display at all."""

@@ -1,193 +1,146 @@
-// `quatskull bench`: frame-time measurements of the headless renderer, side by side in one run:
-//   bare     one pipeline, only the skull mesh (repeated to the full scene's triangle count), one
-//            fence: every frame is waited for before the next one is recorded;
-//   draw     the full scene with kFramesInFlight frames in flight, nothing read back;
-//   readback the same plus the per-frame copy into host memory, read on the CPU after the fence;
-//   capture  the `quatskull render --frames` path: render + readback + PNG files on the worker thread.
-// Times are wall-clock per frame over --frames frames after --warmup frames; "cpu" is update + record
-// + submit per frame, without any waits.
+// `quatskull bench`: frame times of the headless renderer, side by side in one process, so that the
+// ratios hold on a busy machine (render/frame_bench.h runs the cases interleaved in rounds):
+//   full      every object drawn every frame (--no-static-cache), nothing read back: the baseline;
+//   cached    the static layer copied in, only the skull drawn;
+//   readback  cached plus each frame copied into host memory and read on the CPU;
+//   capture   the `render --frames` path: readback + PNG files on the worker thread;
+//   encode    PNG encoding + file writes of the same frames on one thread, no rendering.
+// Printed: median ms/frame over the rounds with the range, and the median (min-max) of each round's
+// ratio to the case's named baseline; `--json` prints the same, every round included, as JSON.
 #include <unistd.h>
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
-#include <numeric>
 #include <string>
 #include <vector>
 
-#include <glm/ext/matrix_transform.hpp>
-
-#include "anim/playback.h"
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
+#include "app/core/json_out.h"
 #include "app/core/scene_assets.h"
-#include "assets/textures.h"
-#include "render/capture.h"
-#include "render/offscreen_target.h"
+#include "render/frame_bench.h"
 
 namespace qs::app {
 namespace {
 
+// The encode case keeps one round's frames in memory: --frames x --size is refused above this.
+constexpr double kMaxRoundMegabytes = 2048.0;
+
 struct BenchCliOptions {
   GpuCliOptions gpu;
   SceneCliOptions scene;
-  int frames = 120;
+  int frames = 10;
+  int rounds = 5;
   int warmup = 10;
   bool keep = false;
+  bool json = false;
 };
 
-struct Result {
-  std::string name;
-  double ms_per_frame = 0.0;
-  double cpu_us = 0.0;  // median update + record + submit
-  std::uint64_t triangles = 0;
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-using Clock = std::chrono::steady_clock;
-
-float frame_time(const anim::Clip& clip, int f) {
-  return anim::fixed_step_time(f, 1.0 / kDefaultFps, clip.start_time(), clip.end_time(), clip.loop());
-}
-
-// Runs warmup + frames frames; `sync` waits for each frame before the next (the bare baseline). The
-// skull's pose comes from a cursor sampler over the clip, as in `render` and the window.
-Result run_loop(const std::string& name, render::Renderer& r, render::Target& target, const anim::Clip& clip,
-                const BenchCliOptions& o, bool sync) {
-  anim::Sampler sampler(clip);
-  std::vector<double> cpu;
-  Clock::time_point t0;
-  for (int f = 0; f < o.warmup + o.frames; ++f) {
-    if (f == o.warmup) {
-      r.finish(target);  // measured frames start with an idle device
-      t0 = Clock::now();
-    }
-    const float t = frame_time(clip, f);
-    r.render_frame(target, {t, sampler.sample_world(t), std::uint64_t(f)});
-    if (f >= o.warmup) cpu.push_back(r.last_cpu_seconds());
-    if (sync) r.finish(target);
+// A fresh directory for the PNG cases, removed afterwards unless --keep.
+struct TempDir {
+  std::filesystem::path path;
+  bool keep = false;
+  TempDir() {
+    char tmpl[] = "/tmp/quatskull-bench-XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a temporary directory in /tmp");
+    path = tmpl;
   }
-  r.finish(target);
-  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-  return {name, 1e3 * s / o.frames, 1e6 * median(cpu), r.triangles_per_frame()};
-}
-
-// What every case is measured with.
-struct Bench {
-  gpu::Context& ctx;
-  const SceneAssets& a;
-  const render::RendererOptions& ro;
-  const BenchCliOptions& o;
+  ~TempDir() {
+    std::error_code ec;
+    if (!keep) std::filesystem::remove_all(path, ec);
+  }
 };
 
-// Draw: the full scene, frames in flight, nothing read back.
-Result draw_case(const Bench& b, render::Renderer& full) {
-  render::OffscreenTarget draw_only(b.ctx, b.ro.extent, nullptr);
-  return run_loop("full scene, draw only", full, draw_only, b.a.clip, b.o, false);
+std::string spread_json(const std::vector<double>& v) {
+  if (v.empty()) return "null";
+  const render::Spread s = render::spread(v);
+  return json::object({{"median", json::num(s.median)},
+                       {"min", json::num(s.min)},
+                       {"max", json::num(s.max)},
+                       {"rounds", json::array(v, [](double x) { return json::num(x); })}});
 }
 
-// Readback: the same plus the per-frame copy into host memory, read on the CPU.
-Result readback_case(const Bench& b, render::Renderer& full) {
-  std::vector<std::uint8_t> sink_copy;
-  render::OffscreenTarget readback(
-      b.ctx, b.ro.extent, [&](std::uint64_t, const std::uint8_t* px, VkExtent2D e) {
-        sink_copy.assign(px, px + std::size_t(e.width) * e.height * 4);  // the CPU really reads it
-      });
-  return run_loop("full scene + readback", full, readback, b.a.clip, b.o, false);
+std::string to_json(const gpu::Context& ctx, const render::FrameBenchReport& r, const BenchCliOptions& o) {
+  const auto bench_case = [](const render::FrameBenchCase& c) {
+    const bool has_cpu = c.name != "encode";
+    return json::object({{"name", json::str(c.name)},
+                         {"what", json::str(c.what)},
+                         {"baseline", c.baseline.empty() ? "null" : json::str(c.baseline)},
+                         {"ms_per_frame", spread_json(c.ms_per_frame)},
+                         {"ratio", spread_json(c.ratio)},
+                         {"cpu_us", has_cpu ? spread_json(c.cpu_us) : "null"}});
+  };
+  return json::document({
+      {"width", json::num(std::uint64_t{r.extent.width})},
+      {"height", json::num(std::uint64_t{r.extent.height})},
+      {"msaa", json::num(std::uint64_t(r.samples))},
+      {"frames_in_flight", json::num(std::uint64_t{render::kFramesInFlight})},
+      {"frames_per_round", json::num(std::uint64_t(r.chunk))},
+      {"rounds", json::num(std::uint64_t(r.rounds))},
+      {"warmup", json::num(std::uint64_t(o.warmup))},
+      {"static_cache", json::boolean(!o.scene.no_static_cache)},
+      {"device", json::str(ctx.chosen().name)},
+      {"driver", json::str(ctx.chosen().driver)},
+      {"times", json::array(r.times, [](float t) { return json::num(double(t)); })},
+      {"cases", json::array(r.cases, bench_case)},
+  });
 }
 
-// Capture: the real `render --frames` path, files into a temporary directory.
-Result capture_case(const Bench& b) {
-  char tmpl[] = "/tmp/quatskull-bench-XXXXXX";
-  if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a temporary directory");
-  const std::filesystem::path dir(tmpl);
-  render::Renderer full(b.ctx, b.a.scene, b.a.textures, b.ro);
-  std::vector<render::Shot> warm, shots;
-  for (int f = 0; f < b.o.warmup; ++f)
-    warm.push_back({frame_time(b.a.clip, f), dir / ("warm_" + std::to_string(f) + ".png")});
-  for (int f = 0; f < b.o.frames; ++f)
-    shots.push_back({frame_time(b.a.clip, b.o.warmup + f), dir / ("frame_" + std::to_string(f) + ".png")});
-  const render::CaptureOptions co{.progress = false, .effort = assets::PngEffort::Fast};
-  render::capture(b.ctx, full, b.a.clip, warm, co);
-  const render::CaptureStats st = render::capture(b.ctx, full, b.a.clip, shots, co);
-  if (!b.o.keep)
-    std::filesystem::remove_all(dir);
-  else
-    std::printf("capture frames kept in %s\n", dir.c_str());
-  return {"capture: render+readback+PNG", 1e3 * st.seconds / st.frames, 1e6 * st.cpu_seconds_median,
-          full.triangles_per_frame()};
-}
-
-// Bare: the skull mesh only, repeated to the full scene's triangle count, one texture, one fence.
-Result bare_case(const Bench& b, std::uint64_t scene_tris) {
-  const assets::Mesh& skull_mesh = b.a.scene.meshes.back();  // make_quat_demo_scene puts the skull last
-  render::Scene bare;
-  bare.meshes.push_back(skull_mesh);
-  bare.textures = {"white"};
-  bare.materials = {b.a.scene.materials.back()};
-  bare.materials[0].texture = 0;
-  bare.ambient = b.a.scene.ambient;
-  bare.lights = b.a.scene.lights;
-  bare.clear_color = b.a.scene.clear_color;
-  const std::uint64_t skull_tris = std::max<std::uint64_t>(1, skull_mesh.indices.size() / 3);
-  const std::uint64_t copies =
-      std::clamp<std::uint64_t>((scene_tris + skull_tris / 2) / skull_tris, 1, render::kMaxObjects);
-  for (std::uint64_t i = 0; i < copies; ++i)
-    bare.items.push_back({.mesh = 0, .material = 0, .animated = true});
-  render::Renderer r(b.ctx, bare, {assets::solid_image(1, 1, 255, 255, 255)}, b.ro);
-  render::OffscreenTarget draw_only(b.ctx, b.ro.extent, nullptr);
-  return run_loop("bare: skull x" + std::to_string(copies) + ", 1 fence", r, draw_only, b.a.clip, b.o, true);
-}
-
-// results: draw, readback, capture, bare.
-void print_results(const Bench& b, const std::vector<Result>& results) {
-  const Result& draw = results[0];
-  const Result& capture = results[2];
-  const Result& bare = results[3];
-  std::printf("quatskull bench: %ux%u, msaa %d, %d frames after %d warm-up, %u frames in flight\n",
-              b.ro.extent.width, b.ro.extent.height, static_cast<int>(b.ctx.clamp_samples(b.ro.msaa)),
-              b.o.frames, b.o.warmup, render::kFramesInFlight);
-  std::printf("device: %s (%s)\n", b.ctx.chosen().name.c_str(), b.ctx.chosen().driver.c_str());
-  std::printf("%-32s %10s %8s %9s %12s %10s\n", "case", "ms/frame", "fps", "vs draw", "cpu us/frm",
-              "triangles");
-  for (const Result& r : results)
-    std::printf("%-32s %10.3f %8.1f %8.2fx %12.1f %10llu\n", r.name.c_str(), r.ms_per_frame,
-                1e3 / r.ms_per_frame, r.ms_per_frame / draw.ms_per_frame, r.cpu_us,
-                static_cast<unsigned long long>(r.triangles));
-  const double scene_vs_bare = draw.ms_per_frame / bare.ms_per_frame;
-  const double capture_rate = draw.ms_per_frame / capture.ms_per_frame;
-  const double cpu_us = std::max({results[0].cpu_us, results[1].cpu_us});
-  std::printf("full scene / bare frame time: %.2fx (target <= 1.10) %s\n", scene_vs_bare,
-              scene_vs_bare <= 1.10 ? "ok" : "MISSED");
-  std::printf("capture rate / draw-only rate: %.2f (target >= 0.90) %s\n", capture_rate,
-              capture_rate >= 0.90 ? "ok" : "MISSED");
-  std::printf("cpu per frame (update+record+submit, median): %.1f us (target <= 100) %s\n", cpu_us,
-              cpu_us <= 100.0 ? "ok" : "MISSED");
+void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, const BenchCliOptions& o) {
+  std::printf(
+      "quatskull bench: %ux%u, msaa %d, %u frames in flight; %d rounds of %d frames per case, "
+      "interleaved (order reversed every other round), after %d warm-up frames per case\n",
+      r.extent.width, r.extent.height, static_cast<int>(r.samples), render::kFramesInFlight, r.rounds,
+      r.chunk, o.warmup);
+  std::printf("device: %s (%s)\n", ctx.chosen().name.c_str(), ctx.chosen().driver.c_str());
+  std::printf("frames: %zu animation times from %.3f to %.3f s, every round over the whole clip\n",
+              r.times.size(), double(r.times.front()), double(r.times.back()));
+  std::printf("%-9s %-28s %-36s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
+              "cpu us/frame");
+  for (const render::FrameBenchCase& c : r.cases) {
+    const render::Spread ms = render::spread(c.ms_per_frame);
+    char ms_text[64], ratio_text[96] = "-", cpu_text[32] = "-";
+    std::snprintf(ms_text, sizeof ms_text, "%8.2f (%.2f-%.2f)", ms.median, ms.min, ms.max);
+    if (!c.ratio.empty()) {
+      const render::Spread q = render::spread(c.ratio);
+      std::snprintf(ratio_text, sizeof ratio_text, "%.2fx (%.2f-%.2f) vs %s", q.median, q.min, q.max,
+                    c.baseline.c_str());
+    }
+    if (c.name != "encode") std::snprintf(cpu_text, sizeof cpu_text, "%.1f", render::spread(c.cpu_us).median);
+    std::printf("%-9s %-28s %-36s %s\n", c.name.c_str(), ms_text, ratio_text, cpu_text);
+  }
+  for (const render::FrameBenchCase& c : r.cases) std::printf("  %-9s %s\n", c.name.c_str(), c.what.c_str());
 }
 
 int run_bench(const BenchCliOptions& o) {
   if (o.gpu.list_devices) return run_with_gpu(o.gpu, nullptr);
+  const VkExtent2D e = parse_size(o.scene.size);
+  const double megabytes = double(o.frames) * e.width * e.height * 4 / (1024.0 * 1024.0);
+  if (megabytes > kMaxRoundMegabytes) {
+    std::fprintf(
+        stderr,
+        "quatskull bench: --frames %d at %ux%u would keep %.0f MB of frames in memory for the encode "
+        "case (at most %.0f MB): use fewer --frames or a smaller --size\n",
+        o.frames, e.width, e.height, megabytes, kMaxRoundMegabytes);
+    return kExitUsage;
+  }
   const SceneAssets a = load_scene_assets(o.scene);
   return run_with_gpu(o.gpu, [&](gpu::Context& ctx) {
-    const render::RendererOptions ro = renderer_options(o.scene);
-    const Bench b{ctx, a, ro, o};
-    std::vector<Result> results;
-    {
-      render::Renderer full(ctx, a.scene, a.textures, ro);  // draw, then readback, on one renderer
-      results.push_back(draw_case(b, full));
-      results.push_back(readback_case(b, full));
-    }
-    results.push_back(capture_case(b));
-    results.push_back(bare_case(b, results[0].triangles));
-    print_results(b, results);
+    TempDir dir;
+    dir.keep = o.keep;
+    const render::FrameBenchReport r =
+        render::run_frame_bench(ctx, a.scene, a.textures, a.clip, renderer_options(o.scene),
+                                {.chunk = o.frames,
+                                 .rounds = o.rounds,
+                                 .warmup = o.warmup,
+                                 .static_cache = !o.scene.no_static_cache,
+                                 .dir = dir.path});
+    if (o.json)
+      std::fputs(to_json(ctx, r, o).c_str(), stdout);
+    else
+      print_table(ctx, r, o);
+    if (o.keep) std::fprintf(stderr, "bench: PNG files kept in %s\n", dir.path.c_str());
     return static_cast<int>(kExitOk);
   });
 }
@@ -199,15 +152,21 @@ Command add_bench_command(CLI::App& app) {
   Command c;
   c.sub = app.add_subcommand(
       "bench",
-      "Measure headless frame times: bare skull draw vs full scene, with readback, and the "
-      "PNG capture path.\nExit codes: 0 ok, 1 bad input, 2 usage error, 3 no usable Vulkan device.");
-  c.sub->add_option("--frames", opt->frames, "Measured frames per case")
+      "Measure headless frame times side by side: full scene, static-layer cache, readback, the PNG "
+      "capture path and PNG encoding alone, interleaved in rounds; medians and ratios to baselines.\n"
+      "Exit codes: 0 ok, 1 bad input, 2 usage error, 3 no usable Vulkan device.");
+  c.sub->add_option("--frames", opt->frames, "Frames per case in each round")
       ->capture_default_str()
       ->check(number_check(1, 100000, NumberKind::Integer, "N"));
-  c.sub->add_option("--warmup", opt->warmup, "Unmeasured frames before each case")
+  c.sub->add_option("--rounds", opt->rounds, "Measured rounds (every case once per round)")
+      ->capture_default_str()
+      ->check(number_check(1, 1000, NumberKind::Integer, "N"));
+  c.sub->add_option("--warmup", opt->warmup, "Unmeasured frames per case before the first round")
       ->capture_default_str()
       ->check(number_check(0, 10000, NumberKind::Integer, "N"));
-  c.sub->add_flag("--keep", opt->keep, "Keep the capture case's PNG files (the path is printed)");
+  c.sub->add_flag("--json", opt->json,
+                  "Print the results as JSON (every round's figures) instead of a table");
+  c.sub->add_flag("--keep", opt->keep, "Keep the capture and encode cases' PNG files (the path is printed)");
   add_scene_options(*c.sub, opt->scene);
   add_gpu_options(*c.sub, opt->gpu);
   c.run = [opt] { return run_bench(*opt); };

@@ -99,7 +99,8 @@ int run_render(const RenderCliOptions& o) {
     if (renderer.samples() != ro.msaa)
       std::fprintf(stderr, "note: --msaa %u is not supported by this device; using %d\n", ro.msaa,
                    static_cast<int>(renderer.samples()));
-    // Sequences trade ~12% file size for ~5x faster PNG encoding, so writing keeps up with rendering.
+    // Sequences use the fast PNG setting (render/png_encode.h: several times faster, files ~8% larger)
+    // so that writing keeps up with rendering.
     const bool sequence = !o.frames.empty();
     render::capture(ctx, renderer, clip, shots,
                     {.progress = sequence && isatty(STDERR_FILENO),

@@ -26,10 +26,15 @@ std::function<int()> add_window_options(CLI::App& app) {
   app.add_flag("--no-vsync", o->no_vsync, "Present with MAILBOX (or IMMEDIATE) instead of FIFO")->group(g);
   app.add_flag("--no-overlay", o->no_overlay, "Start with the overlay panels hidden (Tab shows them)")
       ->group(g);
+  app.add_flag("--no-interactive", o->no_interactive,
+               "Start with interactive mode off: anisotropic filtering also while the camera moves (I "
+               "toggles it; on, a moving camera draws with trilinear filtering, about twice as fast on a "
+               "software renderer)")
+      ->group(g);
   app.add_option("--report", o->report,
                  "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "
-                 "reloads, rejections, screenshots, validation messages); rewritten at events while "
-                 "running, complete at exit")
+                 "reloads, rejections, screenshots, validation messages, median frame times with the "
+                 "camera still and moving); rewritten at events while running, complete at exit")
       ->group(g);
   // Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
   app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
@@ -38,9 +43,10 @@ std::function<int()> add_window_options(CLI::App& app) {
       ->group("");
   add_scene_options(app, o->scene);
   add_gpu_options(app, o->gpu);
-  for (CLI::Option* opt : {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
-                           app.get_option("--keyframes"), app.get_option("--validate"),
-                           app.get_option("--list-devices"), app.get_option("--device")})
+  for (CLI::Option* opt :
+       {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
+        app.get_option("--keyframes"), app.get_option("--no-static-cache"), app.get_option("--validate"),
+        app.get_option("--list-devices"), app.get_option("--device")})
     opt->group(g);
   app.get_option("--size")->description("Initial window size WxH (the --screenshot has the window's size)");
   app.footer(

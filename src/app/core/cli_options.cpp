@@ -103,6 +103,9 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
                  "Skull mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
   sub.add_option("--keyframes", o.keyframes,
                  "Keyframes JSON (default: the bundled assets/animations/skull.json)");
+  sub.add_flag("--no-static-cache", o.no_static_cache,
+               "Draw every object every frame instead of drawing the static scene once per camera "
+               "(the same pixels, slower; for comparison)");
 }
 
 }  // namespace qs::app

@@ -41,8 +41,9 @@ void add_gpu_options(CLI::App& sub, GpuCliOptions& o);
 struct SceneCliOptions {
   std::string size = std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight);
   std::uint32_t msaa = 1;
-  std::string model;      // empty: assets/models/skull.glb
-  std::string keyframes;  // empty: assets/animations/skull.json
+  std::string model;             // empty: assets/models/skull.glb
+  std::string keyframes;         // empty: assets/animations/skull.json
+  bool no_static_cache = false;  // draw every object every frame (render::RendererOptions::static_cache)
 };
 void add_scene_options(CLI::App& sub, SceneCliOptions& o);
 // "WxH" -> extent; the CLI check has already accepted the text.

@@ -53,6 +53,7 @@ render::RendererOptions renderer_options(const SceneCliOptions& o) {
   r.extent = parse_size(o.size);
   r.msaa = o.msaa;
   r.shader_dir = shader_dir();
+  r.static_cache = !o.no_static_cache;
   return r;
 }
 

@@ -1,60 +1,13 @@
 #include "app/core/window_report.h"
 
-#include <cstdio>
-#include <initializer_list>
-#include <string_view>
-#include <utility>
-
+#include "app/core/json_out.h"
 #include "base/atomic_file.h"
 
 namespace qs::app {
 
 namespace {
 
-using Field = std::pair<const char*, std::string>;
-
-std::string str(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c < 0x20) {  // control characters must be escaped; other bytes pass as UTF-8
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-std::string num(double v) {  // %.9g: a float time reads back exactly
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-std::string num(std::uint64_t v) {
-  return std::to_string(v);
-}
-const char* boolean(bool b) {
-  return b ? "true" : "false";
-}
-
-std::string object(std::initializer_list<Field> fields) {
-  std::string out = "{";
-  for (const Field& f : fields) out += (out.size() > 1 ? ", " : "") + str(f.first) + ": " + f.second;
-  return out + "}";
-}
-
-template <class T, class F>
-std::string array(const std::vector<T>& items, F&& each) {
-  std::string out = "[";
-  for (const T& item : items) out += (out.size() > 1 ? ", " : "") + each(item);
-  return out + "]";
-}
+using namespace json;
 
 std::string size(const WindowReport::Size& s) {
   return object({{"width", num(std::uint64_t{s.width})}, {"height", num(std::uint64_t{s.height})}});
@@ -81,11 +34,14 @@ std::string to_json(const WindowReport& r) {
   const auto screenshot = [](const WindowReport::Screenshot& s) {
     return object({{"path", str(s.path)}, {"size", size(s.size)}, {"overlay", boolean(s.overlay)}});
   };
+  const auto times = [](const WindowReport::FrameTimes& t) {
+    return object({{"frames", num(t.frames)}, {"median_ms", num(t.median_ms)}});
+  };
   const auto msaa = [](const WindowReport::MsaaChange& m) {
     return object(
         {{"requested", num(std::uint64_t{m.requested})}, {"samples", num(std::uint64_t{m.samples})}});
   };
-  const Field fields[] = {
+  const std::vector<Field> fields = {
       {"complete", boolean(r.complete)},
       {"exit_code", r.exit_code ? std::to_string(*r.exit_code) : "null"},
       {"frames_presented", num(r.frames_presented)},
@@ -100,11 +56,17 @@ std::string to_json(const WindowReport& r) {
       {"validation_messages", r.validation_messages ? num(std::uint64_t{*r.validation_messages}) : "null"},
       {"animation_time", num(r.animation_time)},
       {"final_size", size(r.final_size)},
+      {"static_cache", boolean(r.static_cache)},
+      {"interactive", boolean(r.interactive)},
+      {"frame_time", times(r.frame_time)},
+      {"frame_time_still_camera", times(r.frame_time_still)},
+      {"frame_time_moving_camera", times(r.frame_time_moving)},
+      {"scene_frames", object({{"cached", num(r.scene_frames.cached)},
+                               {"static_redrawn", num(r.scene_frames.redrawn)},
+                               {"direct", num(r.scene_frames.direct)},
+                               {"trilinear", num(r.scene_frames.trilinear)}})},
   };
-  std::string out = "{\n";
-  for (const Field& f : fields)
-    out += std::string(out.size() > 2 ? ",\n" : "") + "  " + str(f.first) + ": " + f.second;
-  return out + "\n}\n";
+  return document(fields);
 }
 
 void write_report(const std::filesystem::path& path, const WindowReport& r) {

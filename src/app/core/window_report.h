@@ -33,6 +33,18 @@ struct WindowReport {
   struct MsaaChange {
     std::uint32_t requested = 1, samples = 1;  // F2's request and what the device gave
   };
+  // Frame intervals (one frame's start to the next's: drawing, presenting and waiting included).
+  struct FrameTimes {
+    std::uint64_t frames = 0;  // intervals the median is over
+    double median_ms = 0.0;
+  };
+  // How the renderer drew the frames (render::FramePath), and how many used trilinear filtering.
+  struct SceneFrames {
+    std::uint64_t cached = 0;   // the static layer copied in, only the skull drawn
+    std::uint64_t redrawn = 0;  // the static layer drawn into the cache first
+    std::uint64_t direct = 0;   // every object drawn (--no-static-cache, or the camera moving)
+    std::uint64_t trilinear = 0;
+  };
 
   bool complete = false;  // false: a snapshot taken while running
   std::optional<int> exit_code;
@@ -46,6 +58,12 @@ struct WindowReport {
   std::vector<Screenshot> screenshots;  // queued; written, in a complete report (a failed write exits 1)
   std::vector<MsaaChange> msaa_changes;
   std::optional<std::uint32_t> validation_messages;  // with --validate
+  bool static_cache = true;                          // false with --no-static-cache
+  bool interactive = true;                           // trilinear filtering while the camera moves, at exit
+  FrameTimes frame_time;                             // every frame
+  FrameTimes frame_time_still;                       // frames whose camera did not move
+  FrameTimes frame_time_moving;                      // frames drawn while the camera moved
+  SceneFrames scene_frames;
   double animation_time = 0.0;
   Size final_size;
 };

@@ -18,11 +18,18 @@ long long number(const std::string& s, const std::string& step) {
   return v;
 }
 int key_code(const std::string& name, const std::string& step) {
-  static const std::pair<const char*, int> kKeys[] = {
-      {"F2", GLFW_KEY_F2},           {"F12", GLFW_KEY_F12},      {"M", GLFW_KEY_M},
-      {"Tab", GLFW_KEY_TAB},         {"Space", GLFW_KEY_SPACE},  {"Home", GLFW_KEY_HOME},
-      {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},  {"[", GLFW_KEY_LEFT_BRACKET},
-      {"]", GLFW_KEY_RIGHT_BRACKET}, {"Escape", GLFW_KEY_ESCAPE}};
+  static const std::pair<const char*, int> kKeys[] = {{"F2", GLFW_KEY_F2},
+                                                      {"F12", GLFW_KEY_F12},
+                                                      {"M", GLFW_KEY_M},
+                                                      {"I", GLFW_KEY_I},
+                                                      {"Tab", GLFW_KEY_TAB},
+                                                      {"Space", GLFW_KEY_SPACE},
+                                                      {"Home", GLFW_KEY_HOME},
+                                                      {"Left", GLFW_KEY_LEFT},
+                                                      {"Right", GLFW_KEY_RIGHT},
+                                                      {"[", GLFW_KEY_LEFT_BRACKET},
+                                                      {"]", GLFW_KEY_RIGHT_BRACKET},
+                                                      {"Escape", GLFW_KEY_ESCAPE}};
   for (const auto& [n, code] : kKeys)
     if (name == n) return code;
   throw std::invalid_argument("--script-window: unknown key '" + name + "' in '" + step + "'");
@@ -46,6 +53,9 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
     } else if (action.rfind("key=", 0) == 0) {
       s.kind = ScriptStep::Kind::kKey;
       s.key = key_code(action.substr(4), step);
+    } else if (action.rfind("move=", 0) == 0) {
+      s.kind = ScriptStep::Kind::kMove;
+      s.frames = static_cast<int>(number(action.substr(5), step));
     } else if (action.rfind("iconify", 0) == 0) {
       s.kind = ScriptStep::Kind::kIconify;
       s.milliseconds = 500;

@@ -7,8 +7,9 @@
 // glfwIconifyWindow and then treats the window as minimised for MS milliseconds (an X server without
 // a window manager, such as a bare Xvfb, ignores iconify requests, so the hook does not rely on the
 // window actually being unmapped), after which it calls glfwRestoreWindow; `F:restore` restores at once;
-// `F:key=NAME` acts as if the key was pressed (NAME: F2, F12, M, Tab, Space, Home, Left, Right, [, ]),
-// through the same handler as real key presses.
+// `F:key=NAME` acts as if the key was pressed (NAME: F2, F12, M, I, Tab, Space, Home, Left, Right, [, ]),
+// through the same handler as real key presses; `F:move=N` moves the camera forward for the next N
+// frames as if W were held (a moving camera for the frame-time report and interactive mode).
 #pragma once
 
 #include <string>
@@ -17,12 +18,13 @@
 namespace qs::app {
 
 struct ScriptStep {
-  enum class Kind { kResize, kIconify, kRestore, kKey };
+  enum class Kind { kResize, kIconify, kRestore, kKey, kMove };
   long long frame = 0;
   Kind kind = Kind::kResize;
   int width = 0, height = 0;  // kResize
   int milliseconds = 0;       // kIconify
   int key = 0;                // kKey: the GLFW key code
+  int frames = 0;             // kMove
 };
 
 // Throws std::invalid_argument("--script-window: ...") for a malformed script.

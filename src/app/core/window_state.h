@@ -24,13 +24,18 @@ struct WindowStats {
   const char* present_mode = "";
   std::uint64_t frames = 0;
   std::uint64_t recreations = 0;
+  const char* scene_path = "";  // how the renderer drew the last frame (static layer cached or not)
+  bool trilinear = false;       // the last frame used trilinear filtering (interactive mode, camera moving)
 };
 
 struct WindowState {
   anim::PlaybackClock clock{0.0f, 0.0f, true};
   bool show_panels = true;  // Tab
   bool show_path = true;    // M
-  std::uint32_t msaa = 1;   // what F2 asked for (the renderer clamps it)
+  // I: while the camera moves, draw with trilinear instead of anisotropic filtering (about half the
+  // frame time on lavapipe); the first frame after it stops is the exact picture again.
+  bool interactive = true;
+  std::uint32_t msaa = 1;  // what F2 asked for (the renderer clamps it)
   int selected_key = 0;
   bool want_screenshot = false;  // F12 or the overlay's button
   bool want_msaa_change = false;

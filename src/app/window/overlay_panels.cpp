@@ -16,6 +16,7 @@ const char* const kControlsHelp =
     "F2          toggle 4x MSAA\n"
     "F12         save a screenshot PNG (scene only)\n"
     "M           show / hide the motion path\n"
+    "I           interactive mode: trilinear filtering while the camera moves\n"
     "Tab         show / hide the overlay\n"
     "Esc         quit";
 
@@ -34,6 +35,7 @@ void stats_and_playback(WindowState& s, const LiveKeyframes& keys, const WindowS
   ImGui::Text("%.1f fps  %.2f ms/frame  (CPU %.2f ms)", st.fps, st.frame_ms, st.cpu_ms);
   ImGui::Text("%ux%u  %s  MSAA %ux  %llu frames", st.width, st.height, st.present_mode, st.msaa,
               static_cast<unsigned long long>(st.frames));
+  ImGui::Text("static layer: %s%s", st.scene_path, st.trilinear ? ", trilinear (moving)" : "");
   ImGui::Separator();
   float t = s.clock.time();
   const float t0 = clip.start_time(), t1 = clip.end_time() > t0 ? clip.end_time() : t0 + 1.0f;
@@ -65,6 +67,9 @@ void stats_and_playback(WindowState& s, const LiveKeyframes& keys, const WindowS
   ImGui::SameLine();
   bool msaa = s.msaa > 1;
   if (ImGui::Checkbox("4x MSAA (F2)", &msaa)) s.want_msaa_change = true;
+  ImGui::Checkbox("interactive (I)", &s.interactive);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("While the camera moves, trilinear instead of anisotropic filtering (faster)");
   if (ImGui::Button("Screenshot (F12)")) s.want_screenshot = true;
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
   if (!keys.error().empty()) {

@@ -14,6 +14,7 @@
 #include "app/core/camera.h"
 #include "app/core/exit_codes.h"
 #include "app/core/file_watcher.h"
+#include "app/core/frame_times.h"
 #include "app/core/gpu_run.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/paths.h"
@@ -75,6 +76,22 @@ render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string
 // Whether the chosen device's queue can present to `surface`. Checked here, before gpu::Swapchain would
 // fail with the same fact, so that the error can say which option helps (see NoPresentError). A query
 // that fails is left to gpu::Swapchain, whose VK_CHECK reports the call.
+const char* path_name(render::FramePath p) {
+  switch (p) {
+    case render::FramePath::kCached:
+      return "cached";
+    case render::FramePath::kRebuilt:
+      return "redrawn";
+    case render::FramePath::kDirect:
+      return "not cached";
+  }
+  return "";
+}
+
+bool same_pose(const render::Camera& a, const render::Camera& b) {
+  return a.eye == b.eye && a.look == b.look && a.up == b.up && a.fov_y == b.fov_y;
+}
+
 bool can_present(const gpu::Context& ctx, VkSurfaceKHR surface) {
   VkBool32 present = VK_FALSE;
   const VkResult r =
@@ -112,6 +129,10 @@ class WindowApp {
   void update_title();
   void build_overlay(const render::Camera& cam);
   void snapshot();  // the report so far, for tests that wait on it (no-op without --report)
+  void report_frame_times();
+  void count_scene_frame(bool trilinear);
+  // Whether `cam` differs from the last frame's, and the interval `dt` logged for that last frame.
+  bool track_camera(const render::Camera& cam, double dt);
 
   const WindowOptions& o_;
   gpu::Context& ctx_;
@@ -127,10 +148,14 @@ class WindowApp {
   std::vector<ScriptStep> script_;
   std::size_t script_next_ = 0;
   std::optional<std::chrono::steady_clock::time_point> script_minimised_until_;
+  std::uint64_t script_move_until_ = 0;  // F:move=N: moving forward until this many frames were presented
   bool minimised_logged_ = false;
   std::uint64_t waits_ = 0;
   bool final_capture_requested_ = false;
-  bool up_reported_ = false;  // the report says the first frame was presented
+  bool up_reported_ = false;                   // the report says the first frame was presented
+  std::optional<render::Camera> last_camera_;  // the previous frame's, to tell a moving camera
+  bool last_moved_ = false;
+  FrameTimes frame_times_;
   render::PngWriter png_;
 
   std::optional<Surface> surface_;
@@ -177,6 +202,8 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
   if (o.time_given) state_.clock.seek(o.time);
   state_.clock.set_paused(o.paused);
   state_.show_panels = !o.no_overlay;
+  state_.interactive = !o.no_interactive;
+  report_.static_cache = ro.static_cache;
   generation_ = keys_.generation();
 }
 
@@ -223,6 +250,11 @@ void WindowApp::handle_keys() {
       case GLFW_KEY_M:
         state_.show_path = !state_.show_path;
         break;
+      case GLFW_KEY_I:
+        state_.interactive = !state_.interactive;
+        state_.status = state_.interactive ? "interactive: trilinear filtering while the camera moves"
+                                           : "interactive off: anisotropic filtering always";
+        break;
       case GLFW_KEY_TAB:
         state_.show_panels = !state_.show_panels;
         break;
@@ -255,6 +287,10 @@ void WindowApp::run_script() {
       case ScriptStep::Kind::kKey:
         std::fprintf(stderr, "window: script: key %d\n", s.key);
         win_.inject_key(s.key);
+        break;
+      case ScriptStep::Kind::kMove:
+        std::fprintf(stderr, "window: script: move forward for %d frames\n", s.frames);
+        script_move_until_ = target_->presented() + std::uint64_t(s.frames);
         break;
     }
   }
@@ -326,6 +362,7 @@ void WindowApp::update_stats(double dt) {
   stats_.present_mode = gpu::present_mode_name(swapchain_->present_mode());
   stats_.frames = target_->presented();
   stats_.recreations = swapchain_->recreations();
+  stats_.scene_path = path_name(renderer_->last_path());
 }
 
 void WindowApp::update_title() {
@@ -351,8 +388,39 @@ void WindowApp::build_overlay(const render::Camera& cam) {
   win_.set_ui_capture(overlay_->wants_mouse(), overlay_->wants_keyboard());
 }
 
+void WindowApp::report_frame_times() {
+  report_.interactive = state_.interactive;
+  report_.frame_time = frame_times_.all();
+  report_.frame_time_still = frame_times_.still();
+  report_.frame_time_moving = frame_times_.moving();
+}
+
+void WindowApp::count_scene_frame(bool trilinear) {
+  WindowReport::SceneFrames& n = report_.scene_frames;
+  switch (renderer_->last_path()) {
+    case render::FramePath::kCached:
+      ++n.cached;
+      break;
+    case render::FramePath::kRebuilt:
+      ++n.redrawn;
+      break;
+    case render::FramePath::kDirect:
+      ++n.direct;
+      break;
+  }
+  if (trilinear) ++n.trilinear;
+}
+
+bool WindowApp::track_camera(const render::Camera& cam, double dt) {
+  if (last_camera_) frame_times_.add(dt, last_moved_);  // the first frame's dt includes the start-up
+  last_moved_ = last_camera_ && !same_pose(cam, *last_camera_);
+  last_camera_ = cam;
+  return last_moved_;
+}
+
 void WindowApp::snapshot() {
   if (o_.report.empty()) return;
+  report_frame_times();
   report_.frames_presented = target_ ? target_->presented() : 0;
   report_.animation_time = state_.clock.time();
   if (o_.gpu.validate) report_.validation_messages = ctx_.validation_counter()->load();
@@ -392,7 +460,7 @@ void WindowApp::poll_keyframes() {
 
 render::Camera WindowApp::update_camera(double dt) {
   CameraInput in;
-  in.forward = win_.key_down(GLFW_KEY_W);
+  in.forward = win_.key_down(GLFW_KEY_W) || target_->presented() < script_move_until_;
   in.back = win_.key_down(GLFW_KEY_S);
   in.left = win_.key_down(GLFW_KEY_A);
   in.right = win_.key_down(GLFW_KEY_D);
@@ -456,9 +524,15 @@ bool WindowApp::frame(double dt) {
   const bool quitting = state_.want_quit;
   request_captures(quitting);
   const float t = state_.clock.time();
-  const render::FrameInput fi{
-      .time = t, .skull_world = keys_.world(t), .tag = target_->presented(), .camera = &cam};
-  renderer_->render_frame(*target_, fi);
+  const bool moving = track_camera(cam, dt);
+  const bool trilinear = state_.interactive && moving;
+  stats_.trilinear = trilinear;
+  const render::FrameInput fi{.time = t,
+                              .skull_world = keys_.world(t),
+                              .tag = target_->presented(),
+                              .camera = &cam,
+                              .trilinear = trilinear};
+  if (renderer_->render_frame(*target_, fi)) count_scene_frame(trilinear);
   if (!up_reported_ && target_->presented() > 0) {
     up_reported_ = true;
     snapshot();  // the window is up
@@ -477,6 +551,7 @@ void WindowApp::finish() {
   renderer_->finish(*target_);
   png_.finish();
   if (minimised_logged_) report_.minimised_episodes.push_back(waits_);  // quit while minimised
+  report_frame_times();
   report_.frames_presented = target_->presented();
   report_.animation_time = state_.clock.time();
   report_.final_size = {renderer_->extent().width, renderer_->extent().height};

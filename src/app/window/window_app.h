@@ -14,12 +14,13 @@ struct WindowOptions {
   SceneCliOptions scene;  // --size is the initial window size
   double time = 0.0;      // --time: start time
   bool time_given = false;
-  bool paused = false;      // --paused
-  long long frames = 0;     // --frames N: exit 0 after N presented frames (0: run until Esc)
-  std::string screenshot;   // --screenshot FILE: the last presented frame's scene, as PNG
-  bool no_vsync = false;    // --no-vsync: MAILBOX, else IMMEDIATE
-  bool no_overlay = false;  // --no-overlay: start with the panels hidden
-  std::string report;       // --report FILE.json: what the run did (core/window_report.h)
+  bool paused = false;          // --paused
+  long long frames = 0;         // --frames N: exit 0 after N presented frames (0: run until Esc)
+  std::string screenshot;       // --screenshot FILE: the last presented frame's scene, as PNG
+  bool no_vsync = false;        // --no-vsync: MAILBOX, else IMMEDIATE
+  bool no_overlay = false;      // --no-overlay: start with the panels hidden
+  bool no_interactive = false;  // --no-interactive: anisotropic filtering even while the camera moves
+  std::string report;           // --report FILE.json: what the run did (core/window_report.h)
   // Hidden test hooks (not in --help; documented in docs and tests/window):
   std::string script;  // --script-window "F:WxH,F:iconify=MS,..." (see core/window_script.h)
   std::string
