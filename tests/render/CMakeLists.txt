@@ -33,6 +33,7 @@ qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.
 qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
 qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
+qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
@@ -65,3 +66,18 @@ if(XVFB_RUN)
   set_tests_properties(window.overlay_screenshot_opaque PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
+
+# The static-layer cache at the CLI: a sequence over the whole loop rendered with and without
+# --no-static-cache (4x MSAA, validated) decodes to the same bytes frame for frame.
+add_executable(qs_png_same png_same.cpp)
+target_link_libraries(qs_png_same PRIVATE qs_defaults qs_assets)
+add_test(NAME render.no_static_cache_same_bytes
+  COMMAND sh -c "rm -rf \"$2/cache\" \"$2/nocache\" && \"$0\" render --validate --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/nocache\" && cd \"$2\" && \"$1\" $(for i in 0 1 2 3 4 5 6 7; do echo cache/frame_000$i.png nocache/frame_000$i.png; done)"
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
+set_tests_properties(render.no_static_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# `bench --json`: every case, every round, the ratios as documented (checked by the script), validated.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME render.bench_json
+  COMMAND sh -c "\"$0\" bench --validate --json --rounds 2 --frames 3 --warmup 1 --size 64x48 >\"$2/bench.json\" && \"$1\" \"$3\" 2 3 <\"$2/bench.json\""
+  $<TARGET_FILE:quatskull> ${Python3_EXECUTABLE} ${out} ${CMAKE_CURRENT_SOURCE_DIR}/bench_json_check.py)
+set_tests_properties(render.bench_json PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
