@@ -96,7 +96,7 @@ void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, con
   std::printf("device: %s (%s)\n", ctx.chosen().name.c_str(), ctx.chosen().driver.c_str());
   std::printf("frames: %zu animation times from %.3f to %.3f s, every round over the whole clip\n",
               r.times.size(), double(r.times.front()), double(r.times.back()));
-  std::printf("%-9s %-28s %-36s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
+  std::printf("%-9s %-28s %-44s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
               "cpu us/frame");
   for (const render::FrameBenchCase& c : r.cases) {
     const render::Spread ms = render::spread(c.ms_per_frame);
@@ -108,7 +108,7 @@ void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, con
                     c.baseline.c_str());
     }
     if (c.name != "encode") std::snprintf(cpu_text, sizeof cpu_text, "%.1f", render::spread(c.cpu_us).median);
-    std::printf("%-9s %-28s %-36s %s\n", c.name.c_str(), ms_text, ratio_text, cpu_text);
+    std::printf("%-9s %-28s %-44s %s\n", c.name.c_str(), ms_text, ratio_text, cpu_text);
   }
   for (const render::FrameBenchCase& c : r.cases) std::printf("  %-9s %s\n", c.name.c_str(), c.what.c_str());
 }
