@@ -2,8 +2,9 @@
 // once into a saved colour + depth image pair, copied into each frame's attachments, and the animated
 // objects drawn on top with the depth test against it. The renderer draws the static objects first and
 // the animated ones last in both ways, and a copy is exact, so a cached frame has the bytes of a frame
-// drawn in one pass. The cache is keyed by everything that changes those pixels per frame (the pass data
-// but its time, and the filter); size, MSAA, scene and device changes make a new StaticLayer.
+// drawn in one pass. The cache is keyed by what changes those pixels from frame to frame (the pass data
+// but its time, and the filter); a new size or sample count (Renderer::reconfigure, also on every
+// swapchain change) makes a new StaticLayer, a new scene or device a new Renderer.
 #pragma once
 
 #include <optional>
