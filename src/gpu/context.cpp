@@ -300,6 +300,8 @@ std::optional<std::size_t> pick(std::vector<Candidate>& all, int wanted, std::st
 std::size_t choose(std::vector<Candidate>& all, int wanted) {
   std::string why;
   const std::optional<std::size_t> i = pick(all, wanted, why);
+  if (!i && wanted >= 0 && !all.empty() && static_cast<std::size_t>(wanted) >= all.size())
+    throw NoSuchDeviceError(why);
   if (!i) throw NoDeviceError(why);
   return *i;
 }

@@ -31,6 +31,11 @@ struct Error : std::runtime_error {
 struct NoDeviceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// --device N names no device at all (N >= the number of devices): a usage error (exit 2), not a
+// missing driver.
+struct NoSuchDeviceError : NoDeviceError {
+  using NoDeviceError::NoDeviceError;
+};
 
 // The C spelling of a VkResult ("VK_ERROR_OUT_OF_DEVICE_MEMORY"), or "VkResult -12345" for a value
 // this Vulkan header does not know.

@@ -38,6 +38,7 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
             options.effort);
         ++done;
         if (options.progress) draw_progress(done, shots.size());
+        if (options.on_frame) options.on_frame(done, shots.size());
       });
   // When the loop throws (a PNG write error rethrown by push from the sink, or a Vulkan error), the
   // frames still in flight copy into the target's buffers: they must complete before the target is

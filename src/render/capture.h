@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "anim/clip.h"
@@ -26,6 +27,8 @@ struct CaptureStats {
 struct CaptureOptions {
   bool progress = false;  // draw a progress bar on stderr (callers pass isatty(stderr))
   assets::PngEffort effort = assets::PngEffort::Small;  // sequences use Fast
+  // Called (on the capturing thread) after each PNG is handed to the writer: (written so far, total).
+  std::function<void(std::size_t, std::size_t)> on_frame;
 };
 CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
                      const std::vector<Shot>& shots, const CaptureOptions& options);

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""CLI tests for `quatskull pose` and `quatskull check` (exit codes, stdout JSON, pose values) and for
+"""CLI tests for `quatskull pose`, `check` and `render` (exit codes, stdout JSON, pose values) and for
 what every command's options accept.
 
 Usage: cli_test.py QUATSKULL DATA_DIR SKULL_JSON [unittest arguments, e.g. PoseTest]
@@ -8,6 +8,7 @@ Expected values are computed here independently (Python doubles), never taken fr
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -172,7 +173,26 @@ class CheckTest(Helpers):
 
     def test_usage_errors_exit_2(self):
         self.assertEqual(run("check")[0], 2)
-        self.assertEqual(run("check", SKULL, "extra")[0], 2)
+        self.assertEqual(run("check", SKULL, "--bogus")[0], 2)
+
+    def test_several_files_exit_1_if_any_fails(self):
+        bad = os.path.join(DATA, "bad.json")
+        code, out, err = run("check", SKULL, bad, SKULL)
+        self.assertEqual(code, 1)
+        self.assertEqual(out, f"{SKULL}: ok: 5 keyframes, 0.00\u20138.00 s, loop\n" * 2)
+        self.assertIn(f"{bad}: 4 errors", err)
+        code, out, _ = run("check", SKULL, SKULL)
+        self.assertEqual((code, out.count(": ok: ")), (0, 2))
+
+    def test_stdin(self):
+        with open(SKULL) as f:
+            p = subprocess.run([QS, "check", "-"], stdin=f, capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout, "<stdin>: ok: 5 keyframes, 0.00\u20138.00 s, loop\n")
+        p = subprocess.run([QS, "check", "-"], input='{"version": 1, "keyframes": []', capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 1)
+        self.assertTrue(p.stderr.startswith("<stdin>:1:"), p.stderr)
 
 
 class GeneralTest(Helpers):
@@ -186,7 +206,7 @@ class GeneralTest(Helpers):
     def test_numeric_options_refuse_nan_and_inf_in_words(self):
         """Every numeric option, on every command: exit 2 before anything runs, and a sentence that names
         the option, what it expects and what it got (no DBL_MAX printed in 309 digits)."""
-        options = [([], "--time"), ([], "--frames"), ([], "--device"), ([], "--msaa"),
+        options = [([], "--time"), ([], "--quit-after"), ([], "--frames"), ([], "--device"), ([], "--msaa"),
                    (["render"], "--time"), (["render"], "--fps"), (["render"], "--device"),
                    (["render"], "--msaa"),
                    (["bench"], "--frames"), (["bench"], "--warmup"), (["bench"], "--device"),
@@ -197,12 +217,103 @@ class GeneralTest(Helpers):
                 what = (command, option, value)
                 self.assertEqual(code, 2, what)
                 self.assertEqual(out, "", what)
-                self.assertIn(f"{option}: expected a ", err, what)
+                self.assertRegex(err, f"{'--quit-after' if option == '--frames' and not command else option}"
+                                      ": expected a ", what)
                 self.assertIn(f", got '{value}'", err, what)
                 self.assertNotRegex(err, r"[0-9]{20}", what)
         self.assertIn("--fps: expected a finite number from 1 to 10000, got 'nan'",
                       run("render", "--fps", "nan")[2])
         self.assertIn("--device: expected a whole number >= 0, got '-1'", run("--device", "-1")[2])
+        err = run("pose", "--time", "1e40")[2]
+        self.assertIn("--time: expected a finite number of magnitude at most 3.40282e+38, got '1e40' "
+                      "(out of range)", err)
+
+    def test_usage_names_the_program_not_its_path(self):
+        code, _, err = run("pose", "--bogus")
+        self.assertEqual(code, 2)
+        self.assertNotIn(QS, err)
+        _, out, _ = run("--help")
+        self.assertTrue(out.splitlines()[0].startswith("quatskull -"), out.splitlines()[0])
+        self.assertIn("Usage: quatskull ", out)
+        self.assertNotIn(QS, out)
+        self.assertIn("--quit-after", out)
+
+    def test_options_before_a_subcommand_are_a_usage_error(self):
+        code, out, err = run("--size", "640x480", "render", "--time", "0", "--out", "/tmp/never.png")
+        self.assertEqual(code, 2)
+        self.assertEqual(out, "")
+        self.assertIn("--size was given before 'render'", err)
+        self.assertIn("quatskull render --size", err)
+        self.assertFalse(os.path.exists("/tmp/never.png"))
+
+    def test_render_out_mistakes_say_what_to_give(self):
+        with tempfile.TemporaryDirectory() as d:
+            cases = [
+                (["--frames", "0:2:1", "--out", os.path.join(d, "seq.png")], "give a directory name"),
+                (["--time", "0", "--out", os.path.join(d, "x.jpg")], "ending in .png"),
+                (["--time", "0", "--out", d], "for one frame give a file name"),
+                (["--time", "0", "--out", os.path.join(d, "no", "such", "x.png")], "does not exist; create it"),
+            ]
+            for args, words in cases:
+                code, out, err = run("render", *args)
+                self.assertEqual(code, 2, (args, err))
+                self.assertIn(words, err, args)
+            self.assertEqual(os.listdir(d), [])  # nothing created, not even a directory named seq.png
+
+
+class RenderTest(Helpers):
+    """`render` as CI runs it: no TTY, frame-numbered files, a progress and a summary line (lavapipe)."""
+
+    def render(self, *args, stdin=subprocess.DEVNULL):
+        p = subprocess.run([QS, "render", "--size", "64x48", *args], stdin=stdin, capture_output=True,
+                           text=True, timeout=120)
+        return p.returncode, p.stdout, p.stderr
+
+    def test_sequence_without_tty_logs_progress_and_summary(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "frames")
+            with open(os.path.join(d, "log"), "w") as log:
+                p = subprocess.run([QS, "render", "--frames", "0:12:1", "--size", "64x48", "--out", out],
+                                   stdin=subprocess.DEVNULL, stderr=log, stdout=subprocess.DEVNULL, timeout=120)
+            self.assertEqual(p.returncode, 0)
+            with open(os.path.join(d, "log")) as log:
+                lines = log.read().splitlines()
+            self.assertRegex(lines[-1], r"^wrote 12 frames \(64x48\) to " + re.escape(out) + r" in [0-9]+\.[0-9] s$")
+            progress = [l for l in lines if l.startswith("rendered ")]
+            self.assertGreaterEqual(len(progress), 5, lines)  # every 10 %: 2/12, 3/12, ... at least
+            self.assertIn("rendered 6/12 frames (50 %)", progress)
+            self.assertEqual(sorted(os.listdir(out)), [f"frame_{i:04d}.png" for i in range(12)])
+
+    def test_files_are_numbered_by_frame_and_stale_ones_reported(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, _, err = self.render("--frames", "0:4:1", "--out", d)
+            self.assertEqual(code, 0, err)
+            code, _, err = self.render("-k", SKULL, "--frames", "120:122:1", "--out", d)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(sorted(os.listdir(d)), ["frame_0000.png", "frame_0001.png", "frame_0002.png",
+                                                     "frame_0003.png", "frame_0120.png", "frame_0121.png"])
+            self.assertIn(f"warning: {d} already holds 4 frame_*.png files outside this range "
+                          "(e.g. frame_0000.png)", err)
+            self.assertIn("--clean", err)
+            code, _, err = self.render("--frames", "120:124:2", "--clean", "--out", d)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(sorted(os.listdir(d)), ["frame_0120.png", "frame_0122.png"])
+            self.assertIn("removed 5 old frame_*.png files", err)
+            self.assertRegex(err.splitlines()[-1], r"^wrote 2 frames \(64x48\) to ")
+
+    def test_single_frame_with_short_options(self):
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "one.png")
+            code, _, err = self.render("-t", "2", "-k", SKULL, "-o", f)
+            self.assertEqual(code, 0, err)
+            self.assertTrue(os.path.getsize(f) > 0)
+            self.assertRegex(err, r"wrote 1 frame \(64x48\) to " + re.escape(f) + r" in ")
+
+    def test_no_such_device_is_a_usage_error(self):
+        code, _, err = self.render("--device", "5", "--time", "0", "--out", "/tmp/qs-never.png")
+        self.assertEqual(code, 2, err)
+        self.assertIn("there is no Vulkan device 5", err)
+        self.assertIn("--list-devices", err)
 
 
 if __name__ == "__main__":

@@ -149,4 +149,60 @@ TEST(Camera, ResetReturnsToTheStart) {
   EXPECT_EQ(c.look(), glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
+// Held-key integration with synthetic times: a press of 0.05 s moves 0.5 units whatever the frame
+// rate (10 units/s × 0.05 s), where "key down at frame start × previous dt" would move a whole frame's
+// worth at 2 fps (5 units) or nothing if the press fell between two samples.
+using qs::app::HeldSeconds;
+using qs::app::KeyHold;
+
+// Presses W at `press`, releases at `release`, and moves once per frame at 1/fps steps over [0, 1].
+float walked_distance(double press, double release, double fps) {
+  CameraController c;
+  KeyHold w;
+  bool pressed = false, released = false;
+  for (int frame = 0; frame * (1.0 / fps) <= 1.0 + 1e-9; ++frame) {
+    const double now = frame / fps;
+    // Events arrive between frames, stamped with their own time (as GLFW's callbacks do).
+    if (!pressed && press <= now) {
+      w.press(press);
+      pressed = true;
+    }
+    if (!released && release <= now) {
+      w.release(release);
+      released = true;
+    }
+    c.move(HeldSeconds{.forward = w.take(now)});
+  }
+  return c.position().z - (-15.0f);
+}
+
+TEST(Camera, ShortPressMovesTheSameDistanceAtAnyFrameRate) {
+  for (double fps : {2.0, 7.0, 30.0, 60.0, 144.0}) {
+    EXPECT_NEAR(walked_distance(0.31, 0.36, fps), 0.5f, 1e-4f) << fps << " fps";
+    EXPECT_NEAR(walked_distance(0.10, 0.85, fps), 7.5f, 1e-4f) << fps << " fps";
+  }
+}
+
+TEST(KeyHold, CountsOnlyTheTimeDownAndSplitsAcrossTakes) {
+  KeyHold k;
+  EXPECT_EQ(k.take(1.0), 0.0);
+  k.press(1.25);
+  k.press(1.3);  // auto-repeat / a second press while down: ignored
+  EXPECT_NEAR(k.take(1.5), 0.25, 1e-12);
+  EXPECT_TRUE(k.down());
+  k.release(1.75);
+  k.release(1.8);  // ignored: already up
+  k.press(1.9);
+  k.release(1.95);
+  EXPECT_NEAR(k.take(2.0), 0.25 + 0.05, 1e-12);
+  EXPECT_EQ(k.take(3.0), 0.0);
+  EXPECT_FALSE(k.down());
+}
+
+TEST(Camera, OppositeKeysCancelAndStrafeUsesTheRightVector) {
+  CameraController c;
+  c.move(HeldSeconds{.forward = 0.2, .back = 0.2, .left = 0.1, .right = 0.3});
+  expect_vec(c.position(), 2.0f, 2.0f, -15.0f);  // strafe (0.3 − 0.1) s × 10 units/s along +x
+}
+
 }  // namespace

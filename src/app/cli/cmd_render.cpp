@@ -2,7 +2,12 @@
 // to PNG. Never touches GLFW, works without DISPLAY.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +30,7 @@ struct RenderCliOptions {
   double fps = kDefaultFps;
   std::string out;
   bool print_driver_key = false;
+  bool clean = false;
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
@@ -61,10 +67,108 @@ const CLI::Validator kFramesFormat(
     },
     "START:END:STEP");
 
-std::string frame_name(std::size_t i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "frame_%04zu.png", i);
+// Files are named by frame number, so `--frames 120:122:1` writes frame_0120.png and frame_0121.png.
+std::string frame_name(long long frame) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "frame_%04lld.png", frame);
   return buf;
+}
+
+bool has_png_extension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".png";
+}
+
+// The frame number of a file named frame_N.png, or -1.
+long long frame_number(const std::string& name) {
+  if (name.size() < 11 || name.rfind("frame_", 0) != 0 || name.substr(name.size() - 4) != ".png") return -1;
+  const std::string digits = name.substr(6, name.size() - 10);
+  if (digits.empty() || digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  return std::stoll(digits);
+}
+
+// A usage problem with --out, in words that say what to give instead; "" when --out is fine.
+std::string out_problem(const std::string& out, bool sequence) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(out);
+  if (sequence) {
+    if (has_png_extension(p))
+      return "--out " + out + ": with --frames, --out is a directory that receives frame_NNNN.png files; "
+             "give a directory name, e.g. --out frames";
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+      return "--out " + out + ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
+    return "";
+  }
+  if (fs::is_directory(p, ec))
+    return "--out " + out + ": is a directory; for one frame give a file name, e.g. --out " +
+           (p / "frame.png").string() + " (or use --frames START:END:STEP for a sequence into it)";
+  if (!has_png_extension(p))
+    return "--out " + out + ": render writes PNG only; give a file name ending in .png, e.g. --out " +
+           p.stem().string() + ".png";
+  const fs::path parent = p.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    return "--out " + out + ": the directory " + parent.string() +
+           " does not exist; create it first (mkdir -p " + parent.string() + ") or give another path";
+  return "";
+}
+
+// frame_*.png files in `dir` that this run will not rewrite: removed with --clean, else a warning, so
+// that a sequence never silently mixes with an older one.
+void handle_stale_frames(const std::filesystem::path& dir, const FrameRange& r, bool clean) {
+  std::vector<std::filesystem::path> stale;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const long long f = frame_number(entry.path().filename().string());
+    const bool in_range = f >= r.start && f < r.end && (f - r.start) % r.step == 0;
+    if (f >= 0 && !in_range) stale.push_back(entry.path());
+  }
+  if (stale.empty()) return;
+  std::sort(stale.begin(), stale.end());
+  if (clean) {
+    for (const auto& f : stale) std::filesystem::remove(f);
+    std::fprintf(stderr, "removed %zu old frame_*.png file%s from %s (--clean)\n", stale.size(),
+                 stale.size() == 1 ? "" : "s", dir.string().c_str());
+    return;
+  }
+  std::fprintf(stderr,
+               "warning: %s already holds %zu frame_*.png file%s outside this range (e.g. %s); they are "
+               "left as they are (pass --clean to remove them)\n",
+               dir.string().c_str(), stale.size(), stale.size() == 1 ? "" : "s",
+               stale.front().filename().string().c_str());
+}
+
+// Without a TTY (CI logs), a line every 10 % or every 5 s; with one, capture's progress bar.
+std::function<void(std::size_t, std::size_t)> progress_lines() {
+  struct State {
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    std::size_t last_decile = 0;
+  };
+  auto st = std::make_shared<State>();
+  return [st](std::size_t done, std::size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    const std::size_t decile = done * 10 / total;
+    if (done == total || (decile == st->last_decile && now - st->last < std::chrono::seconds(5))) return;
+    st->last_decile = decile;
+    st->last = now;
+    std::fprintf(stderr, "rendered %zu/%zu frames (%zu %%)\n", done, total, done * 100 / total);
+    std::fflush(stderr);
+  };
+}
+
+std::vector<render::Shot> sequence_shots(const RenderCliOptions& o, const anim::Clip& clip) {
+  FrameRange r;
+  parse_frames(o.frames, r);
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir);
+  handle_stale_frames(dir, r, o.clean);
+  std::vector<render::Shot> shots;
+  for (long long f = r.start; f < r.end; f += r.step)
+    shots.push_back({anim::fixed_step_time(f, 1.0 / o.fps, clip.start_time(), clip.end_time(), clip.loop()),
+                     dir / frame_name(f)});
+  return shots;
 }
 
 int run_render(const RenderCliOptions& o) {
@@ -74,25 +178,21 @@ int run_render(const RenderCliOptions& o) {
       std::printf("%s\n", ctx.driver_key().c_str());
       return static_cast<int>(kExitOk);
     });
+  const bool sequence = !o.frames.empty();
   if (o.out.empty()) {
     std::fprintf(stderr, "quatskull render: --out is required (a .png file, or a directory with --frames)\n");
     return kExitUsage;
   }
+  if (const std::string why = out_problem(o.out, sequence); !why.empty()) {
+    std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
+    return kExitUsage;
+  }
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
-  std::vector<render::Shot> shots;
-  if (!o.frames.empty()) {
-    FrameRange r;
-    parse_frames(o.frames, r);
-    const std::filesystem::path dir(o.out);
-    std::filesystem::create_directories(dir);
-    std::size_t i = 0;
-    for (long long f = r.start; f < r.end; f += r.step)
-      shots.push_back({anim::fixed_step_time(f, 1.0 / o.fps, clip.start_time(), clip.end_time(), clip.loop()),
-                       dir / frame_name(i++)});
-  } else {
-    shots.push_back({anim::wrap_time(o.time, clip.start_time(), clip.end_time(), clip.loop()), o.out});
-  }
+  std::vector<render::Shot> shots =
+      sequence ? sequence_shots(o, clip)
+               : std::vector<render::Shot>{
+                     {anim::wrap_time(o.time, clip.start_time(), clip.end_time(), clip.loop()), o.out}};
   return run_with_gpu(o.gpu, [&](gpu::Context& ctx) {
     const render::RendererOptions ro = renderer_options(o.scene);
     render::Renderer renderer(ctx, std::move(a.scene), a.textures, ro);
@@ -100,10 +200,15 @@ int run_render(const RenderCliOptions& o) {
       std::fprintf(stderr, "note: --msaa %u is not supported by this device; using %d\n", ro.msaa,
                    static_cast<int>(renderer.samples()));
     // Sequences trade ~12% file size for ~5x faster PNG encoding, so writing keeps up with rendering.
-    const bool sequence = !o.frames.empty();
-    render::capture(ctx, renderer, clip, shots,
-                    {.progress = sequence && isatty(STDERR_FILENO),
-                     .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small});
+    const bool tty = isatty(STDERR_FILENO);
+    const render::CaptureStats stats = render::capture(
+        ctx, renderer, clip, shots,
+        {.progress = sequence && tty,
+         .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
+         .on_frame = sequence && !tty ? progress_lines() : nullptr});
+    const VkExtent2D e = renderer.extent();
+    std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
+                 stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);
     return static_cast<int>(kExitOk);
   });
 }
@@ -117,11 +222,14 @@ Command add_render_command(CLI::App& app) {
       "render",
       "Render the scene headless (no window, no DISPLAY needed) to PNG.\n"
       "  one frame:  quatskull render --time 2.5 --out frame.png\n"
-      "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0001.png, "
+      "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
+      "Sequence files are named by frame number: --frames 120:122:1 writes frame_0120.png, frame_0121.png.\n"
+      "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), then a summary line\n"
+      "`wrote N frames (WxH) to OUT in S s`.\n"
       "Times wrap into the clip when it loops. Exit codes: 0 ok, 1 bad input or validation messages,\n"
       "2 usage error, 3 no usable Vulkan device.");
-  c.sub->add_option("--time", opt->time, "Animation time in seconds for a single frame")
+  c.sub->add_option("-t,--time", opt->time, "Animation time in seconds for a single frame")
       ->check(seconds_check());
   c.sub
       ->add_option("--frames", opt->frames,
@@ -131,7 +239,11 @@ Command add_render_command(CLI::App& app) {
   c.sub->add_option("--fps", opt->fps, "Simulation rate for --frames")
       ->capture_default_str()
       ->check(number_check(1, 10000, NumberKind::Real, "FPS"));
-  c.sub->add_option("-o,--out", opt->out, "Output PNG file, or directory with --frames");
+  c.sub->add_option("-o,--out", opt->out,
+                    "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png");
+  c.sub->add_flag("--clean", opt->clean,
+                  "With --frames: first remove DIR's frame_*.png files outside the new range (without it "
+                  "they are kept and a warning names them)");
   c.sub->add_flag(
       "--print-driver-key", opt->print_driver_key,
       "Print the driver key that golden images are stored under (e.g. lvp-mesa22.3.6-llvm15), then exit");

@@ -16,11 +16,12 @@ std::function<int()> add_window_options(CLI::App& app) {
       ->group(g)
       ->each([o](const std::string&) { o->time_given = true; });
   app.add_flag("--paused", o->paused, "Start paused (stay at --time)")->group(g);
-  app.add_option("--frames", o->frames, "Exit 0 after N presented frames")
+  // --frames N is the older spelling, kept for scripts; --quit-after does not read like render's A:B:S.
+  app.add_option("--quit-after,--frames", o->frames, "Exit 0 after N presented frames (also --frames N)")
       ->check(number_check(1, INT_MAX, NumberKind::Integer, "N"))
       ->group(g);
   app.add_option("--screenshot", o->screenshot,
-                 "On exit (or after --frames), save the last presented frame's scene as PNG, without the "
+                 "On exit (or after --quit-after), save the last presented frame's scene as PNG, without the "
                  "overlay (the same capture as `render`)")
       ->group(g);
   app.add_flag("--no-vsync", o->no_vsync, "Present with MAILBOX (or IMMEDIATE) instead of FIFO")->group(g);

@@ -27,12 +27,21 @@ bool given(const CLI::App& command, const char* option) {
   return o && o->count() > 0;
 }
 
+// The first root (window) option given on the command line, or "" when none was.
+std::string window_option_given(const CLI::App& app) {
+  for (const CLI::Option* o : app.get_options())
+    if (o->count() > 0 && !o->get_lnames().empty()) return "--" + o->get_lnames().front();
+  return "";
+}
+
 // `command` is what ran (a sub-command, or the root app for the window).
 int exit_code_for(const std::exception_ptr& error, const CLI::App& command) {
   try {
     std::rethrow_exception(error);
   } catch (const NoDisplayError& e) {
     return fail(e.what(), kExitNoDisplay);
+  } catch (const qs::gpu::NoSuchDeviceError& e) {
+    return fail(e.what() + std::string(" (--list-devices lists them)"), kExitUsage);
   } catch (const qs::gpu::NoDeviceError& e) {
     const char* hint = given(command, "--device")
                            ? " (--list-devices shows how the devices are numbered and why "
@@ -54,7 +63,8 @@ int run(int argc, char** argv) {
       "quatskull - Luna's quaternion skull demo (ch. 22) on Vulkan, with or without a GPU.\n"
       "Without a sub-command it opens the demo window.\n"
       "Exit codes: 0 ok, 1 bad input or failed check, 2 usage error, 3 no usable Vulkan device,\n"
-      "4 no display."};
+      "4 no display.",
+      "quatskull"};  // a name, so that `Usage:` does not print the full argv[0]
   app.set_version_flag("--version", std::string("quatskull ") + QS_VERSION);
   app.require_subcommand(0, 1);
   const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app),
@@ -76,6 +86,17 @@ int run(int argc, char** argv) {
   const Command* chosen = &window;
   for (const Command& c : commands)
     if (c.sub->parsed()) chosen = &c;
+  if (chosen != &window) {
+    if (const std::string misplaced = window_option_given(app); !misplaced.empty()) {
+      std::fprintf(stderr,
+                   "quatskull: %s was given before '%s': options before a sub-command belong to the window "
+                   "and would be ignored; put it after the sub-command, e.g. quatskull %s %s ...\n"
+                   "Run with --help for more information.\n",
+                   misplaced.c_str(), chosen->sub->get_name().c_str(), chosen->sub->get_name().c_str(),
+                   misplaced.c_str());
+      return kExitUsage;
+    }
+  }
   try {
     return chosen->run();
   } catch (...) {

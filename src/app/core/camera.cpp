@@ -17,6 +17,34 @@ glm::mat3 rotation(glm::vec3 axis, float radians) {
 
 }  // namespace
 
+void KeyHold::press(double t) {
+  if (down_) return;
+  down_ = true;
+  since_ = t;
+}
+
+void KeyHold::release(double t) {
+  if (!down_) return;
+  down_ = false;
+  if (t > since_) held_ += t - since_;
+}
+
+double KeyHold::take(double now) {
+  if (down_ && now > since_) {
+    held_ += now - since_;
+    since_ = now;
+  }
+  const double h = held_;
+  held_ = 0.0;
+  return h;
+}
+
+void CameraController::move(const HeldSeconds& h) {
+  const double walk_s = h.forward - h.back, strafe_s = h.right - h.left;
+  if (walk_s != 0.0) walk(static_cast<float>(kCameraSpeed * walk_s));
+  if (strafe_s != 0.0) strafe(static_cast<float>(kCameraSpeed * strafe_s));
+}
+
 void CameraController::walk(float d) {
   position_ += d * look_;
 }

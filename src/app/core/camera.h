@@ -12,6 +12,28 @@ namespace qs::app {
 inline constexpr float kCameraSpeed = 10.0f;            // units per second (QuatApp::OnKeyboardInput)
 inline constexpr float kCameraDegreesPerPixel = 0.25f;  // QuatApp::OnMouseMove
 
+// One movement key's hold, from its press and release times (seconds on any one clock), so movement is
+// integrated over the time the key was really down, not "down at frame start × last frame's dt" (which
+// overshoots a short press at a low frame rate).
+class KeyHold {
+ public:
+  void press(double t);    // a repeated press while down is ignored
+  void release(double t);  // a release while up is ignored
+  // Seconds the key was down in (previous take, now]; a key still down counts up to `now`.
+  double take(double now);
+  bool down() const { return down_; }
+
+ private:
+  bool down_ = false;
+  double since_ = 0.0;  // press time, or the last take while down
+  double held_ = 0.0;   // seconds down since the last take, from finished holds
+};
+
+// Seconds each movement key was held since the last move (KeyHold::take).
+struct HeldSeconds {
+  double forward = 0.0, back = 0.0, left = 0.0, right = 0.0;  // W, S, A, D
+};
+
 // What the user held or dragged since the last update.
 struct CameraInput {
   bool forward = false, back = false, left = false, right = false;  // W, S, A, D
@@ -31,12 +53,15 @@ class CameraController {
   // Applies one frame of input: movement × dt, then the drag (pitch, then yaw, as the book), then
   // re-orthonormalizes the basis (Camera::UpdateViewMatrix) so rounding never skews it.
   void update(const CameraInput& in, float dt_seconds);
+  // Moves by kCameraSpeed × the seconds each key was held (walk, then strafe); the window uses this,
+  // with update() for the drag only.
+  void move(const HeldSeconds& held);
 
   glm::vec3 position() const { return position_; }
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
   glm::vec3 look() const { return look_; }
-  // Back to the start pose.
+  // Back to the start pose (the window's C key).
   void reset() { *this = CameraController(); }
 
  private:

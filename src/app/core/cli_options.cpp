@@ -46,8 +46,9 @@ CLI::Validator number_check(double min, double max, NumberKind kind, std::string
   return CLI::Validator(
       [min, max, kind](std::string& s) -> std::string {
         double v = 0.0;
-        if (!parse_number(s, kind, v) || v < min || v > max)
-          return "expected " + expectation(min, max, kind) + ", got '" + s + "'";
+        if (!parse_number(s, kind, v)) return "expected " + expectation(min, max, kind) + ", got '" + s + "'";
+        if (v < min || v > max)  // a number, just not one that is accepted here (e.g. --time 1e40)
+          return "expected " + expectation(min, max, kind) + ", got '" + s + "' (out of range)";
         return "";
       },
       std::move(name));
@@ -101,7 +102,7 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
       ->check(CLI::IsMember({1, 4}));
   sub.add_option("--model", o.model,
                  "Skull mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
-  sub.add_option("--keyframes", o.keyframes,
+  sub.add_option("-k,--keyframes", o.keyframes,
                  "Keyframes JSON (default: the bundled assets/animations/skull.json)");
 }
 

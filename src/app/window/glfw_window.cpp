@@ -97,8 +97,9 @@ void GlfwWindow::take_drag(float& dx, float& dy) {
   drag_dx_ = drag_dy_ = 0.0f;
 }
 
-bool GlfwWindow::key_down(int key) const {
-  return !ui_keyboard_ && glfwGetKey(window_, key) == GLFW_PRESS;
+HeldSeconds GlfwWindow::take_held_movement() {
+  const double now = glfwGetTime();
+  return {hold_w_.take(now), hold_s_.take(now), hold_a_.take(now), hold_d_.take(now)};
 }
 
 bool GlfwWindow::take_resized() {
@@ -114,6 +115,13 @@ void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
   if ((action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
       (always || !s->ui_keyboard_))
     s->presses_.push_back(key);
+  KeyHold* hold = key == GLFW_KEY_W   ? &s->hold_w_
+                  : key == GLFW_KEY_S ? &s->hold_s_
+                  : key == GLFW_KEY_A ? &s->hold_a_
+                  : key == GLFW_KEY_D ? &s->hold_d_
+                                      : nullptr;
+  if (hold && action == GLFW_PRESS && !s->ui_keyboard_) hold->press(glfwGetTime());
+  if (hold && action == GLFW_RELEASE) hold->release(glfwGetTime());
 }
 
 void GlfwWindow::on_mouse_button(GLFWwindow* w, int button, int action, int) {

@@ -1,6 +1,7 @@
 // The desktop window: GLFW set-up (only ever called on the window path, never by `render`), the
 // Vulkan surface, and input gathered from GLFW callbacks. Key presses are queued as events so a short
-// tap between two slow software frames is never lost; held keys (W/S/A/D) are polled.
+// tap between two slow software frames is never lost; held keys (W/S/A/D) are timed from their press
+// and release events.
 #pragma once
 
 #include <stdexcept>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "app/core/camera.h"
 
 struct GLFWwindow;
 
@@ -44,7 +47,9 @@ class GlfwWindow {
   // started on the overlay (ImGui wanted the mouse) is not a camera drag.
   std::vector<int> take_key_presses();
   void take_drag(float& dx, float& dy);
-  bool key_down(int glfw_key) const;
+  // Seconds W/S/A/D were held since the last call (press/release times from glfwGetTime); a key
+  // pressed while ImGui had the keyboard does not count.
+  HeldSeconds take_held_movement();
   // A key press from the test script, handled exactly like a real one.
   void inject_key(int glfw_key) { presses_.push_back(glfw_key); }
   // The framebuffer size changed (GLFW's callback) since the last call.
@@ -68,6 +73,7 @@ class GlfwWindow {
   float drag_dx_ = 0.0f, drag_dy_ = 0.0f;
   bool resized_ = false;
   bool ui_mouse_ = false, ui_keyboard_ = false;
+  KeyHold hold_w_, hold_s_, hold_a_, hold_d_;
 };
 
 }  // namespace qs::app

@@ -7,8 +7,9 @@
 namespace qs::app {
 
 const char* const kControlsHelp =
-    "W/S/A/D     move the camera (10 units/s)\n"
+    "W/S/A/D     move the camera (10 units/s while held)\n"
     "left drag   look around (0.25 deg/pixel)\n"
+    "C           reset the camera to the start view\n"
     "Space       pause / resume\n"
     "[ / ]       halve / double the playback speed\n"
     "Left/Right  step 1/30 s back / forward (paused)\n"

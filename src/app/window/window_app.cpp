@@ -214,6 +214,9 @@ void WindowApp::handle_keys() {
       case GLFW_KEY_HOME:
         restart(state_);
         break;
+      case GLFW_KEY_C:
+        camera_.reset();
+        break;
       case GLFW_KEY_F2:
         state_.want_msaa_change = true;
         break;
@@ -391,11 +394,8 @@ void WindowApp::poll_keyframes() {
 }
 
 render::Camera WindowApp::update_camera(double dt) {
-  CameraInput in;
-  in.forward = win_.key_down(GLFW_KEY_W);
-  in.back = win_.key_down(GLFW_KEY_S);
-  in.left = win_.key_down(GLFW_KEY_A);
-  in.right = win_.key_down(GLFW_KEY_D);
+  camera_.move(win_.take_held_movement());
+  CameraInput in;  // the drag only: movement came from the keys' hold times
   win_.take_drag(in.drag_dx, in.drag_dy);
   camera_.update(in, static_cast<float>(dt));
   render::Camera cam = base_camera_;
