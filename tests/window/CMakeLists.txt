@@ -17,6 +17,10 @@ else()
   target_link_libraries(qs_window_compare PRIVATE qs_defaults qs_assets)
 endif()
 
+# How much of the scene the overlay hides: pixels that differ between the two window screenshots.
+add_executable(qs_overlay_coverage overlay_coverage.cpp)
+target_link_libraries(qs_overlay_coverage PRIVATE qs_defaults qs_assets)
+
 # Window tests (window_test.py): the real executable, asserted on through its --report JSON. Those
 # that need a display run under a private Xvfb (xvfb-run -a), lavapipe pinned. Not label unit (they
 # need X and Vulkan); serialised with a resource lock because xvfb-run -a can race for the same display
@@ -26,15 +30,19 @@ find_program(XVFB_RUN xvfb-run)
 if(TARGET quatskull)
   set(window_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
   set(window_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py $<TARGET_FILE:quatskull>
-                  $<TARGET_FILE:qs_window_compare> ${CMAKE_CURRENT_BINARY_DIR}/window_test)
+                  $<TARGET_FILE:qs_window_compare> ${CMAKE_CURRENT_BINARY_DIR}/window_test
+                  $<TARGET_FILE:qs_overlay_coverage>)
   if(XVFB_RUN)
     set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
     add_test(NAME window.resize_minimise_msaa_screenshot COMMAND ${xvfb} ${window_test}
                                                                  ResizeMinimiseMsaaScreenshotTest)
     add_test(NAME window.hot_reload COMMAND ${xvfb} ${window_test} HotReloadTest)
     add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
+    # The overlay layout: a screen large enough for the 1600x900 window.
+    add_test(NAME window.overlay_layout
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} OverlayLayoutTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
-                         PROPERTIES
+                         window.overlay_layout PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()
   add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)

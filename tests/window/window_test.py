@@ -3,8 +3,8 @@
 data: src/app/core/window_report.h), not on its log wording. CTest starts the tests that need a
 display under a private Xvfb (xvfb-run -a) with lavapipe pinned.
 
-Usage: window_test.py QUATSKULL COMPARE WORKDIR [unittest arguments, e.g. HotReloadTest]
-COMPARE is qs_window_compare (the golden suite's tolerance). The window's stderr goes to a log file in
+Usage: window_test.py QUATSKULL COMPARE WORKDIR COVERAGE [unittest arguments, e.g. HotReloadTest]
+COMPARE is qs_window_compare (the golden suite's tolerance), COVERAGE qs_overlay_coverage. The window's stderr goes to a log file in
 WORKDIR that a failing test prints.
 """
 import json
@@ -16,7 +16,7 @@ import sys
 import time
 import unittest
 
-QS = COMPARE = WORKDIR = None
+QS = COMPARE = WORKDIR = COVERAGE = None
 
 
 class Window:
@@ -252,7 +252,49 @@ class NoDisplayTest(unittest.TestCase):
         self.assertGreater(os.path.getsize(png), 0)
 
 
+class OverlayLayoutTest(unittest.TestCase):
+    """The compact overlay: every panel inside the window after resizes, none overlapping another, and at
+    most 20 % of the 800x600 scene hidden (pixels that differ with the overlay, motion path included)."""
+
+    def check_inside(self, w, r, width, height):
+        o = r["overlay"]
+        self.assertEqual((o["viewport"]["width"], o["viewport"]["height"]), (width, height), r)
+        panels = o["panels"]
+        self.assertEqual(sorted(p["name"] for p in panels), ["keyframes", "stats", "timeline"], panels)
+        for p in panels:
+            self.assertGreaterEqual(p["x"], 0, p)
+            self.assertGreaterEqual(p["y"], 0, p)
+            self.assertLessEqual(p["x"] + p["width"], width, p)
+            self.assertLessEqual(p["y"] + p["height"], height, p)
+            self.assertGreater(p["width"] * p["height"], 0, p)
+        for i, a in enumerate(panels):
+            for b in panels[i + 1:]:
+                apart = (a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"] or
+                         a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"])
+                self.assertTrue(apart, (a, b))
+
+    def test_panels_inside_the_window_after_resizes(self):
+        for width, height in ((640, 400), (1600, 900)):
+            w = Window(self, f"layout_{width}x{height}")
+            rc, r = w.run("--size", "800x600", "--time", "2", "--paused", "--quit-after", "30",
+                          "--script-window", f"5:{width}x{height}")
+            w.assert_complete(rc, r)
+            self.assertEqual((r["final_size"]["width"], r["final_size"]["height"]), (width, height))
+            self.check_inside(w, r, width, height)
+
+    def test_coverage_at_800x600_is_at_most_20_percent(self):
+        w = Window(self, "coverage")
+        scene, shown = os.path.join(w.dir, "scene.png"), os.path.join(w.dir, "shown.png")
+        rc, r = w.run("--size", "800x600", "--time", "2", "--paused", "--quit-after", "10", "--screenshot", scene,
+                      "--screenshot-with-overlay", shown)
+        w.assert_complete(rc, r)
+        self.check_inside(w, r, 800, 600)
+        p = subprocess.run([COVERAGE, scene, shown, "20"], capture_output=True, text=True)
+        print(p.stdout, end="")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+
+
 if __name__ == "__main__":
-    QS, COMPARE, WORKDIR = (os.path.abspath(a) for a in sys.argv[1:4])
+    QS, COMPARE, WORKDIR, COVERAGE = (os.path.abspath(a) for a in sys.argv[1:5])
     os.makedirs(WORKDIR, exist_ok=True)
-    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[4:]])
+    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[5:]])

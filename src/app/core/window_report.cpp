@@ -85,6 +85,10 @@ std::string to_json(const WindowReport& r) {
     return object(
         {{"requested", num(std::uint64_t{m.requested})}, {"samples", num(std::uint64_t{m.samples})}});
   };
+  const auto panel = [](const WindowReport::Panel& p) {
+    return object({{"name", str(p.name)}, {"x", num(p.x)}, {"y", num(p.y)}, {"width", num(p.width)},
+                   {"height", num(p.height)}});
+  };
   const Field fields[] = {
       {"complete", boolean(r.complete)},
       {"exit_code", r.exit_code ? std::to_string(*r.exit_code) : "null"},
@@ -100,6 +104,7 @@ std::string to_json(const WindowReport& r) {
       {"validation_messages", r.validation_messages ? num(std::uint64_t{*r.validation_messages}) : "null"},
       {"animation_time", num(r.animation_time)},
       {"final_size", size(r.final_size)},
+      {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
   };
   std::string out = "{\n";
   for (const Field& f : fields)

@@ -30,6 +30,11 @@ struct WindowReport {
     Size size;
     bool overlay = false;  // as shown, overlay included (--screenshot-with-overlay)
   };
+  // An overlay panel's rectangle in window pixels, as drawn in the last frame with the panels shown.
+  struct Panel {
+    std::string name;
+    double x = 0, y = 0, width = 0, height = 0;
+  };
   struct MsaaChange {
     std::uint32_t requested = 1, samples = 1;  // F2's request and what the device gave
   };
@@ -48,6 +53,8 @@ struct WindowReport {
   std::optional<std::uint32_t> validation_messages;  // with --validate
   double animation_time = 0.0;
   Size final_size;
+  Size overlay_viewport;      // the window size the panels below were laid out in
+  std::vector<Panel> panels;  // empty until a frame drew the panels
 };
 
 // The report as a JSON object (keys in a fixed order, two-space indented, a newline at the end).

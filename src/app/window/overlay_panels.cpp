@@ -1,5 +1,6 @@
 #include "app/window/overlay_panels.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <imgui.h>
@@ -23,27 +24,50 @@ const char* const kControlsHelp =
 namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
+constexpr float kMargin = 6.0f;
+// Fixed, anchored panels: placed every frame from the viewport (so a resize or Tab re-anchors them),
+// never moved by hand, never saved to imgui.ini.
+constexpr ImGuiWindowFlags kAnchored =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing;
 
-void stats_and_playback(WindowState& s, const LiveKeyframes& keys, const WindowStats& st) {
-  const anim::Clip& clip = keys.clip();
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("quatskull")) {
-    ImGui::End();
-    return;
+void record_panel(std::vector<PanelRect>& out, const char* name) {
+  const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+  out.push_back({name, p.x, p.y, sz.x, sz.y});
+}
+
+// SameLine() when an item `width` pixels wide still fits on the current row, so rows wrap at any size.
+void flow(float width) {
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
+float button_width(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+// One line of stats, top-left, over a faint background; wraps before the side panel.
+void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
+  ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.35f);
+  const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs;
+  if (ImGui::Begin("stats", nullptr, flags)) {
+    ImGui::PushTextWrapPos(max_width);
+    ImGui::Text("%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames", st.fps, st.frame_ms,
+                st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
+                static_cast<unsigned long long>(st.frames));
+    ImGui::PopTextWrapPos();
+    record_panel(out, "stats");
   }
-  ImGui::Text("%.1f fps  %.2f ms/frame  (CPU %.2f ms)", st.fps, st.frame_ms, st.cpu_ms);
-  ImGui::Text("%ux%u  %s  MSAA %ux  %llu frames", st.width, st.height, st.present_mode, st.msaa,
-              static_cast<unsigned long long>(st.frames));
-  ImGui::Separator();
-  float t = s.clock.time();
-  const float t0 = clip.start_time(), t1 = clip.end_time() > t0 ? clip.end_time() : t0 + 1.0f;
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##time", &t, t0, t1, "t = %.3f s")) s.clock.seek(t);
-  if (ImGui::Button(s.clock.paused() ? "Play" : "Pause", ImVec2(60, 0))) toggle_pause(s);
-  ImGui::SameLine();
+  ImGui::End();
+}
+
+// The timeline strip's controls: play, restart, step, time, speed, path, MSAA, screenshot, help.
+void strip_controls(WindowState& s, const anim::Clip& clip) {
+  if (ImGui::Button(s.clock.paused() ? "Play" : "Pause", ImVec2(48, 0))) toggle_pause(s);
+  flow(button_width("Restart"));
   if (ImGui::Button("Restart")) restart(s);
-  ImGui::SameLine();
+  flow(2 * ImGui::GetFrameHeight());
   if (ImGui::ArrowButton("##back", ImGuiDir_Left)) {
     s.clock.set_paused(true);
     step(s, -1);
@@ -53,42 +77,73 @@ void stats_and_playback(WindowState& s, const LiveKeyframes& keys, const WindowS
     s.clock.set_paused(true);
     step(s, +1);
   }
+  float t = s.clock.time();
+  const float t0 = clip.start_time(), t1 = clip.end_time() > t0 ? clip.end_time() : t0 + 1.0f;
+  flow(160);
+  ImGui::SetNextItemWidth(std::max(160.0f, ImGui::GetContentRegionAvail().x * 0.3f));
+  if (ImGui::SliderFloat("##time", &t, t0, t1, "t = %.2f s")) s.clock.seek(t);
+  flow(button_width("1/2x") + button_width("2x") + 100);
   if (ImGui::Button("1/2x")) change_speed(s, 0.5);
   ImGui::SameLine();
   if (ImGui::Button("2x")) change_speed(s, 2.0);
   ImGui::SameLine();
   float speed = static_cast<float>(s.clock.speed());
-  ImGui::SetNextItemWidth(-1);
+  ImGui::SetNextItemWidth(92);
   if (ImGui::SliderFloat("##speed", &speed, float(kMinSpeed), float(kMaxSpeed), "speed %.3gx",
                          ImGuiSliderFlags_Logarithmic))
     s.clock.set_speed(speed);
-  ImGui::Checkbox("motion path (M)", &s.show_path);
-  ImGui::SameLine();
+  flow(70);
+  ImGui::Checkbox("path", &s.show_path);
+  flow(70);
   bool msaa = s.msaa > 1;
-  if (ImGui::Checkbox("4x MSAA (F2)", &msaa)) s.want_msaa_change = true;
-  if (ImGui::Button("Screenshot (F12)")) s.want_screenshot = true;
-  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
-  if (!keys.error().empty()) {
-    // Also here, so the problem is seen even with the keyframes panel collapsed.
-    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-    ImGui::TextWrapped("%s", keys.error().c_str());
-    ImGui::PopStyleColor();
+  if (ImGui::Checkbox("MSAA", &msaa)) s.want_msaa_change = true;
+  flow(button_width("F12 shot"));
+  if (ImGui::Button("F12 shot")) s.want_screenshot = true;
+  flow(button_width("?"));
+  if (ImGui::Button("?")) ImGui::OpenPopup("Controls");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Controls (keys and mouse)");
+  if (ImGui::BeginPopup("Controls")) {
+    ImGui::TextUnformatted(kControlsHelp);
+    ImGui::EndPopup();
+  }
+}
+
+// The slim timeline strip along the bottom edge, full width; its status and error lines wrap.
+float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<PanelRect>& out) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(vp->Size.x, 0), ImVec2(vp->Size.x, vp->Size.y * 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  float height = 0.0f;
+  const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoTitleBar;
+  if (ImGui::Begin("timeline", nullptr, flags)) {
+    strip_controls(s, keys.clip());
+    if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+    if (!keys.error().empty()) {
+      // Also here, so the problem is seen even with the keyframes panel collapsed.
+      ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+      ImGui::TextWrapped("%s", keys.error().c_str());
+      ImGui::PopStyleColor();
+    }
+    height = ImGui::GetWindowSize().y;
+    record_panel(out, "timeline");
   }
   ImGui::End();
+  return height;
 }
 
 // The keys as a table; a click selects a row.
 void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_SizingFixedFit;
-  const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 6.0f) + 1.5f);
+  const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_SizingStretchProp;
+  const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
   if (!ImGui::BeginTable("keys", 5, flags, ImVec2(0, height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("time");
-  ImGui::TableSetupColumn("translation");
-  ImGui::TableSetupColumn("scale");
-  ImGui::TableSetupColumn("axis");
-  ImGui::TableSetupColumn("deg");
+  ImGui::TableSetupColumn("t", ImGuiTableColumnFlags_None, 0.6f);
+  ImGui::TableSetupColumn("translation", ImGuiTableColumnFlags_None, 1.6f);
+  ImGui::TableSetupColumn("scale", ImGuiTableColumnFlags_None, 1.0f);
+  ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_None, 1.2f);
+  ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_None, 0.6f);
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const KeyRow& r = rows[i];
@@ -101,11 +156,14 @@ void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
     ImGui::TableSetColumnIndex(1);
     ImGui::Text("%.3g %.3g %.3g", r.translation.x, r.translation.y, r.translation.z);
     ImGui::TableSetColumnIndex(2);
-    ImGui::Text("%.3g %.3g %.3g", r.scale.x, r.scale.y, r.scale.z);
+    if (r.scale.x == r.scale.y && r.scale.y == r.scale.z)
+      ImGui::Text("%.3g", r.scale.x);
+    else
+      ImGui::Text("%.3g %.3g %.3g", r.scale.x, r.scale.y, r.scale.z);
     ImGui::TableSetColumnIndex(3);
-    ImGui::Text("%.2f %.2f %.2f", r.axis.x, r.axis.y, r.axis.z);
+    ImGui::Text("%.3g %.3g %.3g", r.axis.x, r.axis.y, r.axis.z);
     ImGui::TableSetColumnIndex(4);
-    ImGui::Text("%.1f", r.degrees);
+    ImGui::Text("%.4g", r.degrees);
   }
   ImGui::EndTable();
 }
@@ -115,7 +173,7 @@ void key_editor(const WindowState& s, LiveKeyframes& keys) {
   const std::size_t i = static_cast<std::size_t>(s.selected_key);
   KeyRow r = keys.rows()[i];
   bool changed = false;
-  ImGui::PushItemWidth(-90);
+  ImGui::PushItemWidth(-80);
   changed |= ImGui::DragFloat("time", &r.time, 0.01f, 0.0f, 0.0f, "%.3f s");
   changed |= ImGui::DragFloat3("translation", &r.translation.x, 0.05f);
   changed |= ImGui::DragFloat3("scale", &r.scale.x, 0.01f, 0.001f, 1000.0f);
@@ -126,60 +184,68 @@ void key_editor(const WindowState& s, LiveKeyframes& keys) {
   if (changed) keys.edit(i, r);
 }
 
-// Add after / Delete / loop / Save.
+// Add after / Delete / loop / Save (disabled while nothing changed); the row wraps.
 void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
   if (ImGui::Button("Add after")) {
     keys.add_after(static_cast<std::size_t>(s.selected_key));
     if (keys.rows().size() > 1) ++s.selected_key;
   }
-  ImGui::SameLine();
+  flow(button_width("Delete"));
   if (ImGui::Button("Delete") && !keys.rows().empty()) keys.remove(static_cast<std::size_t>(s.selected_key));
-  ImGui::SameLine();
+  flow(60);
   bool loop = keys.loop();
   if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
-  ImGui::SameLine();
+  flow(button_width("Save*"));
+  ImGui::BeginDisabled(!keys.dirty());
   if (ImGui::Button(keys.dirty() ? "Save*" : "Save")) {
     if (keys.save()) {
       watcher.rebaseline();  // our own write is not a reload
       s.status = "saved " + keys.path().string();
     }
   }
+  ImGui::EndDisabled();
 }
 
-void keyframe_table(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
+// The collapsible side panel, anchored to the top-right corner above the timeline strip.
+void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, float bottom,
+                    std::vector<PanelRect>& out) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - 8, 8), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-  ImGui::SetNextWindowSize(ImVec2(410, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Keyframes")) {
+  const float width = std::clamp(vp->Size.x * 0.36f, 150.0f, 300.0f);
+  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
+  ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  const bool open = ImGui::Begin("Keyframes", nullptr, kAnchored);
+  record_panel(out, "keyframes");
+  if (!open) {
     ImGui::End();
     return;
   }
-  ImGui::TextWrapped("%s%s", keys.path().c_str(), keys.dirty() ? "  (edited, not saved)" : "");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::Text("%s%s", keys.path().filename().c_str(), keys.dirty() ? "  (edited, not saved)" : "");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keys.path().c_str());
   if (!keys.error().empty()) ImGui::TextColored(kErrorColor, "%s", keys.error().c_str());
+  ImGui::PopTextWrapPos();
   const int n = static_cast<int>(keys.rows().size());
   if (s.selected_key >= n) s.selected_key = n - 1;
   if (s.selected_key < 0) s.selected_key = 0;
   key_list(s, keys.rows());
-  if (n > 0) key_editor(s, keys);
+  if (n > 0 && ImGui::CollapsingHeader("edit the selected key")) key_editor(s, keys);
   key_actions(s, keys, watcher);
-  ImGui::End();
-}
-
-void help() {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(8, vp->Size.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
-  ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
-    ImGui::TextUnformatted(kControlsHelp);
   ImGui::End();
 }
 
 }  // namespace
 
-void draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher, const WindowStats& stats) {
-  stats_and_playback(state, keys, stats);
-  keyframe_table(state, keys, watcher);
-  help();
+std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
+                                   const WindowStats& stats) {
+  std::vector<PanelRect> out;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float strip = timeline_strip(state, keys, out);
+  keyframe_panel(state, keys, watcher, vp->Size.y - strip, out);
+  const float panel_left = out.back().x;
+  stats_line(stats, std::max(120.0f, panel_left - 3 * kMargin), out);
+  return out;
 }
 
 }  // namespace qs::app

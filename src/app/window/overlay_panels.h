@@ -1,7 +1,9 @@
 // The overlay's ImGui panels: stats, playback (timeline, play/pause, speed), the keyframe table with
-// add / delete / edit / save, the controls help, and the keyframe file's error. Only widgets here: every
+// add / delete / edit / save, the controls help (a popup), and the keyframe file's error. Only widgets here: every
 // action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
 #pragma once
+
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
@@ -15,7 +17,17 @@ namespace qs::app {
 // The controls, one per line ("key  action"); shared by --help and the help panel.
 extern const char* const kControlsHelp;
 
-void draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher, const WindowStats& stats);
+// Where a panel was drawn this frame, in window pixels (reported in --report's "overlay").
+struct PanelRect {
+  const char* name = "";
+  float x = 0, y = 0, width = 0, height = 0;
+};
+
+// A compact layout re-anchored every frame from the window size: one line of stats at the top left, the
+// collapsible Keyframes panel at the right edge, the slim timeline strip (with the Controls popup
+// behind `?`) along the bottom. Returns the rectangles of the panels drawn.
+std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
+                                   const WindowStats& stats);
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

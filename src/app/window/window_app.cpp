@@ -121,6 +121,7 @@ class WindowApp {
   FileWatcher watcher_;
   render::Camera base_camera_;
   CameraController camera_;
+  std::string logged_status_;  // the status message last written to stderr
   WindowState state_;
   WindowStats stats_;
   std::uint64_t generation_ = 0;
@@ -349,8 +350,18 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     draw_motion_path(keys_.clip(), state_.clock.time(), vp, size.x, size.y);
   }
-  if (state_.show_panels) draw_panels(state_, keys_, watcher_, stats_);
+  if (state_.show_panels) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
+    report_.panels.clear();
+    for (const PanelRect& p : draw_panels(state_, keys_, watcher_, stats_))
+      report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
+  }
   overlay_->end_frame();
+  if (state_.status != logged_status_) {  // every status message also goes to the log
+    logged_status_ = state_.status;
+    if (!logged_status_.empty()) std::fprintf(stderr, "window: %s\n", logged_status_.c_str());
+  }
   win_.set_ui_capture(overlay_->wants_mouse(), overlay_->wants_keyboard());
 }
 
@@ -370,7 +381,6 @@ void WindowApp::apply_msaa_request() {
   const auto samples = static_cast<std::uint32_t>(renderer_->samples());
   state_.status = "MSAA " + std::to_string(samples) + "x";
   if (samples != state_.msaa) state_.status += " (4x is not supported by this device)";
-  std::fprintf(stderr, "window: %s\n", state_.status.c_str());
   report_.msaa_changes.push_back({state_.msaa, samples});
 }
 
