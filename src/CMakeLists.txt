@@ -15,7 +15,7 @@ qs_layer(base SOURCES atomic_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
 qs_layer(anim SOURCES clip.cpp default_clip.cpp playback.cpp DEPS qs_math)
 qs_layer(io
-  SOURCES diagnostic.cpp json.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
+  SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim
   PRIVATE_DEPS qs_base qs_math)
 qs_layer(assets

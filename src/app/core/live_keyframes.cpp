@@ -1,15 +1,31 @@
 #include "app/core/live_keyframes.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include <glm/trigonometric.hpp>
 
+#include "base/atomic_file.h"
 #include "io/keyframes_json.h"
 #include "math/quat.h"
 
 namespace qs::app {
+
+namespace {
+// The file's text for the author's forms ("" when unreadable or too large: rows then come from the clip).
+std::string read_text(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > io::kMaxKeyframesFileBytes) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
 
 KeyRow to_row(const anim::Keyframe& k) {
   const math::AxisAngle aa = math::to_axis_angle(k.rotation);
@@ -29,20 +45,28 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_
     if (!d.warning) all += (all.empty() ? "" : "\n") + d.to_string();
   }
   if (!r.clip) throw std::runtime_error(all.empty() ? path_.string() + ": cannot load keyframes" : all);
-  adopt(std::move(*r.clip));
+  const std::string text = read_text(path_);
+  adopt(std::move(*r.clip), &text);
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
 LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log)
     : path_(std::move(path)), log_(log) {
-  adopt(std::move(initial));
+  const std::string text = read_text(path_);
+  adopt(std::move(initial), &text);
 }
 
-void LiveKeyframes::adopt(anim::Clip c) {
+void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
   player_.replace(std::move(c));
   keys_.assign(clip().keys().begin(), clip().keys().end());
+  authored_ = text ? io::read_authored(*text) : std::nullopt;
+  if (authored_ && authored_->keys.size() != keys_.size()) authored_.reset();  // the file changed since
   rows_.clear();
-  for (const anim::Keyframe& k : keys_) rows_.push_back(to_row(k));
+  origin_.clear();
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    rows_.push_back(authored_ ? authored_->keys[i].fields : to_row(keys_[i]));
+    origin_.push_back(authored_ ? static_cast<int>(i) : -1);
+  }
   loop_ = clip().loop();
   dirty_ = false;
   edit_invalid_ = false;
@@ -51,11 +75,12 @@ void LiveKeyframes::adopt(anim::Clip c) {
 }
 
 bool LiveKeyframes::reload() {
+  const std::string text = read_text(path_);
   io::LoadResult r = io::load_keyframes(path_);
   if (r.clip) {
     for (const io::Diagnostic& d : r.diagnostics)
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
-    adopt(std::move(*r.clip));
+    adopt(std::move(*r.clip), &text);
     ++reloads_;
     if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
@@ -136,6 +161,7 @@ bool LiveKeyframes::add_after(std::size_t i) {
   }
   keys_.insert(keys_.begin() + static_cast<std::ptrdiff_t>(at), k);
   rows_.insert(rows_.begin() + static_cast<std::ptrdiff_t>(at), to_row(k));
+  origin_.insert(origin_.begin() + static_cast<std::ptrdiff_t>(at), -1);
   return rebuild();
 }
 
@@ -143,6 +169,7 @@ bool LiveKeyframes::remove(std::size_t i) {
   if (i >= keys_.size()) return false;
   keys_.erase(keys_.begin() + static_cast<std::ptrdiff_t>(i));
   rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(i));
+  origin_.erase(origin_.begin() + static_cast<std::ptrdiff_t>(i));
   return rebuild();
 }
 
@@ -157,15 +184,27 @@ bool LiveKeyframes::save() {
     error_ = "save: the edited keys are not a valid clip; fix them first (nothing written)";
     return false;
   }
+  const std::filesystem::path target = save_path();
+  // The author's form when the file's was read; machine form (to_json) otherwise, or should the
+  // splice ever not read back as the clip being played.
+  std::string text = authored_ ? io::write_authored(*authored_, rows_, origin_, loop_) : io::to_json(clip());
+  io::LoadResult back = io::parse_keyframes(text, target.string());
+  if (!back.clip || back.clip->size() != clip().size()) {
+    text = io::to_json(clip());
+    back = io::parse_keyframes(text, target.string());
+  }
   try {
-    io::save_keyframes(path_, clip());
+    if (!back.clip) throw std::runtime_error(target.string() + ": the keys do not form a valid file");
+    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+    base::write_file_atomically(target, text);
   } catch (const std::exception& e) {
     error_ = std::string("save: ") + e.what();
     if (log_) std::fprintf(log_, "keyframes: %s\n", error_.c_str());
     return false;
   }
-  dirty_ = false;
-  error_.clear();
+  path_ = target;
+  save_path_.clear();
+  adopt(std::move(*back.clip), &text);  // play exactly what the file now says
   if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;
 }

@@ -6,20 +6,21 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "app/core/clip_player.h"
 #include "io/diagnostic.h"
+#include "io/keyframes_authored.h"
 
 namespace qs::app {
 
 // One table row as the user edits it: rotation as a unit axis + degrees. Rows are kept next to the keys
 // so that editing the degrees of a 0° rotation keeps the axis the user typed.
-struct KeyRow {
-  float time = 0.0f;
-  glm::vec3 translation{0.0f};
+// A table row: the key as the author wrote it (axis and degrees as given, with their sign).
+using KeyRow = io::KeyFields;
   glm::vec3 scale{1.0f};
   glm::vec3 axis{0.0f, 1.0f, 0.0f};
   float degrees = 0.0f;
@@ -69,16 +70,26 @@ class LiveKeyframes {
   bool loop() const { return loop_; }
   // Unsaved edits exist.
   bool dirty() const { return dirty_; }
-  // Writes the current clip atomically (io::save_keyframes) to path(). Returns false and sets error()
-  // when the edited keys do not form a valid clip or the write fails (the file is then untouched).
+  // Writes the keys atomically to save_path(), in the author's form (io::write_authored: an unchanged
+  // file comes back byte for byte, an edited key keeps its form, a new key takes skull.json's style),
+  // then plays what was written; when save_path() differs from path(), the copy becomes path() (the file
+  // watched from then on). Returns false and sets error() when the edited keys do not form a valid clip
+  // or the write fails (the file is then untouched).
   bool save();
+  // Where save() writes: path() unless set, e.g. to a user copy so that the bundled file is never
+  // rewritten.
+  void set_save_path(std::filesystem::path p) { save_path_ = std::move(p); }
+  const std::filesystem::path& save_path() const { return save_path_.empty() ? path_ : save_path_; }
 
  private:
-  void adopt(anim::Clip c);  // new clip from the file: keys, rows and generation
+  // New clip from the file: keys, rows (from the author's forms in `text` when given) and generation.
+  void adopt(anim::Clip c, const std::string* text);
   bool rebuild();            // clip from keys_ after an edit
 
-  std::filesystem::path path_;
+  std::filesystem::path path_, save_path_;
   std::FILE* log_;
+  std::optional<io::AuthoredFile> authored_;  // the file as last read or written
+  std::vector<int> origin_;                   // per row: its index in authored_->keys, -1 when added
   ClipPlayer player_;
   std::vector<anim::Keyframe> keys_;  // edited keys (== clip().keys() unless an edit is invalid)
   std::vector<KeyRow> rows_;

@@ -1,5 +1,7 @@
 #include "app/core/paths.h"
 
+#include <cstdlib>
+
 #include <system_error>
 
 namespace qs::app {
@@ -23,6 +25,13 @@ std::filesystem::path default_keyframes_path() {
 }
 std::filesystem::path keyframes_path(const std::string& option) {
   return option.empty() ? default_keyframes_path() : std::filesystem::path(option);
+}
+std::filesystem::path user_keyframes_copy() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg == '/') return std::filesystem::path(xdg) / "quatskull" / "skull.json";
+  if (home && *home) return std::filesystem::path(home) / ".local/share/quatskull/skull.json";
+  return "skull.json";
 }
 
 }  // namespace qs::app

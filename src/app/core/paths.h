@@ -13,4 +13,8 @@ std::filesystem::path shader_dir();                                       // dat
 std::filesystem::path default_keyframes_path();                           // assets/animations/skull.json
 // A --keyframes option's file: the option's value, or default_keyframes_path() when it is empty.
 std::filesystem::path keyframes_path(const std::string& option);
+// Where the window saves edits when no --keyframes was given, so the bundled skull.json is never
+// rewritten: $XDG_DATA_HOME/quatskull/skull.json (default ~/.local/share/quatskull/skull.json), or
+// ./skull.json without a home directory.
+std::filesystem::path user_keyframes_copy();
 }  // namespace qs::app

@@ -36,6 +36,10 @@ struct WindowState {
   bool want_msaa_change = false;
   bool want_quit = false;
   std::string status;  // last action's message, e.g. "saved screenshot-....png"
+  // The keyframes file changed on disk while the table had unsaved edits: the overlay asks
+  // "Reload / Keep mine" (want_reload: Reload was chosen).
+  bool disk_conflict = false;
+  bool want_reload = false;
 };
 
 // The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.

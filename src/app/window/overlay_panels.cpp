@@ -198,11 +198,18 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
   flow(button_width("Save*"));
   ImGui::BeginDisabled(!keys.dirty());
   if (ImGui::Button(keys.dirty() ? "Save*" : "Save")) {
+    const bool copy = keys.save_path() != keys.path();
     if (keys.save()) {
-      watcher.rebaseline();  // our own write is not a reload
+      if (watcher.path() == keys.path()) watcher.rebaseline();  // our own write is not a reload
       s.status = "saved " + keys.path().string();
+      if (copy)
+        s.status += " (a copy: the bundled file is never rewritten; it is watched from now on, and "
+                    "--keyframes " + keys.path().string() + " opens it next time)";
     }
   }
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("writes %s%s", keys.save_path().c_str(),
+                      keys.save_path() != keys.path() ? " (a copy of the bundled file)" : "");
   ImGui::EndDisabled();
 }
 
@@ -223,8 +230,17 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   }
   ImGui::PushTextWrapPos(0.0f);
   ImGui::Text("%s%s", keys.path().filename().c_str(), keys.dirty() ? "  (edited, not saved)" : "");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keys.path().c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", keys.path().c_str());
   if (!keys.error().empty()) ImGui::TextColored(kErrorColor, "%s", keys.error().c_str());
+  if (s.disk_conflict) {
+    ImGui::TextColored(kErrorColor, "file changed on disk");
+    if (ImGui::Button("Reload")) s.want_reload = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Keep mine")) {
+      s.disk_conflict = false;
+      s.status = "kept your edits; Save writes them over the file on disk";
+    }
+  }
   ImGui::PopTextWrapPos();
   const int n = static_cast<int>(keys.rows().size());
   if (s.selected_key >= n) s.selected_key = n - 1;

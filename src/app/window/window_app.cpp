@@ -385,10 +385,17 @@ void WindowApp::apply_msaa_request() {
 }
 
 void WindowApp::poll_keyframes() {
-  if (watcher_.poll()) {
-    const bool had_edits = keys_.dirty();
+  if (watcher_.path() != keys_.path()) watcher_ = FileWatcher(keys_.path());  // saved to the user copy
+  const bool changed = watcher_.poll();
+  if (changed && keys_.dirty()) {  // never drop the user's edits silently: they choose in the overlay
+    state_.disk_conflict = true;
+    state_.status = "file changed on disk - Reload / Keep mine (your unsaved table edits are kept until you "
+                    "choose)";
+  }
+  const bool reload = state_.want_reload || (changed && !state_.disk_conflict);
+  if (reload) {
+    state_.want_reload = state_.disk_conflict = false;
     const bool accepted = keys_.reload();
-    if (accepted && had_edits) state_.status = "the file changed on disk: unsaved table edits were replaced";
     std::fprintf(stderr, "window: frame %llu, animation time %.3f s, playing %zu keys\n",
                  static_cast<unsigned long long>(target_->presented()),
                  static_cast<double>(state_.clock.time()), keys_.clip().size());
@@ -530,6 +537,7 @@ int run_window(const WindowOptions& o) {
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
   LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip));
+  if (o.scene.keyframes.empty()) keys.set_save_path(user_keyframes_copy());  // never the bundled file
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
