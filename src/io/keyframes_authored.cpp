@@ -62,9 +62,9 @@ std::size_t value_end(const std::string& t, std::size_t b) {
     } else if (c == '{' || c == '[') {
       ++depth;
     } else if (c == '}' || c == ']') {
+      if (depth == 0) return i;  // the end of a number or literal that closes its container
       if (--depth == 0) return i + 1;
-    } else if (depth == 0 && (c == ',' || c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '}' ||
-                              c == ']')) {
+    } else if (depth == 0 && (c == ',' || c == ' ' || c == '\n' || c == '\r' || c == '\t')) {
       return i;
     }
   }

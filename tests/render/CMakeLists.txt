@@ -30,7 +30,8 @@ add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out $
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
   PASS_REGULAR_EXPRESSION "apt install mesa-vulkan-drivers")
-add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0005.png\" && test ! -e \"$0/frame_0006.png\"" ${out}/seq)
+# Files are named by frame number: 0:24:4 writes frame_0000, frame_0004, ..., frame_0020.
+add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0020.png\" && test ! -e \"$0/frame_0001.png\" && test ! -e \"$0/frame_0024.png\"" ${out}/seq)
 set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
 # A PNG that cannot be written mid-sequence (a directory sits at frame_0003.png): exit 1 with the error,
 # and no validation message, i.e. the frames still in flight completed before their readback buffers

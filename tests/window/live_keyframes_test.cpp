@@ -269,4 +269,105 @@ TEST_F(LiveKeyframesTest, SaveFailureKeepsTheOriginal) {
         << "temporary left behind: " << e.path();
 }
 
+// --- Save keeps the author's form (io::write_authored), expected texts written by hand --------------
+
+// Hand-written: axis/degrees with a negative angle, a quaternion key, a uniform and a vector scale, an
+// explicit interpolation, odd spacing and number spellings, "loop" after the keys.
+const char* kHandWritten = R"({ "version": 1,
+  "keyframes": [
+    {"time": 0,   "translation": [-7, 0.0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -30}},
+    {"time": 2.5, "translation": [0, 2, 1e1],  "scale": [1, 2, 1],
+     "rotation": {"quaternion": [0, 0, 0, 1]}, "interpolation": "step"},
+    {"rotation": {"degrees": 45, "axis": [1, 1, 2]}, "time": 4, "translation": [7, 0, 0], "scale": 0.5}
+  ],
+  "loop": true
+}
+)";
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(LiveKeyframesTest, SavingAnUnchangedHandWrittenFileGivesItBackByteForByte) {
+  for (const char* text : {kHandWritten, kThreeKeys, kTwoKeys}) {
+    write(text);
+    LiveKeyframes k(file_, log_);
+    ASSERT_TRUE(k.save()) << k.error();
+    EXPECT_EQ(read_file(file_), text);
+  }
+}
+
+TEST_F(LiveKeyframesTest, RowsShowTheAuthorsAxisAndSign) {
+  write(kHandWritten);
+  LiveKeyframes k(file_, log_);
+  EXPECT_EQ(k.rows()[0].axis, glm::vec3(0.0f, 1.0f, 0.0f));
+  EXPECT_EQ(k.rows()[0].degrees, -30.0f);
+  EXPECT_EQ(k.rows()[2].axis, glm::vec3(1.0f, 1.0f, 2.0f));  // not normalized
+  EXPECT_EQ(k.rows()[2].degrees, 45.0f);
+}
+
+TEST_F(LiveKeyframesTest, AnEditedKeyKeepsItsFormAndTheRestItsBytes) {
+  write(kHandWritten);
+  LiveKeyframes k(file_, log_);
+  KeyRow r0 = k.rows()[0];
+  r0.degrees = -32.5f;  // axis + degrees stays axis + degrees
+  r0.scale = glm::vec3(0.3f);  // a uniform scale stays a number
+  r0.translation.x = 0.0f;
+  ASSERT_TRUE(k.edit(0, r0)) << k.error();
+  KeyRow r2 = k.rows()[2];
+  r2.step = true;  // no "interpolation" written before: added at the end of the key
+  ASSERT_TRUE(k.edit(2, r2)) << k.error();
+  k.set_loop(false);
+  ASSERT_TRUE(k.save()) << k.error();
+  EXPECT_EQ(read_file(file_), R"({ "version": 1,
+  "keyframes": [
+    {"time": 0,   "translation": [0, 0, 0], "scale": 0.3, "rotation": {"axis": [0, 1, 0], "degrees": -32.5}},
+    {"time": 2.5, "translation": [0, 2, 1e1],  "scale": [1, 2, 1],
+     "rotation": {"quaternion": [0, 0, 0, 1]}, "interpolation": "step"},
+    {"rotation": {"degrees": 45, "axis": [1, 1, 2]}, "time": 4, "translation": [7, 0, 0], "scale": 0.5, "interpolation": "step"}
+  ],
+  "loop": false
+}
+)");
+  EXPECT_FALSE(k.dirty());
+  EXPECT_EQ(k.rows()[0].degrees, -32.5f);
+}
+
+TEST_F(LiveKeyframesTest, ANewKeyTakesTheBundledFilesStyle) {
+  LiveKeyframes k(file_, log_);  // kThreeKeys
+  ASSERT_TRUE(k.add_after(2));   // t = 5, the last key's pose: axis (1, 0, 0), 60 degrees
+  KeyRow r = k.rows()[3];
+  r.axis = {0.0f, 0.0f, 1.0f};
+  r.degrees = -0.0f;  // never written as -0
+  ASSERT_TRUE(k.edit(3, r));
+  ASSERT_TRUE(k.save()) << k.error();
+  const std::string text = read_file(file_);
+  EXPECT_NE(text.find(R"(    {"time": 4, "translation": [4, 4, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 60}},
+    {"time": 5, "translation": [4, 4, 0], "scale": 1,
+     "rotation": {"axis": [0, 0, 1], "degrees": 0}}
+  ]
+}
+)"), std::string::npos) << text;
+}
+
+TEST_F(LiveKeyframesTest, SaveToACopyLeavesTheOriginalAndWatchesTheCopy) {
+  LiveKeyframes k(file_, log_);
+  const fs::path copy = dir_.path() / "user" / "skull.json";
+  k.set_save_path(copy);
+  EXPECT_EQ(k.save_path(), copy);
+  KeyRow r = k.rows()[1];
+  r.time = 3.0f;
+  ASSERT_TRUE(k.edit(1, r));
+  ASSERT_TRUE(k.save()) << k.error();
+  EXPECT_EQ(read_file(file_), kThreeKeys);  // untouched
+  EXPECT_EQ(k.path(), copy);
+  std::string want = kThreeKeys;
+  want.replace(want.find(R"({"time": 2,)"), 11, R"({"time": 3,)");
+  EXPECT_EQ(read_file(copy), want);
+  EXPECT_EQ(k.save_path(), copy);  // from now on the copy is the file
+}
+
 }  // namespace

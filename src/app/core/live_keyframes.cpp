@@ -190,6 +190,11 @@ bool LiveKeyframes::save() {
   std::string text = authored_ ? io::write_authored(*authored_, rows_, origin_, loop_) : io::to_json(clip());
   io::LoadResult back = io::parse_keyframes(text, target.string());
   if (!back.clip || back.clip->size() != clip().size()) {
+    if (log_ && authored_)
+      std::fprintf(log_,
+                   "keyframes: note: the edits could not be written in the file's own form (%s); writing "
+                   "machine form\n",
+                   back.diagnostics.empty() ? "keys lost" : back.diagnostics[0].to_string().c_str());
     text = io::to_json(clip());
     back = io::parse_keyframes(text, target.string());
   }

@@ -17,15 +17,10 @@
 
 namespace qs::app {
 
-// One table row as the user edits it: rotation as a unit axis + degrees. Rows are kept next to the keys
-// so that editing the degrees of a 0° rotation keeps the axis the user typed.
-// A table row: the key as the author wrote it (axis and degrees as given, with their sign).
+// One table row as the user edits it: the key as the author wrote it (axis and degrees as given, with
+// their sign; rotation as axis + degrees). Rows are kept next to the keys so that editing the degrees of
+// a 0° rotation keeps the axis the user typed.
 using KeyRow = io::KeyFields;
-  glm::vec3 scale{1.0f};
-  glm::vec3 axis{0.0f, 1.0f, 0.0f};
-  float degrees = 0.0f;
-  bool step = false;  // Interpolation::Step
-};
 
 class LiveKeyframes {
  public:
