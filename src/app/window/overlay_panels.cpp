@@ -46,16 +46,23 @@ float button_width(const char* label) {
   return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
-// One line of stats, top-left, over a faint background; wraps before the side panel.
+// One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
+// scene); wraps before the side panel.
 void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.35f);
-  const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs;
+  const ImGuiWindowFlags flags =
+      kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoBackground;
   if (ImGui::Begin("stats", nullptr, flags)) {
-    ImGui::PushTextWrapPos(max_width);
-    ImGui::Text("%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames", st.fps, st.frame_ms,
-                st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
-                static_cast<unsigned long long>(st.frames));
+    char text[160];
+    std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames", st.fps,
+                  st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
+                  static_cast<unsigned long long>(st.frames));
+    const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(at.x + 1, at.y + 1),
+                                        IM_COL32(0, 0, 0, 200), text, nullptr, wrap);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
+    ImGui::TextUnformatted(text);
     ImGui::PopTextWrapPos();
     record_panel(out, "stats");
   }
@@ -140,7 +147,7 @@ void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
   if (!ImGui::BeginTable("keys", 5, flags, ImVec2(0, height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn("t", ImGuiTableColumnFlags_None, 0.6f);
-  ImGui::TableSetupColumn("translation", ImGuiTableColumnFlags_None, 1.6f);
+  ImGui::TableSetupColumn("translation", ImGuiTableColumnFlags_None, 2.0f);
   ImGui::TableSetupColumn("scale", ImGuiTableColumnFlags_None, 1.0f);
   ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_None, 1.2f);
   ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_None, 0.6f);
@@ -217,7 +224,7 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
 void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, float bottom,
                     std::vector<PanelRect>& out) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float width = std::clamp(vp->Size.x * 0.36f, 150.0f, 300.0f);
+  const float width = std::clamp(vp->Size.x * 0.3f, 150.0f, 300.0f);
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
