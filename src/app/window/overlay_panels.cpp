@@ -146,11 +146,11 @@ void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
   const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
   if (!ImGui::BeginTable("keys", 5, flags, ImVec2(0, height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("t", ImGuiTableColumnFlags_None, 0.6f);
-  ImGui::TableSetupColumn("translation", ImGuiTableColumnFlags_None, 2.0f);
+  ImGui::TableSetupColumn("t", ImGuiTableColumnFlags_None, 0.5f);
+  ImGui::TableSetupColumn("translate", ImGuiTableColumnFlags_None, 1.9f);
   ImGui::TableSetupColumn("scale", ImGuiTableColumnFlags_None, 1.0f);
   ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_None, 1.2f);
-  ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_None, 0.6f);
+  ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_None, 0.8f);
   ImGui::TableHeadersRow();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const KeyRow& r = rows[i];
@@ -191,7 +191,7 @@ void key_editor(const WindowState& s, LiveKeyframes& keys) {
   if (changed) keys.edit(i, r);
 }
 
-// Add after / Delete / loop / Save (disabled while nothing changed); the row wraps.
+// Add after / Delete / Save (disabled while nothing changed); the row wraps.
 void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
   if (ImGui::Button("Add after")) {
     keys.add_after(static_cast<std::size_t>(s.selected_key));
@@ -199,9 +199,6 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
   }
   flow(button_width("Delete"));
   if (ImGui::Button("Delete") && !keys.rows().empty()) keys.remove(static_cast<std::size_t>(s.selected_key));
-  flow(60);
-  bool loop = keys.loop();
-  if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
   flow(button_width("Save*"));
   ImGui::BeginDisabled(!keys.dirty());
   if (ImGui::Button(keys.dirty() ? "Save*" : "Save")) {
@@ -236,6 +233,9 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
     return;
   }
   ImGui::PushTextWrapPos(0.0f);
+  bool loop = keys.loop();
+  if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
+  ImGui::SameLine();
   ImGui::Text("%s%s", keys.path().filename().c_str(), keys.dirty() ? "  (edited, not saved)" : "");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", keys.path().c_str());
   if (!keys.error().empty()) ImGui::TextColored(kErrorColor, "%s", keys.error().c_str());
