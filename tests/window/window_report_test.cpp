@@ -88,6 +88,21 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(error, "message").text, "expected a number");
 }
 
+TEST(WindowReport, CarriesTheOverlayPanels) {
+  WindowReport r;
+  r.overlay_viewport = {640, 400};
+  r.panels = {{"timeline", 0, 365, 640, 35}, {"keyframes", 442, 6, 192, 210.5}};
+  const json::Value v = parsed(r);
+  const json::Value& o = field(v, "overlay");
+  EXPECT_EQ(field(field(o, "viewport"), "height").number, 400.0);
+  const json::Value& panels = field(o, "panels");
+  ASSERT_EQ(panels.items.size(), 2u);
+  EXPECT_EQ(field(panels.items[1], "name").text, "keyframes");
+  EXPECT_EQ(field(panels.items[1], "x").number, 442.0);
+  EXPECT_EQ(field(panels.items[1], "height").number, 210.5);
+  EXPECT_EQ(field(panels.items[0], "y").number, 365.0);
+}
+
 TEST(WindowReport, EscapesStrings) {
   WindowReport r;
   const std::string odd = "a \"quoted\" back\\slash\nnew line\ttab \x01 \xc3\xa9";

@@ -122,6 +122,7 @@ class WindowApp {
   render::Camera base_camera_;
   CameraController camera_;
   std::string logged_status_;  // the status message last written to stderr
+  std::string logged_error_;   // the keyframes error last seen
   WindowState state_;
   WindowStats stats_;
   std::uint64_t generation_ = 0;
@@ -361,6 +362,10 @@ void WindowApp::build_overlay(const render::Camera& cam) {
   if (state_.status != logged_status_) {  // every status message also goes to the log
     logged_status_ = state_.status;
     if (!logged_status_.empty()) std::fprintf(stderr, "window: %s\n", logged_status_.c_str());
+  }
+  if (keys_.error() != logged_error_) {  // and so does an edit's error (reload errors are logged there)
+    logged_error_ = keys_.error();
+    if (logged_error_.rfind("edit:", 0) == 0) std::fprintf(stderr, "window: %s\n", logged_error_.c_str());
   }
   win_.set_ui_capture(overlay_->wants_mouse(), overlay_->wants_keyboard());
 }
