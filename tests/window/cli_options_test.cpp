@@ -40,8 +40,11 @@ TEST(NumberCheck, NeverPrintsAHugeBound) {
   const std::string seconds = parse_error(qs::app::seconds_check(), "nan");
   EXPECT_EQ(seconds, "--x: expected a finite number of magnitude at most 3.40282e+38, got 'nan'");
   const std::string device = parse_error(number_check(0, 2147483647, NumberKind::Integer, "N"), "-1");
-  EXPECT_EQ(device, "--x: expected a whole number >= 0, got '-1'");
-  EXPECT_FALSE(std::regex_search(seconds + device, long_number));
+  EXPECT_EQ(device, "--x: expected a whole number >= 0, got '-1' (out of range)");
+  // A finite number past the float range is out of range, not "not finite".
+  const std::string big = parse_error(qs::app::seconds_check(), "1e40");
+  EXPECT_EQ(big, "--x: expected a finite number of magnitude at most 3.40282e+38, got '1e40' (out of range)");
+  EXPECT_FALSE(std::regex_search(seconds + device + big, long_number));
 }
 
 TEST(NumberCheck, ChecksTheRangeAtAndJustBeyondItsEnds) {
