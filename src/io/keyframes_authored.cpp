@@ -91,8 +91,8 @@ struct Reader {
     k.rotation = span(r);
     if (const json::Member* q = r.find("quaternion")) {
       const auto& it = q->value.items;
-      const math::AxisAngle aa = math::to_axis_angle(math::normalize(math::Quat{
-          float(it[0].number), float(it[1].number), float(it[2].number), float(it[3].number)}));
+      const math::AxisAngle aa = math::to_axis_angle(math::normalize(
+          math::Quat{float(it[0].number), float(it[1].number), float(it[2].number), float(it[3].number)}));
       k.fields.axis = aa.axis;
       k.fields.degrees = glm::degrees(aa.radians);  // as the editor's to_row derives it
       return;
@@ -179,8 +179,9 @@ std::string indent_of(const std::string& t, std::size_t at) {
 // A key added in the editor, in the bundled skull.json's style (two lines, axis + degrees).
 std::string new_key(const KeyFields& k, const std::string& indent) {
   std::string out = "{\"time\": " + shortest(k.time) + ", \"translation\": " + vec(k.translation) +
-                    ", \"scale\": " + scale_text(k.scale, true) + ",\n" + indent + " \"rotation\": {\"axis\": " +
-                    vec(k.axis) + ", \"degrees\": " + shortest(k.degrees) + "}";
+                    ", \"scale\": " + scale_text(k.scale, true) + ",\n" + indent +
+                    " \"rotation\": {\"axis\": " + vec(k.axis) + ", \"degrees\": " + shortest(k.degrees) +
+                    "}";
   if (k.step) out += ", \"interpolation\": \"step\"";
   return out + "}";
 }
@@ -210,11 +211,11 @@ std::string edited_key(const std::string& t, const AuthoredKey& a, const KeyFiel
     else
       appended += ", \"interpolation\": \"step\"";
   }
-  std::sort(edits.begin(), edits.end(), [](const auto& x, const auto& y) { return x.first.begin > y.first.begin; });
+  std::sort(edits.begin(), edits.end(),
+            [](const auto& x, const auto& y) { return x.first.begin > y.first.begin; });
   std::string out = t.substr(a.whole.begin, a.whole.end - a.whole.begin);
   out.insert(out.size() - 1, appended);  // before the closing '}'
-  for (const auto& [span, text] : edits)
-    out.replace(span.begin - a.whole.begin, span.end - span.begin, text);
+  for (const auto& [span, text] : edits) out.replace(span.begin - a.whole.begin, span.end - span.begin, text);
   return out;
 }
 
@@ -240,9 +241,9 @@ std::string head(const AuthoredFile& f, bool loop, std::string& tail) {
 std::string write_authored(const AuthoredFile& f, const std::vector<KeyFields>& keys,
                            const std::vector<int>& origin, bool loop) {
   const std::string indent = indent_of(f.text, f.keys.front().whole.begin);
-  const std::string sep = f.keys.size() >= 2
-                              ? f.text.substr(f.keys[0].whole.end, f.keys[1].whole.begin - f.keys[0].whole.end)
-                              : ",\n" + indent;
+  const std::string sep =
+      f.keys.size() >= 2 ? f.text.substr(f.keys[0].whole.end, f.keys[1].whole.begin - f.keys[0].whole.end)
+                         : ",\n" + indent;
   std::string tail;
   std::string out = head(f, loop, tail);
   for (std::size_t i = 0; i < keys.size(); ++i) {

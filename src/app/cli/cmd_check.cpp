@@ -44,9 +44,10 @@ bool check_one(const std::string& file) {
     std::fprintf(stderr, "%s: %s\n", label.c_str(), plural(errors, "error").c_str());
     return false;
   }
-  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", label.c_str(), plural(r.clip->size(), "keyframe").c_str(),
-              static_cast<double>(r.clip->start_time()), static_cast<double>(r.clip->end_time()),
-              r.clip->loop() ? "loop" : "no loop", warnings ? (", " + plural(warnings, "warning")).c_str() : "");
+  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", label.c_str(),
+              plural(r.clip->size(), "keyframe").c_str(), static_cast<double>(r.clip->start_time()),
+              static_cast<double>(r.clip->end_time()), r.clip->loop() ? "loop" : "no loop",
+              warnings ? (", " + plural(warnings, "warning")).c_str() : "");
   return true;
 }
 

@@ -96,10 +96,12 @@ std::string out_problem(const std::string& out, bool sequence) {
   const fs::path p(out);
   if (sequence) {
     if (has_png_extension(p))
-      return "--out " + out + ": with --frames, --out is a directory that receives frame_NNNN.png files; "
+      return "--out " + out +
+             ": with --frames, --out is a directory that receives frame_NNNN.png files; "
              "give a directory name, e.g. --out frames";
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
-      return "--out " + out + ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
+      return "--out " + out +
+             ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
     return "";
   }
   if (fs::is_directory(p, ec))
@@ -107,7 +109,7 @@ std::string out_problem(const std::string& out, bool sequence) {
            (p / "frame.png").string() + " (or use --frames START:END:STEP for a sequence into it)";
   if (!has_png_extension(p))
     return "--out " + out + ": render writes PNG only; give a file name ending in .png, e.g. --out " +
-           p.stem().string() + ".png";
+           fs::path(p).replace_extension(".png").string();
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
     return "--out " + out + ": the directory " + parent.string() +
@@ -201,11 +203,11 @@ int run_render(const RenderCliOptions& o) {
                    static_cast<int>(renderer.samples()));
     // Sequences trade ~12% file size for ~5x faster PNG encoding, so writing keeps up with rendering.
     const bool tty = isatty(STDERR_FILENO);
-    const render::CaptureStats stats = render::capture(
-        ctx, renderer, clip, shots,
-        {.progress = sequence && tty,
-         .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
-         .on_frame = sequence && !tty ? progress_lines() : nullptr});
+    const render::CaptureStats stats =
+        render::capture(ctx, renderer, clip, shots,
+                        {.progress = sequence && tty,
+                         .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
+                         .on_frame = sequence && !tty ? progress_lines() : nullptr});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);

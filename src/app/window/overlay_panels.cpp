@@ -27,9 +27,9 @@ const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
 constexpr float kMargin = 6.0f;
 // Fixed, anchored panels: placed every frame from the viewport (so a resize or Tab re-anchors them),
 // never moved by hand, never saved to imgui.ini.
-constexpr ImGuiWindowFlags kAnchored =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
-    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing;
+constexpr ImGuiWindowFlags kAnchored = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
+                                       ImGuiWindowFlags_NoFocusOnAppearing;
 
 void record_panel(std::vector<PanelRect>& out, const char* name) {
   const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
@@ -54,8 +54,8 @@ void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& 
       kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoBackground;
   if (ImGui::Begin("stats", nullptr, flags)) {
     char text[160];
-    std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames", st.fps,
-                  st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
+    std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames",
+                  st.fps, st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
                   static_cast<unsigned long long>(st.frames));
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
     const ImVec2 at = ImGui::GetCursorScreenPos();
@@ -141,8 +141,8 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
 
 // The keys as a table; a click selects a row.
 void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
-  const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_SizingStretchProp;
+  const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
   const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
   if (!ImGui::BeginTable("keys", 5, flags, ImVec2(0, height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
@@ -207,8 +207,10 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
       if (watcher.path() == keys.path()) watcher.rebaseline();  // our own write is not a reload
       s.status = "saved " + keys.path().string();
       if (copy)
-        s.status += " (a copy: the bundled file is never rewritten; it is watched from now on, and "
-                    "--keyframes " + keys.path().string() + " opens it next time)";
+        s.status +=
+            " (a copy: the bundled file is never rewritten; it is watched from now on, and "
+            "--keyframes " +
+            keys.path().string() + " opens it next time)";
     }
   }
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))

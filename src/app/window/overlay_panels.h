@@ -1,6 +1,6 @@
 // The overlay's ImGui panels: stats, playback (timeline, play/pause, speed), the keyframe table with
-// add / delete / edit / save, the controls help (a popup), and the keyframe file's error. Only widgets here: every
-// action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
+// add / delete / edit / save, the controls help (a popup), and the keyframe file's error. Only widgets
+// here: every action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
 #pragma once
 
 #include <vector>
