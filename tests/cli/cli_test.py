@@ -248,15 +248,16 @@ class GeneralTest(Helpers):
 
     def test_render_out_mistakes_say_what_to_give(self):
         with tempfile.TemporaryDirectory() as d:
+            # A name of the wrong kind is a usage error (2); a path that does not suit the disk, bad input (1).
             cases = [
-                (["--frames", "0:2:1", "--out", os.path.join(d, "seq.png")], "give a directory name"),
-                (["--time", "0", "--out", os.path.join(d, "x.jpg")], "ending in .png"),
-                (["--time", "0", "--out", d], "for one frame give a file name"),
-                (["--time", "0", "--out", os.path.join(d, "no", "such", "x.png")], "does not exist; create it"),
+                (["--frames", "0:2:1", "--out", os.path.join(d, "seq.png")], "give a directory name", 2),
+                (["--time", "0", "--out", os.path.join(d, "x.jpg")], "ending in .png", 2),
+                (["--time", "0", "--out", d], "for one frame give a file name", 1),
+                (["--time", "0", "--out", os.path.join(d, "no", "such", "x.png")], "does not exist; create it", 1),
             ]
-            for args, words in cases:
+            for args, words, want in cases:
                 code, out, err = run("render", *args)
-                self.assertEqual(code, 2, (args, err))
+                self.assertEqual(code, want, (args, err))
                 self.assertIn(words, err, args)
             self.assertEqual(os.listdir(d), [])  # nothing created, not even a directory named seq.png
 

@@ -89,27 +89,36 @@ long long frame_number(const std::string& name) {
   return std::stoll(digits);
 }
 
-// A usage problem with --out, in words that say what to give instead; "" when --out is fine.
-std::string out_problem(const std::string& out, bool sequence) {
+// A problem with --out, in words that say what to give instead; "" when --out is fine. `code`: a name
+// of the wrong kind (seq.png for a sequence, x.jpg) is a usage error (2); a path that does not suit
+// what is on disk (a directory, a missing parent) is bad input (1).
+std::string out_problem(const std::string& out, bool sequence, int& code) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path p(out);
+  code = kExitUsage;
   if (sequence) {
     if (has_png_extension(p))
       return "--out " + out +
              ": with --frames, --out is a directory that receives frame_NNNN.png files; "
              "give a directory name, e.g. --out frames";
+    code = kExitBadInput;
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
       return "--out " + out +
              ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
     return "";
   }
+  code = kExitBadInput;
   if (fs::is_directory(p, ec))
     return "--out " + out + ": is a directory; for one frame give a file name, e.g. --out " +
            (p / "frame.png").string() + " (or use --frames START:END:STEP for a sequence into it)";
-  if (!has_png_extension(p))
+  // A FIFO, a device or /dev/stdout is written through as it is; only a file name must say .png.
+  const bool special = fs::exists(p, ec) && !fs::is_regular_file(p, ec);
+  if (!special && !has_png_extension(p)) {
+    code = kExitUsage;
     return "--out " + out + ": render writes PNG only; give a file name ending in .png, e.g. --out " +
            fs::path(p).replace_extension(".png").string();
+  }
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
     return "--out " + out + ": the directory " + parent.string() +
@@ -185,9 +194,10 @@ int run_render(const RenderCliOptions& o) {
     std::fprintf(stderr, "quatskull render: --out is required (a .png file, or a directory with --frames)\n");
     return kExitUsage;
   }
-  if (const std::string why = out_problem(o.out, sequence); !why.empty()) {
+  int code = kExitOk;
+  if (const std::string why = out_problem(o.out, sequence, code); !why.empty()) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
-    return kExitUsage;
+    return code;
   }
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
