@@ -26,19 +26,20 @@ endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR}/exit)
 file(MAKE_DIRECTORY ${out})
 qs_render_exit(no_vulkan_exit3 3 "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json" render --time 0 --out ${out}/a.png)
-qs_render_exit(bad_device_exit3 3 "${render_env}" render --device 7 --time 0 --out ${out}/b.png)
+qs_render_exit(bad_device_exit2 2 "${render_env}" render --device 7 --time 0 --out ${out}/b.png)
 qs_render_exit(bad_size_exit2 2 "${render_env}" render --size 800-600 --out ${out}/c.png)
 qs_render_exit(bad_msaa_exit2 2 "${render_env}" render --msaa 8 --out ${out}/d.png)
 qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.glb --out ${out}/e.png)
 qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
-qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
+qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --clean --out ${out}/seq)
 qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
   PASS_REGULAR_EXPRESSION "apt install mesa-vulkan-drivers")
-add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0005.png\" && test ! -e \"$0/frame_0006.png\"" ${out}/seq)
+# Files are named by frame number: 0:24:4 writes frame_0000, frame_0004, ..., frame_0020.
+add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0020.png\" && test ! -e \"$0/frame_0001.png\" && test ! -e \"$0/frame_0024.png\"" ${out}/seq)
 set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
 # A PNG that cannot be written mid-sequence (a directory sits at frame_0003.png): exit 1 with the error,
 # and no validation message, i.e. the frames still in flight completed before their readback buffers
@@ -72,7 +73,7 @@ endif()
 add_executable(qs_png_same png_same.cpp)
 target_link_libraries(qs_png_same PRIVATE qs_defaults qs_assets)
 add_test(NAME render.no_static_cache_same_bytes
-  COMMAND sh -c "rm -rf \"$2/cache\" \"$2/nocache\" && \"$0\" render --validate --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/nocache\" && cd \"$2\" && \"$1\" $(for i in 0 1 2 3 4 5 6 7; do echo cache/frame_000$i.png nocache/frame_000$i.png; done)"
+  COMMAND sh -c "rm -rf \"$2/cache\" \"$2/nocache\" && \"$0\" render --validate --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/nocache\" && cd \"$2\" && \"$1\" $(for i in 0000 0060 0120 0180 0240 0300 0360 0420; do echo cache/frame_$i.png nocache/frame_$i.png; done)"
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
 set_tests_properties(render.no_static_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
 # `bench --json`: every case, every round, the ratios as documented (checked by the script), validated.

@@ -120,6 +120,22 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(scene, "trilinear").number(), 19.0);
 }
 
+TEST(WindowReport, CarriesTheOverlayPanels) {
+  WindowReport r;
+  r.overlay_viewport = {640, 400};
+  r.panels = {{"timeline", 0, 365, 640, 35}, {"keyframes", 442, 6, 192, 210.5}};
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
+  const json::Value o = field(v, "overlay");
+  EXPECT_EQ(field(field(o, "viewport"), "height").number(), 400.0);
+  const json::Value panels = field(o, "panels");
+  ASSERT_EQ(panels.size(), 2u);
+  EXPECT_EQ(field(panels.item(1), "name").text(), "keyframes");
+  EXPECT_EQ(field(panels.item(1), "x").number(), 442.0);
+  EXPECT_EQ(field(panels.item(1), "height").number(), 210.5);
+  EXPECT_EQ(field(panels.item(0), "y").number(), 365.0);
+}
+
 TEST(WindowReport, EscapesStrings) {
   WindowReport r;
   const std::string odd = "a \"quoted\" back\\slash\nnew line\ttab \x01 \xc3\xa9";

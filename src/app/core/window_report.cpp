@@ -41,6 +41,10 @@ std::string to_json(const WindowReport& r) {
     return object(
         {{"requested", num(std::uint64_t{m.requested})}, {"samples", num(std::uint64_t{m.samples})}});
   };
+  const auto panel = [](const WindowReport::Panel& p) {
+    return object({{"name", str(p.name)}, {"x", num(p.x)}, {"y", num(p.y)}, {"width", num(p.width)},
+                   {"height", num(p.height)}});
+  };
   const std::vector<Field> fields = {
       {"complete", boolean(r.complete)},
       {"exit_code", r.exit_code ? std::to_string(*r.exit_code) : "null"},
@@ -65,6 +69,7 @@ std::string to_json(const WindowReport& r) {
                                {"static_redrawn", num(r.scene_frames.redrawn)},
                                {"direct", num(r.scene_frames.direct)},
                                {"trilinear", num(r.scene_frames.trilinear)}})},
+      {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
   };
   return document(fields);
 }

@@ -142,6 +142,8 @@ class WindowApp {
   FileWatcher watcher_;
   render::Camera base_camera_;
   CameraController camera_;
+  std::string logged_status_;  // the status message last written to stderr
+  std::string logged_error_;   // the keyframes error last seen
   WindowState state_;
   WindowStats stats_;
   std::uint64_t generation_ = 0;
@@ -240,6 +242,9 @@ void WindowApp::handle_keys() {
         break;
       case GLFW_KEY_HOME:
         restart(state_);
+        break;
+      case GLFW_KEY_C:
+        camera_.reset();
         break;
       case GLFW_KEY_F2:
         state_.want_msaa_change = true;
@@ -383,8 +388,22 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     draw_motion_path(keys_.clip(), state_.clock.time(), vp, size.x, size.y);
   }
-  if (state_.show_panels) draw_panels(state_, keys_, watcher_, stats_);
+  if (state_.show_panels) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
+    report_.panels.clear();
+    for (const PanelRect& p : draw_panels(state_, keys_, watcher_, stats_))
+      report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
+  }
   overlay_->end_frame();
+  if (state_.status != logged_status_) {  // every status message also goes to the log
+    logged_status_ = state_.status;
+    if (!logged_status_.empty()) std::fprintf(stderr, "window: %s\n", logged_status_.c_str());
+  }
+  if (keys_.error() != logged_error_) {  // and so does an edit's error (reload errors are logged there)
+    logged_error_ = keys_.error();
+    if (logged_error_.rfind("edit:", 0) == 0) std::fprintf(stderr, "window: %s\n", logged_error_.c_str());
+  }
   win_.set_ui_capture(overlay_->wants_mouse(), overlay_->wants_keyboard());
 }
 
@@ -435,15 +454,21 @@ void WindowApp::apply_msaa_request() {
   const auto samples = static_cast<std::uint32_t>(renderer_->samples());
   state_.status = "MSAA " + std::to_string(samples) + "x";
   if (samples != state_.msaa) state_.status += " (4x is not supported by this device)";
-  std::fprintf(stderr, "window: %s\n", state_.status.c_str());
   report_.msaa_changes.push_back({state_.msaa, samples});
 }
 
 void WindowApp::poll_keyframes() {
-  if (watcher_.poll()) {
-    const bool had_edits = keys_.dirty();
+  if (watcher_.path() != keys_.path()) watcher_ = FileWatcher(keys_.path());  // saved to the user copy
+  const bool changed = watcher_.poll();
+  if (changed && keys_.dirty()) {  // never drop the user's edits silently: they choose in the overlay
+    state_.disk_conflict = true;
+    state_.status = "file changed on disk - Reload / Keep mine (your unsaved table edits are kept until you "
+                    "choose)";
+  }
+  const bool reload = state_.want_reload || (changed && !state_.disk_conflict);
+  if (reload) {
+    state_.want_reload = state_.disk_conflict = false;
     const bool accepted = keys_.reload();
-    if (accepted && had_edits) state_.status = "the file changed on disk: unsaved table edits were replaced";
     std::fprintf(stderr, "window: frame %llu, animation time %.3f s, playing %zu keys\n",
                  static_cast<unsigned long long>(target_->presented()),
                  static_cast<double>(state_.clock.time()), keys_.clip().size());
@@ -459,11 +484,10 @@ void WindowApp::poll_keyframes() {
 }
 
 render::Camera WindowApp::update_camera(double dt) {
+  camera_.move(win_.take_held_movement());
+  // The drag, and the script's move= (it walks forward by frame time); held keys moved the camera above.
   CameraInput in;
-  in.forward = win_.key_down(GLFW_KEY_W) || target_->presented() < script_move_until_;
-  in.back = win_.key_down(GLFW_KEY_S);
-  in.left = win_.key_down(GLFW_KEY_A);
-  in.right = win_.key_down(GLFW_KEY_D);
+  in.forward = target_->presented() < script_move_until_;
   win_.take_drag(in.drag_dx, in.drag_dy);
   camera_.update(in, static_cast<float>(dt));
   render::Camera cam = base_camera_;
@@ -595,6 +619,7 @@ int run_window(const WindowOptions& o) {
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
   LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip));
+  if (o.scene.keyframes.empty()) keys.set_save_path(user_keyframes_copy());  // never the bundled file
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
