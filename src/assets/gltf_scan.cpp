@@ -34,7 +34,8 @@ std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size
 
 std::uint32_t le32(std::string_view s, std::size_t at) {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data() + at);
-  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
+         std::uint32_t(p[3]) << 24;
 }
 
 }  // namespace

@@ -49,7 +49,6 @@ void append_utf8(std::string& out, std::uint32_t cp) {
   }
 }
 
-
 std::uint32_t hex_value(std::string_view s) {
   std::uint32_t v = 0;
   for (char c : s) v = v * 16 + std::uint32_t(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);

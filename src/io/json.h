@@ -61,9 +61,9 @@ class Value {
 
   class Items;
   class Members;
-  Items items() const;      // Array: the elements in order (empty range for other types)
-  Members members() const;  // Object: the members in file order; duplicates are kept
-  std::size_t size() const;  // number of items or members (counted by walking: O(size))
+  Items items() const;              // Array: the elements in order (empty range for other types)
+  Members members() const;          // Object: the members in file order; duplicates are kept
+  std::size_t size() const;         // number of items or members (counted by walking: O(size))
   Value item(std::size_t i) const;  // Array: element i < size() (walks: O(i))
   // Object: the first member named `key`.
   std::optional<Member> find(std::string_view key) const;
@@ -156,7 +156,8 @@ class Value::Members {
 
  private:
   friend class Value;
-  Members(const Document* doc, std::uint32_t first, std::uint32_t end) : doc_(doc), first_(first), end_(end) {}
+  Members(const Document* doc, std::uint32_t first, std::uint32_t end)
+      : doc_(doc), first_(first), end_(end) {}
   const Document* doc_;
   std::uint32_t first_, end_;
 };
@@ -185,7 +186,7 @@ class Document {
   friend ParseResult parse(std::string_view text, int max_depth);
   explicit Document(std::string_view text) : text_(text) {}
   std::string_view text_;
-  std::deque<detail::Node> nodes_;  // pre-order; a deque grows without copying or doubling
+  std::deque<detail::Node> nodes_;       // pre-order; a deque grows without copying or doubling
   std::vector<Checkpoint> checkpoints_;  // every kCheckpointBytes of text
 };
 

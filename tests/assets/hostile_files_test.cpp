@@ -57,8 +57,9 @@ TEST(HostileGltf, FifteenThousandNestedArraysInExtras) {
   EXPECT_LT(fs::file_size(gltf), 40000u);
   // The node sits at depth 3 (document, "nodes", the node), so the 62nd bracket of extras is level 65.
   const std::size_t column = g.json(triangle_rest(deep)).find("\"extras\":") + 9 + 61 + 1;
-  EXPECT_EQ(error_of([&] { load_gltf(gltf); }),
-            gltf.string() + ": JSON nested deeper than 64 levels (line 1, column " + std::to_string(column) + ")");
+  EXPECT_EQ(
+      error_of([&] { load_gltf(gltf); }),
+      gltf.string() + ": JSON nested deeper than 64 levels (line 1, column " + std::to_string(column) + ")");
   EXPECT_NE(error_of([&] { load_mesh(glb); }).find("JSON nested deeper than 64 levels"), std::string::npos);
   // Brackets inside strings do not count, and 64 levels are fine.
   const std::string strings = ",\"extras\":{\"s\":\"" + std::string(20000, '[') + "\"}";
@@ -103,7 +104,7 @@ TEST(HostileGltf, BuffersOnlyFromRegularFilesInsideTheModelsFolder) {
       {"escape.gltf", "escape.bin", "refused: outside the model's folder"},
       {"zero.gltf", "../../../../../../../../dev/zero", "refused: outside the model's folder"},
       {"abs.gltf", (dir.path() / "outside.bin").string(), "outside.bin"},  // tinygltf prefixes the folder
-      {"pipe.gltf", "pipe.bin", "is not a regular file"},  // hung forever before
+      {"pipe.gltf", "pipe.bin", "is not a regular file"},                  // hung forever before
       {"dir.gltf", "sub", "is a directory"},
   };
   for (const Case& c : refused) {
@@ -171,19 +172,21 @@ TEST(HostileGltf, GlbChunksMustFitTheContainer) {
 TEST(HostileGltf, UnsupportedVersionsAndCompressionAreNamed) {
   test::ScratchDir dir("unsupported");
   // A glTF 1.0 file: meshes and nodes are objects keyed by id.
-  const fs::path v1 = dir.write("duck.gltf",
-                                R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":["n"]}},)"
-                                R"("nodes":{"n":{"meshes":["m"]}},"meshes":{"m":{"primitives":[]}}})");
+  const fs::path v1 =
+      dir.write("duck.gltf", R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":["n"]}},)"
+                             R"("nodes":{"n":{"meshes":["m"]}},"meshes":{"m":{"primitives":[]}}})");
   EXPECT_EQ(error_of([&] { load_gltf(v1); }),
             v1.string() +
                 ": glTF version 1.0 is not supported; only glTF 2.0 is (convert 1.0 files, e.g. with "
                 "gltf-pipeline)");
   GltfBuilder g = triangle();
-  const fs::path draco =
-      dir.write("draco.gltf", g.json(triangle_rest("", ",\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
-                                                       "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]")));
+  const fs::path draco = dir.write(
+      "draco.gltf", g.json(triangle_rest("",
+                                         ",\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
+                                         "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]")));
   EXPECT_EQ(error_of([&] { load_gltf(draco); }),
-            draco.string() + ": requires KHR_draco_mesh_compression (Draco mesh compression), which is not supported");
+            draco.string() +
+                ": requires KHR_draco_mesh_compression (Draco mesh compression), which is not supported");
 }
 
 // Runs f in a child process as an unprivileged user (when we are root, permissions do not stop us).
@@ -233,11 +236,11 @@ TEST(HostileObj, StatementsWeDoNotUseAreSkipped) {
 }
 
 TEST(HostileObj, BadNormalsAreRecomputedNotRefused) {
-  const std::string text =
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 0\nvn 1e999 0 1\nf 1//1 2//2 3//3\n";
+  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 0\nvn 1e999 0 1\nf 1//1 2//2 3//3\n";
   const Mesh m = parse_obj(text, "spider.obj");
   ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_NE(m.warnings[0].find("spider.obj: 2 of 3 vertex normals are invalid"), std::string::npos) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find("spider.obj: 2 of 3 vertex normals are invalid"), std::string::npos)
+      << m.warnings[0];
   for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
 }
 
@@ -274,8 +277,9 @@ TEST(HostilePng, HeaderClaimingMorePixelsThanTheFileHoldsIsRefusedBeforeAllocati
   EXPECT_EQ(error_of([&] { decode_png(png, "big.png"); }),
             "big.png: 16384x16384 is larger than the 64-megapixel limit");
   const std::string mid = png_header(4000, 4000, 8, 6) + std::string(30, '\0');
-  EXPECT_EQ(error_of([&] { decode_png(mid, "mid.png"); }),
-            "mid.png: header claims 4000x4000, more than the file's 63 bytes can hold (truncated or corrupt PNG)");
+  EXPECT_EQ(
+      error_of([&] { decode_png(mid, "mid.png"); }),
+      "mid.png: header claims 4000x4000, more than the file's 63 bytes can hold (truncated or corrupt PNG)");
   // A header that fits its file still gets to the decoder, which then finds the data missing.
   const std::string small = png_header(4, 4, 8, 6);
   const std::string what = error_of([&] { decode_png(small, "small.png"); });
@@ -286,7 +290,8 @@ TEST(HostilePng, HeaderClaimingMorePixelsThanTheFileHoldsIsRefusedBeforeAllocati
 TEST(HostilePng, NotARegularFile) {
   test::ScratchDir dir("png");
   ASSERT_EQ(::mkfifo((dir.path() / "p.png").c_str(), 0600), 0);
-  EXPECT_EQ(error_of([&] { load_png(dir.path() / "p.png"); }), (dir.path() / "p.png").string() + ": is not a regular file");
+  EXPECT_EQ(error_of([&] { load_png(dir.path() / "p.png"); }),
+            (dir.path() / "p.png").string() + ": is not a regular file");
 }
 
 }  // namespace

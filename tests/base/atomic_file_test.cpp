@@ -130,7 +130,7 @@ TEST_F(AtomicFile, SymlinkStaysAndItsTargetIsReplaced) {
   fs::create_directories(dir_ / "real");
   const fs::path target = dir_ / "real" / "keys.json";
   write_file_atomically(target, "old");
-  fs::create_symlink("real/keys.json", dir_ / "relative.json");  // relative to the link's folder
+  fs::create_symlink("real/keys.json", dir_ / "relative.json");     // relative to the link's folder
   fs::create_symlink(dir_ / "relative.json", dir_ / "chain.json");  // absolute, to another link
   write_file_atomically(dir_ / "relative.json", "via relative link");
   EXPECT_EQ(read(target), "via relative link");

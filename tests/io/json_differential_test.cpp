@@ -29,20 +29,104 @@ std::string read(const std::filesystem::path& p) {
 
 // Edge cases both ways: RFC 8259 rules, escapes, UTF-8 boundaries, numbers at the edges of double.
 const std::vector<std::string> kHandWritten = {
-    "0", "-0", "-0.0", "1e-0", "1E+2", "123456789012345678901234567890", "18446744073709551615",
-    "18446744073709551616", "-9223372036854775808", "-9223372036854775809", "9007199254740993",
-    "1.7976931348623157e308", "1.7976931348623159e308", "1e309", "-1e999", "4.9e-324", "2e-324", "1e-400",
-    "0.1", "3.141592653589793238462643383279", "[]", "{}", "[[[]]]", "{\"\":{}}", "\"\"", "\" \"",
-    R"("\u0000")", R"("\uD834\uDD1E")", R"("\uDBFF\uDFFF")", R"("\uD800")", R"("\uDC00")", R"("\uD800\u0041")",
-    R"("\/\b\f\n\r\t\\\"")", R"("\a")", R"("\u12")", R"("\u00G0")", "\"\x7F\"", "\"\x1F\"", "\"\xC2\x80\"",
-    "\"\xDF\xBF\"", "\"\xE0\xA0\x80\"", "\"\xE0\x9F\xBF\"", "\"\xED\x9F\xBF\"", "\"\xED\xA0\x80\"",
-    "\"\xEF\xBF\xBF\"", "\"\xF0\x90\x80\x80\"", "\"\xF4\x8F\xBF\xBF\"", "\"\xF4\x90\x80\x80\"", "\"\xF5\x80\"",
-    "\"\xC0\x80\"", "\"\xC1\xBF\"", "\"\x80\"", "\"\xC3\"", "\xEF\xBB\xBF{}", "\xEF\xBB{}", "\xEF\xBB\xBF",
-    " \t\r\n[ 1 , 2 ]\n", "[1,]", "[,1]", "[1 2]", "{\"a\":1,}", "{\"a\" 1}", "{a:1}", "{'a':1}", "[01]",
-    "[-]", "[1.]", "[.1]", "[1e]", "[1e+]", "[+1]", "[-01]", "[0x1]", "[NaN]", "[Infinity]", "[-Infinity]",
-    "[true", "[tru]", "[nul]", "[null]x", "[1]]", "{\"a\":1}}", "// c\n1", "/* c */1", "1 /", "\"abc",
-    "\"a\nb\"", "[\"\t\"]", std::string("[\0]", 3), std::string("\"\0\"", 3), "{\"a\":1,\"a\":2,\"b\":[1,{\"a\":3}]}",
-    "{\"\\u0061\":1,\"a\":2}", "[1e5,1E-5,-1.5e+300,0e0,-0e-0]", "\x01", "", " ", "nulll", "truefalse",
+    "0",
+    "-0",
+    "-0.0",
+    "1e-0",
+    "1E+2",
+    "123456789012345678901234567890",
+    "18446744073709551615",
+    "18446744073709551616",
+    "-9223372036854775808",
+    "-9223372036854775809",
+    "9007199254740993",
+    "1.7976931348623157e308",
+    "1.7976931348623159e308",
+    "1e309",
+    "-1e999",
+    "4.9e-324",
+    "2e-324",
+    "1e-400",
+    "0.1",
+    "3.141592653589793238462643383279",
+    "[]",
+    "{}",
+    "[[[]]]",
+    "{\"\":{}}",
+    "\"\"",
+    "\" \"",
+    R"("\u0000")",
+    R"("\uD834\uDD1E")",
+    R"("\uDBFF\uDFFF")",
+    R"("\uD800")",
+    R"("\uDC00")",
+    R"("\uD800\u0041")",
+    R"("\/\b\f\n\r\t\\\"")",
+    R"("\a")",
+    R"("\u12")",
+    R"("\u00G0")",
+    "\"\x7F\"",
+    "\"\x1F\"",
+    "\"\xC2\x80\"",
+    "\"\xDF\xBF\"",
+    "\"\xE0\xA0\x80\"",
+    "\"\xE0\x9F\xBF\"",
+    "\"\xED\x9F\xBF\"",
+    "\"\xED\xA0\x80\"",
+    "\"\xEF\xBF\xBF\"",
+    "\"\xF0\x90\x80\x80\"",
+    "\"\xF4\x8F\xBF\xBF\"",
+    "\"\xF4\x90\x80\x80\"",
+    "\"\xF5\x80\"",
+    "\"\xC0\x80\"",
+    "\"\xC1\xBF\"",
+    "\"\x80\"",
+    "\"\xC3\"",
+    "\xEF\xBB\xBF{}",
+    "\xEF\xBB{}",
+    "\xEF\xBB\xBF",
+    " \t\r\n[ 1 , 2 ]\n",
+    "[1,]",
+    "[,1]",
+    "[1 2]",
+    "{\"a\":1,}",
+    "{\"a\" 1}",
+    "{a:1}",
+    "{'a':1}",
+    "[01]",
+    "[-]",
+    "[1.]",
+    "[.1]",
+    "[1e]",
+    "[1e+]",
+    "[+1]",
+    "[-01]",
+    "[0x1]",
+    "[NaN]",
+    "[Infinity]",
+    "[-Infinity]",
+    "[true",
+    "[tru]",
+    "[nul]",
+    "[null]x",
+    "[1]]",
+    "{\"a\":1}}",
+    "// c\n1",
+    "/* c */1",
+    "1 /",
+    "\"abc",
+    "\"a\nb\"",
+    "[\"\t\"]",
+    std::string("[\0]", 3),
+    std::string("\"\0\"", 3),
+    "{\"a\":1,\"a\":2,\"b\":[1,{\"a\":3}]}",
+    "{\"\\u0061\":1,\"a\":2}",
+    "[1e5,1E-5,-1.5e+300,0e0,-0e-0]",
+    "\x01",
+    "",
+    " ",
+    "nulll",
+    "truefalse",
 };
 
 // A random JSON document (depth <= 6), with escapes, UTF-8, unusual numbers and duplicate keys.
@@ -73,7 +157,8 @@ class Generator {
       }
       default: {
         std::string s = "{";
-        for (int i = 0, n = pick(5); i < n; ++i) s += (i ? "," : "") + ws() + string() + ws() + ":" + value(depth + 1);
+        for (int i = 0, n = pick(5); i < n; ++i)
+          s += (i ? "," : "") + ws() + string() + ws() + ":" + value(depth + 1);
         return s + "}";
       }
     }
@@ -84,14 +169,31 @@ class Generator {
   }
   std::string number() {
     std::string s = pick(3) == 0 ? "-" : "";
-    s += pick(4) == 0 ? "0" : std::to_string(1 + pick(999999999)) + std::string(std::size_t(pick(3) == 0) * 12, '7');
+    s += pick(4) == 0
+             ? "0"
+             : std::to_string(1 + pick(999999999)) + std::string(std::size_t(pick(3) == 0) * 12, '7');
     if (pick(2)) s += "." + std::to_string(pick(100000));
-    if (pick(3) == 0) s += std::string(pick(2) ? "e" : "E") + (pick(2) ? "-" : "+") + std::to_string(pick(400));
+    if (pick(3) == 0)
+      s += std::string(pick(2) ? "e" : "E") + (pick(2) ? "-" : "+") + std::to_string(pick(400));
     return s;
   }
   std::string string() {
-    static const char* kParts[] = {"a", "key", "\\n", "\\\"", "\\\\", "\\/", "\\u00e9", "\\ud83d\\ude00", "\xC3\xA9",
-                                   "\xE2\x82\xAC", "\xF0\x9F\x98\x80", " ", "\\t", "\\u0000", "{", "]"};
+    static const char* kParts[] = {"a",
+                                   "key",
+                                   "\\n",
+                                   "\\\"",
+                                   "\\\\",
+                                   "\\/",
+                                   "\\u00e9",
+                                   "\\ud83d\\ude00",
+                                   "\xC3\xA9",
+                                   "\xE2\x82\xAC",
+                                   "\xF0\x9F\x98\x80",
+                                   " ",
+                                   "\\t",
+                                   "\\u0000",
+                                   "{",
+                                   "]"};
     std::string s = "\"";
     for (int i = 0, n = pick(5); i < n; ++i) s += kParts[pick(16)];
     return s + "\"";
@@ -130,8 +232,8 @@ std::string mutate(const std::string& s, std::mt19937& rng) {
 std::vector<std::string> corpus() {
   std::vector<std::string> texts = kHandWritten;
   const std::filesystem::path src(QS_SOURCE_DIR);
-  for (const char* f : {"assets/animations/skull.json", "tests/cli/data/two_keys.json", "tests/cli/data/warn.json",
-                        "tests/cli/data/bad.json", "CMakePresets.json"})
+  for (const char* f : {"assets/animations/skull.json", "tests/cli/data/two_keys.json",
+                        "tests/cli/data/warn.json", "tests/cli/data/bad.json", "CMakePresets.json"})
     texts.push_back(read(src / f));
   for (unsigned seed = 1; seed <= 300; ++seed) texts.push_back(Generator(seed).document());
   return texts;

@@ -97,7 +97,7 @@ class JsonOracle {
       return j.is_number() && std::fabs(j.get<double>()) < DBL_MIN ? "" : at + ": underflow vs " + j.dump();
     }
     if (!j.is_number()) return at + ": number vs " + j.dump();
-    const double theirs = j.is_number_unsigned() ? double(j.get<std::uint64_t>())
+    const double theirs = j.is_number_unsigned()  ? double(j.get<std::uint64_t>())
                           : j.is_number_integer() ? double(j.get<std::int64_t>())
                                                   : j.get<double>();
     return theirs == v.number() ? "" : at + ": " + v.text() + " vs " + j.dump();

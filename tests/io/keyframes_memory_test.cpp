@@ -41,8 +41,8 @@ std::size_t vm_size() {
 }
 
 struct Outcome {
-  int status = -1;          // the child's exit status, or 128 + signal
-  long peak_rss_kib = 0;    // ru_maxrss of the child
+  int status = -1;        // the child's exit status, or 128 + signal
+  long peak_rss_kib = 0;  // ru_maxrss of the child
   char first_message[200] = {};
 };
 
@@ -93,7 +93,9 @@ class KeyframesMemory : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("qs_io_memory_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    fs::remove_all(dir_);
+  }
 
   // Writes head + repeat * n + tail with n as large as fits in `size` bytes.
   fs::path write(const std::string& name, const std::string& head, const std::string& repeat,
@@ -148,9 +150,10 @@ TEST_F(KeyframesMemory, LargestValidClips) {
     text.reserve(qs::io::kMaxKeyframesFileBytes);
     char buf[128];
     for (std::size_t i = 0;; ++i) {  // times must increase: each key's time is its index
-      const int n = std::snprintf(buf, sizeof buf,
-                                  "%s{\"time\":%zu,\"translation\":[1,2,3],\"scale\":1,\"rotation\":{\"quaternion\":%s}}",
-                                  i ? "," : "", i, quat);
+      const int n = std::snprintf(
+          buf, sizeof buf,
+          "%s{\"time\":%zu,\"translation\":[1,2,3],\"scale\":1,\"rotation\":{\"quaternion\":%s}}",
+          i ? "," : "", i, quat);
       if (text.size() + std::size_t(n) + 2 > qs::io::kMaxKeyframesFileBytes) break;
       text.append(buf, std::size_t(n));
     }
