@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <vector>
 
-#include "gpu/vk.h"
+#include "gpu/handle.h"
 
 namespace qs::gpu {
 
 // Reads a .spv file; throws Error("FILE: ...") if it is missing or not SPIR-V.
-VkShaderModule load_shader(VkDevice device, const std::filesystem::path& spv);
+UniqueShaderModule load_shader(VkDevice device, const std::filesystem::path& spv);
 
+// Handles here are borrowed: the caller keeps them alive until create_graphics_pipeline returns.
 struct PipelineDesc {
   VkShaderModule vertex = VK_NULL_HANDLE;
   VkShaderModule fragment = VK_NULL_HANDLE;
@@ -23,9 +24,12 @@ struct PipelineDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  VkColorComponentFlags color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
 };
 
-// Triangle list, depth test LESS with writes, no blending, viewport and scissor dynamic.
-VkPipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
+// Triangle list, depth test LESS with writes, no blending (colour channels per color_write_mask),
+// viewport and scissor dynamic.
+UniquePipeline create_graphics_pipeline(VkDevice device, const PipelineDesc& desc);
 
 }  // namespace qs::gpu

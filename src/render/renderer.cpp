@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
 #include "render/gpu_types.h"
 
@@ -15,6 +16,7 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
       scene_(std::move(scene)),
       extent_(o.extent),
       samples_(ctx.clamp_samples(o.msaa)),
+      static_cache_(o.static_cache),
       shader_dir_(o.shader_dir) {
   if (scene_.items.size() > kMaxObjects) throw gpu::Error("scene has more than kMaxObjects render items");
   if (textures.size() != scene_.textures.size()) throw gpu::Error("one image is needed per scene texture");
@@ -22,74 +24,49 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
   order_.resize(scene_.items.size());
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return scene_.materials[scene_.items[a].material].texture <
-           scene_.materials[scene_.items[b].material].texture;
+    const RenderItem &ia = scene_.items[a], &ib = scene_.items[b];
+    if (ia.animated != ib.animated) return ib.animated;
+    return scene_.materials[ia.material].texture < scene_.materials[ib.material].texture;
   });
-  try {
-    create_targets();
-    create_geometry();
-    create_textures(textures);
-    create_descriptors();
-    create_pipeline(o.shader_dir);
-    create_frames();
-  } catch (...) {
-    release();
-    throw;
-  }
+  const auto animated = [&](std::uint32_t i) { return scene_.items[i].animated; };
+  first_animated_ =
+      static_cast<std::size_t>(std::find_if(order_.begin(), order_.end(), animated) - order_.begin());
+  create_targets();
+  create_geometry();
+  create_textures(textures);
+  create_descriptors();
+  create_pipeline(o.shader_dir);
+  create_frames();
 }
 
 Renderer::~Renderer() {
-  release();
-}
-
-void Renderer::release() {
-  VkDevice dev = ctx_.device();
-  vkDeviceWaitIdle(dev);
-  for (Frame& f : frames_) {
-    if (f.fence) vkDestroyFence(dev, f.fence, nullptr);
-    if (f.pool) vkDestroyCommandPool(dev, f.pool, nullptr);
-    gpu::destroy(dev, f.pass);
-    gpu::destroy(dev, f.objects);
-    f = Frame{};
-  }
-  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
-  if (pipeline_layout_) vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
-  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
-  if (frame_layout_) vkDestroyDescriptorSetLayout(dev, frame_layout_, nullptr);
-  if (texture_layout_) vkDestroyDescriptorSetLayout(dev, texture_layout_, nullptr);
-  if (sampler_) vkDestroySampler(dev, sampler_, nullptr);
-  pipeline_ = VK_NULL_HANDLE;
-  pipeline_layout_ = VK_NULL_HANDLE;
-  pool_ = VK_NULL_HANDLE;
-  frame_layout_ = texture_layout_ = VK_NULL_HANDLE;
-  sampler_ = VK_NULL_HANDLE;
-  for (gpu::Image& t : textures_) gpu::destroy(dev, t);
-  textures_.clear();
-  gpu::destroy(dev, vertices_);
-  gpu::destroy(dev, indices_);
-  gpu::destroy(dev, materials_);
-  gpu::destroy(dev, color_);
-  gpu::destroy(dev, color_msaa_);
-  gpu::destroy(dev, depth_);
+  vkDeviceWaitIdle(ctx_.device());
 }
 
 void Renderer::create_targets() {
+  // With the cache the multisampled colour and the depth are copied into; otherwise they only live
+  // within a pass (transient).
+  const VkImageUsageFlags filled = static_cache_ ? VkImageUsageFlags{VK_IMAGE_USAGE_TRANSFER_DST_BIT}
+                                                 : VkImageUsageFlags{VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT};
+  const VkImageUsageFlags copied = static_cache_ && samples_ == VK_SAMPLE_COUNT_1_BIT
+                                       ? VkImageUsageFlags{VK_IMAGE_USAGE_TRANSFER_DST_BIT}
+                                       : VkImageUsageFlags{0};
   color_ = gpu::create_image(
       ctx_, {.format = kColorFormat,
              .extent = extent_,
-             .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+             .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | copied});
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
-    color_msaa_ = gpu::create_image(
-        ctx_, {.format = kColorFormat,
-               .extent = extent_,
-               .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-               .samples = samples_});
-  depth_ = gpu::create_image(
-      ctx_, {.format = kDepthFormat,
-             .extent = extent_,
-             .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-             .samples = samples_,
-             .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
+    color_msaa_ = gpu::create_image(ctx_, {.format = kColorFormat,
+                                           .extent = extent_,
+                                           .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | filled,
+                                           .samples = samples_});
+  depth_ = gpu::create_image(ctx_, {.format = kDepthFormat,
+                                    .extent = extent_,
+                                    .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | filled,
+                                    .samples = samples_,
+                                    .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
+  static_.reset();
+  if (static_cache_) static_.emplace(ctx_, extent_, samples_);
 }
 
 void Renderer::create_geometry() {
@@ -123,8 +100,12 @@ void Renderer::create_textures(const std::vector<assets::Image>& textures) {
       throw gpu::Error("texture image is empty or not RGBA8");
     textures_.push_back(gpu::create_texture(ctx_, img.width, img.height, img.rgba.data()));
   }
-  const bool aniso = ctx_.features().samplerAnisotropy;
-  VkSamplerCreateInfo si{
+  create_sampler(ctx_.features().samplerAnisotropy, sampler_);
+  create_sampler(false, trilinear_sampler_);
+}
+
+void Renderer::create_sampler(bool aniso, gpu::UniqueSampler& out) {
+  const VkSamplerCreateInfo si{
       .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
       .magFilter = VK_FILTER_LINEAR,
       .minFilter = VK_FILTER_LINEAR,
@@ -135,64 +116,96 @@ void Renderer::create_textures(const std::vector<assets::Image>& textures) {
       .anisotropyEnable = aniso ? VK_TRUE : VK_FALSE,
       .maxAnisotropy = aniso ? std::min(kMaxAnisotropy, ctx_.properties().limits.maxSamplerAnisotropy) : 1.0f,
       .maxLod = VK_LOD_CLAMP_NONE};
-  gpu::check(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler_), "vkCreateSampler");
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(ctx_.device(), &si, nullptr, &sampler));
+  out = {ctx_.device(), sampler};
 }
 
+namespace {
+gpu::UniqueDescriptorSetLayout create_set_layout(VkDevice dev, const VkDescriptorSetLayoutBinding* bindings,
+                                                 std::uint32_t count) {
+  const VkDescriptorSetLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                           .bindingCount = count,
+                                           .pBindings = bindings};
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &layout));
+  return {dev, layout};
+}
+
+VkDescriptorSet allocate_set(VkDevice dev, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+  const VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                       .descriptorPool = pool,
+                                       .descriptorSetCount = 1,
+                                       .pSetLayouts = &layout};
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+  return set;
+}
+
+VkDescriptorSet texture_set(VkDevice dev, VkDescriptorPool pool, VkDescriptorSetLayout layout,
+                            VkSampler sampler, VkImageView view) {
+  const VkDescriptorSet set = allocate_set(dev, pool, layout);
+  const VkDescriptorImageInfo ii{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = set,
+                               .descriptorCount = 1,
+                               .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                               .pImageInfo = &ii};
+  vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+  return set;
+}
+}  // namespace
+
 void Renderer::create_descriptors() {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding frame_bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vf, nullptr}};
-  VkDescriptorSetLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                     .bindingCount = 3,
-                                     .pBindings = frame_bindings};
-  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &frame_layout_), "vkCreateDescriptorSetLayout");
+  frame_layout_ = create_set_layout(dev, frame_bindings, 3);
   const VkDescriptorSetLayoutBinding tex_binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                  VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  li.bindingCount = 1;
-  li.pBindings = &tex_binding;
-  gpu::check(vkCreateDescriptorSetLayout(dev, &li, nullptr, &texture_layout_), "vkCreateDescriptorSetLayout");
+  texture_layout_ = create_set_layout(dev, &tex_binding, 1);
 
   const std::uint32_t ntex = static_cast<std::uint32_t>(textures_.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ntex}};
-  VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                .maxSets = kFramesInFlight + ntex,
-                                .poolSizeCount = 3,
-                                .pPoolSizes = sizes};
-  gpu::check(vkCreateDescriptorPool(dev, &pi, nullptr, &pool_), "vkCreateDescriptorPool");
-  texture_sets_.resize(ntex);
-  for (std::uint32_t i = 0; i < ntex; ++i) {
-    VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool_,
-                                   .descriptorSetCount = 1,
-                                   .pSetLayouts = &texture_layout_};
-    gpu::check(vkAllocateDescriptorSets(dev, &ai, &texture_sets_[i]), "vkAllocateDescriptorSets");
-    const VkDescriptorImageInfo ii{sampler_, textures_[i].view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                           .dstSet = texture_sets_[i],
-                           .descriptorCount = 1,
-                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                           .pImageInfo = &ii};
-    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * ntex}};
+  const VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                      .maxSets = kFramesInFlight + 2 * ntex,
+                                      .poolSizeCount = 3,
+                                      .pPoolSizes = sizes};
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
+  pool_ = {dev, pool};
+  for (const gpu::Image& t : textures_) {
+    // A 1x1 texture is a constant: every filter returns its texel, and the anisotropic one costs most.
+    const bool constant = t.extent.width == 1 && t.extent.height == 1;
+    texture_sets_.push_back(
+        texture_set(dev, pool_, texture_layout_, constant ? trilinear_sampler_ : sampler_, t.view));
+    trilinear_texture_sets_.push_back(texture_set(dev, pool_, texture_layout_, trilinear_sampler_, t.view));
   }
 }
 
 void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkDescriptorSetLayout layouts[] = {frame_layout_, texture_layout_};
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                  sizeof(std::uint32_t)};
-  VkPipelineLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                .setLayoutCount = 2,
-                                .pSetLayouts = layouts,
-                                .pushConstantRangeCount = 1,
-                                .pPushConstantRanges = &push};
-  gpu::check(vkCreatePipelineLayout(dev, &li, nullptr, &pipeline_layout_), "vkCreatePipelineLayout");
+  const VkPipelineLayoutCreateInfo li{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+                                      .setLayoutCount = 2,
+                                      .pSetLayouts = layouts,
+                                      .pushConstantRangeCount = 1,
+                                      .pPushConstantRanges = &push};
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(dev, &li, nullptr, &layout));
+  pipeline_layout_ = {dev, layout};
+  const gpu::UniqueShaderModule vertex = gpu::load_shader(dev, shader_dir / "scene.vert.spv");
+  const gpu::UniqueShaderModule fragment = gpu::load_shader(dev, shader_dir / "scene.frag.spv");
   gpu::PipelineDesc d;
+  d.vertex = vertex;
+  d.fragment = fragment;
   d.layout = pipeline_layout_;
   d.bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
@@ -203,46 +216,29 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
   d.samples = samples_;
   d.cull = VK_CULL_MODE_BACK_BIT;
   d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h
-  d.vertex = gpu::load_shader(dev, shader_dir / "scene.vert.spv");
-  try {
-    d.fragment = gpu::load_shader(dev, shader_dir / "scene.frag.spv");
-    pipeline_ = gpu::create_graphics_pipeline(dev, d);
-  } catch (...) {
-    vkDestroyShaderModule(dev, d.vertex, nullptr);
-    if (d.fragment) vkDestroyShaderModule(dev, d.fragment, nullptr);
-    throw;
-  }
-  vkDestroyShaderModule(dev, d.vertex, nullptr);
-  vkDestroyShaderModule(dev, d.fragment, nullptr);
+  // The shader writes alpha 1; with an opaque clear colour every pixel's alpha is 1 without writing it.
+  if (scene_.clear_color.a == 1.0f)
+    d.color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT;
+  pipeline_ = gpu::create_graphics_pipeline(dev, d);
 }
 
 void Renderer::create_frames() {
-  VkDevice dev = ctx_.device();
+  const VkDevice dev = ctx_.device();
   const VkMemoryPropertyFlags host =
       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   for (Frame& f : frames_) {
-    VkCommandPoolCreateInfo pci{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-                                .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-                                .queueFamilyIndex = ctx_.queue_family()};
-    gpu::check(vkCreateCommandPool(dev, &pci, nullptr, &f.pool), "vkCreateCommandPool");
-    VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                   .commandPool = f.pool,
-                                   .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                   .commandBufferCount = 1};
-    gpu::check(vkAllocateCommandBuffers(dev, &ai, &f.cmd), "vkAllocateCommandBuffers");
-    // Created signalled, so the first wait on every slot returns at once.
-    VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
-                          .flags = VK_FENCE_CREATE_SIGNALED_BIT};
-    gpu::check(vkCreateFence(dev, &fci, nullptr, &f.fence), "vkCreateFence");
+    f.pool = gpu::create_command_pool(dev, ctx_.queue_family(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
+    const VkCommandBufferAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                         .commandPool = f.pool,
+                                         .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                         .commandBufferCount = 1};
+    VK_CHECK(vkAllocateCommandBuffers(dev, &ai, &f.cmd));
+    f.fence = gpu::create_fence(dev, false);
     f.pass = gpu::create_buffer(ctx_, sizeof(GpuPass), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, host);
     f.objects =
         gpu::create_buffer(ctx_, sizeof(GpuObject) * kMaxObjects, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, host);
     std::memset(f.objects.mapped, 0, f.objects.size);
-    VkDescriptorSetAllocateInfo si{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                   .descriptorPool = pool_,
-                                   .descriptorSetCount = 1,
-                                   .pSetLayouts = &frame_layout_};
-    gpu::check(vkAllocateDescriptorSets(dev, &si, &f.set), "vkAllocateDescriptorSets");
+    f.set = allocate_set(dev, pool_, frame_layout_);
     const VkDescriptorBufferInfo bi[] = {{f.pass.buffer, 0, VK_WHOLE_SIZE},
                                          {f.objects.buffer, 0, VK_WHOLE_SIZE},
                                          {materials_.buffer, 0, VK_WHOLE_SIZE}};
@@ -265,7 +261,7 @@ std::uint64_t Renderer::triangles_per_frame() const {
   return n;
 }
 
-void Renderer::update(Frame& f, const FrameInput& in) {
+StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   const float aspect = float(extent_.width) / float(extent_.height);
   const Camera& cam = in.camera ? *in.camera : scene_.camera;
   GpuPass p{};
@@ -276,6 +272,7 @@ void Renderer::update(Frame& f, const FrameInput& in) {
   p.ambient = scene_.ambient;
   for (std::size_t i = 0; i < 3; ++i)
     p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
+  const StaticKey key{p, in.trilinear};
   p.time = glm::vec4(in.time, 0.0f, 0.0f, 0.0f);
   std::memcpy(f.pass.mapped, &p, sizeof p);
 
@@ -287,84 +284,124 @@ void Renderer::update(Frame& f, const FrameInput& in) {
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
+  return key;
 }
 
-void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
+void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear) {
   VkCommandBuffer cmd = f.cmd;
-  gpu::check(vkResetCommandPool(ctx_.device(), f.pool, 0), "vkResetCommandPool");
-  VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                              .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-  gpu::check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer");
+  VK_CHECK(vkResetCommandPool(ctx_.device(), f.pool, 0));
+  const VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                    .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  if (path == FramePath::kDirect) {
+    begin_images(cmd);
+    begin_rendering(cmd, frame_pass(false));
+    draw_items(cmd, f, 0, order_.size(), trilinear);
+  } else {
+    if (path == FramePath::kRebuilt) draw_static_layer(cmd, f, trilinear);
+    load_static_layer(cmd);
+    begin_rendering(cmd, frame_pass(true));
+    draw_items(cmd, f, first_animated_, order_.size(), trilinear);
+  }
+  vkCmdEndRendering(cmd);
+  target.record_output(cmd, slot, color_);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+}
 
+void Renderer::begin_images(VkCommandBuffer cmd) {
   // The previous frame's writes to our images and the target's reads of color_ (copy or blit) must be
   // done before this frame clears them; the old contents are discarded (UNDEFINED).
-  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
-  const gpu::ImageBarrier color_barrier{
-      .src_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-      .src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-      .dst_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-      .dst_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
-      .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
-      .new_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-  gpu::ImageBarrier resolve = color_barrier, multi = color_barrier;
-  resolve.image = color_.image;
-  multi.image = color_msaa_.image;
-  const VkPipelineStageFlags2 tests =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  const gpu::ImageBarrier depth{.image = depth_.image,
-                                .src_stage = tests,
-                                .src_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                                .dst_stage = tests,
-                                .dst_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                                .old_layout = VK_IMAGE_LAYOUT_UNDEFINED,
-                                .new_layout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                .aspect = VK_IMAGE_ASPECT_DEPTH_BIT};
-  if (msaa)
-    gpu::barrier(cmd, {resolve, multi, depth});
+  const gpu::ImageBarrier resolve =
+      gpu::image_barrier(color_.image, kFrameColorWrites, gpu::use::kColorAttachment);
+  const gpu::ImageBarrier depth = gpu::image_barrier(depth_.image, kFrameDepthWrites,
+                                                     gpu::use::kDepthAttachment, VK_IMAGE_ASPECT_DEPTH_BIT);
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    gpu::barrier(
+        cmd, {resolve, gpu::image_barrier(color_msaa_.image, kFrameColorWrites, gpu::use::kColorAttachment),
+              depth});
   else
     gpu::barrier(cmd, {resolve, depth});
+}
 
+void Renderer::draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear) {
+  static_->begin_draw(cmd);
+  begin_rendering(cmd, {.color = static_->color().view,
+                        .depth = static_->depth().view,
+                        .store_color = true,
+                        .store_depth = true});
+  draw_items(cmd, f, 0, first_animated_, trilinear);
+  vkCmdEndRendering(cmd);
+  static_->end_draw(cmd);
+}
+
+void Renderer::load_static_layer(VkCommandBuffer cmd) {
+  // With MSAA the saved samples go into the multisampled attachment and the resolve target only has to
+  // wait for the previous frame, as in a one-pass frame.
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    gpu::transition_image(cmd, color_.image, kFrameColorWrites, gpu::use::kColorAttachment);
+  static_->copy_into(cmd, samples_ != VK_SAMPLE_COUNT_1_BIT ? color_msaa_.image : color_.image, depth_.image);
+}
+
+Renderer::PassImages Renderer::frame_pass(bool load) const {
+  const bool msaa = samples_ != VK_SAMPLE_COUNT_1_BIT;
+  return {.color = msaa ? color_msaa_.view : color_.view,
+          .resolve = msaa ? color_.view.get() : VK_NULL_HANDLE,
+          .depth = depth_.view,
+          .load = load,
+          .store_color = !msaa};
+}
+
+void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
   const glm::vec4& c = scene_.clear_color;
-  VkRenderingAttachmentInfo color_att{
+  const VkAttachmentLoadOp load = p.load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  const auto store = [](bool keep) {
+    return keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  };
+  const VkRenderingAttachmentInfo color_att{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-      .imageView = msaa ? color_msaa_.view : color_.view,
+      .imageView = p.color,
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
-      .resolveImageView = msaa ? color_.view : VK_NULL_HANDLE,
+      .resolveMode = p.resolve ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
+      .resolveImageView = p.resolve,
       .resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+      .loadOp = load,
+      .storeOp = store(p.store_color),
       .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
-  VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                      .imageView = depth_.view,
-                                      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                      .clearValue = {.depthStencil = {1.0f, 0}}};
-  VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                     .renderArea = {{0, 0}, extent_},
-                     .layerCount = 1,
-                     .colorAttachmentCount = 1,
-                     .pColorAttachments = &color_att,
-                     .pDepthAttachment = &depth_att};
+  const VkRenderingAttachmentInfo depth_att{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                            .imageView = p.depth,
+                                            .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                            .loadOp = load,
+                                            .storeOp = store(p.store_depth),
+                                            .clearValue = {.depthStencil = {1.0f, 0}}};
+  const VkRenderingInfo ri{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                           .renderArea = {{0, 0}, extent_},
+                           .layerCount = 1,
+                           .colorAttachmentCount = 1,
+                           .pColorAttachments = &color_att,
+                           .pDepthAttachment = &depth_att};
   vkCmdBeginRendering(cmd, &ri);
+}
+
+void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last,
+                          bool trilinear) {
   const VkViewport vp{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   const VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.buffer, &zero);
+  vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
+  const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
-  for (std::uint32_t i : order_) {
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = order_[k];
     const RenderItem& it = scene_.items[i];
     const std::uint32_t tex = scene_.materials[it.material].texture;
     if (tex != bound_texture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1,
-                              &texture_sets_[tex], 0, nullptr);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &sets[tex], 0,
+                              nullptr);
       bound_texture = tex;
     }
     vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -372,47 +409,27 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target) {
     const MeshRange& r = ranges_[it.mesh];
     vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
   }
-  vkCmdEndRendering(cmd);
-  target.record_output(cmd, slot, color_);
-  gpu::check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+}
+
+void Renderer::complete(Frame& f, std::uint32_t slot, Target& target) {
+  if (!f.pending) return;
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, f.fence.address(), VK_TRUE, UINT64_MAX));
+  f.pending = false;
+  target.completed(slot, f.tag);
 }
 
 bool Renderer::render_frame(Target& target, const FrameInput& in) {
   const std::uint32_t slot = static_cast<std::uint32_t>(frame_number_ % kFramesInFlight);
   Frame& f = frames_[slot];
-  gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-  if (f.pending) {
-    f.pending = false;
-    target.completed(slot, f.tag);
-  }
+  complete(f, slot, target);
   if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
-  update(f, in);
-  record(f, slot, target);
-  std::vector<VkSemaphoreSubmitInfo> wait, signal;
-  target.semaphores(slot, wait, signal);
-  const VkCommandBufferSubmitInfo cbi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
-                                      .commandBuffer = f.cmd};
-  VkSubmitInfo2 si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
-                   .waitSemaphoreInfoCount = static_cast<std::uint32_t>(wait.size()),
-                   .pWaitSemaphoreInfos = wait.data(),
-                   .commandBufferInfoCount = 1,
-                   .pCommandBufferInfos = &cbi,
-                   .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
-                   .pSignalSemaphoreInfos = signal.data()};
-  gpu::check(vkResetFences(ctx_.device(), 1, &f.fence), "vkResetFences");
-  const VkResult submitted = vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence);
-  if (submitted != VK_SUCCESS) {
-    // The reset fence would never signal and finish() would wait on it forever: replace it with a
-    // signalled one before reporting the error.
-    vkDestroyFence(ctx_.device(), f.fence, nullptr);
-    f.fence = VK_NULL_HANDLE;
-    const VkFenceCreateInfo fci{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO,
-                                .flags = VK_FENCE_CREATE_SIGNALED_BIT};
-    vkCreateFence(ctx_.device(), &fci, nullptr, &f.fence);
-    gpu::check(submitted, "vkQueueSubmit2");
-  }
-  f.pending = true;
+  const StaticKey key = update(f, in);
+  const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
+  record(f, slot, target, path, in.trilinear);
+  submit(f, slot, target);
+  if (static_) static_->submitted(key, path);
+  last_path_ = path;
   f.tag = in.tag;
   ++frame_number_;
   last_cpu_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -420,36 +437,52 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   return true;
 }
 
+void Renderer::submit(Frame& f, std::uint32_t slot, Target& target) {
+  std::vector<VkSemaphoreSubmitInfo> wait, signal;
+  target.semaphores(slot, wait, signal);
+  const VkCommandBufferSubmitInfo cbi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                      .commandBuffer = f.cmd};
+  const VkSubmitInfo2 si{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                         .waitSemaphoreInfoCount = static_cast<std::uint32_t>(wait.size()),
+                         .pWaitSemaphoreInfos = wait.data(),
+                         .commandBufferInfoCount = 1,
+                         .pCommandBufferInfos = &cbi,
+                         .signalSemaphoreInfoCount = static_cast<std::uint32_t>(signal.size()),
+                         .pSignalSemaphoreInfos = signal.data()};
+  // A fence is only waited on while its slot is pending, so a failed submission (fence reset, never
+  // signalled) cannot make finish() or the next frame in this slot wait forever.
+  VK_CHECK(vkResetFences(ctx_.device(), 1, f.fence.address()));
+  VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence));
+  f.pending = true;
+}
+
 void Renderer::finish(Target& target) {
   for (std::uint32_t k = 0; k < kFramesInFlight; ++k) {
     const std::uint32_t slot = static_cast<std::uint32_t>((frame_number_ + k) % kFramesInFlight);
-    Frame& f = frames_[slot];
-    if (!f.fence) continue;  // only after a failed submit whose replacement fence could not be made
-    gpu::check(vkWaitForFences(ctx_.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    if (f.pending) {
-      f.pending = false;
-      target.completed(slot, f.tag);
-    }
+    complete(frames_[slot], slot, target);
   }
+}
+
+void Renderer::discard_in_flight() noexcept {
+  vkDeviceWaitIdle(ctx_.device());
+  for (Frame& f : frames_) f.pending = false;
 }
 
 void Renderer::reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa) {
   finish(target);
-  VkDevice dev = ctx_.device();
-  gpu::check(vkDeviceWaitIdle(dev), "vkDeviceWaitIdle");
+  VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
   const VkSampleCountFlagBits samples = ctx_.clamp_samples(msaa);
-  gpu::destroy(dev, color_);
-  gpu::destroy(dev, color_msaa_);
-  gpu::destroy(dev, depth_);
+  color_ = {};
+  color_msaa_ = {};
+  depth_ = {};
+  static_.reset();
   extent_ = extent;
   const bool new_pipeline = samples != samples_;
   samples_ = samples;
   create_targets();
   if (new_pipeline) {
-    vkDestroyPipeline(dev, pipeline_, nullptr);
-    vkDestroyPipelineLayout(dev, pipeline_layout_, nullptr);
-    pipeline_ = VK_NULL_HANDLE;
-    pipeline_layout_ = VK_NULL_HANDLE;
+    pipeline_ = {};
+    pipeline_layout_ = {};
     create_pipeline(shader_dir_);
   }
 }

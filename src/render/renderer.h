@@ -2,25 +2,32 @@
 // each frame to a Target. Frame resources follow Luna's FrameResource: each frame owns its command
 // pool + buffer, fence, per-pass uniform buffer and per-object buffer; static objects are written
 // only while their dirty count (initially kFramesInFlight) is above zero, the skull every frame.
+// With the static-layer cache (render/static_layer.h) the static objects are drawn once per camera and
+// each frame draws only the animated ones onto a copy of them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "assets/image.h"
 #include "gpu/resources.h"
 #include "render/config.h"
 #include "render/scene.h"
+#include "render/static_layer.h"
 #include "render/target.h"
 
 namespace qs::render {
 
 struct RendererOptions {
-  VkExtent2D extent{kDefaultWidth, kDefaultHeight};
+  VkExtent2D extent{};     // the image size: every caller sets it (the CLI default is in app)
   std::uint32_t msaa = 1;  // clamped to what the device supports (1 or 4 on lavapipe)
   std::filesystem::path shader_dir;
+  // false (--no-static-cache): every object is drawn every frame, the renderer before the cache, for
+  // comparison. Both give the same bytes.
+  bool static_cache = true;
 };
 
 // What changes per frame.
@@ -29,6 +36,9 @@ struct FrameInput {
   glm::mat4 skull_world{1.0f};     // world matrix of every animated item
   std::uint64_t tag = 0;           // handed back to Target::completed for this frame
   const Camera* camera = nullptr;  // the window's moving camera; nullptr: the scene's fixed camera
+  // Trilinear instead of anisotropic filtering: about half the frame time on lavapipe, a blurrier floor
+  // far away. Only for the window while its camera moves; headless output never sets it.
+  bool trilinear = false;
 };
 
 class Renderer {
@@ -36,7 +46,7 @@ class Renderer {
   // `textures` are RGBA8 images in the order of scene.textures.
   Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
            const RendererOptions& o);
-  ~Renderer();
+  ~Renderer();  // waits for the device: frames may still be in flight
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
@@ -45,6 +55,9 @@ class Renderer {
   bool render_frame(Target& target, const FrameInput& in);
   // Waits for every frame still in flight, oldest first, and reports each to target.completed.
   void finish(Target& target);
+  // Waits for the device and forgets the frames in flight without reporting them: for a caller whose
+  // target goes away after an error. Never throws.
+  void discard_in_flight() noexcept;
   // Window resize / MSAA toggle: finishes the frames in flight, then recreates the colour and depth
   // images at `extent` and, when the (clamped) sample count changes, the pipeline.
   void reconfigure(Target& target, VkExtent2D extent, std::uint32_t msaa);
@@ -54,6 +67,8 @@ class Renderer {
   VkExtent2D extent() const { return extent_; }
   VkSampleCountFlagBits samples() const { return samples_; }
   std::uint64_t triangles_per_frame() const;
+  // How the last render_frame drew (the static-layer cache's decision).
+  FramePath last_path() const { return last_path_; }
   const gpu::Image& color() const { return color_; }
 
  private:
@@ -62,13 +77,13 @@ class Renderer {
     std::int32_t vertex_offset = 0;
   };
   struct Frame {
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    gpu::Buffer pass;     // GpuPass, host visible
-    gpu::Buffer objects;  // GpuObject[kMaxObjects], host visible
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    bool pending = false;  // submitted and not yet reported as completed
+    gpu::UniqueCommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
+    gpu::UniqueFence fence;                // signals when the last submission of this slot is done
+    gpu::Buffer pass;                      // GpuPass, host visible
+    gpu::Buffer objects;                   // GpuObject[kMaxObjects], host visible
+    VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the descriptor pool
+    bool pending = false;  // submitted and not yet reported as completed: only then is the fence waited on
     std::uint64_t tag = 0;
   };
 
@@ -78,29 +93,57 @@ class Renderer {
   void create_descriptors();
   void create_pipeline(const std::filesystem::path& shader_dir);
   void create_frames();
-  void update(Frame& f, const FrameInput& in);
-  void record(Frame& f, std::uint32_t slot, Target& target);
-  void release();
+  // One dynamic-rendering pass: where it draws and whether it starts from the images' contents.
+  struct PassImages {
+    VkImageView color = VK_NULL_HANDLE, resolve = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
+    bool load = false;         // LOAD (a cached frame) or CLEAR
+    bool store_color = false;  // colour and depth are kept only where they are read afterwards
+    bool store_depth = false;
+  };
+  void create_sampler(bool anisotropic, gpu::UniqueSampler& out);
+  // Writes the frame's pass and object data; returns what the static pixels depend on.
+  StaticKey update(Frame& f, const FrameInput& in);
+  void record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear);
+  void begin_images(VkCommandBuffer cmd);
+  PassImages frame_pass(bool load) const;
+  void begin_rendering(VkCommandBuffer cmd, const PassImages& p);
+  // order_[first, last): static objects first, then the animated ones.
+  void draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last, bool trilinear);
+  void draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear);
+  void load_static_layer(VkCommandBuffer cmd);
+  void submit(Frame& f, std::uint32_t slot, Target& target);
+  // Waits for the slot's submission, if any, and hands it to target.completed.
+  void complete(Frame& f, std::uint32_t slot, Target& target);
 
   const gpu::Context& ctx_;
   Scene scene_;
-  std::vector<int> dirty_;            // per item: frames whose object data still has to be written
-  std::vector<std::uint32_t> order_;  // items sorted by texture (fewer descriptor binds)
+  std::vector<int> dirty_;  // per item: frames whose object data still has to be written
+  // Items static first, animated last (so the cached and the one-pass frame draw in the same order),
+  // each group sorted by texture (fewer descriptor binds); order_[first_animated_..] are animated.
+  std::vector<std::uint32_t> order_;
+  std::size_t first_animated_ = 0;
   VkExtent2D extent_{};
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+  bool static_cache_ = true;
+  FramePath last_path_ = FramePath::kDirect;
 
+  // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
+  // device).
   gpu::Image color_;       // single-sampled result the target reads
   gpu::Image color_msaa_;  // only when samples_ > 1; resolved into color_
   gpu::Image depth_;
+  std::optional<StaticLayer> static_;  // with the static-layer cache
   gpu::Buffer vertices_, indices_, materials_;
   std::vector<MeshRange> ranges_;
   std::vector<gpu::Image> textures_;
-  VkSampler sampler_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE, texture_layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  std::vector<VkDescriptorSet> texture_sets_;
-  VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  gpu::UniqueSampler sampler_;            // anisotropic where the device has it (Luna's diffuse sampler)
+  gpu::UniqueSampler trilinear_sampler_;  // FrameInput::trilinear, and every 1x1 texture
+  gpu::UniqueDescriptorSetLayout frame_layout_, texture_layout_;
+  gpu::UniqueDescriptorPool pool_;
+  std::vector<VkDescriptorSet> texture_sets_;            // per texture, with sampler_
+  std::vector<VkDescriptorSet> trilinear_texture_sets_;  // per texture, with trilinear_sampler_
+  gpu::UniquePipelineLayout pipeline_layout_;
+  gpu::UniquePipeline pipeline_;
   std::array<Frame, kFramesInFlight> frames_{};
   std::filesystem::path shader_dir_;  // kept for reconfigure()
   std::uint64_t frame_number_ = 0;    // frames submitted so far; slot = frame_number_ % kFramesInFlight

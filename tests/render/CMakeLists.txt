@@ -1,13 +1,20 @@
-# Renderer tests. scene_tests needs no GPU (label unit); frames_tests renders on lavapipe with
+# Renderer tests. scene_tests and png_tests need no GPU (label unit); frames_tests renders on lavapipe with
 # validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
 add_executable(render_scene_tests scene_test.cpp)
-target_link_libraries(render_scene_tests PRIVATE qs_render GTest::gtest_main)
+target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
+
+add_executable(render_png_tests png_encode_test.cpp)
+target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+target_compile_definitions(render_png_tests PRIVATE
+                           QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
+gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
 
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)
-target_link_libraries(render_frames_tests PRIVATE qs_render GTest::gtest_main)
-target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders")
+target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
+                                                      QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_frames_tests qs_shaders)
 gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
@@ -26,6 +33,7 @@ qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.
 qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
 qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
+qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
@@ -39,3 +47,37 @@ add_test(NAME render.png_error_in_sequence_exit1
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/frame_0003.png\" && \"$0\" render --validate --frames 0:40:1 --size 160x120 --out \"$1\" >\"$1.log\" 2>&1; rc=$?; cat \"$1.log\"; test $rc -eq 1 && grep -q 'frame_0003.png' \"$1.log\" && ! grep -qi 'validation error' \"$1.log\""
   $<TARGET_FILE:quatskull> ${out}/pngerr)
 set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+
+# Opaque output without any CPU alpha forcing: the fragment shader writes alpha 1.0, the clear colour's
+# alpha is 1, an MSAA resolve averages ones, the blit into the window's BGRA swapchain image keeps
+# alpha, and ImGui blends alpha as src + dst * (1 - src), which stays 1 over an opaque image.
+add_executable(qs_png_opaque png_opaque.cpp)
+target_link_libraries(qs_png_opaque PRIVATE qs_defaults qs_assets)
+add_test(NAME render.opaque_png_msaa4
+  COMMAND sh -c "\"$0\" render --validate --time 3 --size 160x120 --msaa 4 --out \"$2/opaque_msaa4.png\" && \"$1\" \"$2/opaque_msaa4.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
+set_tests_properties(render.opaque_png_msaa4 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  # The overlay screenshot is read back from the B8G8R8A8 swapchain image after the ImGui pass.
+  add_test(NAME window.overlay_screenshot_opaque
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "rm -f \"$2/overlay.png\" && \"$0\" --size 320x240 --time 1 --paused --frames 5 --validate --screenshot-with-overlay \"$2/overlay.png\" && \"$1\" \"$2/overlay.png\""
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_opaque> ${out})
+  set_tests_properties(window.overlay_screenshot_opaque PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+endif()
+
+# The static-layer cache at the CLI: a sequence over the whole loop rendered with and without
+# --no-static-cache (4x MSAA, validated) decodes to the same bytes frame for frame.
+add_executable(qs_png_same png_same.cpp)
+target_link_libraries(qs_png_same PRIVATE qs_defaults qs_assets)
+add_test(NAME render.no_static_cache_same_bytes
+  COMMAND sh -c "rm -rf \"$2/cache\" \"$2/nocache\" && \"$0\" render --validate --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/nocache\" && cd \"$2\" && \"$1\" $(for i in 0 1 2 3 4 5 6 7; do echo cache/frame_000$i.png nocache/frame_000$i.png; done)"
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
+set_tests_properties(render.no_static_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# `bench --json`: every case, every round, the ratios as documented (checked by the script), validated.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME render.bench_json
+  COMMAND sh -c "\"$0\" bench --validate --json --rounds 2 --frames 3 --warmup 1 --size 64x48 >\"$2/bench.json\" && \"$1\" \"$3\" 2 3 <\"$2/bench.json\""
+  $<TARGET_FILE:quatskull> ${Python3_EXECUTABLE} ${out} ${CMAKE_CURRENT_SOURCE_DIR}/bench_json_check.py)
+set_tests_properties(render.bench_json PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)

@@ -1,0 +1,28 @@
+#include "app/core/paths.h"
+
+#include <system_error>
+
+namespace qs::app {
+
+std::filesystem::path data_dir() {
+  std::error_code ec;
+  // /proc/self/exe resolves symlinks, so a symlinked quatskull still finds its own data.
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return std::filesystem::path(QS_DATA_DIR_NAME);
+  return exe.parent_path().parent_path() / QS_DATA_DIR_NAME;
+}
+
+std::filesystem::path asset_path(const std::filesystem::path& relative) {
+  return data_dir() / "assets" / relative;
+}
+std::filesystem::path shader_dir() {
+  return data_dir() / "shaders";
+}
+std::filesystem::path default_keyframes_path() {
+  return asset_path("animations/skull.json");
+}
+std::filesystem::path keyframes_path(const std::string& option) {
+  return option.empty() ? default_keyframes_path() : std::filesystem::path(option);
+}
+
+}  // namespace qs::app

@@ -1,0 +1,76 @@
+#include "app/core/window_report.h"
+
+#include "app/core/json_out.h"
+#include "base/atomic_file.h"
+
+namespace qs::app {
+
+namespace {
+
+using namespace json;
+
+std::string size(const WindowReport::Size& s) {
+  return object({{"width", num(std::uint64_t{s.width})}, {"height", num(std::uint64_t{s.height})}});
+}
+
+std::string error(const io::Diagnostic& d) {
+  return object({{"file", str(d.file)},
+                 {"line", std::to_string(d.line)},
+                 {"column", std::to_string(d.column)},
+                 {"path", str(d.path)},
+                 {"message", str(d.message)}});
+}
+
+std::string reload(const WindowReport::Reload& r) {
+  return object({{"frame", num(r.frame)},
+                 {"animation_time", num(r.animation_time)},
+                 {"keys", num(std::uint64_t{r.keys})},
+                 {"errors", array(r.errors, error)}});
+}
+
+}  // namespace
+
+std::string to_json(const WindowReport& r) {
+  const auto screenshot = [](const WindowReport::Screenshot& s) {
+    return object({{"path", str(s.path)}, {"size", size(s.size)}, {"overlay", boolean(s.overlay)}});
+  };
+  const auto times = [](const WindowReport::FrameTimes& t) {
+    return object({{"frames", num(t.frames)}, {"median_ms", num(t.median_ms)}});
+  };
+  const auto msaa = [](const WindowReport::MsaaChange& m) {
+    return object(
+        {{"requested", num(std::uint64_t{m.requested})}, {"samples", num(std::uint64_t{m.samples})}});
+  };
+  const std::vector<Field> fields = {
+      {"complete", boolean(r.complete)},
+      {"exit_code", r.exit_code ? std::to_string(*r.exit_code) : "null"},
+      {"frames_presented", num(r.frames_presented)},
+      {"swapchain_recreations", array(r.swapchain_recreations, size)},
+      {"minimised", boolean(r.minimised)},
+      {"minimised_waits", num(r.minimised_waits)},
+      {"minimised_episodes", array(r.minimised_episodes, [](std::uint64_t n) { return num(n); })},
+      {"reloads", array(r.reloads, reload)},
+      {"rejections", array(r.rejections, reload)},
+      {"screenshots", array(r.screenshots, screenshot)},
+      {"msaa_changes", array(r.msaa_changes, msaa)},
+      {"validation_messages", r.validation_messages ? num(std::uint64_t{*r.validation_messages}) : "null"},
+      {"animation_time", num(r.animation_time)},
+      {"final_size", size(r.final_size)},
+      {"static_cache", boolean(r.static_cache)},
+      {"interactive", boolean(r.interactive)},
+      {"frame_time", times(r.frame_time)},
+      {"frame_time_still_camera", times(r.frame_time_still)},
+      {"frame_time_moving_camera", times(r.frame_time_moving)},
+      {"scene_frames", object({{"cached", num(r.scene_frames.cached)},
+                               {"static_redrawn", num(r.scene_frames.redrawn)},
+                               {"direct", num(r.scene_frames.direct)},
+                               {"trilinear", num(r.scene_frames.trilinear)}})},
+  };
+  return document(fields);
+}
+
+void write_report(const std::filesystem::path& path, const WindowReport& r) {
+  base::write_file_atomically(path, to_json(r), base::Sync::Fast);
+}
+
+}  // namespace qs::app
