@@ -14,7 +14,8 @@ bool finite3(glm::vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 bool bounded3(glm::vec3 v) {
-  return std::fabs(v.x) <= kMaxMagnitude && std::fabs(v.y) <= kMaxMagnitude && std::fabs(v.z) <= kMaxMagnitude;
+  return std::fabs(v.x) <= kMaxMagnitude && std::fabs(v.y) <= kMaxMagnitude &&
+         std::fabs(v.z) <= kMaxMagnitude;
 }
 
 std::string key_name(std::size_t i) {

@@ -79,7 +79,7 @@ class LiveKeyframes {
  private:
   // New clip from the file: keys, rows (from the author's forms in `text` when given) and generation.
   void adopt(anim::Clip c, const std::string* text);
-  bool rebuild();            // clip from keys_ after an edit
+  bool rebuild();  // clip from keys_ after an edit
 
   std::filesystem::path path_, save_path_;
   std::FILE* log_;
