@@ -33,6 +33,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # the overlay, and its font for image labels
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Where the executable finds its data: next to itself in the build tree (build/share/quatskull),

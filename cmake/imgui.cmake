@@ -3,7 +3,6 @@
 # /usr/share/doc/libimgui-dev/examples/backends/. We compile those two into a static library,
 # qs_imgui. Debian may gzip files under /usr/share/doc, so a .cpp.gz is decompressed into the build
 # tree at configure time.
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 set(QS_IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends
     CACHE PATH "Where libimgui-dev's backend sources are")
@@ -38,7 +37,8 @@ target_include_directories(qs_imgui PUBLIC ${IMGUI_INCLUDE_DIRS} ${IMGUI_INCLUDE
 target_link_libraries(qs_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 # Third-party code: it does not link qs_defaults, so our -Wall -Wextra -Werror never reach it.
 
-# Only the window uses it (src/app/overlay*.cpp); the headless layers never see ImGui.
+# Only the window uses the backends (src/app/window/overlay*.cpp). The headless renderer uses only ImGui's
+# built-in font, rasterised on the CPU, to label images (src/render/text_stamp.cpp).
 if(TARGET quatskull)
   target_link_libraries(quatskull PRIVATE qs_imgui)
 endif()

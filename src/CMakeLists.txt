@@ -28,9 +28,9 @@ qs_layer(gpu
   DEPS Vulkan::Vulkan)
 qs_layer(render
   SOURCES capture.cpp frame_bench.cpp offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp scene.cpp
-          static_layer.cpp window_target.cpp
+          static_layer.cpp text_stamp.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
-  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE)
+  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI)
 
 # The app: a core library, the CLI front end (the quatskull executable) and the window front end.
 add_subdirectory(app)

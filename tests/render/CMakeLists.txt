@@ -4,7 +4,7 @@ add_executable(render_scene_tests scene_test.cpp)
 target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
 
-add_executable(render_png_tests png_encode_test.cpp)
+add_executable(render_png_tests png_encode_test.cpp text_stamp_test.cpp)
 target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 target_compile_definitions(render_png_tests PRIVATE
                            QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
