@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace qs::io::json {
@@ -59,8 +60,10 @@ class Value {
   // String only: compares the decoded text with s without building a string when it has no escapes.
   bool text_equals(std::string_view s) const;
 
-  class Items;
-  class Members;
+  template <typename T>
+  class Children;
+  using Items = Children<Value>;
+  using Members = Children<Member>;
   Items items() const;              // Array: the elements in order (empty range for other types)
   Members members() const;          // Object: the members in file order; duplicates are kept
   std::size_t size() const;         // number of items or members (counted by walking: O(size))
@@ -83,19 +86,30 @@ struct Member {
   Value value;
 };
 
-class Value::Items {
+// The children of an array (T = Value) or of an object (T = Member: a key node followed by its value
+// node), in document order: a forward range over the flat node table.
+template <typename T>
+class Value::Children {
+  static constexpr std::uint32_t kValueOffset = std::is_same_v<T, Member> ? 1 : 0;
+
  public:
   class iterator {
    public:
     using iterator_category = std::forward_iterator_tag;
-    using value_type = Value;
+    using value_type = T;
     using difference_type = std::ptrdiff_t;
     using pointer = void;
-    using reference = Value;
+    using reference = T;
     iterator() = default;
-    Value operator*() const { return Value(doc_, i_); }
+    T operator*() const {
+      if constexpr (kValueOffset == 1) {
+        return {Value(doc_, i_), Value(doc_, i_ + 1)};
+      } else {
+        return Value(doc_, i_);
+      }
+    }
     iterator& operator++() {
-      i_ = Value(doc_, i_).next();
+      i_ = Value(doc_, i_ + kValueOffset).next();
       return *this;
     }
     iterator operator++(int) {
@@ -106,7 +120,7 @@ class Value::Items {
     bool operator==(const iterator& o) const { return i_ == o.i_; }
 
    private:
-    friend class Items;
+    friend class Children;
     iterator(const Document* doc, std::uint32_t i) : doc_(doc), i_(i) {}
     const Document* doc_ = nullptr;
     std::uint32_t i_ = 0;
@@ -117,46 +131,7 @@ class Value::Items {
 
  private:
   friend class Value;
-  Items(const Document* doc, std::uint32_t first, std::uint32_t end) : doc_(doc), first_(first), end_(end) {}
-  const Document* doc_;
-  std::uint32_t first_, end_;
-};
-
-class Value::Members {
- public:
-  class iterator {
-   public:
-    using iterator_category = std::forward_iterator_tag;
-    using value_type = Member;
-    using difference_type = std::ptrdiff_t;
-    using pointer = void;
-    using reference = Member;
-    iterator() = default;
-    Member operator*() const { return {Value(doc_, i_), Value(doc_, i_ + 1)}; }
-    iterator& operator++() {
-      i_ = Value(doc_, i_ + 1).next();
-      return *this;
-    }
-    iterator operator++(int) {
-      iterator old = *this;
-      ++*this;
-      return old;
-    }
-    bool operator==(const iterator& o) const { return i_ == o.i_; }
-
-   private:
-    friend class Members;
-    iterator(const Document* doc, std::uint32_t i) : doc_(doc), i_(i) {}
-    const Document* doc_ = nullptr;
-    std::uint32_t i_ = 0;
-  };
-  iterator begin() const { return {doc_, first_}; }
-  iterator end() const { return {doc_, end_}; }
-  bool empty() const { return first_ == end_; }
-
- private:
-  friend class Value;
-  Members(const Document* doc, std::uint32_t first, std::uint32_t end)
+  Children(const Document* doc, std::uint32_t first, std::uint32_t end)
       : doc_(doc), first_(first), end_(end) {}
   const Document* doc_;
   std::uint32_t first_, end_;
