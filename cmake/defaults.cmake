@@ -15,8 +15,9 @@ add_library(qs_defaults INTERFACE)
 target_compile_options(qs_defaults INTERFACE -Wall -Wextra $<$<BOOL:${QS_WERROR}>:-Werror>)
 target_link_libraries(qs_defaults INTERFACE qs_glm)
 
-# Targets built from third-party sources: they must not get our warnings.
-set(QS_THIRD_PARTY_TARGETS qs_imgui)
+# Targets built from third-party sources: they must not get our warnings (qs_fuzz_third_party: the
+# tinygltf/tinyobjloader/stb implementations compiled with the fuzz instrumentation, tests/fuzz).
+set(QS_THIRD_PARTY_TARGETS qs_imgui qs_fuzz_third_party)
 
 # Appends to `out` every target defined in `dir` and the directories below it.
 function(qs_collect_targets dir out)
