@@ -7,7 +7,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
-  xvfb xauth python3 clang-format
+  xvfb xauth python3 clang-format clang-tidy-14
   clang-14 libclang-rt-14-dev llvm-14
 )
 # clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime

@@ -37,17 +37,17 @@ namespace {
 // This file's path as the compiler saw it, minus "src/gpu/vk.cpp": the source tree's root, which is
 // cut from the file names in messages (they come out the same for every build directory).
 std::string_view source_root() {
-  constexpr std::string_view self = std::source_location::current().file_name();
+  constexpr std::string_view self = SourceLocation::current().file;
   constexpr std::string_view tail = "src/gpu/vk.cpp";
   return self.ends_with(tail) ? self.substr(0, self.size() - tail.size()) : std::string_view{};
 }
 }  // namespace
 
-void throw_failed(VkResult r, const char* call, std::source_location where) {
-  std::string_view file = where.file_name();
+void throw_failed(VkResult r, const char* call, SourceLocation where) {
+  std::string_view file = where.file;
   if (file.starts_with(source_root())) file.remove_prefix(source_root().size());
   throw Error(std::string(call) + " failed: " + result_name(r) + " (" + std::string(file) + ":" +
-                  std::to_string(where.line()) + ")",
+                  std::to_string(where.line) + ")",
               r);
 }
 

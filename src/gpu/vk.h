@@ -2,7 +2,6 @@
 #pragma once
 
 #include <initializer_list>
-#include <source_location>
 #include <stdexcept>
 #include <string>
 
@@ -43,18 +42,29 @@ std::string result_name(VkResult r);
 // vk::to_string's name of a format, e.g. "B8G8R8A8Unorm".
 std::string format_name(VkFormat f);
 
+// Where a call is written. This is std::source_location's idea from the builtins behind it: clang 14
+// (clang-tidy in CI) cannot compile libstdc++ 12's <source_location>. Used as a default argument,
+// current() takes the location of the caller's call expression, as std::source_location::current() does.
+struct SourceLocation {
+  const char* file = "";
+  unsigned line = 0;
+  static constexpr SourceLocation current(const char* file = __builtin_FILE(),
+                                          unsigned line = __builtin_LINE()) {
+    return {file, line};
+  }
+};
+
 // Throws Error("<call> failed: <result> (<file>:<line>)"); the file is relative to the source tree.
-[[noreturn]] void throw_failed(VkResult r, const char* call, std::source_location where);
+[[noreturn]] void throw_failed(VkResult r, const char* call, SourceLocation where);
 
 // Throws unless r is VK_SUCCESS. Active in every build type. Use VK_CHECK, which supplies the call text.
-inline void check(VkResult r, const char* call,
-                  std::source_location where = std::source_location::current()) {
+inline void check(VkResult r, const char* call, SourceLocation where = SourceLocation::current()) {
   if (r != VK_SUCCESS) throw_failed(r, call, where);
 }
 
 // Returns r when it is VK_SUCCESS or one of `allowed`; throws as check() otherwise.
 inline VkResult check_allow(VkResult r, const char* call, std::initializer_list<VkResult> allowed,
-                            std::source_location where = std::source_location::current()) {
+                            SourceLocation where = SourceLocation::current()) {
   if (r == VK_SUCCESS) return r;
   for (VkResult a : allowed)
     if (r == a) return r;

@@ -6,9 +6,11 @@
 
 namespace qs::render {
 
-// Bit-for-bit: a float that differs in any bit may change a pixel. GpuPass is vec4s and mat4s only,
-// so it has no padding bytes.
+// Bit-for-bit: a float that differs in any bit may change a pixel (so -0 and +0 count as different,
+// which only costs a cache rebuild). GpuPass is vec4s and mat4s only, so it has no padding bytes
+// (static_assert in gpu_types.h).
 bool StaticKey::operator==(const StaticKey& o) const {
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): the bitwise comparison is the point
   return trilinear == o.trilinear && std::memcmp(&pass, &o.pass, sizeof pass) == 0;
 }
 
