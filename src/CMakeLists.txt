@@ -11,7 +11,7 @@ function(qs_layer name)
   target_link_libraries(qs_${name} PUBLIC ${L_DEPS} PRIVATE qs_defaults ${L_PRIVATE_DEPS})
 endfunction()
 
-qs_layer(base SOURCES atomic_file.cpp)
+qs_layer(base SOURCES atomic_file.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
 qs_layer(anim SOURCES clip.cpp default_clip.cpp playback.cpp DEPS qs_math)
 qs_layer(io
@@ -19,10 +19,10 @@ qs_layer(io
   DEPS qs_anim
   PRIVATE_DEPS qs_base qs_math)
 qs_layer(assets
-  SOURCES gltf_loader.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp
+  SOURCES gltf_loader.cpp gltf_scan.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp
           textures.cpp
-  DEPS qs_glm
-  PRIVATE_DEPS qs_base TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
+  DEPS qs_glm qs_base
+  PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
   DEPS Vulkan::Vulkan)
