@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 
 #include "render/capture.h"
@@ -15,6 +16,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 struct Chunk {
@@ -197,8 +204,10 @@ FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
     if (k > 0) bench.start_round(k);
     for (std::size_t j = 0; j < kCaseCount; ++j) {
       const std::size_t c = k % 2 == 0 ? j : kCaseCount - 1 - j;  // alternate the direction
+      const double frames = double(bench.times()[k].size()), cpu0 = process_cpu_seconds();
       const Chunk ch = bench.run(c);
-      rep.cases[c].ms_per_frame.push_back(1e3 * ch.seconds / double(bench.times()[k].size()));
+      rep.cases[c].process_cpu_ms.push_back(1e3 * (process_cpu_seconds() - cpu0) / frames);
+      rep.cases[c].ms_per_frame.push_back(1e3 * ch.seconds / frames);
       rep.cases[c].cpu_us.push_back(ch.cpu_us);
     }
   }

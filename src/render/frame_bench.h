@@ -32,6 +32,9 @@ struct FrameBenchCase {
   std::vector<double> ms_per_frame;
   std::vector<double> ratio;   // ms_per_frame / the baseline's in the same round
   std::vector<double> cpu_us;  // median update + record + submit of the round's frames (0: no renderer)
+  // CPU time of every thread of the process (lavapipe's and the PNG worker's included) per frame: the
+  // work a frame costs, which other processes on a busy machine disturb less than the wall time.
+  std::vector<double> process_cpu_ms;
 };
 
 struct FrameBenchReport {

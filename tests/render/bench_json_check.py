@@ -20,6 +20,8 @@ for c in r["cases"]:
     assert len(ms[c["name"]]) == rounds and all(x > 0 for x in ms[c["name"]]), c
     spread = c["ms_per_frame"]
     assert spread["min"] <= spread["median"] <= spread["max"], c
+    cpu = c["process_cpu_ms_per_frame"]["rounds"]
+    assert len(cpu) == rounds and all(x > 0 for x in cpu), c
 baselines = {"cached": lambda k: ms["full"][k], "readback": lambda k: ms["cached"][k],
              "capture": lambda k: max(ms["cached"][k], ms["encode"][k]), "encode": lambda k: ms["cached"][k]}
 for c in r["cases"]:

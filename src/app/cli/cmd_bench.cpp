@@ -69,7 +69,8 @@ std::string to_json(const gpu::Context& ctx, const render::FrameBenchReport& r, 
                          {"baseline", c.baseline.empty() ? "null" : json::str(c.baseline)},
                          {"ms_per_frame", spread_json(c.ms_per_frame)},
                          {"ratio", spread_json(c.ratio)},
-                         {"cpu_us", has_cpu ? spread_json(c.cpu_us) : "null"}});
+                         {"cpu_us", has_cpu ? spread_json(c.cpu_us) : "null"},
+                         {"process_cpu_ms_per_frame", spread_json(c.process_cpu_ms)}});
   };
   return json::document({
       {"width", json::num(std::uint64_t{r.extent.width})},
@@ -96,8 +97,8 @@ void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, con
   std::printf("device: %s (%s)\n", ctx.chosen().name.c_str(), ctx.chosen().driver.c_str());
   std::printf("frames: %zu animation times from %.3f to %.3f s, every round over the whole clip\n",
               r.times.size(), double(r.times.front()), double(r.times.back()));
-  std::printf("%-9s %-28s %-44s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
-              "cpu us/frame");
+  std::printf("%-9s %-28s %-44s %-13s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
+              "cpu us/frame", "process cpu ms/frame");
   for (const render::FrameBenchCase& c : r.cases) {
     const render::Spread ms = render::spread(c.ms_per_frame);
     char ms_text[64], ratio_text[96] = "-", cpu_text[32] = "-";
@@ -108,9 +109,14 @@ void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, con
                     c.baseline.c_str());
     }
     if (c.name != "encode") std::snprintf(cpu_text, sizeof cpu_text, "%.1f", render::spread(c.cpu_us).median);
-    std::printf("%-9s %-28s %-44s %s\n", c.name.c_str(), ms_text, ratio_text, cpu_text);
+    const render::Spread p = render::spread(c.process_cpu_ms);
+    std::printf("%-9s %-28s %-44s %-13s %.2f (%.2f-%.2f)\n", c.name.c_str(), ms_text, ratio_text, cpu_text,
+                p.median, p.min, p.max);
   }
   for (const render::FrameBenchCase& c : r.cases) std::printf("  %-9s %s\n", c.name.c_str(), c.what.c_str());
+  std::printf(
+      "cpu us/frame: update + record + submit on the calling thread; process cpu: every thread of "
+      "this process (lavapipe's, the PNG worker's) per frame\n");
 }
 
 int run_bench(const BenchCliOptions& o) {
