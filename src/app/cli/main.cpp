@@ -1,6 +1,8 @@
 // quatskull: one executable, five entry points (window, render, pose, check, bench). See README.md.
 // This file is the one place where errors become exit codes, and where the facts the lower layers
 // report get the hint that names the option to try.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -104,9 +106,20 @@ int run(int argc, char** argv) {
   }
 }
 
+// lavapipe's queue thread mallocs and frees a block of megabytes for the skull's draw every frame. Under
+// glibc's sliding thresholds that block is often just above the trim threshold, so each free hands its
+// pages back to the kernel (madvise) and the next frame faults every one of them in again: 3-4x the CPU
+// of a cached frame (`quatskull bench`, process cpu). The thresholds fixed at the most glibc slides them
+// to (32 MB mmap, twice that trim) keep such blocks in the heap for the next frame.
+void keep_freed_memory_for_reuse() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory_for_reuse();
   try {
     return run(argc, argv);
   } catch (...) {  // e.g. bad_alloc while setting up the command line
