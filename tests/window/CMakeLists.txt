@@ -6,6 +6,12 @@ add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_playe
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
+# The overlay's widgets in a headless ImGui context (no window, no GPU).
+add_executable(window_overlay_tests overlay_panels_test.cpp)
+target_link_libraries(window_overlay_tests PRIVATE qs_defaults qs_app_window qs_imgui qs_test_support
+                                                   GTest::gtest_main)
+gtest_discover_tests(window_overlay_tests PROPERTIES LABELS unit TIMEOUT 60)
+
 # Screenshot comparison with the golden suite's tolerance (its comparator, compiled here too so this
 # suite also works when only "window" is configured).
 if(TARGET qs_golden_compare)

@@ -21,6 +21,12 @@ void restart(WindowState& s) {
   s.clock.restart();
 }
 
+void toggle_interactive(WindowState& s) {
+  s.interactive = !s.interactive;
+  s.status = s.interactive ? "interactive: trilinear filtering while the camera moves"
+                           : "interactive off: anisotropic filtering always";
+}
+
 void follow_clip(WindowState& s, const anim::Clip& clip) {
   anim::PlaybackClock c(clip.start_time(), clip.end_time(), clip.loop());
   c.set_speed(s.clock.speed());

@@ -52,6 +52,8 @@ void toggle_pause(WindowState& s);
 void change_speed(WindowState& s, double factor);  // × factor, clamped
 void step(WindowState& s, int direction);          // ±kStepSeconds, only while paused
 void restart(WindowState& s);
+// I / the overlay's checkbox: interactive mode on or off, said in the status line.
+void toggle_interactive(WindowState& s);
 // After a new clip (reload or edit): the clock takes the clip's range and loop flag but keeps its time
 // (wrapped into the new range), speed and pause state.
 void follow_clip(WindowState& s, const anim::Clip& clip);

@@ -47,12 +47,30 @@ float button_width(const char* label) {
   return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
+// Interactive mode (the I key) as a small checkbox after the stats, on their line when it fits within
+// `wrap`: it hides a few hundred pixels of the scene, where a row of its own in the timeline strip would
+// hide a whole 800-pixel-wide row (the overlay's 20 % budget at 800x600, tests/window).
+void interactive_toggle(WindowState& s, float wrap) {
+  const char* label = "interactive";
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+  const float right = ImGui::GetWindowPos().x + style.WindowPadding.x + wrap;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+  bool on = s.interactive;
+  if (ImGui::Checkbox(label, &on)) toggle_interactive(s);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "I: while the camera moves, trilinear instead of anisotropic filtering (faster);\n"
+        "the frame after it stops is the exact picture again");
+}
+
 // One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
-// scene); wraps before the side panel.
-void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
+// scene), and the interactive-mode toggle; wraps before the side panel. Only the toggle takes the mouse
+// (a drag that starts on the text does not look around: ImGui has the window).
+void stats_line(WindowState& s, const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
   const ImGuiWindowFlags flags =
-      kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoBackground;
+      kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBackground;
   if (ImGui::Begin("stats", nullptr, flags)) {
     char text[160];
     std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames",
@@ -65,6 +83,7 @@ void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& 
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
     ImGui::TextUnformatted(text);
     ImGui::PopTextWrapPos();
+    interactive_toggle(s, wrap);
     record_panel(out, "stats");
   }
   ImGui::End();
@@ -270,7 +289,7 @@ std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, File
   const float strip = timeline_strip(state, keys, out);
   keyframe_panel(state, keys, watcher, vp->Size.y - strip, out);
   const float panel_left = out.back().x;
-  stats_line(stats, std::max(120.0f, panel_left - 3 * kMargin), out);
+  stats_line(state, stats, std::max(120.0f, panel_left - 3 * kMargin), out);
   return out;
 }
 

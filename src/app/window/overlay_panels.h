@@ -23,9 +23,10 @@ struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
 };
 
-// A compact layout re-anchored every frame from the window size: one line of stats at the top left, the
-// collapsible Keyframes panel at the right edge, the slim timeline strip (with the Controls popup
-// behind `?`) along the bottom. Returns the rectangles of the panels drawn.
+// A compact layout re-anchored every frame from the window size: one line of stats at the top left with
+// the interactive-mode checkbox (I) after it, the collapsible Keyframes panel at the right edge, the slim
+// timeline strip (with the Controls popup behind `?`) along the bottom. Returns the rectangles of the panels
+// drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
                                    const WindowStats& stats);
 

@@ -256,9 +256,7 @@ void WindowApp::handle_keys() {
         state_.show_path = !state_.show_path;
         break;
       case GLFW_KEY_I:
-        state_.interactive = !state_.interactive;
-        state_.status = state_.interactive ? "interactive: trilinear filtering while the camera moves"
-                                           : "interactive off: anisotropic filtering always";
+        toggle_interactive(state_);
         break;
       case GLFW_KEY_TAB:
         state_.show_panels = !state_.show_panels;

@@ -1,0 +1,123 @@
+// The overlay's panels in a headless ImGui context (widgets built, nothing drawn: no GPU, no window):
+// the interactive-mode checkbox on the stats line turns the mode off and on again, as the I key does.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "app/core/file_watcher.h"
+#include "app/core/live_keyframes.h"
+#include "app/core/window_state.h"
+#include "app/window/overlay_panels.h"
+#include "support/files.h"
+
+namespace {
+
+using qs::app::PanelRect;
+
+const char* kKeys = R"({"version": 1, "loop": true, "keyframes": [
+  {"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+  {"time": 2, "translation": [4, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 90}}]}
+)";
+
+// An ImGui context of an 800x600 window with its font atlas built (what NewFrame needs) and no backend.
+class HeadlessOverlay {
+ public:
+  HeadlessOverlay()
+      : dir_("overlay_panels"), keys_(dir_.write("keys.json", kKeys), log()), watcher_(keys_.path()) {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(800, 600);
+    io.DeltaTime = 1.0f / 30.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    stats_.width = 800;
+    stats_.height = 600;
+    stats_.present_mode = "FIFO";
+  }
+  ~HeadlessOverlay() { ImGui::DestroyContext(); }
+  HeadlessOverlay(const HeadlessOverlay&) = delete;
+  HeadlessOverlay& operator=(const HeadlessOverlay&) = delete;
+
+  // One frame with the mouse at (x, y), its left button down or up; returns the panels drawn.
+  std::vector<PanelRect> frame(float x, float y, bool down) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(x, y);
+    io.MouseDown[0] = down;
+    ImGui::NewFrame();
+    std::vector<PanelRect> panels = qs::app::draw_panels(state, keys_, watcher_, stats_);
+    ImGui::Render();
+    return panels;
+  }
+  // A left click at (x, y): button down in one frame, up in the next, then the mouse moves away.
+  void click(float x, float y) {
+    frame(x, y, true);
+    frame(x, y, false);
+    frame(-1000, -1000, false);
+  }
+
+  qs::app::WindowState state;
+
+ private:
+  static std::FILE* log() {
+    static std::FILE* sink = std::tmpfile();  // the keyframes' "loaded" lines stay out of the test output
+    return sink;
+  }
+  qs::test::ScratchDir dir_;
+  qs::app::LiveKeyframes keys_;
+  qs::app::FileWatcher watcher_;
+  qs::app::WindowStats stats_;
+};
+
+PanelRect stats_panel(const std::vector<PanelRect>& panels) {
+  for (const PanelRect& p : panels)
+    if (std::string(p.name) == "stats") return p;
+  ADD_FAILURE() << "no stats panel";
+  return {};
+}
+
+TEST(OverlayPanels, StatsLineCheckboxTogglesInteractiveMode) {
+  HeadlessOverlay o;
+  ASSERT_TRUE(o.state.interactive);  // on by default
+  o.frame(-1000, -1000, false);      // auto-sized windows take their size in the first frames
+  const PanelRect stats = stats_panel(o.frame(-1000, -1000, false));
+  ASSERT_GT(stats.width * stats.height, 0.0f);
+  // Click every 3 pixels over the stats panel until one turns interactive mode off; the others must
+  // change nothing (the stats text is not a control).
+  bool found = false;
+  float hit_x = 0, hit_y = 0;
+  for (float y = stats.y + 1; y < stats.y + stats.height && !found; y += 3)
+    for (float x = stats.x + 1; x < stats.x + stats.width && !found; x += 3) {
+      o.click(x, y);
+      if (!o.state.interactive) {
+        found = true;
+        hit_x = x;
+        hit_y = y;
+      }
+    }
+  ASSERT_TRUE(found) << "no click on the stats line turned interactive mode off";
+  EXPECT_EQ(o.state.status, "interactive off: anisotropic filtering always");
+  o.click(hit_x, hit_y);
+  EXPECT_TRUE(o.state.interactive);
+  EXPECT_EQ(o.state.status, "interactive: trilinear filtering while the camera moves");
+  // The same action as the I key.
+  qs::app::toggle_interactive(o.state);
+  EXPECT_FALSE(o.state.interactive);
+  o.click(hit_x, hit_y);
+  EXPECT_TRUE(o.state.interactive);
+}
+
+TEST(OverlayPanels, TextOfTheStatsLineIsNotAToggle) {
+  HeadlessOverlay o;
+  o.frame(-1000, -1000, false);
+  const PanelRect stats = stats_panel(o.frame(-1000, -1000, false));
+  o.click(stats.x + 12, stats.y + 10);  // on "fps" at the start of the line
+  EXPECT_TRUE(o.state.interactive);
+  EXPECT_EQ(o.state.status, "");
+}
+
+}  // namespace
