@@ -65,8 +65,8 @@ void interactive_toggle(WindowState& s, float wrap) {
 }
 
 // One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
-// scene), and the interactive-mode toggle; wraps before the side panel. Only the toggle takes the mouse
-// (a drag that starts on the text does not look around: ImGui has the window).
+// scene), and the interactive-mode toggle; wraps before the side panel. The window takes mouse input for
+// the toggle, so a drag that starts on the stats text does not look around.
 void stats_line(WindowState& s, const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
   const ImGuiWindowFlags flags =
