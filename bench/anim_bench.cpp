@@ -110,6 +110,44 @@ void run(benchmark::State& state, bool ours, int keys, Order order) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Tracks of different lengths over the same 300 s (a glTF-style clip: translation 5 keys, rotation
+// 3000, scale 50), so each track has its own cursor and search. No baseline: the original has one key
+// list; compare with quatskull_3000keys_* (three tracks sharing 3000 key times).
+Clip clip_with_track_lengths(int nt, int nr, int ns) {
+  std::mt19937 gen(43);
+  std::uniform_real_distribution<float> u(-1, 1);
+  qs::anim::Tracks tr;
+  const auto times = [](int n) {
+    std::vector<float> ts;
+    for (int i = 0; i < n; ++i) ts.push_back(300.0f * float(i) / float(n - 1));
+    return ts;
+  };
+  tr.translation.times = times(nt);
+  tr.rotation.times = times(nr);
+  tr.scale.times = times(ns);
+  for (int i = 0; i < nt; ++i) tr.translation.values.push_back({u(gen) * 10, u(gen) * 10, u(gen) * 10});
+  for (int i = 0; i < nr; ++i) tr.rotation.values.push_back(qs::math::normalize({u(gen), u(gen), u(gen), u(gen)}));
+  for (int i = 0; i < ns; ++i) tr.scale.values.push_back(glm::vec3(0.5f + 0.25f * u(gen)));
+  tr.translation.interpolation.assign(nt, qs::anim::Interpolation::Linear);
+  tr.rotation.interpolation.assign(nr, qs::anim::Interpolation::Linear);
+  tr.scale.interpolation.assign(ns, qs::anim::Interpolation::Linear);
+  return Clip::from_tracks(std::move(tr));
+}
+
+void run_tracks(benchmark::State& state, Order order) {
+  const Clip clip = clip_with_track_lengths(5, 3000, 50);
+  const std::vector<float> ts = times_for(clip, order);
+  qs::anim::Sampler sampler(clip);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const float t = ts[i];
+    if (++i == ts.size()) i = 0;
+    glm::mat4 m = sampler.sample_world(t);
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
 // Pairs: baseline first, quatskull second, same clip and times. Compare ns per iteration (= per sample).
@@ -119,5 +157,7 @@ BENCHMARK_CAPTURE(run, baseline_3000keys_forward, false, 3000, Order::Forward60H
 BENCHMARK_CAPTURE(run, quatskull_3000keys_forward, true, 3000, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, baseline_3000keys_random, false, 3000, Order::Random);
 BENCHMARK_CAPTURE(run, quatskull_3000keys_random, true, 3000, Order::Random);
+BENCHMARK_CAPTURE(run_tracks, quatskull_tracks_5_3000_50_forward, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run_tracks, quatskull_tracks_5_3000_50_random, Order::Random);
 
 BENCHMARK_MAIN();

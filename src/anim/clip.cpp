@@ -1,163 +1,158 @@
+// Sampling: per track, find the segment (cursor first, then binary search) and interpolate it with the
+// data build() precomputed (clip_build.cpp).
 #include "anim/clip.h"
 
-#include "anim/fast_trig.h"
-
 #include <algorithm>
-#include <cfloat>
-#include <charconv>
 #include <cmath>
+
+#include "anim/fast_trig.h"
 
 namespace qs::anim {
 namespace {
 
-bool finite3(glm::vec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-bool bounded3(glm::vec3 v) {
-  return std::fabs(v.x) <= kMaxMagnitude && std::fabs(v.y) <= kMaxMagnitude && std::fabs(v.z) <= kMaxMagnitude;
-}
-
-std::string key_name(std::size_t i) {
-  return "keyframes[" + std::to_string(i) + "]";
-}
-
-// Shortest text that reads back to v: ostream's default 6 digits printed 1.0000001 <= 1 as "1 <= 1".
-std::string num(float v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+// The segment i with times[i] ≤ t < times[i+1], for times[0] < t < times[n−1] (so n ≥ 2): the cursor's
+// segment or the next one (forward playback), else a binary search.
+[[gnu::always_inline]] inline std::size_t find_segment(const std::vector<float>& times, std::size_t cursor, float t) {
+  const std::size_t n = times.size();
+  std::size_t i = cursor < n - 1 ? cursor : 0;
+  if (times[i] <= t && t < times[i + 1]) return i;               // same segment: the common case at 60 Hz
+  if (times[i] <= t && i + 2 < n && t < times[i + 2]) return i + 1;  // forward playback crossed one key
+  return static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
 }
 
-Pose key_pose(const Keyframe& k) {
-  return {k.translation, k.scale, k.rotation};
+// glTF's cubic Hermite (track.h) with tangents already scaled by the segment length.
+template <typename V>
+V hermite(const V& v0, const V& m0, const V& v1, const V& m1, float u) {
+  const float u2 = u * u, u3 = u2 * u;
+  return v0 * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) + v1 * (-2 * u3 + 3 * u2) + m1 * (u3 - u2);
 }
 
-}  // namespace
+struct Q4 {  // math::Quat with the operators hermite() needs
+  math::Quat q;
+  Q4 operator*(float s) const { return {math::scale(q, s)}; }
+  Q4 operator+(const Q4& o) const { return {math::add(q, o.q)}; }
+};
 
-Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    Keyframe& k = keys[i];
-    const std::string name = key_name(i);
-    if (!std::isfinite(k.time)) throw ClipError(name + ".time: must be a finite number");
-    if (i > 0 && !(k.time > keys[i - 1].time))
-      throw ClipError(name + ".time: must be greater than " + key_name(i - 1) + ".time (" + num(k.time) +
-                      " <= " + num(keys[i - 1].time) + ")");
-    // A gap that overflows (−3e38 to 3e38) would make 1/Δt zero and (t − t0)·0 NaN.
-    if (i > 0 && !std::isfinite(k.time - keys[i - 1].time))
-      throw ClipError(name + ".time: too far from " + key_name(i - 1) + ".time (" + num(k.time) + " - " +
-                      num(keys[i - 1].time) + " is beyond the float range)");
-    // Denormal gaps (≲ 3e-39 s) would make the segment's 1/Δt infinite and every sample in it NaN.
-    if (i > 0 && !std::isfinite(1.0f / (k.time - keys[i - 1].time)))
-      throw ClipError(name + ".time: too close to " + key_name(i - 1) + ".time (" + num(k.time) + " - " +
-                      num(keys[i - 1].time) + " is below the float range)");
-    if (!finite3(k.translation)) throw ClipError(name + ".translation: must be finite");
-    if (!bounded3(k.translation))
-      throw ClipError(name + ".translation: every component must be within ±" + num(kMaxMagnitude) +
-                      " (so that interpolation stays finite)");
-    if (!finite3(k.scale) || !(k.scale.x > 0.0f && k.scale.y > 0.0f && k.scale.z > 0.0f))
-      throw ClipError(name + ".scale: every component must be finite and greater than 0");
-    if (!bounded3(k.scale))
-      throw ClipError(name + ".scale: every component must be at most " + num(kMaxMagnitude) +
-                      " (so that interpolation stays finite)");
-    const float n = math::norm(k.rotation);
-    if (!std::isfinite(n) || !(n > 0.0f))
-      throw ClipError(name + ".rotation: must be a non-zero finite quaternion");
-    // Keep rotations that are already unit to float precision bit-exact (normalizing again can move
-    // them by an ulp), so a clip saved with %.9g and loaded back is identical (src/io round trip).
-    if (std::fabs(n - 1.0f) > 4.0f * FLT_EPSILON) k.rotation = math::normalize(k.rotation);
-  }
-
-  Clip c;
-  c.loop_ = loop;
-  c.keys_ = std::move(keys);
-  c.times_.reserve(c.keys_.size());
-  for (const Keyframe& k : c.keys_) c.times_.push_back(k.time);
-  if (c.keys_.size() >= 2) c.segments_.reserve(c.keys_.size() - 1);
-  for (std::size_t i = 0; i + 1 < c.keys_.size(); ++i) {
-    const Keyframe& k0 = c.keys_[i];
-    const Keyframe& k1 = c.keys_[i + 1];
-    Segment s;
-    s.t0 = k0.time;
-    s.inv_dt = 1.0f / (k1.time - k0.time);
-    s.step = k0.interpolation == Interpolation::Step;
-    // Shortest path, decided once here instead of per sample: q and −q are the same rotation.
-    float d = math::dot(k0.rotation, k1.rotation);
-    s.q1 = k1.rotation;
-    if (d < 0.0f) {
-      s.q1 = math::scale(s.q1, -1.0f);
-      d = -d;
-    }
-    // Same θ as math::slerp: sin θ = ‖q1 − (q0·q1)q0‖, θ = atan2(sin θ, cos θ).
-    const float sin_theta = math::norm(math::sub(s.q1, math::scale(k0.rotation, d)));
-    s.theta = std::atan2(sin_theta, d);
-    s.cos_theta = d;
-    s.inv_sin_theta = sin_theta < 1e-3f ? 0.0f : 1.0f / sin_theta;
-    c.segments_.push_back(s);
-  }
-  return c;
+// Translation or scale in segment i at u = (t − times[i]) / (times[i+1] − times[i]).
+[[gnu::always_inline]] inline glm::vec3 segment_vec3(const Vec3Track& tr, std::size_t i, float u) {
+  const glm::vec3& v0 = tr.values[i];
+  const Interpolation mode = tr.interpolation[i];
+  if (mode == Interpolation::Step || u <= 0.0f) return v0;  // u ≤ 0: exact at the key's time
+  const glm::vec3& v1 = tr.values[i + 1];
+  if (mode == Interpolation::Linear) return v0 + u * (v1 - v0);
+  const float dt = tr.times[i + 1] - tr.times[i];
+  return hermite(v0, tr.out_tangents[i] * dt, v1, tr.in_tangents[i + 1] * dt, u);
 }
 
-// Lerp for translation and scale, slerp for rotation, all with the segment's precomputed data.
-Pose Clip::sample_segment(std::size_t i, float t) const {
-  const Segment& s = segments_[i];
-  const Keyframe& k0 = keys_[i];
-  if (s.step) return key_pose(k0);
-  const Keyframe& k1 = keys_[i + 1];
-  const float u = (t - s.t0) * s.inv_dt;
-  if (u <= 0.0f) return key_pose(k0);  // exact at the key's time
-  Pose p;
-  p.translation = k0.translation + u * (k1.translation - k0.translation);
-  p.scale = k0.scale + u * (k1.scale - k0.scale);
-  const math::Quat& q0 = k0.rotation;
+// Slerp with the segment's precomputed data, then one rsqrt: slerp of unit inputs is unit up to
+// rounding, nlerp is not, and this keeps both exact-unit.
+[[gnu::always_inline]] inline math::Quat slerp_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s, float u) {
+  q1 = math::scale(q1, s.sign);
   math::Quat q;
   if (s.inv_sin_theta == 0.0f) {
-    q = math::add(q0, math::scale(math::sub(s.q1, q0), u));  // nlerp for nearly parallel keys
+    q = math::add(q0, math::scale(math::sub(q1, q0), u));  // nlerp for nearly parallel keys
   } else {
     // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
     float su, cu;
     sin_cos_quarter(u * s.theta, su, cu);
     const float c1 = su * s.inv_sin_theta;
     const float c0 = cu - s.cos_theta * c1;
-    q = math::add(math::scale(q0, c0), math::scale(s.q1, c1));
+    q = math::add(math::scale(q0, c0), math::scale(q1, c1));
   }
-  // Renormalize: slerp of unit inputs is unit up to rounding, nlerp is not; one rsqrt keeps both exact-unit.
-  p.rotation = math::scale(q, 1.0f / std::sqrt(math::norm_squared(q)));
+  return math::scale(q, 1.0f / std::sqrt(math::norm_squared(q)));
+}
+
+// Rotation in segment i: slerp, step or the cubic Hermite normalized (no shortest-path flip there,
+// as in glTF). A Hermite sum of (near) zero length has no direction: the segment's start key is used.
+[[gnu::always_inline]] inline math::Quat segment_rotation(const QuatTrack& tr, const std::vector<Clip::Slerp>& slerp, std::size_t i, float u) {
+  const math::Quat& q0 = tr.values[i];
+  const Interpolation mode = tr.interpolation[i];
+  if (mode == Interpolation::Step || u <= 0.0f) return q0;  // u ≤ 0: exact at the key's time
+  if (mode == Interpolation::Linear) return slerp_segment(q0, tr.values[i + 1], slerp[i], u);
+  const float dt = tr.times[i + 1] - tr.times[i];
+  const math::Quat q = hermite(Q4{q0}, Q4{math::scale(tr.out_tangents[i], dt)}, Q4{tr.values[i + 1]},
+                               Q4{math::scale(tr.in_tangents[i + 1], dt)}, u)
+                           .q;
+  const float n2 = math::norm_squared(q);
+  return n2 > 1e-30f ? math::scale(q, 1.0f / std::sqrt(n2)) : q0;
+}
+
+// One track at t: `identity` when it has no key, its first/last value outside its keys (also for NaN),
+// else the segment's interpolation. Updates the track's cursor.
+template <typename T, typename Segment>
+T sample_track(const Track<T>& tr, const std::vector<float>& inv_dt, std::size_t& cursor, float t, const T& identity,
+               const Segment& segment) {
+  const std::size_t n = tr.times.size();
+  if (n == 0) return identity;
+  if (!(t > tr.times.front())) {
+    cursor = 0;
+    return tr.values.front();
+  }
+  if (t >= tr.times.back()) {
+    cursor = n >= 2 ? n - 2 : 0;  // the last segment; a one-key track has none (n − 2 would wrap)
+    return tr.values.back();
+  }
+  cursor = find_segment(tr.times, cursor, t);
+  return segment(cursor, (t - tr.times[cursor]) * inv_dt[cursor]);
+}
+
+}  // namespace
+
+// Tracks that share one time list (every keyframe clip) share one search: same result, a third of it.
+Pose Clip::sample_shared(float t, std::array<std::size_t, 3>& cursors) const {
+  const std::vector<float>& times = tracks_.translation.times;
+  const std::size_t n = times.size();
+  std::size_t i;
+  if (!(t > times.front())) {  // also catches NaN
+    cursors = {0, 0, 0};
+    return {tracks_.translation.values.front(), tracks_.scale.values.front(), tracks_.rotation.values.front()};
+  }
+  if (t >= times.back()) {
+    i = n >= 2 ? n - 2 : 0;
+    cursors = {i, i, i};
+    return {tracks_.translation.values.back(), tracks_.scale.values.back(), tracks_.rotation.values.back()};
+  }
+  i = find_segment(times, cursors[0], t);
+  cursors = {i, i, i};
+  const float u = (t - times[i]) * inv_dt_[0][i];
+  if (keys_.empty())  // shared times, but modes differ per track or a segment is cubic
+    return {segment_vec3(tracks_.translation, i, u), segment_vec3(tracks_.scale, i, u),
+            segment_rotation(tracks_.rotation, slerp_, i, u)};
+  // Keyframe form: one mode per segment for all three tracks, Linear or Step.
+  const Vec3Track &tr = tracks_.translation, &sc = tracks_.scale;
+  const QuatTrack& ro = tracks_.rotation;
+  if (tr.interpolation[i] == Interpolation::Step || u <= 0.0f) return {tr.values[i], sc.values[i], ro.values[i]};
+  return {tr.values[i] + u * (tr.values[i + 1] - tr.values[i]), sc.values[i] + u * (sc.values[i + 1] - sc.values[i]),
+          slerp_segment(ro.values[i], ro.values[i + 1], slerp_[i], u)};
+}
+
+Pose Clip::sample(float t, std::array<std::size_t, 3>& cursors) const {
+  if (shared_times_) return sample_shared(t, cursors);
+  Pose p;
+  p.translation = sample_track(tracks_.translation, inv_dt_[0], cursors[0], t, glm::vec3(0.0f),
+                               [&](std::size_t i, float u) { return segment_vec3(tracks_.translation, i, u); });
+  p.rotation = sample_track(tracks_.rotation, inv_dt_[1], cursors[1], t, math::identity(),
+                            [&](std::size_t i, float u) { return segment_rotation(tracks_.rotation, slerp_, i, u); });
+  p.scale = sample_track(tracks_.scale, inv_dt_[2], cursors[2], t, glm::vec3(1.0f),
+                         [&](std::size_t i, float u) { return segment_vec3(tracks_.scale, i, u); });
   return p;
 }
 
 Pose Clip::sample(float t) const {
-  const std::size_t n = keys_.size();
-  if (n == 0) return Pose{};
-  if (!(t > times_.front())) return key_pose(keys_.front());  // also catches NaN
-  if (t >= times_.back()) return key_pose(keys_.back());
-  const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
-  return sample_segment(i, t);
+  std::array<std::size_t, 3> cursors{};
+  return sample(t, cursors);
 }
 
-Pose Sampler::sample(float t) {
-  const std::span<const float> times = clip_->times();
-  const std::size_t n = times.size();
-  if (n == 0) return Pose{};
-  if (!(t > times.front())) {
-    cursor_ = 0;
-    return key_pose(clip_->keys().front());
+const char* path_name(Path p) {
+  switch (p) {
+    case Path::Translation:
+      return "translation";
+    case Path::Rotation:
+      return "rotation";
+    case Path::Scale:
+      return "scale";
   }
-  if (t >= times.back()) {
-    cursor_ = n >= 2 ? n - 2 : 0;  // the last segment; a one-key clip has none (n − 2 would wrap)
-    return key_pose(clip_->keys().back());
-  }
-  // Here n ≥ 2 and times[0] < t < times[n−1], so a segment i ≤ n − 2 with times[i] ≤ t < times[i+1] exists.
-  std::size_t i = cursor_ < n - 1 ? cursor_ : 0;
-  if (times[i] <= t && t < times[i + 1]) {
-    // same segment: the common case at 60 Hz
-  } else if (times[i] <= t && i + 2 < n && t < times[i + 2]) {
-    i += 1;  // forward playback crossed one key
-  } else {
-    i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
-  }
-  cursor_ = i;
-  return clip_->sample_segment(i, t);
+  return "?";
 }
 
 }  // namespace qs::anim

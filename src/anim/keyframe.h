@@ -19,8 +19,10 @@ namespace qs::anim {
 // FLT_MAX, so every sampled pose and its world matrix are finite (3e38 would interpolate to inf).
 inline constexpr float kMaxMagnitude = FLT_MAX / 4;  // about 8.5e37
 
-// How the segment that *starts* at a key is interpolated.
-enum class Interpolation { Linear, Step };
+// How the segment that *starts* at a key is interpolated. CubicSpline is glTF's: a Hermite curve through
+// the two keys with the first key's out-tangent and the second key's in-tangent (see track.h); keyframe
+// lists (JSON) have no tangents and use only Linear and Step.
+enum class Interpolation : unsigned char { Linear, Step, CubicSpline };
 
 // Port of the lecture's Keyframe {TimePos, Translation, Scale, RotationQuat}.
 struct Keyframe {
