@@ -1,4 +1,4 @@
-add_executable(anim_tests clip_test.cpp sampler_test.cpp playback_test.cpp)
+add_executable(anim_tests clip_test.cpp sampler_test.cpp playback_test.cpp track_test.cpp handedness_test.cpp)
 target_include_directories(anim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/math)
 target_link_libraries(anim_tests PRIVATE qs_anim GTest::gtest_main)
 gtest_discover_tests(anim_tests PROPERTIES LABELS unit)
