@@ -35,7 +35,8 @@ LoadResult load_keyframes(const std::filesystem::path& path);
 LoadResult parse_keyframes(std::string_view text, std::string file_name);
 
 // The clip as version-1 JSON: rotations as {"quaternion": [x, y, z, w]}, every number with %.9g so
-// that loading it back gives bit-identical floats.
+// that loading it back gives bit-identical floats. Throws std::invalid_argument for a clip without a
+// keyframe view (tracks with different times or cubic segments, see anim::Clip::keys).
 std::string to_json(const anim::Clip& clip);
 // Writes to_json(clip) atomically: a temporary file in the same directory, then rename(). On failure
 // the original file is untouched and std::runtime_error("PATH: what failed") is thrown.

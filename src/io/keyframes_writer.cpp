@@ -1,6 +1,7 @@
 // Writer for the keyframes format: one key per few lines, quaternion rotations, %.9g numbers (nine
 // significant digits are enough for any float to read back bit-identical).
 #include <charconv>
+#include <stdexcept>
 #include <string>
 
 #include "io/keyframes_json.h"
@@ -31,6 +32,10 @@ void vec(std::string& out, std::initializer_list<float> vs) {
 }  // namespace
 
 std::string to_json(const anim::Clip& clip) {
+  if (clip.keys().empty() && !clip.empty())
+    throw std::invalid_argument(
+        "this clip cannot be written as keyframes JSON: its tracks have different key times or cubic-spline "
+        "segments (export it as glTF instead)");
   std::string out;
   out += "{\n  \"version\": " + std::to_string(kKeyframesFormatVersion) + ",\n";
   out += std::string("  \"loop\": ") + (clip.loop() ? "true" : "false") + ",\n";
