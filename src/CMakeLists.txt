@@ -22,7 +22,7 @@ qs_layer(base)
 qs_layer(math DEPS glm::glm)
 qs_layer(anim DEPS qs_math)
 qs_layer(io DEPS qs_anim qs_base)
-qs_layer(assets DEPS qs_base qs_math TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
+qs_layer(assets DEPS qs_base qs_math qs_anim TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu DEPS qs_math Vulkan::Vulkan)
 qs_layer(render DEPS qs_gpu qs_assets qs_anim PkgConfig::SPNG Threads::Threads)
 

@@ -14,6 +14,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "assets/gltf_model.h"
 #include "assets/gltf_scan.h"
 #include "assets/mesh_utils.h"
 #include "assets/model_file.h"
@@ -362,8 +363,8 @@ void check_json(std::string_view json, const std::string& name) {
 
 }  // namespace
 
-Mesh parse_gltf(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
-                std::span<const std::filesystem::path> extra_roots) {
+tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+                                std::span<const std::filesystem::path> extra_roots) {
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   std::string error;
   if (binary) {
@@ -393,6 +394,21 @@ Mesh parse_gltf(std::string_view bytes, const std::string& name, const std::file
     err = trim(err);
     throw LoadError(name + ": " + (err.empty() ? std::string("not a readable glTF file") : err));
   }
+  return model;
+}
+
+std::string read_gltf_file(const std::filesystem::path& path, const std::string& name) {
+  std::string bytes = read_model_file(path, name);
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb" && (bytes.size() < 4 || std::memcmp(bytes.data(), "glTF", 4) != 0))
+    throw LoadError(name + ": not a GLB file (wrong magic, expected 'glTF')");
+  return bytes;
+}
+
+Mesh parse_gltf(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+                std::span<const std::filesystem::path> extra_roots) {
+  const tinygltf::Model model = read_gltf_model(bytes, name, base_dir, extra_roots);
   if (const char* ext = unsupported_geometry_extension(model.extensionsRequired))
     throw LoadError(name + ": requires " + ext + ", which is not supported");
   if (model.scenes.empty()) throw LoadError(name + ": glTF file has no scene");
@@ -410,11 +426,7 @@ Mesh parse_gltf(std::string_view bytes, const std::string& name, const std::file
 
 Mesh load_gltf(const std::filesystem::path& path, std::span<const std::filesystem::path> extra_roots) {
   const std::string name = path.string();
-  const std::string bytes = read_model_file(path, name);
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".glb" && (bytes.size() < 4 || std::memcmp(bytes.data(), "glTF", 4) != 0))
-    throw LoadError(name + ": not a GLB file (wrong magic, expected 'glTF')");
+  const std::string bytes = read_gltf_file(path, name);
   return parse_gltf(bytes, name, path.parent_path(), extra_roots);
 }
 

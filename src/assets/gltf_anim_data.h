@@ -1,0 +1,75 @@
+// Internals of the glTF animation importer (src/assets only): the file's animations as written (raw
+// JSON: tinygltf 2.7 silently drops channels without a target node, such as KHR_animation_pointer
+// ones, which would shift the channel numbers in messages), and bounds-checked accessor reads.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "assets/gltf_model.h"
+#include "anim/clip.h"
+#include "math/quat.h"
+
+namespace qs::assets::gltf_anim {
+
+struct RawChannel {
+  int sampler = -1;
+  int node = -1;          // -1 when the target names no node
+  std::string path;       // target.path as written
+  bool pointer = false;   // KHR_animation_pointer
+};
+struct RawSampler {
+  int input = -1, output = -1;
+  std::string interpolation = "LINEAR";
+};
+struct RawAnimation {
+  std::string name;
+  std::vector<RawChannel> channels;
+  std::vector<RawSampler> samplers;
+  nlohmann::json extras;  // null when absent
+};
+
+// The "animations" array of a .gltf's text or a .glb's JSON chunk. Throws LoadError("NAME: ...") for
+// members of the wrong JSON type.
+std::vector<RawAnimation> read_animations(std::string_view bytes, const std::string& name);
+
+// Accessor reads for animation data; `what` names the accessor in messages ("FILE: animation 0: channel
+// 1 (rotation of node 0): output accessor 4").
+class Accessors {
+ public:
+  explicit Accessors(const tinygltf::Model& m) : m_(m) {}
+  // SCALAR float key times: finite, the first >= 0, strictly increasing.
+  std::vector<float> times(int index, const std::string& what) const;
+  // VEC3 float.
+  std::vector<glm::vec3> vec3s(int index, const std::string& what) const;
+  // VEC4 float or normalized byte/short (signed or unsigned), decoded as glTF 2.0 §3.11 says.
+  std::vector<math::Quat> quats(int index, const std::string& what) const;
+  // Element count, checked against the data (0 when the index does not exist).
+  std::size_t count(int index) const;
+
+ private:
+  struct View;
+  View view(int index, const std::string& what, int type) const;
+  const tinygltf::Model& m_;
+};
+
+}  // namespace qs::assets::gltf_anim
+
+namespace qs::assets {
+struct ImportedAnimation;
+namespace gltf_anim {
+
+// An exported animation's extras: {"quatskull": {"version": 1, "loop": BOOL, "keyframes": [{"time": T,
+// "interpolation": "linear" | "step"}, ...]}} — what glTF cannot say: the loop flag and, for clips that
+// are keyframe lists, each key's time and interpolation (the values are the channels' own).
+nlohmann::json make_extras(const anim::Clip& clip);
+// Applies an animation's extras to a clip read from its channels: the loop flag, and the keyframe list
+// when the channels hold exactly those keys (a STEP key in a LINEAR channel is written as a second key
+// one float step before the next key). Extras that do not fit the channels are ignored with a warning.
+void apply_extras(const nlohmann::json& extras, ImportedAnimation& out, const std::string& label);
+
+}  // namespace gltf_anim
+}  // namespace qs::assets

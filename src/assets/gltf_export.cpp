@@ -1,0 +1,197 @@
+// The GLB writer: JSON with nlohmann::ordered_json, one BIN chunk with every accessor's data in its own
+// bufferView, 4-byte aligned (layout and rules in gltf_export.h).
+#include "assets/gltf_export.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+#include "anim/handedness.h"
+#include "assets/gltf_anim_data.h"
+#include "base/atomic_file.h"
+
+namespace qs::assets {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr int kFloat = 5126, kUint = 5125;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// float → JSON number that reads back as the same float (exact as a double).
+json num(float v) {
+  return json(double(v));
+}
+
+class GlbBuilder {
+ public:
+  // A bufferView (with `target` for vertex and index data, none for animation data) and an accessor on it.
+  int accessor(const void* data, std::size_t count, int component, const char* type, std::size_t comps, int target,
+               json min = nullptr, json max = nullptr) {
+    while (bin_.size() % 4) bin_ += '\0';
+    const std::size_t offset = bin_.size(), bytes = count * comps * 4;
+    bin_.append(static_cast<const char*>(data), bytes);
+    json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
+    if (target) view["target"] = target;
+    views_.push_back(std::move(view));
+    json acc = {{"bufferView", views_.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
+    if (!min.is_null()) acc["min"] = std::move(min);
+    if (!max.is_null()) acc["max"] = std::move(max);
+    accessors_.push_back(std::move(acc));
+    return int(accessors_.size() - 1);
+  }
+
+  std::string glb(json doc) {
+    while (bin_.size() % 4) bin_ += '\0';
+    doc["accessors"] = std::move(accessors_);
+    doc["bufferViews"] = std::move(views_);
+    doc["buffers"] = json::array({{{"byteLength", bin_.size()}}});
+    std::string text = doc.dump();
+    while (text.size() % 4) text += ' ';
+    std::string out = "glTF";
+    u32(out, 2);
+    u32(out, std::uint32_t(12 + 8 + text.size() + 8 + bin_.size()));
+    u32(out, std::uint32_t(text.size()));
+    out += "JSON" + text;
+    u32(out, std::uint32_t(bin_.size()));
+    out += std::string("BIN\0", 4) + bin_;
+    return out;
+  }
+
+ private:
+  static void u32(std::string& s, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) s += char((v >> (8 * i)) & 0xFF);
+  }
+  std::string bin_;
+  json accessors_ = json::array(), views_ = json::array();
+};
+
+json primitive(GlbBuilder& b, const Mesh& mesh) {
+  if (mesh.positions.empty() || mesh.indices.empty()) throw std::invalid_argument("export: the mesh has no triangles");
+  glm::vec3 lo = mesh.positions[0], hi = mesh.positions[0];
+  for (const glm::vec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const std::size_t n = mesh.positions.size();
+  json attrs;
+  attrs["POSITION"] = b.accessor(mesh.positions.data(), n, kFloat, "VEC3", 3, kArrayBuffer,
+                                 {num(lo.x), num(lo.y), num(lo.z)}, {num(hi.x), num(hi.y), num(hi.z)});
+  attrs["NORMAL"] = b.accessor(mesh.normals.data(), n, kFloat, "VEC3", 3, kArrayBuffer);
+  if (mesh.uvs.size() == n) attrs["TEXCOORD_0"] = b.accessor(mesh.uvs.data(), n, kFloat, "VEC2", 2, kArrayBuffer);
+  const int indices = b.accessor(mesh.indices.data(), mesh.indices.size(), kUint, "SCALAR", 1, kElementArrayBuffer);
+  return {{"attributes", std::move(attrs)}, {"indices", indices}, {"material", 0}, {"mode", 4}};
+}
+
+json material(const ExportMaterial& m) {
+  json pbr = {{"baseColorFactor", {num(m.base_color.r), num(m.base_color.g), num(m.base_color.b), num(m.base_color.a)}},
+              {"metallicFactor", num(m.metallic)},
+              {"roughnessFactor", num(m.roughness)}};
+  return {{"name", m.name},
+          {"pbrMetallicRoughness", std::move(pbr)},
+          {"extras", {{"quatskull", {{"fresnel_r0", {num(m.fresnel_r0.x), num(m.fresnel_r0.y), num(m.fresnel_r0.z)}}}}}}};
+}
+
+// One track as glTF keys: times, flat output floats (3x per key for CUBICSPLINE) and the interpolation.
+struct Written {
+  std::vector<float> times, out;
+  const char* interpolation = "LINEAR";
+};
+
+void put(std::vector<float>& out, const glm::vec3& v) {
+  out.insert(out.end(), {v.x, v.y, v.z});
+}
+void put(std::vector<float>& out, const math::Quat& q) {
+  out.insert(out.end(), {q.x, q.y, q.z, q.w});
+}
+
+template <typename T>
+Written written(const anim::Track<T>& tr, const T& identity, float start, const char* label) {
+  Written w;
+  if (tr.empty()) {
+    w.times = {start};
+    put(w.out, identity);
+    return w;
+  }
+  bool step = false, linear = false, cubic = false;
+  for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
+    step = step || tr.interpolation[i] == anim::Interpolation::Step;
+    linear = linear || tr.interpolation[i] == anim::Interpolation::Linear;
+    cubic = cubic || tr.interpolation[i] == anim::Interpolation::CubicSpline;
+  }
+  if (cubic && (step || linear))
+    throw std::invalid_argument(std::string("export: the ") + label +
+                                " track mixes CUBICSPLINE with other interpolations, which one glTF sampler cannot hold");
+  w.interpolation = cubic ? "CUBICSPLINE" : step && !linear ? "STEP" : "LINEAR";
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    w.times.push_back(tr.times[i]);
+    if (cubic) put(w.out, tr.in_tangents[i]);
+    put(w.out, tr.values[i]);
+    if (cubic) put(w.out, tr.out_tangents[i]);
+    // A STEP segment in a LINEAR sampler: hold the value until one float step before the next key.
+    if (linear && step && i + 1 < tr.size() && tr.interpolation[i] == anim::Interpolation::Step) {
+      const float hold = std::nextafter(tr.times[i + 1], -INFINITY);
+      if (hold > tr.times[i] && std::isfinite(1.0f / (tr.times[i + 1] - hold))) {
+        w.times.push_back(hold);
+        put(w.out, tr.values[i]);
+      }
+    }
+  }
+  return w;
+}
+
+json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) {
+  const anim::Tracks t = anim::switch_handedness(clip.tracks());
+  const float start = clip.start_time();
+  const Written w[3] = {written(t.translation, glm::vec3(0.0f), start, "translation"),
+                        written(t.rotation, math::identity(), start, "rotation"),
+                        written(t.scale, glm::vec3(1.0f), start, "scale")};
+  json samplers = json::array(), channels = json::array();
+  std::vector<std::pair<const std::vector<float>*, int>> inputs;  // equal time lists share one accessor
+  for (int p = 0; p < 3; ++p) {
+    int input = -1;
+    for (const auto& [times, acc] : inputs)
+      if (*times == w[p].times) input = acc;
+    if (input < 0) {
+      input = b.accessor(w[p].times.data(), w[p].times.size(), kFloat, "SCALAR", 1, 0, {num(w[p].times.front())},
+                         {num(w[p].times.back())});
+      inputs.push_back({&w[p].times, input});
+    }
+    const std::size_t comps = p == 1 ? 4 : 3;
+    const int output = b.accessor(w[p].out.data(), w[p].out.size() / comps, kFloat, p == 1 ? "VEC4" : "VEC3", comps, 0);
+    samplers.push_back({{"input", input}, {"interpolation", w[p].interpolation}, {"output", output}});
+    channels.push_back({{"sampler", p}, {"target", {{"node", 0}, {"path", anim::path_name(anim::Path(p))}}}});
+  }
+  json extras = gltf_anim::make_extras(clip);
+  return {{"name", names.animation}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)},
+          {"extras", json::parse(extras.dump())}};
+}
+
+}  // namespace
+
+std::string export_glb_bytes(const Mesh& mesh, const ExportMaterial& mat, const anim::Clip& clip,
+                             const ExportNames& names) {
+  if (clip.empty()) throw std::invalid_argument("export: the clip has no keys");
+  GlbBuilder b;
+  json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", names.generator}};
+  doc["scene"] = 0;
+  doc["scenes"] = json::array({{{"nodes", {0}}}});
+  const json mirror = {1.0, 1.0, -1.0};
+  doc["nodes"] = json::array({{{"name", names.node}, {"children", {1}}, {"scale", mirror}},
+                              {{"name", names.node + " mesh (book axes)"}, {"mesh", 0}, {"scale", mirror}}});
+  doc["meshes"] = json::array({{{"name", names.node}, {"primitives", json::array({primitive(b, mesh)})}}});
+  doc["materials"] = json::array({material(mat)});
+  doc["animations"] = json::array({animation(b, clip, names)});
+  return b.glb(std::move(doc));
+}
+
+void export_glb(const std::filesystem::path& path, const Mesh& mesh, const ExportMaterial& material,
+                const anim::Clip& clip, const ExportNames& names) {
+  base::write_file_atomically(path, export_glb_bytes(mesh, material, clip, names), base::Sync::Durable);
+}
+
+}  // namespace qs::assets
