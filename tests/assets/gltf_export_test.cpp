@@ -1,0 +1,249 @@
+// glTF export: JSON keyframes → GLB → import gives the same poses (1000 times, key times ± 1e-6), with
+// and without the file's extras; cubic and differently timed tracks come back bit for bit; the mesh comes
+// back through load_gltf unchanged; the file's layout read with an independent JSON parser.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "assets/gltf_animation.h"
+#include "assets/gltf_export.h"
+#include "assets/gltf_loader.h"
+#include "io/keyframes_json.h"
+#include "test_util.h"
+
+namespace qs::assets {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+anim::Clip json_clip(const std::string& text) {
+  io::LoadResult r = io::parse_keyframes(text, "mem.json");
+  EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].to_string());
+  return std::move(*r.clip);
+}
+
+anim::Clip skull_json() {
+  io::LoadResult r = io::load_keyframes(fs::path(QS_SOURCE_DIR) / "assets/animations/skull.json");
+  EXPECT_TRUE(r.ok());
+  return std::move(*r.clip);
+}
+
+// 1000 times over the clip and a little outside it, including every key time and key time ± 1e-6.
+std::vector<float> probe_times(const anim::Clip& c) {
+  std::vector<float> ts;
+  for (const float t : c.times()) ts.insert(ts.end(), {t, t - 1e-6f, t + 1e-6f});
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<float> u(c.start_time() - 0.5f, c.end_time() + 0.5f);
+  while (ts.size() < 1000) ts.push_back(u(gen));
+  return ts;
+}
+
+float pose_distance(const anim::Pose& a, const anim::Pose& b) {
+  const float dt = glm::length(a.translation - b.translation), ds = glm::length(a.scale - b.scale);
+  // q and −q are one rotation.
+  const float dq = std::min(math::norm(math::sub(a.rotation, b.rotation)), math::norm(math::add(a.rotation, b.rotation)));
+  return std::max({dt, ds, dq});
+}
+
+void expect_same_poses(const anim::Clip& a, const anim::Clip& b, float tolerance) {
+  for (const float t : probe_times(a)) ASSERT_LE(pose_distance(a.sample(t), b.sample(t)), tolerance) << "t = " << t;
+}
+
+// The GLB's JSON chunk, parsed independently of the exporter.
+json glb_json(const std::string& glb) {
+  std::uint32_t len;
+  std::memcpy(&len, glb.data() + 12, 4);
+  return json::parse(glb.substr(20, len));
+}
+
+// The GLB with its animation's extras removed (JSON re-padded; the BIN chunk kept as it is).
+std::string without_extras(const std::string& glb) {
+  json j = glb_json(glb);
+  j["animations"][0].erase("extras");
+  std::string text = j.dump();
+  while (text.size() % 4) text += ' ';
+  std::uint32_t len;
+  std::memcpy(&len, glb.data() + 12, 4);
+  const std::string bin = glb.substr(20 + len);
+  std::string out = glb.substr(0, 12);
+  const std::uint32_t total = std::uint32_t(12 + 8 + text.size() + bin.size()), jl = std::uint32_t(text.size());
+  std::memcpy(out.data() + 8, &total, 4);
+  out.append(reinterpret_cast<const char*>(&jl), 4);
+  return out + "JSON" + text + bin;
+}
+
+const Mesh& sphere() {
+  static const Mesh m = [] {
+    Mesh s = test::icosphere(2, {0, 1, 2});
+    s.uvs.assign(s.positions.size(), glm::vec2(0.5f));
+    return s;
+  }();
+  return m;
+}
+
+ImportedAnimation reimport(const std::string& glb) {
+  return parse_gltf_animation(glb, "out.glb", ".");
+}
+
+TEST(GltfExport, SkullJsonRoundTripsExactly) {
+  const anim::Clip c = skull_json();
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  const ImportedAnimation back = reimport(glb);
+  EXPECT_TRUE(back.from_extras);
+  EXPECT_EQ(back.channels, 3u);
+  EXPECT_EQ(back.node_name, "skull");
+  EXPECT_TRUE(back.warnings.empty());
+  EXPECT_EQ(back.clip.loop(), c.loop());
+  ASSERT_EQ(back.clip.keys().size(), c.keys().size());
+  expect_same_poses(c, back.clip, 1e-6f);
+  EXPECT_EQ(io::to_json(back.clip), io::to_json(c));  // the same keyframes file, byte for byte
+  // The channels alone (a viewer's view, no extras) give the same poses too.
+  const ImportedAnimation plain = reimport(without_extras(glb));
+  EXPECT_FALSE(plain.from_extras);
+  expect_same_poses(c, plain.clip, 1e-6f);
+}
+
+TEST(GltfExport, MixedStepAndLinearWithoutLoopRoundTrips) {
+  const anim::Clip c = json_clip(R"({"version": 1, "loop": false, "keyframes": [
+    {"time": 0, "interpolation": "step", "translation": [0, 0, 1], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 10}},
+    {"time": 1.5, "translation": [2, 0, -3], "scale": [1, 2, 3], "rotation": {"axis": [1, 0, 0], "degrees": 80}},
+    {"time": 2, "interpolation": "step", "translation": [4, 1, 0], "scale": 0.5, "rotation": {"axis": [0, 0, 1], "degrees": -60}},
+    {"time": 3.25, "translation": [0, 5, 5], "scale": 2, "rotation": {"quaternion": [0, 0, 0, 1]}}]})");
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  const json j = glb_json(glb);
+  EXPECT_EQ(j["animations"][0]["samplers"][0]["interpolation"], "LINEAR");
+  const ImportedAnimation back = reimport(glb);
+  EXPECT_TRUE(back.from_extras);
+  EXPECT_FALSE(back.clip.loop());
+  EXPECT_EQ(io::to_json(back.clip), io::to_json(c));
+  expect_same_poses(c, back.clip, 1e-6f);
+  // Without extras: a STEP segment becomes a hold until one float step before the next key.
+  const ImportedAnimation plain = reimport(without_extras(glb));
+  EXPECT_EQ(plain.clip.sample(1.4f).translation, glm::vec3(0, 0, 1));
+  EXPECT_EQ(plain.clip.sample(std::nextafter(1.5f, 0.0f)).translation, glm::vec3(0, 0, 1));
+  EXPECT_EQ(plain.clip.sample(1.5f).translation, glm::vec3(2, 0, -3));
+}
+
+TEST(GltfExport, AllStepClipIsWrittenAsStep) {
+  const anim::Clip c = json_clip(R"({"version": 1, "keyframes": [
+    {"time": 0, "interpolation": "step", "translation": [0, 0, 1], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}},
+    {"time": 1, "interpolation": "step", "translation": [1, 0, 1], "scale": 2, "rotation": {"quaternion": [0, 1, 0, 0]}}]})");
+  const json j = glb_json(export_glb_bytes(sphere(), {}, c));
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(j["animations"][0]["samplers"][p]["interpolation"], "STEP");
+}
+
+anim::Tracks cubic_tracks() {
+  anim::Tracks t;
+  t.translation.times = {0.5f, 1.25f, 4.0f};
+  t.translation.values = {{1, 2, 3}, {-1, 0, 2}, {0, 4, -1}};
+  t.translation.in_tangents = {{0, 1, 0}, {2, 0, 0}, {0, 0, 3}};
+  t.translation.out_tangents = {{1, 0, 0}, {0, -2, 0}, {0, 0, 0}};
+  t.translation.interpolation.assign(3, anim::Interpolation::CubicSpline);
+  t.rotation.times = {0, 2};
+  t.rotation.values = {math::identity(), math::from_axis_angle({0, 1, 1}, 2)};
+  t.rotation.in_tangents = {{0, 0, 0, 0}, {0.1f, 0.2f, -0.3f, 0}};
+  t.rotation.out_tangents = {{0.5f, 0, 0, 0}, {0, 0, 0, 0}};
+  t.rotation.interpolation.assign(2, anim::Interpolation::CubicSpline);
+  t.scale.times = {1, 2, 3, 5};
+  t.scale.values = {glm::vec3(1), glm::vec3(2), glm::vec3(0.5f), glm::vec3(1, 2, 3)};
+  t.scale.interpolation.assign(4, anim::Interpolation::Step);
+  return t;
+}
+
+TEST(GltfExport, CubicAndDifferentlyTimedTracksComeBackBitForBit) {
+  const anim::Clip c = anim::Clip::from_tracks(cubic_tracks(), false);
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  const json j = glb_json(glb);
+  EXPECT_EQ(j["animations"][0]["samplers"][0]["interpolation"], "CUBICSPLINE");
+  EXPECT_EQ(j["animations"][0]["samplers"][2]["interpolation"], "STEP");
+  const ImportedAnimation back = reimport(glb);
+  EXPECT_FALSE(back.clip.loop());
+  const anim::Tracks &a = c.tracks(), &b = back.clip.tracks();
+  EXPECT_EQ(a.translation.times, b.translation.times);
+  EXPECT_EQ(a.translation.values, b.translation.values);
+  EXPECT_EQ(a.translation.in_tangents, b.translation.in_tangents);
+  EXPECT_EQ(a.translation.out_tangents, b.translation.out_tangents);
+  EXPECT_EQ(a.scale.times, b.scale.times);
+  EXPECT_EQ(a.scale.values, b.scale.values);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(math::equal(a.rotation.values[i], b.rotation.values[i]));
+    EXPECT_TRUE(math::equal(a.rotation.in_tangents[i], b.rotation.in_tangents[i]));
+  }
+  expect_same_poses(c, back.clip, 0.0f);
+}
+
+TEST(GltfExport, ChannelsAreInGltfAxes) {
+  const anim::Clip c = skull_json();
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  const json j = glb_json(glb);
+  // Read key 1's translation and rotation out of the BIN chunk by hand.
+  std::uint32_t jl;
+  std::memcpy(&jl, glb.data() + 12, 4);
+  const char* bin = glb.data() + 20 + jl + 8;
+  const auto element = [&](int sampler, int key, int comps, float* out) {
+    const int acc = j["animations"][0]["samplers"][sampler]["output"];
+    const int view = j["accessors"][acc]["bufferView"];
+    const std::size_t off = j["bufferViews"][view]["byteOffset"];
+    std::memcpy(out, bin + off + std::size_t(key * comps) * 4, std::size_t(comps) * 4);
+  };
+  float t[3], r[4];
+  element(0, 1, 3, t);
+  element(1, 1, 4, r);
+  const anim::Keyframe& k = c.keys()[1];
+  EXPECT_EQ(glm::vec3(t[0], t[1], t[2]), glm::vec3(k.translation.x, k.translation.y, -k.translation.z));
+  EXPECT_EQ(r[0], -k.rotation.x);
+  EXPECT_EQ(r[1], -k.rotation.y);
+  EXPECT_EQ(r[2], k.rotation.z);
+  EXPECT_EQ(r[3], k.rotation.w);
+  // Layout: node 0 animated, rest scale (1, 1, −1), child node 1 with the mesh under (1, 1, −1).
+  EXPECT_EQ(j["nodes"][0]["scale"], json({1.0, 1.0, -1.0}));
+  EXPECT_EQ(j["nodes"][0]["children"], json({1}));
+  EXPECT_EQ(j["nodes"][1]["mesh"], 0);
+  EXPECT_EQ(j["nodes"][1]["scale"], json({1.0, 1.0, -1.0}));
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(j["animations"][0]["channels"][p]["target"]["node"], 0);
+  EXPECT_EQ(j["animations"][0]["samplers"][0]["input"], j["animations"][0]["samplers"][1]["input"]);  // shared times
+}
+
+TEST(GltfExport, MeshComesBackThroughTheMeshLoader) {
+  test::ScratchDir dir("gltf_export_mesh");
+  const fs::path p = dir.path() / "out.glb";
+  ExportMaterial m;
+  m.base_color = {0.9f, 0.8f, 0.7f, 1.0f};
+  m.roughness = 0.2f;
+  export_glb(p, sphere(), m, skull_json());
+  const Mesh back = load_gltf(p);
+  EXPECT_EQ(back.positions, sphere().positions);
+  EXPECT_EQ(back.indices, sphere().indices);
+  ASSERT_EQ(back.normals.size(), sphere().normals.size());
+  for (std::size_t i = 0; i < back.normals.size(); ++i) EXPECT_LT(glm::length(back.normals[i] - sphere().normals[i]), 1e-6f);
+  EXPECT_EQ(back.uvs, sphere().uvs);
+  const json j = glb_json(read_file(p));
+  EXPECT_EQ(j["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"], double(0.2f));
+  EXPECT_EQ(j["meshes"][0]["primitives"][0]["material"], 0);
+}
+
+TEST(GltfExport, RefusalsLeaveTheOldFile) {
+  test::ScratchDir dir("gltf_export_refuse");
+  const fs::path p = dir.write("keep.glb", "old");
+  EXPECT_THROW(export_glb(p, sphere(), {}, anim::Clip{}), std::invalid_argument);
+  anim::Tracks t = cubic_tracks();
+  t.translation.interpolation[1] = anim::Interpolation::Linear;
+  EXPECT_THROW(export_glb(p, sphere(), {}, anim::Clip::from_tracks(t)), std::invalid_argument);
+  EXPECT_THROW(export_glb(p, Mesh{}, {}, skull_json()), std::invalid_argument);
+  EXPECT_EQ(read_file(p), "old");
+  EXPECT_THROW(export_glb(dir.path(), sphere(), {}, skull_json()), std::runtime_error);  // a folder
+}
+
+}  // namespace
+}  // namespace qs::assets
