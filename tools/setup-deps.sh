@@ -9,6 +9,12 @@ packages=(
   libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
   xvfb xauth python3
 )
+# node + npm run the glTF checks (tests/gltf: Khronos glTF-Validator, three.js), whose packages CTest
+# installs into the build tree. A node that came with its own npm (e.g. NodeSource's) is kept: Debian's
+# npm package conflicts with it.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,44 @@
+# Checks of the glTF export that no one here wrote, run by node from the build tree:
+#   gltf.npm_ci     installs the pinned gltf-validator and three (package-lock.json) into build/npm
+#   gltf.samples    writes GLB files and the poses quatskull plays from them (gltf_samples.cpp)
+#   gltf.validator  Khronos glTF-Validator: 0 errors and 0 warnings for each file and for skull.glb
+#   gltf.threejs.*  three.js GLTFLoader + AnimationMixer: node 0's matrices equal quatskull's poses
+# Needs node and npm (tools/setup-deps.sh) and the npm registry for gltf.npm_ci.
+find_program(QS_NODE NAMES node nodejs REQUIRED)
+find_program(QS_NPM NAMES npm REQUIRED)
+set(npm_dir ${CMAKE_BINARY_DIR}/npm)
+set(samples_dir ${CMAKE_BINARY_DIR}/gltf-samples)
+
+add_executable(gltf_samples gltf_samples.cpp)
+target_link_libraries(gltf_samples PRIVATE qs_assets qs_io)
+
+add_test(NAME gltf.npm_ci
+         COMMAND ${CMAKE_COMMAND} -DNPM=${QS_NPM} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DDEST=${npm_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake)
+set_tests_properties(gltf.npm_ci PROPERTIES FIXTURES_SETUP gltf_npm LABELS gltf TIMEOUT 300)
+
+add_test(NAME gltf.samples
+         COMMAND gltf_samples ${samples_dir} ${PROJECT_SOURCE_DIR}/assets/models/skull.glb
+                 ${PROJECT_SOURCE_DIR}/assets/animations/skull.json)
+set_tests_properties(gltf.samples PROPERTIES FIXTURES_SETUP gltf_samples LABELS gltf TIMEOUT 120)
+
+set(samples linear step mixed cubic)
+set(sample_files)
+foreach(s ${samples})
+  list(APPEND sample_files ${samples_dir}/${s}.glb)
+endforeach()
+# node finds ES modules' packages only in node_modules folders above the importing script (NODE_PATH does
+# not apply to `import`), so the scripts run from a copy next to the packages; CMake re-copies on edits.
+configure_file(validate.mjs ${npm_dir}/validate.mjs COPYONLY)
+configure_file(three_sample.mjs ${npm_dir}/three_sample.mjs COPYONLY)
+add_test(NAME gltf.validator
+         COMMAND ${QS_NODE} ${npm_dir}/validate.mjs ${sample_files}
+                 ${PROJECT_SOURCE_DIR}/assets/models/skull.glb)
+foreach(s ${samples})
+  add_test(NAME gltf.threejs.${s}
+           COMMAND ${QS_NODE} ${npm_dir}/three_sample.mjs ${samples_dir}/${s}.glb
+                   ${samples_dir}/${s}.poses.jsonl)
+  list(APPEND node_tests gltf.threejs.${s})
+endforeach()
+set_tests_properties(gltf.validator ${node_tests} PROPERTIES
+  FIXTURES_REQUIRED "gltf_npm;gltf_samples" LABELS gltf TIMEOUT 120)

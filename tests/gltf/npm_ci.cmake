@@ -1,0 +1,20 @@
+# gltf.npm_ci: copies package.json and package-lock.json into DEST and runs `npm ci` there, which
+# installs exactly the locked versions into DEST/node_modules (never globally). Skipped when DEST
+# already holds an install of the same lock file.
+file(MAKE_DIRECTORY ${DEST})
+file(SHA256 ${SRC}/package-lock.json want)
+set(stamp ${DEST}/node_modules/.quatskull-lock-sha256)
+if(EXISTS ${stamp})
+  file(READ ${stamp} have)
+  if(have STREQUAL want)
+    message(STATUS "npm packages in ${DEST} match package-lock.json")
+    return()
+  endif()
+endif()
+configure_file(${SRC}/package.json ${DEST}/package.json COPYONLY)
+configure_file(${SRC}/package-lock.json ${DEST}/package-lock.json COPYONLY)
+execute_process(COMMAND ${NPM} ci --no-audit --no-fund --prefix ${DEST} WORKING_DIRECTORY ${DEST} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "npm ci in ${DEST} failed (${rc}); the npm registry must be reachable")
+endif()
+file(WRITE ${stamp} ${want})
