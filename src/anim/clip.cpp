@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "anim/fast_trig.h"
+#include "math/fast_trig.h"
 
 namespace qs::anim {
 namespace {
@@ -54,7 +54,7 @@ struct Q4 {  // math::Quat with the operators hermite() needs
   } else {
     // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
     float su, cu;
-    sin_cos_quarter(u * s.theta, su, cu);
+    math::sin_cos_quarter(u * s.theta, su, cu);
     const float c1 = su * s.inv_sin_theta;
     const float c0 = cu - s.cos_theta * c1;
     q = math::add(math::scale(q0, c0), math::scale(q1, c1));

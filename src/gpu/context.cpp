@@ -230,7 +230,7 @@ UniqueInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessen
   if (o.validate) {
     if (!has_layer(kValidationLayer))
       throw Error(
-          "--validate: the Khronos validation layer is not installed (sudo apt install "
+          "the Khronos validation layer (VK_LAYER_KHRONOS_validation) is not installed (sudo apt install "
           "vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -269,11 +269,11 @@ std::vector<Candidate> evaluate_all(VkInstance instance) {
 // nullopt and `why` (a NoDeviceError message) when there is none.
 std::optional<std::size_t> pick(std::vector<Candidate>& all, int wanted, std::string& why) {
   if (wanted >= 0) {
-    const std::string dev = "--device " + std::to_string(wanted);
+    const std::string dev = "Vulkan device " + std::to_string(wanted);
     if (all.empty()) {
-      why = dev + ": there is no Vulkan device";
+      why = dev + " was asked for, but there is no Vulkan device";
     } else if (static_cast<std::size_t>(wanted) >= all.size()) {
-      why = dev + ": devices are numbered 0 to " + std::to_string(all.size() - 1) + " (see --list-devices)";
+      why = "there is no " + dev + ": devices are numbered 0 to " + std::to_string(all.size() - 1);
     } else if (Candidate& c = all[static_cast<std::size_t>(wanted)]; !c.info.suitable) {
       why = dev + " (" + c.info.name + ") cannot be used: " + c.info.reason;
     } else {
@@ -397,7 +397,7 @@ void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {
     std::fprintf(out, "%c %d: %s (%s, Vulkan %s, %s) - %s\n", d.chosen ? '*' : ' ', d.index, d.name.c_str(),
                  d.type.c_str(), d.api_version.c_str(), d.driver.c_str(),
                  d.chosen     ? "chosen"
-                 : d.suitable ? "suitable, not chosen (a preferred device exists or --device)"
+                 : d.suitable ? "suitable, not chosen (a better one exists, or another was asked for)"
                               : ("unsuitable: " + d.reason).c_str());
   }
 }

@@ -42,7 +42,7 @@ Swapchain::Swapchain(const Context& ctx, VkSurfaceKHR surface, VkExtent2D extent
     : ctx_(ctx), surface_(surface), options_(o) {
   VkBool32 present = VK_FALSE;
   VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physical(), ctx.queue_family(), surface, &present));
-  if (!present) throw Error("the chosen Vulkan device cannot present to this window (try --device N)");
+  if (!present) throw Error("the chosen Vulkan device cannot present to this window");
   std::uint32_t n = 0;
   VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical(), surface, &n, nullptr));
   std::vector<VkSurfaceFormatKHR> formats(n);

@@ -6,7 +6,7 @@
 
 #include "anim/clip.h"
 #include "anim/handedness.h"
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::anim {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "anim/clip.h"
-#include "random_quat.h"
+#include "support/random_quat.h"
 
 namespace qs::anim {
 namespace {
@@ -287,7 +287,7 @@ TEST(Tracks, WorldMatrixIsBitIdenticalToTheRotationMatrixTimesScale) {
     const Quat q = rng.unit_quat();
     const glm::vec3 s(rng.uniform(0.1f, 3), rng.uniform(0.1f, 3), rng.uniform(0.1f, 3)), t = rng.vec();
     const glm::mat3 r = math::to_matrix(q);
-    const glm::mat4 m = affine_transformation(s, q, t);
+    const glm::mat4 m = math::affine_transformation(s, q, t);
     for (int c = 0; c < 3; ++c) {
       ASSERT_EQ(glm::vec3(m[c]), r[c] * s[c]) << n;
       ASSERT_EQ(m[c][3], 0.0f);

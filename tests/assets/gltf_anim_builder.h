@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "gltf_builder.h"
+#include "support/gltf_builder.h"
 
-namespace qs::assets::test {
+namespace qs::test {
 
 struct Channel {
   std::string path;                  // "translation", "rotation", "scale", "weights", ...
@@ -51,4 +51,4 @@ inline std::string animation_rest(GltfBuilder& g, const std::vector<Animation>& 
   return "\"nodes\":" + nodes + ",\"scenes\":[{\"nodes\":[0]}],\"scene\":0,\"animations\":[" + a_json + "]";
 }
 
-}  // namespace qs::assets::test
+}  // namespace qs::test

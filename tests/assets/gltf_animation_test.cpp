@@ -10,7 +10,8 @@
 
 #include "assets/gltf_animation.h"
 #include "gltf_anim_builder.h"
-#include "test_util.h"
+#include "support/files.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {

@@ -14,7 +14,8 @@
 #include "assets/gltf_export.h"
 #include "assets/gltf_loader.h"
 #include "io/keyframes_json.h"
-#include "test_util.h"
+#include "support/files.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {

@@ -16,8 +16,9 @@
 #include "assets/image.h"
 #include "assets/load_mesh.h"
 #include "assets/obj_loader.h"
-#include "gltf_builder.h"
-#include "test_util.h"
+#include "support/gltf_builder.h"
+#include "support/files.h"
+#include "support/mesh_shapes.h"
 
 namespace qs::assets {
 namespace {
