@@ -10,6 +10,7 @@ add_library(qs_app_core STATIC
   core/cli_options.cpp
   core/file_watcher.cpp
   core/gpu_run.cpp
+  core/keyframes_source.cpp
   core/live_keyframes.cpp
   core/paths.cpp
   core/scene_assets.cpp
@@ -34,6 +35,7 @@ target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_defaults qs_im
 add_executable(quatskull
   cli/cmd_bench.cpp
   cli/cmd_check.cpp
+  cli/cmd_export.cpp
   cli/cmd_pose.cpp
   cli/cmd_render.cpp
   cli/cmd_window.cpp

@@ -1,6 +1,7 @@
 # Checks of the glTF export that no one here wrote, run by node from the build tree:
 #   gltf.npm_ci     installs the pinned gltf-validator and three (package-lock.json) into build/npm
-#   gltf.samples    writes GLB files and the poses quatskull plays from them (gltf_samples.cpp)
+#   gltf.samples    `quatskull export` writes GLB files from sample clips (gltf_samples.cpp makes the
+#                   inputs) and `quatskull pose` samples them (run_samples.py)
 #   gltf.validator  Khronos glTF-Validator: 0 errors and 0 warnings for each file and for skull.glb
 #   gltf.threejs.*  three.js GLTFLoader + AnimationMixer: node 0's matrices equal quatskull's poses
 # Needs node and npm (tools/setup-deps.sh) and the npm registry for gltf.npm_ci.
@@ -17,8 +18,10 @@ add_test(NAME gltf.npm_ci
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake)
 set_tests_properties(gltf.npm_ci PROPERTIES FIXTURES_SETUP gltf_npm LABELS gltf TIMEOUT 300)
 
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME gltf.samples
-         COMMAND gltf_samples ${samples_dir} ${PROJECT_SOURCE_DIR}/assets/models/skull.glb
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_samples.py $<TARGET_FILE:quatskull>
+                 $<TARGET_FILE:gltf_samples> ${samples_dir} ${PROJECT_SOURCE_DIR}/assets/models/skull.glb
                  ${PROJECT_SOURCE_DIR}/assets/animations/skull.json)
 set_tests_properties(gltf.samples PROPERTIES FIXTURES_SETUP gltf_samples LABELS gltf TIMEOUT 120)
 
@@ -42,3 +45,10 @@ foreach(s ${samples})
 endforeach()
 set_tests_properties(gltf.validator ${node_tests} PROPERTIES
   FIXTURES_REQUIRED "gltf_npm;gltf_samples" LABELS gltf TIMEOUT 120)
+
+# The command line with glTF keyframes: export, check, pose and render on the export, exit codes.
+add_test(NAME gltf.cli
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_gltf_test.py $<TARGET_FILE:quatskull>
+                 ${PROJECT_SOURCE_DIR}/assets/animations/skull.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(gltf.cli PROPERTIES LABELS "gltf;cli" TIMEOUT 600
+  ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")

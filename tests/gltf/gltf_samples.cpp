@@ -1,8 +1,7 @@
-// Writes the GLB files the external checks (validate.mjs, three_sample.mjs) read, and for each the poses
-// quatskull samples from it, one JSON line per time like `quatskull pose`: {"time": t, "world": [16]}
-// (book axes, column-major). The poses come from importing the written file again, so they are what
-// quatskull plays from it. Clips: the shipped skull.json (LINEAR) on the shipped skull.glb, an all-STEP
-// and a STEP/LINEAR clip, and CUBICSPLINE tracks of different lengths.
+// Writes the inputs of the external checks (run_samples.py): keyframes JSON files — the shipped
+// skull.json (LINEAR), an all-STEP and a STEP/LINEAR clip — and a glTF file with CUBICSPLINE tracks of
+// different lengths (JSON has no tangents), plus for each NAME.times: the times to sample (key times,
+// key times ± 1e-6, random; at least 600). `quatskull export` and `quatskull pose` do the rest.
 //   gltf_samples OUT_DIR MODEL.glb SKULL.json
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +9,6 @@
 #include <random>
 #include <string>
 
-#include "assets/gltf_animation.h"
 #include "assets/gltf_export.h"
 #include "assets/load_mesh.h"
 #include "io/keyframes_json.h"
@@ -19,6 +17,19 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace qs;
+
+const char* const kStepJson = R"({"version": 1, "keyframes": [
+  {"time": 0, "interpolation": "step", "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
+  {"time": 2, "interpolation": "step", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
+  {"time": 4, "interpolation": "step", "translation": [7, 0, 0], "scale": [0.25, 0.5, 0.3], "rotation": {"axis": [0, 1, 0], "degrees": -30}},
+  {"time": 6, "interpolation": "step", "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 70}}]}
+)";
+const char* const kMixedJson = R"({"version": 1, "loop": false, "keyframes": [
+  {"time": 0, "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
+  {"time": 1.5, "interpolation": "step", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
+  {"time": 3, "translation": [7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -170}},
+  {"time": 5, "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 170}}]}
+)";
 
 anim::Clip from_json(const std::string& text) {
   io::LoadResult r = io::parse_keyframes(text, "sample.json");
@@ -53,8 +64,8 @@ anim::Clip cubic_clip() {
   return anim::Clip::from_tracks(std::move(t));
 }
 
-// Key times, key times ± 1e-6 and random times in [0, end]: at least 600.
-std::vector<float> times_for(const anim::Clip& c) {
+// Key times, key times ± 1e-6 and random times in [0, end]: at least 600, one per line (%.9g).
+void write_times(const fs::path& file, const anim::Clip& c) {
   std::vector<float> ts;
   for (const float t : c.times())
     for (const float x : {t, t - 1e-6f, t + 1e-6f})
@@ -62,35 +73,17 @@ std::vector<float> times_for(const anim::Clip& c) {
   std::mt19937 gen(11);
   std::uniform_real_distribution<float> u(0.0f, c.end_time());
   while (ts.size() < 600) ts.push_back(u(gen));
-  return ts;
-}
-
-void write_poses(const fs::path& file, const anim::Clip& c) {
   std::string out;
-  char buf[40];
-  for (const float t : times_for(c)) {
-    const glm::mat4 w = anim::world_matrix(c.sample(t));
-    std::snprintf(buf, sizeof buf, "{\"time\": %.9g, \"world\": [", double(t));
+  char buf[32];
+  for (const float t : ts) {
+    std::snprintf(buf, sizeof buf, "%.9g\n", double(t));
     out += buf;
-    for (int k = 0; k < 16; ++k) {
-      std::snprintf(buf, sizeof buf, "%s%.9g", k ? ", " : "", double(w[k / 4][k % 4]));
-      out += buf;
-    }
-    out += "]}\n";
   }
   std::ofstream(file, std::ios::binary) << out;
 }
 
-void sample(const fs::path& dir, const std::string& name, const assets::Mesh& mesh, const anim::Clip& clip) {
-  const fs::path glb = dir / (name + ".glb");
-  assets::ExportMaterial m;
-  m.base_color = {0.9f, 0.9f, 0.9f, 1.0f};
-  m.roughness = 0.2f;
-  m.fresnel_r0 = glm::vec3(0.2f);
-  assets::export_glb(glb, mesh, m, clip);
-  const assets::ImportedAnimation back = assets::load_gltf_animation(glb);
-  write_poses(dir / (name + ".poses.jsonl"), back.clip);
-  std::printf("%s: %zu channels, %zu key times\n", glb.c_str(), back.channels, back.clip.times().size());
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
 }
 
 }  // namespace
@@ -103,21 +96,20 @@ int main(int argc, char** argv) {
   try {
     const fs::path dir = argv[1];
     fs::create_directories(dir);
-    const assets::Mesh skull = assets::load_mesh(argv[2]);
-    io::LoadResult r = io::load_keyframes(argv[3]);
-    if (!r.ok()) throw std::runtime_error(std::string(argv[3]) + ": cannot load");
-    sample(dir, "linear", skull, *r.clip);
-    sample(dir, "step", skull, from_json(R"({"version": 1, "keyframes": [
-      {"time": 0, "interpolation": "step", "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
-      {"time": 2, "interpolation": "step", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
-      {"time": 4, "interpolation": "step", "translation": [7, 0, 0], "scale": [0.25, 0.5, 0.3], "rotation": {"axis": [0, 1, 0], "degrees": -30}},
-      {"time": 6, "interpolation": "step", "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 70}}]})"));
-    sample(dir, "mixed", skull, from_json(R"({"version": 1, "loop": false, "keyframes": [
-      {"time": 0, "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
-      {"time": 1.5, "interpolation": "step", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
-      {"time": 3, "translation": [7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -170}},
-      {"time": 5, "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 170}}]})"));
-    sample(dir, "cubic", skull, cubic_clip());
+    io::LoadResult skull = io::load_keyframes(argv[3]);
+    if (!skull.ok()) throw std::runtime_error(std::string(argv[3]) + ": cannot load");
+    write_times(dir / "linear.times", *skull.clip);
+    fs::copy_file(argv[3], dir / "linear.json", fs::copy_options::overwrite_existing);
+    write(dir / "step.json", kStepJson);
+    write_times(dir / "step.times", from_json(kStepJson));
+    write(dir / "mixed.json", kMixedJson);
+    write_times(dir / "mixed.times", from_json(kMixedJson));
+    // The CUBICSPLINE source is a glTF file (JSON keyframes have no tangents); `quatskull export` reads
+    // its animation and writes it again with the skull.
+    const anim::Clip cubic = cubic_clip();
+    const assets::Mesh mesh = assets::load_mesh(argv[2]);
+    write(dir / "cubic_source.glb", assets::export_glb_bytes(mesh, {}, cubic));
+    write_times(dir / "cubic.times", cubic);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gltf_samples: %s\n", e.what());
     return 1;

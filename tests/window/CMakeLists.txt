@@ -33,7 +33,9 @@ if(TARGET quatskull)
                                                                  ResizeMinimiseMsaaScreenshotTest)
     add_test(NAME window.hot_reload COMMAND ${xvfb} ${window_test} HotReloadTest)
     add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
+    add_test(NAME window.gltf_hot_reload COMMAND ${xvfb} ${window_test} GltfHotReloadTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
+                         window.gltf_hot_reload
                          PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()

@@ -208,6 +208,40 @@ class HotReloadTest(unittest.TestCase):
         print(f"reload seen after {t1:.2f} s, rejection after {t2:.2f} s, reload after {t3:.2f} s")
 
 
+class GltfHotReloadTest(unittest.TestCase):
+    """The window plays a .glb's animation and reloads it when the file is replaced (issue 12)."""
+
+    def export(self, w, n, glb):
+        src = os.path.join(w.dir, f"clip{n}.json")
+        put(src, clip(n))
+        tmp = glb + ".new.glb"  # exported next to it, then renamed over it as an editor would
+        p = subprocess.run([QS, "export", "--keyframes", src, "--out", tmp], capture_output=True, text=True,
+                           timeout=60)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        os.replace(tmp, glb)
+
+    def test_reload_reject_reload_glb(self):
+        w = Window(self, "gltf_hot_reload")
+        glb = os.path.join(w.dir, "anim.glb")
+        self.export(w, 2, glb)
+        w.start("--size", "320x240", "--no-vsync", "--keyframes", glb, "--animation", "0", "--node", "skull")
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+        self.export(w, 3, glb)
+        w.wait_for("the 3-key reload", lambda r: len(r["reloads"]) >= 1, 30)
+        with open(glb + ".tmp", "wb") as f:  # a cut-off GLB
+            f.write(b"glTF\x02\x00\x00\x00\xff\x00\x00\x00")
+        os.replace(glb + ".tmp", glb)
+        w.wait_for("the rejection", lambda r: len(r["rejections"]) >= 1, 30)
+        self.export(w, 4, glb)
+        w.wait_for("the 4-key reload", lambda r: len(r["reloads"]) >= 2, 30)
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
+        self.assertEqual([x["keys"] for x in r["reloads"]], [3, 4], r["reloads"])
+        e = r["rejections"][0]["errors"][0]
+        self.assertEqual(e["file"], glb)
+        self.assertIn("GLB header says", e["message"])
+
+
 class QuitWhileMinimisedTest(unittest.TestCase):
     """SIGTERM must end the window while it is blocked waiting for events with nothing to draw."""
 

@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
+#include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
 #include "io/keyframes_json.h"
 
@@ -19,6 +20,7 @@ namespace {
 struct PoseOptions {
   std::vector<double> times;
   std::string keyframes;
+  std::string animation, node;
 };
 
 // %.9g: enough digits for every float to read back bit-identical.
@@ -77,9 +79,11 @@ Command add_pose_command(CLI::App& app) {
       ->required()
       ->check(seconds_check());
   c.sub->add_option("-k,--keyframes", opt->keyframes,
-                    "Keyframes JSON file (see docs/keyframes-format.md; default: the bundled skull.json)");
+                    "Keyframes JSON file, or a .gltf/.glb whose animation is sampled (see "
+                    "docs/keyframes-format.md; default: the bundled skull.json)");
+  add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes);
   c.run = [opt] {
-    const io::LoadResult r = io::load_keyframes(keyframes_path(opt->keyframes));
+    const io::LoadResult r = load_any_keyframes(keyframes_path(opt->keyframes), {opt->animation, opt->node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) return static_cast<int>(kExitBadInput);
     anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path

@@ -39,7 +39,8 @@ std::function<int()> add_window_options(CLI::App& app) {
   add_scene_options(app, o->scene);
   add_gpu_options(app, o->gpu);
   for (CLI::Option* opt : {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
-                           app.get_option("--keyframes"), app.get_option("--validate"),
+                           app.get_option("--keyframes"), app.get_option("--animation"),
+                           app.get_option("--node"), app.get_option("--validate"),
                            app.get_option("--list-devices"), app.get_option("--device")})
     opt->group(g);
   app.get_option("--size")->description("Initial window size WxH (the --screenshot has the window's size)");

@@ -18,6 +18,7 @@ Command add_pose_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
 // The window (no sub-command): its options live on the root app.
 std::function<int()> add_window_options(CLI::App& app);
 

@@ -1,4 +1,4 @@
-// quatskull: one executable, five entry points (window, render, pose, check, bench). See README.md.
+// quatskull: one executable, six entry points (window, render, pose, check, bench, export). See README.md.
 // This file is the one place where errors become exit codes, and where the facts the lower layers
 // report get the hint that names the option to try.
 #include <cstdio>
@@ -58,7 +58,7 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("quatskull ") + QS_VERSION);
   app.require_subcommand(0, 1);
   const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app),
-                              add_bench_command(app)};
+                              add_bench_command(app), add_export_command(app)};
   const Command window{&app, add_window_options(app)};
   try {
     app.parse(argc, argv);

@@ -1,5 +1,7 @@
 #include "app/core/cli_options.h"
 
+#include "app/core/keyframes_source.h"
+
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -102,7 +104,26 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   sub.add_option("--model", o.model,
                  "Skull mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
   sub.add_option("--keyframes", o.keyframes,
-                 "Keyframes JSON (default: the bundled assets/animations/skull.json)");
+                 "Keyframes JSON, or a .gltf/.glb whose animation plays (default: the bundled "
+                 "assets/animations/skull.json)");
+  add_animation_options(sub, o.animation, o.node, o.keyframes);
+}
+
+void add_animation_options(CLI::App& sub, std::string& animation, std::string& node, const std::string& keyframes) {
+  CLI::Option* a = sub.add_option("--animation", animation,
+                                  "With a .gltf/.glb keyframes file: the animation to play, by name or index "
+                                  "(default: the first)");
+  CLI::Option* n = sub.add_option("--node", node,
+                                  "With a .gltf/.glb keyframes file: the animated node to follow, by name or "
+                                  "index (default: the first node the animation animates)");
+  a->type_name("NAME|INDEX");
+  n->type_name("NAME|INDEX");
+  sub.parse_complete_callback([a, n, &keyframes] {
+    if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes))
+      throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
+                                 "needs a .gltf or .glb keyframes file (got " +
+                                     (keyframes.empty() ? std::string("none") : "'" + keyframes + "'") + ")");
+  });
 }
 
 }  // namespace qs::app

@@ -42,9 +42,14 @@ struct SceneCliOptions {
   std::string size = std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight);
   std::uint32_t msaa = 1;
   std::string model;      // empty: assets/models/skull.glb
-  std::string keyframes;  // empty: assets/animations/skull.json
+  std::string keyframes;  // empty: assets/animations/skull.json; .gltf/.glb: an animation in it
+  std::string animation;  // --animation NAME|INDEX in a glTF keyframes file (empty: the first)
+  std::string node;       // --node NAME|INDEX (empty: the first node the animation animates)
 };
 void add_scene_options(CLI::App& sub, SceneCliOptions& o);
+// --animation and --node, which choose inside the glTF file `keyframes` names: given with a keyframes
+// file that is not .gltf/.glb (or with none) they are a usage error (exit 2).
+void add_animation_options(CLI::App& sub, std::string& animation, std::string& node, const std::string& keyframes);
 // "WxH" -> extent; the CLI check has already accepted the text.
 VkExtent2D parse_size(const std::string& s);
 

@@ -6,6 +6,7 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "app/core/keyframes_source.h"
 #include "io/keyframes_json.h"
 #include "math/quat.h"
 
@@ -21,8 +22,9 @@ KeyRow to_row(const anim::Keyframe& k) {
           .step = k.interpolation == anim::Interpolation::Step};
 }
 
-LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_(std::move(path)), log_(log) {
-  io::LoadResult r = io::load_keyframes(path_);
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets::AnimationSelection selection)
+    : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
+  io::LoadResult r = load_any_keyframes(path_, selection_);
   std::string all;
   for (const io::Diagnostic& d : r.diagnostics) {
     if (d.warning && log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
@@ -33,8 +35,9 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
-LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log)
-    : path_(std::move(path)), log_(log) {
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log,
+                             assets::AnimationSelection selection)
+    : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
   adopt(std::move(initial));
 }
 
@@ -51,7 +54,7 @@ void LiveKeyframes::adopt(anim::Clip c) {
 }
 
 bool LiveKeyframes::reload() {
-  io::LoadResult r = io::load_keyframes(path_);
+  io::LoadResult r = load_any_keyframes(path_, selection_);
   if (r.clip) {
     for (const io::Diagnostic& d : r.diagnostics)
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
@@ -94,8 +97,15 @@ bool LiveKeyframes::rebuild() {
   }
 }
 
+bool LiveKeyframes::editable() {
+  if (!clip().keys().empty() || clip().empty()) return true;
+  error_ = "edit: this animation's tracks have their own key times or cubic-spline segments; it plays, but "
+           "cannot be edited as keyframes";
+  return false;
+}
+
 bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
-  if (i >= rows_.size()) return false;
+  if (i >= rows_.size() || !editable()) return false;
   KeyRow& old = rows_[i];
   anim::Keyframe& k = keys_[i];
   if (row.time != old.time) k.time = row.time;
@@ -118,6 +128,7 @@ bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
 }
 
 bool LiveKeyframes::add_after(std::size_t i) {
+  if (!editable()) return false;
   anim::Keyframe k;
   std::size_t at = 0;
   if (!keys_.empty()) {
@@ -140,19 +151,24 @@ bool LiveKeyframes::add_after(std::size_t i) {
 }
 
 bool LiveKeyframes::remove(std::size_t i) {
-  if (i >= keys_.size()) return false;
+  if (i >= keys_.size() || !editable()) return false;
   keys_.erase(keys_.begin() + static_cast<std::ptrdiff_t>(i));
   rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(i));
   return rebuild();
 }
 
 void LiveKeyframes::set_loop(bool loop) {
-  if (loop == loop_) return;
+  if (loop == loop_ || !editable()) return;
   loop_ = loop;
   rebuild();
 }
 
 bool LiveKeyframes::save() {
+  if (is_gltf_path(path_)) {
+    error_ = "save: " + path_.string() + " is a glTF file; edits are not written into it (save them as keyframes "
+             "JSON, and `quatskull export` makes a GLB from that)";
+    return false;
+  }
   if (edit_invalid_) {
     error_ = "save: the edited keys are not a valid clip; fix them first (nothing written)";
     return false;

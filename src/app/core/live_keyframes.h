@@ -11,6 +11,7 @@
 
 #include "anim/clip.h"
 #include "app/core/clip_player.h"
+#include "assets/gltf_animation.h"
 #include "io/diagnostic.h"
 
 namespace qs::app {
@@ -30,10 +31,13 @@ class LiveKeyframes {
  public:
   // Loads `path`; throws std::runtime_error with every diagnostic when the first load fails (there is
   // no last good animation to fall back to yet). `log` receives the "keyframes: ..." lines.
-  explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr);
+  // A .gltf/.glb `path` plays the animation and node `selection` picks (see keyframes_source.h).
+  explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr,
+                         assets::AnimationSelection selection = {});
   // Starts from a clip the caller already loaded from `path` (load_scene_assets), so the file is not
   // read and its warnings are not printed twice; later changes are picked up by reload().
-  LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log = stderr);
+  LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log = stderr,
+                assets::AnimationSelection selection = {});
 
   // Reads the file again. Valid: it becomes the animation (and the table), logs
   // "keyframes: reloaded FILE (N keys)", returns true. Invalid: the current animation stays, each error
@@ -57,7 +61,8 @@ class LiveKeyframes {
 
   // --- The overlay's keyframe table -----------------------------------------------------------------
   const std::vector<KeyRow>& rows() const { return rows_; }
-  // Replaces row i and rebuilds the clip from the edited keys. Only the fields that changed are converted
+  // Edits need the keyframe view (anim::Clip::keys): a glTF clip whose tracks have their own times or
+  // cubic segments is refused with error() saying so. Replaces row i and rebuilds the clip from the edited keys. Only the fields that changed are converted
   // back, so untouched keys stay bit-identical. An edit that breaks the clip (times out of order, zero
   // scale or axis) stays in the table and error() says why; the animation keeps the last good clip.
   bool edit(std::size_t i, const KeyRow& row);
@@ -70,15 +75,18 @@ class LiveKeyframes {
   // Unsaved edits exist.
   bool dirty() const { return dirty_; }
   // Writes the current clip atomically (io::save_keyframes) to path(). Returns false and sets error()
-  // when the edited keys do not form a valid clip or the write fails (the file is then untouched).
+  // when the edited keys do not form a valid clip, when path() is a glTF file (edits are not written
+  // into glTF files) or the write fails (the file is then untouched).
   bool save();
 
  private:
   void adopt(anim::Clip c);  // new clip from the file: keys, rows and generation
   bool rebuild();            // clip from keys_ after an edit
+  bool editable();           // the clip has a keyframe view; else error() says why not
 
   std::filesystem::path path_;
   std::FILE* log_;
+  assets::AnimationSelection selection_;
   ClipPlayer player_;
   std::vector<anim::Keyframe> keys_;  // edited keys (== clip().keys() unless an edit is invalid)
   std::vector<KeyRow> rows_;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
@@ -35,7 +36,7 @@ SceneAssets load_scene_assets(const SceneCliOptions& o) {
   if (o.keyframes.empty() && !std::filesystem::exists(kf, ec)) {
     a.clip = anim::default_clip();
   } else {
-    io::LoadResult r = io::load_keyframes(kf);
+    io::LoadResult r = load_any_keyframes(kf, {o.animation, o.node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) throw std::runtime_error(kf.string() + ": keyframes file has errors (see above)");
     a.clip = std::move(*r.clip);

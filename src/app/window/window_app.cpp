@@ -519,7 +519,8 @@ int run_window(const WindowOptions& o) {
   if (!problem.empty()) throw NoDisplayError(problem);
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
-  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip));
+  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
+                     {o.scene.animation, o.scene.node});
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

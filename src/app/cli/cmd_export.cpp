@@ -1,0 +1,88 @@
+// `quatskull export`: the skull mesh (or --model), its material and the animation (keyframes JSON or
+// another glTF file's animation) as one GLB in glTF's axes, for any glTF viewer; quatskull plays it back
+// with `render --model OUT.glb --keyframes OUT.glb`. The file layout is assets/gltf_export.h's.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/cli/commands.h"
+#include "app/core/cli_options.h"
+#include "app/core/exit_codes.h"
+#include "app/core/scene_assets.h"
+#include "assets/gltf_export.h"
+
+namespace qs::app {
+
+namespace {
+
+struct ExportOptions {
+  SceneCliOptions scene;
+  std::string out;
+};
+
+const char* interpolation_name(const anim::Clip& clip, anim::Path p) {
+  const auto& modes = p == anim::Path::Rotation ? clip.tracks().rotation.interpolation
+                      : p == anim::Path::Scale  ? clip.tracks().scale.interpolation
+                                                : clip.tracks().translation.interpolation;
+  if (modes.empty()) return "constant";
+  return modes.front() == anim::Interpolation::CubicSpline ? "CUBICSPLINE"
+         : modes.front() == anim::Interpolation::Step       ? "STEP"
+                                                            : "LINEAR";
+}
+
+int run_export(const ExportOptions& o) {
+  SceneAssets a = load_scene_assets(o.scene);
+  const render::Scene& s = a.scene;
+  std::size_t item = 0;
+  while (item < s.items.size() && !s.items[item].animated) ++item;
+  if (item == s.items.size()) throw std::runtime_error("export: the scene has no animated item");
+  const assets::Mesh& mesh = s.meshes[s.items[item].mesh];
+  const render::Material& m = s.materials[s.items[item].material];
+  assets::ExportMaterial mat;
+  mat.name = m.name;
+  mat.base_color = m.albedo;
+  mat.roughness = m.roughness;
+  mat.fresnel_r0 = m.fresnel_r0;
+  assets::export_glb(o.out, mesh, mat, a.clip);
+  std::printf("%s: wrote %zu vertices, %zu triangles, material '%s', animation 'skull' (translation %s, rotation %s, "
+              "scale %s; %zu key times, %.2f\u2013%.2f s)\n",
+              o.out.c_str(), mesh.positions.size(), mesh.indices.size() / 3, mat.name.c_str(),
+              interpolation_name(a.clip, anim::Path::Translation), interpolation_name(a.clip, anim::Path::Rotation),
+              interpolation_name(a.clip, anim::Path::Scale), a.clip.times().size(),
+              static_cast<double>(a.clip.start_time()), static_cast<double>(a.clip.end_time()));
+  return static_cast<int>(kExitOk);
+}
+
+}  // namespace
+
+Command add_export_command(CLI::App& app) {
+  auto opt = std::make_shared<ExportOptions>();
+  Command c;
+  c.sub = app.add_subcommand(
+      "export",
+      "Write one GLB (glTF 2.0, binary) with the skull mesh, its material and the animation as three\n"
+      "channels (translation, rotation, scale) in the clip's interpolation, converted to glTF's axes\n"
+      "(right-handed, +Z toward the viewer). The loop flag and the keyframe list go in the animation's\n"
+      "extras, so `render --model OUT.glb --keyframes OUT.glb` plays exactly the same. Written atomically.\n"
+      "See docs/keyframes-format.md. Exit codes: 0 ok, 1 bad input or the file cannot be written,\n"
+      "2 usage error.");
+  c.sub->add_option("-o,--out", opt->out, "The GLB file to write")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            const std::size_t n = s.size();
+            const bool glb = n > 4 && (s.compare(n - 4, 4, ".glb") == 0 || s.compare(n - 4, 4, ".GLB") == 0);
+            return glb ? "" : "the output is a binary glTF file: its name must end in .glb, got '" + s + "'";
+          },
+          "FILE.glb"));
+  c.sub->add_option("--model", opt->scene.model,
+                    "Mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
+  c.sub->add_option("-k,--keyframes", opt->scene.keyframes,
+                    "Keyframes JSON, or a .gltf/.glb whose animation is exported (default: the bundled "
+                    "assets/animations/skull.json)");
+  add_animation_options(*c.sub, opt->scene.animation, opt->scene.node, opt->scene.keyframes);
+  c.run = [opt] { return run_export(*opt); };
+  return c;
+}
+
+}  // namespace qs::app
