@@ -12,10 +12,11 @@ namespace {
 
 // The segment i with times[i] ≤ t < times[i+1], for times[0] < t < times[n−1] (so n ≥ 2): the cursor's
 // segment or the next one (forward playback), else a binary search.
-[[gnu::always_inline]] inline std::size_t find_segment(const std::vector<float>& times, std::size_t cursor, float t) {
+[[gnu::always_inline]] inline std::size_t find_segment(const std::vector<float>& times, std::size_t cursor,
+                                                       float t) {
   const std::size_t n = times.size();
   std::size_t i = cursor < n - 1 ? cursor : 0;
-  if (times[i] <= t && t < times[i + 1]) return i;               // same segment: the common case at 60 Hz
+  if (times[i] <= t && t < times[i + 1]) return i;                   // same segment: the common case at 60 Hz
   if (times[i] <= t && i + 2 < n && t < times[i + 2]) return i + 1;  // forward playback crossed one key
   return static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
 }
@@ -46,7 +47,8 @@ struct Q4 {  // math::Quat with the operators hermite() needs
 
 // Slerp with the segment's precomputed data, then one rsqrt: slerp of unit inputs is unit up to
 // rounding, nlerp is not, and this keeps both exact-unit.
-[[gnu::always_inline]] inline math::Quat slerp_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s, float u) {
+[[gnu::always_inline]] inline math::Quat slerp_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s,
+                                                       float u) {
   q1 = math::scale(q1, s.sign);
   math::Quat q;
   if (s.inv_sin_theta == 0.0f) {
@@ -64,7 +66,9 @@ struct Q4 {  // math::Quat with the operators hermite() needs
 
 // Rotation in segment i: slerp, step or the cubic Hermite normalized (no shortest-path flip there,
 // as in glTF). A Hermite sum of (near) zero length has no direction: the segment's start key is used.
-[[gnu::always_inline]] inline math::Quat segment_rotation(const QuatTrack& tr, const std::vector<Clip::Slerp>& slerp, std::size_t i, float u) {
+[[gnu::always_inline]] inline math::Quat segment_rotation(const QuatTrack& tr,
+                                                          const std::vector<Clip::Slerp>& slerp,
+                                                          std::size_t i, float u) {
   const math::Quat& q0 = tr.values[i];
   const Interpolation mode = tr.interpolation[i];
   if (mode == Interpolation::Step || u <= 0.0f) return q0;  // u ≤ 0: exact at the key's time
@@ -80,8 +84,8 @@ struct Q4 {  // math::Quat with the operators hermite() needs
 // One track at t: `identity` when it has no key, its first/last value outside its keys (also for NaN),
 // else the segment's interpolation. Updates the track's cursor.
 template <typename T, typename Segment>
-T sample_track(const Track<T>& tr, const std::vector<float>& inv_dt, std::size_t& cursor, float t, const T& identity,
-               const Segment& segment) {
+T sample_track(const Track<T>& tr, const std::vector<float>& inv_dt, std::size_t& cursor, float t,
+               const T& identity, const Segment& segment) {
   const std::size_t n = tr.times.size();
   if (n == 0) return identity;
   if (!(t > tr.times.front())) {
@@ -105,7 +109,8 @@ Pose Clip::sample_shared(float t, std::array<std::size_t, 3>& cursors) const {
   std::size_t i;
   if (!(t > times.front())) {  // also catches NaN
     cursors = {0, 0, 0};
-    return {tracks_.translation.values.front(), tracks_.scale.values.front(), tracks_.rotation.values.front()};
+    return {tracks_.translation.values.front(), tracks_.scale.values.front(),
+            tracks_.rotation.values.front()};
   }
   if (t >= times.back()) {
     i = n >= 2 ? n - 2 : 0;
@@ -121,18 +126,22 @@ Pose Clip::sample_shared(float t, std::array<std::size_t, 3>& cursors) const {
   // Keyframe form: one mode per segment for all three tracks, Linear or Step.
   const Vec3Track &tr = tracks_.translation, &sc = tracks_.scale;
   const QuatTrack& ro = tracks_.rotation;
-  if (tr.interpolation[i] == Interpolation::Step || u <= 0.0f) return {tr.values[i], sc.values[i], ro.values[i]};
-  return {tr.values[i] + u * (tr.values[i + 1] - tr.values[i]), sc.values[i] + u * (sc.values[i + 1] - sc.values[i]),
+  if (tr.interpolation[i] == Interpolation::Step || u <= 0.0f)
+    return {tr.values[i], sc.values[i], ro.values[i]};
+  return {tr.values[i] + u * (tr.values[i + 1] - tr.values[i]),
+          sc.values[i] + u * (sc.values[i + 1] - sc.values[i]),
           slerp_segment(ro.values[i], ro.values[i + 1], slerp_[i], u)};
 }
 
 Pose Clip::sample(float t, std::array<std::size_t, 3>& cursors) const {
   if (shared_times_) return sample_shared(t, cursors);
   Pose p;
-  p.translation = sample_track(tracks_.translation, inv_dt_[0], cursors[0], t, glm::vec3(0.0f),
-                               [&](std::size_t i, float u) { return segment_vec3(tracks_.translation, i, u); });
-  p.rotation = sample_track(tracks_.rotation, inv_dt_[1], cursors[1], t, math::identity(),
-                            [&](std::size_t i, float u) { return segment_rotation(tracks_.rotation, slerp_, i, u); });
+  p.translation =
+      sample_track(tracks_.translation, inv_dt_[0], cursors[0], t, glm::vec3(0.0f),
+                   [&](std::size_t i, float u) { return segment_vec3(tracks_.translation, i, u); });
+  p.rotation =
+      sample_track(tracks_.rotation, inv_dt_[1], cursors[1], t, math::identity(),
+                   [&](std::size_t i, float u) { return segment_rotation(tracks_.rotation, slerp_, i, u); });
   p.scale = sample_track(tracks_.scale, inv_dt_[2], cursors[2], t, glm::vec3(1.0f),
                          [&](std::size_t i, float u) { return segment_vec3(tracks_.scale, i, u); });
   return p;

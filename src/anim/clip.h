@@ -50,7 +50,9 @@ class Clip {
   float end_time() const { return empty() ? 0.0f : times().back(); }
   float duration() const { return end_time() - start_time(); }
   // Every key time of any track, ascending, each once.
-  std::span<const float> times() const { return merged_times_.empty() ? tracks_.translation.times : merged_times_; }
+  std::span<const float> times() const {
+    return merged_times_.empty() ? tracks_.translation.times : merged_times_;
+  }
 
   // Stateless sample: O(log n) key lookup per track. Each track clamps before its first / after its
   // last key; at a key's time it returns that key's value exactly.
@@ -73,10 +75,10 @@ class Clip {
 
   Tracks tracks_;
   std::vector<Keyframe> keys_;
-  std::vector<float> merged_times_;         // empty when every track has the translation track's times
+  std::vector<float> merged_times_;           // empty when every track has the translation track's times
   std::array<std::vector<float>, 3> inv_dt_;  // per track (Path order), per segment: 1/(t1 − t0)
-  std::vector<Slerp> slerp_;                // per rotation segment
-  bool shared_times_ = false;  // all three tracks have the same non-empty time list
+  std::vector<Slerp> slerp_;                  // per rotation segment
+  bool shared_times_ = false;                 // all three tracks have the same non-empty time list
   bool loop_ = true;
 };
 

@@ -21,7 +21,8 @@ bool finite4(math::Quat q) {
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
 bool bounded4(math::Quat q, float limit) {
-  return std::fabs(q.x) <= limit && std::fabs(q.y) <= limit && std::fabs(q.z) <= limit && std::fabs(q.w) <= limit;
+  return std::fabs(q.x) <= limit && std::fabs(q.y) <= limit && std::fabs(q.z) <= limit &&
+         std::fabs(q.w) <= limit;
 }
 
 // Shortest text that reads back to v: ostream's default 6 digits printed 1.0000001 <= 1 as "1 <= 1".
@@ -39,7 +40,8 @@ void check_time(std::span<const float> times, std::size_t i, const Name& name) {
   if (i == 0) return;
   const float prev = times[i - 1];
   if (!(t > prev))
-    throw ClipError(name(i) + ": must be greater than " + name(i - 1) + " (" + num(t) + " <= " + num(prev) + ")");
+    throw ClipError(name(i) + ": must be greater than " + name(i - 1) + " (" + num(t) + " <= " + num(prev) +
+                    ")");
   // A gap that overflows (−3e38 to 3e38) would make 1/Δt zero and (t − t0)·0 NaN.
   if (!std::isfinite(t - prev))
     throw ClipError(name(i) + ": too far from " + name(i - 1) + " (" + num(t) + " - " + num(prev) +
@@ -89,13 +91,14 @@ template <typename T>
 void check_track_shape(const Track<T>& tr, const std::string& label) {
   const std::size_t n = tr.times.size();
   const auto size_error = [&](const char* what, std::size_t got) {
-    throw ClipError(label + "." + what + ": has " + std::to_string(got) + " entries, expected " + std::to_string(n) +
-                    " (one per key time)");
+    throw ClipError(label + "." + what + ": has " + std::to_string(got) + " entries, expected " +
+                    std::to_string(n) + " (one per key time)");
   };
   if (tr.values.size() != n) size_error("values", tr.values.size());
   if (tr.interpolation.size() != n) size_error("interpolation", tr.interpolation.size());
   const bool cubic = tr.has_cubic();
-  if ((cubic || !tr.in_tangents.empty()) && tr.in_tangents.size() != n) size_error("in_tangents", tr.in_tangents.size());
+  if ((cubic || !tr.in_tangents.empty()) && tr.in_tangents.size() != n)
+    size_error("in_tangents", tr.in_tangents.size());
   if ((cubic || !tr.out_tangents.empty()) && tr.out_tangents.size() != n)
     size_error("out_tangents", tr.out_tangents.size());
   for (std::size_t i = 0; i < n; ++i)
@@ -127,10 +130,14 @@ void check_tracks(Tracks& t) {
   const auto value = [](const std::string& label, std::size_t i) {
     return label + ".values[" + std::to_string(i) + "]";
   };
-  for (std::size_t i = 0; i < t.translation.size(); ++i) check_translation(t.translation.values[i], value("translation", i));
+  for (std::size_t i = 0; i < t.translation.size(); ++i)
+    check_translation(t.translation.values[i], value("translation", i));
   for (std::size_t i = 0; i < t.scale.size(); ++i) check_scale(t.scale.values[i], value("scale", i));
-  for (std::size_t i = 0; i < t.rotation.size(); ++i) check_rotation(t.rotation.values[i], value("rotation", i));
-  const auto vec3_ok = [](glm::vec3 m, float dt) { return finite3(m) && finite3(m * dt) && bounded3(m * dt); };
+  for (std::size_t i = 0; i < t.rotation.size(); ++i)
+    check_rotation(t.rotation.values[i], value("rotation", i));
+  const auto vec3_ok = [](glm::vec3 m, float dt) {
+    return finite3(m) && finite3(m * dt) && bounded3(m * dt);
+  };
   const auto quat_ok = [](math::Quat m, float dt) {
     return finite4(m) && finite4(math::scale(m, dt)) && bounded4(math::scale(m, dt), kMaxRotationTangent);
   };
@@ -237,7 +244,8 @@ void Clip::precompute() {
   const std::vector<float>& tt = tracks_.translation.times;
   shared_times_ = !tt.empty() && tracks_.rotation.times == tt && tracks_.scale.times == tt;
   if (tracks_.rotation.times == tt && tracks_.scale.times == tt) return;
-  for (const std::vector<float>* times : {&tt, &std::as_const(tracks_.rotation.times), &std::as_const(tracks_.scale.times)})
+  for (const std::vector<float>* times :
+       {&tt, &std::as_const(tracks_.rotation.times), &std::as_const(tracks_.scale.times)})
     merged_times_.insert(merged_times_.end(), times->begin(), times->end());
   std::sort(merged_times_.begin(), merged_times_.end());
   merged_times_.erase(std::unique(merged_times_.begin(), merged_times_.end()), merged_times_.end());

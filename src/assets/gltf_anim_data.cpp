@@ -21,7 +21,8 @@ using nlohmann::json;
 int index_member(const json& o, const char* key, const std::string& where, const std::string& name) {
   const auto it = o.find(key);
   if (it == o.end()) return -1;
-  if (!it->is_number_integer() || it->get<long long>() < 0 || it->get<long long>() > std::numeric_limits<int>::max())
+  if (!it->is_number_integer() || it->get<long long>() < 0 ||
+      it->get<long long>() > std::numeric_limits<int>::max())
     fail(name, where + "." + key + ": must be a non-negative integer index");
   return static_cast<int>(it->get<long long>());
 }
@@ -35,7 +36,8 @@ RawChannel read_channel(const json& c, const std::string& where, const std::stri
   if (t == c.end() || !t->is_object()) fail(name, where + ": has no target object");
   r.node = index_member(*t, "node", where + ".target", name);
   if (const auto p = t->find("path"); p != t->end() && p->is_string()) r.path = p->get<std::string>();
-  if (const auto e = t->find("extensions"); e != t->end() && e->is_object() && e->contains("KHR_animation_pointer"))
+  if (const auto e = t->find("extensions");
+      e != t->end() && e->is_object() && e->contains("KHR_animation_pointer"))
     r.pointer = true;
   if (r.path == "pointer") r.pointer = true;
   return r;
@@ -80,9 +82,11 @@ std::vector<RawAnimation> read_animations(std::string_view bytes, const std::str
     if (channels == an.end() || !channels->is_array()) fail(name, where + ".channels: must be an array");
     if (samplers == an.end() || !samplers->is_array()) fail(name, where + ".samplers: must be an array");
     for (std::size_t c = 0; c < channels->size(); ++c)
-      r.channels.push_back(read_channel((*channels)[c], where + ".channels[" + std::to_string(c) + "]", name));
+      r.channels.push_back(
+          read_channel((*channels)[c], where + ".channels[" + std::to_string(c) + "]", name));
     for (std::size_t s = 0; s < samplers->size(); ++s)
-      r.samplers.push_back(read_sampler((*samplers)[s], where + ".samplers[" + std::to_string(s) + "]", name));
+      r.samplers.push_back(
+          read_sampler((*samplers)[s], where + ".samplers[" + std::to_string(s) + "]", name));
     out.push_back(std::move(r));
   }
   return out;
@@ -194,20 +198,22 @@ float read_normalized(const unsigned char* p, int component) {
 Accessors::View Accessors::view(int index, const std::string& what, int type) const {
   const auto bad = [&](const std::string& why) { throw LoadError(what + ": " + why); };
   if (index < 0 || std::size_t(index) >= m_.accessors.size())
-    bad("accessor " + std::to_string(index) + " does not exist (the file has " + std::to_string(m_.accessors.size()) +
-        ")");
+    bad("accessor " + std::to_string(index) + " does not exist (the file has " +
+        std::to_string(m_.accessors.size()) + ")");
   const tinygltf::Accessor& a = m_.accessors[std::size_t(index)];
   const std::string acc = "accessor " + std::to_string(index);
-  if (a.sparse.isSparse) bad(acc + " is sparse; sparse accessors are not supported (write the data out in full)");
-  if (a.type != type)
-    bad(acc + " has type " + type_name(a.type) + ", expected " + type_name(type));
+  if (a.sparse.isSparse)
+    bad(acc + " is sparse; sparse accessors are not supported (write the data out in full)");
+  if (a.type != type) bad(acc + " has type " + type_name(a.type) + ", expected " + type_name(type));
   const std::size_t csize = component_bytes(a.componentType);
   if (csize == 0) bad(acc + " has " + component_name(a.componentType));
   if (a.bufferView < 0 || std::size_t(a.bufferView) >= m_.bufferViews.size())
     bad(acc + " has no valid bufferView (accessors without data are not supported)");
-  const std::size_t elem = csize * std::size_t(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(type)));
+  const std::size_t elem =
+      csize * std::size_t(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(type)));
   const tinygltf::BufferView& bv = m_.bufferViews[std::size_t(a.bufferView)];
-  if (bv.buffer < 0 || std::size_t(bv.buffer) >= m_.buffers.size()) bad(acc + ": its bufferView has no valid buffer");
+  if (bv.buffer < 0 || std::size_t(bv.buffer) >= m_.buffers.size())
+    bad(acc + ": its bufferView has no valid buffer");
   const std::vector<unsigned char>& buf = m_.buffers[std::size_t(bv.buffer)].data;
   if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset)
     bad(acc + ": its bufferView reaches past the end of its buffer (is the .bin missing or short?)");
@@ -242,7 +248,8 @@ std::vector<float> Accessors::times(int index, const std::string& what) const {
   for (std::size_t i = 0; i < v.count; ++i) {
     t[i] = read_float(v.data + i * v.stride);
     const std::string at = what + ": time " + std::to_string(i) + " (" + num(t[i]) + ")";
-    if (!std::isfinite(t[i])) throw LoadError(what + ": time " + std::to_string(i) + " is not a finite number");
+    if (!std::isfinite(t[i]))
+      throw LoadError(what + ": time " + std::to_string(i) + " is not a finite number");
     if (i == 0 && t[i] < 0.0f) throw LoadError(at + " is negative; key times start at 0 or later");
     if (i > 0 && !(t[i] > t[i - 1]))
       throw LoadError(at + " is not greater than time " + std::to_string(i - 1) + " (" + num(t[i - 1]) +
@@ -265,8 +272,9 @@ std::vector<glm::vec3> Accessors::vec3s(int index, const std::string& what) cons
 std::vector<math::Quat> Accessors::quats(int index, const std::string& what) const {
   const View v = view(index, what, TINYGLTF_TYPE_VEC4);
   const bool is_float = v.component == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  const bool is_int = v.component == TINYGLTF_COMPONENT_TYPE_BYTE || v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                      v.component == TINYGLTF_COMPONENT_TYPE_SHORT || v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  const bool is_int =
+      v.component == TINYGLTF_COMPONENT_TYPE_BYTE || v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+      v.component == TINYGLTF_COMPONENT_TYPE_SHORT || v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
   if (!is_float && !(is_int && v.normalized))
     throw LoadError(what + ": accessor " + std::to_string(index) + " has " + component_name(v.component) +
                     (is_int ? " without \"normalized\": true" : "") +

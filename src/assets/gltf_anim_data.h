@@ -9,17 +9,17 @@
 #include <string_view>
 #include <vector>
 
-#include "assets/gltf_model.h"
 #include "anim/clip.h"
+#include "assets/gltf_model.h"
 #include "math/quat.h"
 
 namespace qs::assets::gltf_anim {
 
 struct RawChannel {
   int sampler = -1;
-  int node = -1;          // -1 when the target names no node
-  std::string path;       // target.path as written
-  bool pointer = false;   // KHR_animation_pointer
+  int node = -1;         // -1 when the target names no node
+  std::string path;      // target.path as written
+  bool pointer = false;  // KHR_animation_pointer
 };
 struct RawSampler {
   int input = -1, output = -1;

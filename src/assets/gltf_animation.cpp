@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "anim/handedness.h"
@@ -30,7 +32,8 @@ std::string named(const char* kind, std::size_t i, const std::string& name) {
 }
 
 bool parse_index(const std::string& s, std::size_t& out) {
-  if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (s.empty() || s.size() > 9 ||
+      !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return false;
   out = std::stoul(s);
   return true;
@@ -53,7 +56,8 @@ std::optional<anim::Interpolation> interpolation(const std::string& s) {
 template <typename Name>
 std::string listing(std::size_t n, const Name& name_of) {
   std::string out;
-  for (std::size_t i = 0; i < n && i < 20; ++i) out += (i ? ", " : "") + std::to_string(i) + (name_of(i).empty() ? "" : " '" + name_of(i) + "'");
+  for (std::size_t i = 0; i < n && i < 20; ++i)
+    out += (i ? ", " : "") + std::to_string(i) + (name_of(i).empty() ? "" : " '" + name_of(i) + "'");
   if (n > 20) out += ", ...";
   return out;
 }
@@ -73,7 +77,8 @@ class Importer {
     const RawChannel& ch = anims_[ai_].channels[c];
     std::string s = anim_label() + ": channel " + std::to_string(c);
     if (ch.node >= 0 && std::size_t(ch.node) < m_.nodes.size())
-      s += " (" + (ch.path.empty() ? std::string("no path") : ch.path) + " of " + node_label(std::size_t(ch.node)) + ")";
+      s += " (" + (ch.path.empty() ? std::string("no path") : ch.path) + " of " +
+           node_label(std::size_t(ch.node)) + ")";
     return s;
   }
 
@@ -93,7 +98,8 @@ class Importer {
 };
 
 std::size_t Importer::pick_animation(const std::string& sel) const {
-  if (anims_.empty()) fail("has no animations (expected at least one, with translation, rotation or scale channels)");
+  if (anims_.empty())
+    fail("has no animations (expected at least one, with translation, rotation or scale channels)");
   const auto names = [&](std::size_t i) { return anims_[i].name; };
   std::size_t i = 0;
   if (sel.empty()) return 0;
@@ -114,10 +120,11 @@ void Importer::check_channels(std::vector<std::string>& warnings) const {
     const RawChannel& ch = a.channels[c];
     if (ch.pointer)
       fail(channel_label(c) +
-           ": KHR_animation_pointer channels are not supported (only a node's translation, rotation and scale)");
+           ": KHR_animation_pointer channels are not supported (only a node's translation, rotation and "
+           "scale)");
     if (std::size_t(ch.sampler) >= a.samplers.size())
-      fail(channel_label(c) + ": sampler " + std::to_string(ch.sampler) + " does not exist (the animation has " +
-           std::to_string(a.samplers.size()) + ")");
+      fail(channel_label(c) + ": sampler " + std::to_string(ch.sampler) +
+           " does not exist (the animation has " + std::to_string(a.samplers.size()) + ")");
     if (ch.node >= 0 && std::size_t(ch.node) >= m_.nodes.size())
       fail(channel_label(c) + ": node " + std::to_string(ch.node) + " does not exist (the file has " +
            std::to_string(m_.nodes.size()) + " nodes)");
@@ -131,7 +138,8 @@ std::size_t Importer::pick_node(const std::string& sel) const {
   if (sel.empty()) {
     for (const RawChannel& ch : a.channels)
       if (ch.node >= 0 && path_index(ch.path) >= 0) return std::size_t(ch.node);
-    const bool weights = std::any_of(a.channels.begin(), a.channels.end(), [](const RawChannel& c) { return c.path == "weights"; });
+    const bool weights = std::any_of(a.channels.begin(), a.channels.end(),
+                                     [](const RawChannel& c) { return c.path == "weights"; });
     fail(anim_label() + ": animates no node's translation, rotation or scale" +
          (weights ? " (it has morph target weights channels, which are not supported)" : ""));
   }
@@ -139,7 +147,8 @@ std::size_t Importer::pick_node(const std::string& sel) const {
   if (!parse_index(sel, n)) {
     for (n = 0; n < m_.nodes.size() && m_.nodes[n].name != sel; ++n) {
     }
-    if (n == m_.nodes.size()) fail("has no node named '" + sel + "' (nodes: " + listing(m_.nodes.size(), names) + ")");
+    if (n == m_.nodes.size())
+      fail("has no node named '" + sel + "' (nodes: " + listing(m_.nodes.size(), names) + ")");
   } else if (n >= m_.nodes.size()) {
     fail("node index " + sel + " does not exist (nodes: " + listing(m_.nodes.size(), names) + ")");
   }
@@ -151,8 +160,8 @@ std::size_t Importer::pick_node(const std::string& sel) const {
     seen.push_back(ch.node);
     animated += (animated.empty() ? "" : ", ") + node_label(std::size_t(ch.node));
   }
-  fail(anim_label() + " does not animate " + node_label(n) + " (it animates " + (animated.empty() ? "no node" : animated) +
-       ")");
+  fail(anim_label() + " does not animate " + node_label(n) + " (it animates " +
+       (animated.empty() ? "no node" : animated) + ")");
 }
 
 // The node's channel per path (−1: none), refusing morph weights, unknown paths and duplicates.
@@ -163,12 +172,15 @@ std::array<int, 3> Importer::node_channels(std::size_t node) const {
     const RawChannel& ch = a.channels[c];
     if (ch.node != int(node)) continue;
     if (ch.path == "weights")
-      fail(channel_label(c) + ": morph target weights are not supported (only translation, rotation and scale)");
+      fail(channel_label(c) +
+           ": morph target weights are not supported (only translation, rotation and scale)");
     const int p = path_index(ch.path);
-    if (p < 0) fail(channel_label(c) + ": unknown target path '" + ch.path + "' (expected translation, rotation or scale)");
+    if (p < 0)
+      fail(channel_label(c) + ": unknown target path '" + ch.path +
+           "' (expected translation, rotation or scale)");
     if (out[std::size_t(p)] >= 0)
-      fail(channel_label(c) + ": channel " + std::to_string(out[std::size_t(p)]) + " already animates the " + ch.path +
-           " of this node; a node takes one channel per path");
+      fail(channel_label(c) + ": channel " + std::to_string(out[std::size_t(p)]) + " already animates the " +
+           ch.path + " of this node; a node takes one channel per path");
     out[std::size_t(p)] = int(c);
   }
   return out;
@@ -186,13 +198,15 @@ std::string value_problem(glm::vec3 v, int path) {
   if (!finite_value(v)) return "is not finite";
   for (int c = 0; c < 3; ++c) {
     if (std::fabs(v[c]) > anim::kMaxMagnitude) return "has a component beyond ±" + num(anim::kMaxMagnitude);
-    if (path == 2 && !(v[c] > 0.0f)) return "has a component <= 0 (zero and negative scales are not supported)";
+    if (path == 2 && !(v[c] > 0.0f))
+      return "has a component <= 0 (zero and negative scales are not supported)";
   }
   return "";
 }
 std::string value_problem(math::Quat q, int) {
   if (!finite_value(q)) return "is not finite";
-  if (q.x == 0.0f && q.y == 0.0f && q.z == 0.0f && q.w == 0.0f) return "is the zero quaternion (expected a rotation)";
+  if (q.x == 0.0f && q.y == 0.0f && q.z == 0.0f && q.w == 0.0f)
+    return "is the zero quaternion (expected a rotation)";
   return "";
 }
 
@@ -202,7 +216,8 @@ anim::Track<T> Importer::read_track(std::size_t c, int path) const {
   const gltf_anim::RawSampler& s = anims_[ai_].samplers[std::size_t(ch.sampler)];
   const std::string where = channel_label(c) + ": sampler " + std::to_string(ch.sampler);
   const std::optional<anim::Interpolation> mode = interpolation(s.interpolation);
-  if (!mode) fail(where + ": unknown interpolation '" + s.interpolation + "' (expected LINEAR, STEP or CUBICSPLINE)");
+  if (!mode)
+    fail(where + ": unknown interpolation '" + s.interpolation + "' (expected LINEAR, STEP or CUBICSPLINE)");
   const bool cubic = *mode == anim::Interpolation::CubicSpline;
   anim::Track<T> tr;
   tr.times = acc_.times(s.input, file_ + ": " + where + " input");
@@ -215,10 +230,12 @@ anim::Track<T> Importer::read_track(std::size_t c, int path) const {
   if (out.size() != expected)
     fail(where + ": output accessor " + std::to_string(s.output) + " has " + std::to_string(out.size()) +
          " elements, expected " + std::to_string(expected) +
-         (cubic ? " (3 per input time for CUBICSPLINE: in-tangent, value, out-tangent)" : " (one per input time)"));
+         (cubic ? " (3 per input time for CUBICSPLINE: in-tangent, value, out-tangent)"
+                : " (one per input time)"));
   for (std::size_t i = 0; i < out.size(); ++i) {
     const bool is_value = !cubic || i % 3 == 1;
-    const std::string problem = is_value ? value_problem(out[i], path) : (finite_value(out[i]) ? "" : "is not finite");
+    const std::string problem =
+        is_value ? value_problem(out[i], path) : (finite_value(out[i]) ? "" : "is not finite");
     if (!problem.empty())
       fail(where + ": output " + std::to_string(i) + (is_value ? "" : " (a tangent)") + " " + problem);
   }
@@ -238,13 +255,15 @@ anim::Track<T> Importer::read_track(std::size_t c, int path) const {
 // A path without a channel keeps the node's own value: on the channels' shared times when they all
 // have the same times and a non-cubic interpolation (so the clip keeps a keyframe view), else one key.
 template <typename T>
-void constant_track(anim::Track<T>& out, const T& value, const anim::Tracks& t, const std::array<int, 3>& ch) {
+void constant_track(anim::Track<T>& out, const T& value, const anim::Tracks& t,
+                    const std::array<int, 3>& ch) {
   const anim::Vec3Track* ref_t = ch[0] >= 0 ? &t.translation : nullptr;
   const anim::Vec3Track* ref_s = ch[2] >= 0 ? &t.scale : nullptr;
   const anim::QuatTrack* ref_r = ch[1] >= 0 ? &t.rotation : nullptr;
   const std::vector<float>* times = ref_t ? &ref_t->times : ref_r ? &ref_r->times : &ref_s->times;
-  const std::vector<anim::Interpolation>* modes =
-      ref_t ? &ref_t->interpolation : ref_r ? &ref_r->interpolation : &ref_s->interpolation;
+  const std::vector<anim::Interpolation>* modes = ref_t   ? &ref_t->interpolation
+                                                  : ref_r ? &ref_r->interpolation
+                                                          : &ref_s->interpolation;
   bool shared = modes->front() != anim::Interpolation::CubicSpline;
   if (ref_t) shared = shared && ref_t->times == *times && ref_t->interpolation == *modes;
   if (ref_r) shared = shared && ref_r->times == *times && ref_r->interpolation == *modes;
@@ -260,19 +279,29 @@ void constant_track(anim::Track<T>& out, const T& value, const anim::Tracks& t, 
 anim::Tracks Importer::read_tracks(std::size_t node, const std::array<int, 3>& ch) const {
   const tinygltf::Node& n = m_.nodes[node];
   if (!n.matrix.empty())
-    fail(node_label(node) + " has a matrix; an animated node must give translation, rotation and scale instead "
-                            "(glTF 2.0: a node targeted by an animation has no matrix)");
+    fail(node_label(node) +
+         " has a matrix; an animated node must give translation, rotation and scale instead "
+         "(glTF 2.0: a node targeted by an animation has no matrix)");
   anim::Tracks t;
   if (ch[0] >= 0) t.translation = read_track<glm::vec3>(std::size_t(ch[0]), 0);
   if (ch[1] >= 0) t.rotation = read_track<math::Quat>(std::size_t(ch[1]), 1);
   if (ch[2] >= 0) t.scale = read_track<glm::vec3>(std::size_t(ch[2]), 2);
-  const auto d = [](const std::vector<double>& v, std::size_t i, double def) { return float(v.size() > i ? v[i] : def); };
+  // The node's own values; one beyond the float range becomes NaN, which Clip::from_tracks refuses
+  // (converting it to float directly would be undefined).
+  const auto d = [](const std::vector<double>& v, std::size_t i, double def) {
+    const double x = v.size() > i ? v[i] : def;
+    return std::fabs(x) <= FLT_MAX ? float(x) : std::numeric_limits<float>::quiet_NaN();
+  };
   if (ch[0] < 0)
-    constant_track(t.translation, glm::vec3(d(n.translation, 0, 0), d(n.translation, 1, 0), d(n.translation, 2, 0)), t, ch);
+    constant_track(t.translation,
+                   glm::vec3(d(n.translation, 0, 0), d(n.translation, 1, 0), d(n.translation, 2, 0)), t, ch);
   if (ch[1] < 0)
-    constant_track(t.rotation, math::Quat{d(n.rotation, 0, 0), d(n.rotation, 1, 0), d(n.rotation, 2, 0), d(n.rotation, 3, 1)},
-                   t, ch);
-  if (ch[2] < 0) constant_track(t.scale, glm::vec3(d(n.scale, 0, 1), d(n.scale, 1, 1), d(n.scale, 2, 1)), t, ch);
+    constant_track(
+        t.rotation,
+        math::Quat{d(n.rotation, 0, 0), d(n.rotation, 1, 0), d(n.rotation, 2, 0), d(n.rotation, 3, 1)}, t,
+        ch);
+  if (ch[2] < 0)
+    constant_track(t.scale, glm::vec3(d(n.scale, 0, 1), d(n.scale, 1, 1), d(n.scale, 2, 1)), t, ch);
   return t;
 }
 
@@ -300,13 +329,15 @@ ImportedAnimation Importer::run(const AnimationSelection& sel) {
 }
 
 ImportedAnimation parse_gltf_animation(std::string_view bytes, const std::string& name,
-                                       const std::filesystem::path& base_dir, const AnimationSelection& selection) {
+                                       const std::filesystem::path& base_dir,
+                                       const AnimationSelection& selection) {
   const tinygltf::Model model = read_gltf_model(bytes, name, base_dir);
   Importer imp(model, gltf_anim::read_animations(bytes, name), name);
   return imp.run(selection);
 }
 
-ImportedAnimation load_gltf_animation(const std::filesystem::path& path, const AnimationSelection& selection) {
+ImportedAnimation load_gltf_animation(const std::filesystem::path& path,
+                                      const AnimationSelection& selection) {
   const std::string name = path.string();
   const std::string bytes = read_gltf_file(path, name);
   return parse_gltf_animation(bytes, name, path.parent_path(), selection);

@@ -41,17 +41,19 @@ struct ImportedAnimation {
 // animated nodes given as a matrix, are refused too. Counts are checked against the buffer before
 // anything is allocated. Paths the node's channels leave out keep the node's own translation,
 // rotation or scale.
-ImportedAnimation load_gltf_animation(const std::filesystem::path& path, const AnimationSelection& selection = {});
+ImportedAnimation load_gltf_animation(const std::filesystem::path& path,
+                                      const AnimationSelection& selection = {});
 ImportedAnimation parse_gltf_animation(std::string_view bytes, const std::string& name,
-                                       const std::filesystem::path& base_dir, const AnimationSelection& selection = {});
+                                       const std::filesystem::path& base_dir,
+                                       const AnimationSelection& selection = {});
 
 // What a file holds, for `quatskull check`: every animation's channels and every node's name.
 struct GltfAnimationSummary {
   struct Channel {
-    int node = -1;             // -1: no node (e.g. KHR_animation_pointer)
-    std::string path;          // "translation", "rotation", "scale", "weights", "pointer", ...
-    std::string interpolation; // as written ("LINEAR" when absent)
-    std::size_t keys = 0;      // input accessor count (0 if the accessor does not exist)
+    int node = -1;              // -1: no node (e.g. KHR_animation_pointer)
+    std::string path;           // "translation", "rotation", "scale", "weights", "pointer", ...
+    std::string interpolation;  // as written ("LINEAR" when absent)
+    std::size_t keys = 0;       // input accessor count (0 if the accessor does not exist)
   };
   struct Animation {
     std::string name;

@@ -1,6 +1,7 @@
 // The quatskull extras of an exported animation: written by the exporter, read back by the importer so
 // that JSON → GLB → import gives the same clip (see gltf_anim_data.h).
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "assets/gltf_anim_data.h"
@@ -29,20 +30,21 @@ bool explained(float t, const std::vector<ExtraKey>& keys) {
 }
 
 // The clip from the extras' keys with the channels' values at those times, or why it does not fit.
-std::optional<anim::Clip> keyframe_clip(const anim::Clip& channels, const std::vector<ExtraKey>& keys, bool loop,
-                                        std::string& why) {
+std::optional<anim::Clip> keyframe_clip(const anim::Clip& channels, const std::vector<ExtraKey>& keys,
+                                        bool loop, std::string& why) {
   const anim::Tracks& t = channels.tracks();
   const std::vector<float>* lists[3] = {&t.translation.times, &t.rotation.times, &t.scale.times};
   for (int p = 0; p < 3; ++p) {
     for (const ExtraKey& k : keys)
       if (!std::binary_search(lists[p]->begin(), lists[p]->end(), k.time)) {
-        why = "key time " + std::to_string(k.time) + " is not a key of the " + anim::path_name(anim::Path(p)) + " channel";
+        why = "key time " + std::to_string(k.time) + " is not a key of the " +
+              anim::path_name(anim::Path(p)) + " channel";
         return std::nullopt;
       }
     for (float x : *lists[p])
       if (!explained(x, keys)) {
-        why = "the " + std::string(anim::path_name(anim::Path(p))) + " channel has a key at " + std::to_string(x) +
-              " that the keyframes do not have";
+        why = "the " + std::string(anim::path_name(anim::Path(p))) + " channel has a key at " +
+              std::to_string(x) + " that the keyframes do not have";
         return std::nullopt;
       }
   }
@@ -74,7 +76,12 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
       why = "a key is not {\"time\": number, \"interpolation\": \"linear\" or \"step\"}";
       return std::nullopt;
     }
-    keys.push_back({t->get<float>(), *m == "step" ? anim::Interpolation::Step : anim::Interpolation::Linear});
+    const double time = t->get<double>();  // a double beyond the float range would not convert
+    if (!(std::fabs(time) <= FLT_MAX)) {
+      why = "a key time is beyond the float range";
+      return std::nullopt;
+    }
+    keys.push_back({float(time), *m == "step" ? anim::Interpolation::Step : anim::Interpolation::Linear});
   }
   return keys;
 }
@@ -97,7 +104,8 @@ void apply_extras(const json& extras, ImportedAnimation& out, const std::string&
   if (!extras.is_object() || !extras.contains("quatskull")) return;
   const json& q = extras["quatskull"];
   const auto ignored = [&](const std::string& why) {
-    out.warnings.push_back(label + ": extras.quatskull ignored (" + why + "); the channels are used as they are");
+    out.warnings.push_back(label + ": extras.quatskull ignored (" + why +
+                           "); the channels are used as they are");
   };
   if (!q.is_object() || !q.contains("version") || q["version"] != 1) return ignored("not version 1");
   bool loop = true;

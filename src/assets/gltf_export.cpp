@@ -29,15 +29,16 @@ json num(float v) {
 class GlbBuilder {
  public:
   // A bufferView (with `target` for vertex and index data, none for animation data) and an accessor on it.
-  int accessor(const void* data, std::size_t count, int component, const char* type, std::size_t comps, int target,
-               json min = nullptr, json max = nullptr) {
+  int accessor(const void* data, std::size_t count, int component, const char* type, std::size_t comps,
+               int target, json min = nullptr, json max = nullptr) {
     while (bin_.size() % 4) bin_ += '\0';
     const std::size_t offset = bin_.size(), bytes = count * comps * 4;
     bin_.append(static_cast<const char*>(data), bytes);
     json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
     if (target) view["target"] = target;
     views_.push_back(std::move(view));
-    json acc = {{"bufferView", views_.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
+    json acc = {
+        {"bufferView", views_.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
     if (!min.is_null()) acc["min"] = std::move(min);
     if (!max.is_null()) acc["max"] = std::move(max);
     accessors_.push_back(std::move(acc));
@@ -70,7 +71,8 @@ class GlbBuilder {
 };
 
 json primitive(GlbBuilder& b, const Mesh& mesh) {
-  if (mesh.positions.empty() || mesh.indices.empty()) throw std::invalid_argument("export: the mesh has no triangles");
+  if (mesh.positions.empty() || mesh.indices.empty())
+    throw std::invalid_argument("export: the mesh has no triangles");
   glm::vec3 lo = mesh.positions[0], hi = mesh.positions[0];
   for (const glm::vec3& p : mesh.positions) {
     lo = glm::min(lo, p);
@@ -81,18 +83,23 @@ json primitive(GlbBuilder& b, const Mesh& mesh) {
   attrs["POSITION"] = b.accessor(mesh.positions.data(), n, kFloat, "VEC3", 3, kArrayBuffer,
                                  {num(lo.x), num(lo.y), num(lo.z)}, {num(hi.x), num(hi.y), num(hi.z)});
   attrs["NORMAL"] = b.accessor(mesh.normals.data(), n, kFloat, "VEC3", 3, kArrayBuffer);
-  if (mesh.uvs.size() == n) attrs["TEXCOORD_0"] = b.accessor(mesh.uvs.data(), n, kFloat, "VEC2", 2, kArrayBuffer);
-  const int indices = b.accessor(mesh.indices.data(), mesh.indices.size(), kUint, "SCALAR", 1, kElementArrayBuffer);
+  if (mesh.uvs.size() == n)
+    attrs["TEXCOORD_0"] = b.accessor(mesh.uvs.data(), n, kFloat, "VEC2", 2, kArrayBuffer);
+  const int indices =
+      b.accessor(mesh.indices.data(), mesh.indices.size(), kUint, "SCALAR", 1, kElementArrayBuffer);
   return {{"attributes", std::move(attrs)}, {"indices", indices}, {"material", 0}, {"mode", 4}};
 }
 
 json material(const ExportMaterial& m) {
-  json pbr = {{"baseColorFactor", {num(m.base_color.r), num(m.base_color.g), num(m.base_color.b), num(m.base_color.a)}},
+  json pbr = {{"baseColorFactor",
+               {num(m.base_color.r), num(m.base_color.g), num(m.base_color.b), num(m.base_color.a)}},
               {"metallicFactor", num(m.metallic)},
               {"roughnessFactor", num(m.roughness)}};
-  return {{"name", m.name},
-          {"pbrMetallicRoughness", std::move(pbr)},
-          {"extras", {{"quatskull", {{"fresnel_r0", {num(m.fresnel_r0.x), num(m.fresnel_r0.y), num(m.fresnel_r0.z)}}}}}}};
+  return {
+      {"name", m.name},
+      {"pbrMetallicRoughness", std::move(pbr)},
+      {"extras",
+       {{"quatskull", {{"fresnel_r0", {num(m.fresnel_r0.x), num(m.fresnel_r0.y), num(m.fresnel_r0.z)}}}}}}};
 }
 
 // One track as glTF keys: times, flat output floats (3x per key for CUBICSPLINE) and the interpolation.
@@ -123,8 +130,9 @@ Written written(const anim::Track<T>& tr, const T& identity, float start, const 
     cubic = cubic || tr.interpolation[i] == anim::Interpolation::CubicSpline;
   }
   if (cubic && (step || linear))
-    throw std::invalid_argument(std::string("export: the ") + label +
-                                " track mixes CUBICSPLINE with other interpolations, which one glTF sampler cannot hold");
+    throw std::invalid_argument(
+        std::string("export: the ") + label +
+        " track mixes CUBICSPLINE with other interpolations, which one glTF sampler cannot hold");
   w.interpolation = cubic ? "CUBICSPLINE" : step && !linear ? "STEP" : "LINEAR";
   for (std::size_t i = 0; i < tr.size(); ++i) {
     w.times.push_back(tr.times[i]);
@@ -156,17 +164,20 @@ json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) 
     for (const auto& [times, acc] : inputs)
       if (*times == w[p].times) input = acc;
     if (input < 0) {
-      input = b.accessor(w[p].times.data(), w[p].times.size(), kFloat, "SCALAR", 1, 0, {num(w[p].times.front())},
-                         {num(w[p].times.back())});
+      input = b.accessor(w[p].times.data(), w[p].times.size(), kFloat, "SCALAR", 1, 0,
+                         {num(w[p].times.front())}, {num(w[p].times.back())});
       inputs.push_back({&w[p].times, input});
     }
     const std::size_t comps = p == 1 ? 4 : 3;
-    const int output = b.accessor(w[p].out.data(), w[p].out.size() / comps, kFloat, p == 1 ? "VEC4" : "VEC3", comps, 0);
+    const int output =
+        b.accessor(w[p].out.data(), w[p].out.size() / comps, kFloat, p == 1 ? "VEC4" : "VEC3", comps, 0);
     samplers.push_back({{"input", input}, {"interpolation", w[p].interpolation}, {"output", output}});
     channels.push_back({{"sampler", p}, {"target", {{"node", 0}, {"path", anim::path_name(anim::Path(p))}}}});
   }
   json extras = gltf_anim::make_extras(clip);
-  return {{"name", names.animation}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)},
+  return {{"name", names.animation},
+          {"channels", std::move(channels)},
+          {"samplers", std::move(samplers)},
           {"extras", json::parse(extras.dump())}};
 }
 

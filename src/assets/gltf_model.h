@@ -17,7 +17,8 @@ std::string read_gltf_file(const std::filesystem::path& path, const std::string&
 
 // Checks JSON depth, glTF version and the GLB chunks before tinygltf parses; external buffers only from
 // `base_dir` (or `extra_roots`), images never decoded. Throws LoadError("NAME: what is wrong").
-tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name,
+                                const std::filesystem::path& base_dir,
                                 std::span<const std::filesystem::path> extra_roots = {});
 
 }  // namespace qs::assets

@@ -49,7 +49,8 @@ TEST(Handedness, IsTheChangeOfBasisOfTheWorldMatrix) {
   test::Rng rng(17);
   const glm::mat4 M = glm::scale(glm::mat4(1.0f), {1, 1, -1});
   for (int n = 0; n < 1000; ++n) {
-    const Tracks t = one_key(rng.vec(), rng.unit_quat(), glm::vec3(rng.uniform(0.2f, 2), rng.uniform(0.2f, 2), 1));
+    const Tracks t =
+        one_key(rng.vec(), rng.unit_quat(), glm::vec3(rng.uniform(0.2f, 2), rng.uniform(0.2f, 2), 1));
     const glm::mat4 w = world_matrix(Clip::from_tracks(t).sample(0));
     const glm::mat4 expected = M * w * M;
     const glm::mat4 got = world_matrix(Clip::from_tracks(switch_handedness(t)).sample(0));

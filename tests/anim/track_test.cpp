@@ -91,7 +91,7 @@ TEST(Tracks, EachTrackHasItsOwnTimesAndInterpolation) {
   const Pose p = c.sample(3.0f);
   EXPECT_TRUE(VecNear(p.translation, {3, 6, 9}, 1e-6f));
   EXPECT_TRUE(QuatNear(p.rotation, math::slerp(q1, q2, 0.5f), 1e-6f));
-  EXPECT_EQ(p.scale, glm::vec3(1));          // step: key 0 held until t = 5
+  EXPECT_EQ(p.scale, glm::vec3(1));  // step: key 0 held until t = 5
   EXPECT_EQ(c.sample(5.0f).scale, glm::vec3(3));
   EXPECT_TRUE(math::equal(c.sample(0.5f).rotation, q0));  // before the rotation track's first key
   EXPECT_TRUE(math::equal(c.sample(7.0f).rotation, q2));  // after its last
@@ -141,8 +141,10 @@ TEST(Tracks, CubicRotationFollowsTheSpecFormulaAndIsNormalized) {
   for (int i = 0; i < 6; ++i) {
     tr.times.push_back(0.7f * float(i) + (i ? rng.uniform(0, 0.3f) : 0));
     tr.values.push_back(rng.unit_quat());
-    tr.in_tangents.push_back({rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)});
-    tr.out_tangents.push_back({rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)});
+    tr.in_tangents.push_back(
+        {rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)});
+    tr.out_tangents.push_back(
+        {rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)});
   }
   tr.interpolation.assign(6, kCubic);
   Tracks t;
@@ -191,10 +193,10 @@ TEST(Tracks, MixedInterpolationWithinATrack) {
   t.scale = vec3_track({0}, {glm::vec3(2)}, kLin);
   t.translation = tr;
   const Clip c = Clip::from_tracks(t);
-  EXPECT_EQ(c.sample(0.9f).translation.x, 0.0f);                // step
-  EXPECT_NEAR(c.sample(1.25f).translation.x, 1.25f, 1e-6f);     // cubic with slope-1 tangents: a line
-  EXPECT_NEAR(c.sample(2.5f).translation.x, 2.5f, 1e-6f);       // linear
-  EXPECT_EQ(c.sample(2.5f).scale, glm::vec3(2));                // a one-key track is constant
+  EXPECT_EQ(c.sample(0.9f).translation.x, 0.0f);             // step
+  EXPECT_NEAR(c.sample(1.25f).translation.x, 1.25f, 1e-6f);  // cubic with slope-1 tangents: a line
+  EXPECT_NEAR(c.sample(2.5f).translation.x, 2.5f, 1e-6f);    // linear
+  EXPECT_EQ(c.sample(2.5f).scale, glm::vec3(2));             // a one-key track is constant
 }
 
 TEST(Tracks, SamplerKeepsACursorPerTrack) {

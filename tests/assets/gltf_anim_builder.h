@@ -11,19 +11,19 @@
 namespace qs::test {
 
 struct Channel {
-  std::string path;                  // "translation", "rotation", "scale", "weights", ...
+  std::string path;  // "translation", "rotation", "scale", "weights", ...
   std::string interpolation = "LINEAR";
   std::vector<float> times;
-  std::vector<float> out;            // flat output floats
+  std::vector<float> out;  // flat output floats
   int node = 0;
-  std::string out_type = "";         // accessor type; default VEC4 for rotation, else VEC3
-  std::string target_json = "";      // replaces the whole target object when set
+  std::string out_type = "";     // accessor type; default VEC4 for rotation, else VEC3
+  std::string target_json = "";  // replaces the whole target object when set
 };
 
 struct Animation {
   std::string name = "move";
   std::vector<Channel> channels;
-  std::string extra = "";            // appended to the animation object (e.g. ",\"extras\":{...}")
+  std::string extra = "";  // appended to the animation object (e.g. ",\"extras\":{...}")
 };
 
 // Writes the accessors into `g` and returns the document's "rest" (nodes, scenes, animations).
@@ -38,15 +38,16 @@ inline std::string animation_rest(GltfBuilder& g, const std::vector<Animation>& 
       const std::string type = !c.out_type.empty() ? c.out_type : c.path == "rotation" ? "VEC4" : "VEC3";
       const std::size_t comps = type == "VEC4" ? 4 : type == "SCALAR" ? 1 : 3;
       const int out = g.accessor(g.view(c.out), 5126, c.out.size() / comps, type.c_str());
-      const std::string target = !c.target_json.empty()
-                                     ? c.target_json
-                                     : "{\"node\":" + std::to_string(c.node) + ",\"path\":\"" + c.path + "\"}";
-      channels += (i ? "," : "") + std::string("{\"sampler\":") + std::to_string(i) + ",\"target\":" + target + "}";
-      samplers += (i ? "," : "") + std::string("{\"input\":") + std::to_string(in) + ",\"output\":" + std::to_string(out) +
-                  ",\"interpolation\":\"" + c.interpolation + "\"}";
+      const std::string target =
+          !c.target_json.empty() ? c.target_json
+                                 : "{\"node\":" + std::to_string(c.node) + ",\"path\":\"" + c.path + "\"}";
+      channels +=
+          (i ? "," : "") + std::string("{\"sampler\":") + std::to_string(i) + ",\"target\":" + target + "}";
+      samplers += (i ? "," : "") + std::string("{\"input\":") + std::to_string(in) +
+                  ",\"output\":" + std::to_string(out) + ",\"interpolation\":\"" + c.interpolation + "\"}";
     }
-    a_json += (a_json.empty() ? "" : ",") + std::string("{\"name\":\"") + a.name + "\",\"channels\":[" + channels +
-              "],\"samplers\":[" + samplers + "]" + a.extra + "}";
+    a_json += (a_json.empty() ? "" : ",") + std::string("{\"name\":\"") + a.name + "\",\"channels\":[" +
+              channels + "],\"samplers\":[" + samplers + "]" + a.extra + "}";
   }
   return "\"nodes\":" + nodes + ",\"scenes\":[{\"nodes\":[0]}],\"scene\":0,\"animations\":[" + a_json + "]";
 }

@@ -53,12 +53,14 @@ std::vector<float> probe_times(const anim::Clip& c) {
 float pose_distance(const anim::Pose& a, const anim::Pose& b) {
   const float dt = glm::length(a.translation - b.translation), ds = glm::length(a.scale - b.scale);
   // q and −q are one rotation.
-  const float dq = std::min(math::norm(math::sub(a.rotation, b.rotation)), math::norm(math::add(a.rotation, b.rotation)));
+  const float dq =
+      std::min(math::norm(math::sub(a.rotation, b.rotation)), math::norm(math::add(a.rotation, b.rotation)));
   return std::max({dt, ds, dq});
 }
 
 void expect_same_poses(const anim::Clip& a, const anim::Clip& b, float tolerance) {
-  for (const float t : probe_times(a)) ASSERT_LE(pose_distance(a.sample(t), b.sample(t)), tolerance) << "t = " << t;
+  for (const float t : probe_times(a))
+    ASSERT_LE(pose_distance(a.sample(t), b.sample(t)), tolerance) << "t = " << t;
 }
 
 // The GLB's JSON chunk, parsed independently of the exporter.
@@ -78,7 +80,8 @@ std::string without_extras(const std::string& glb) {
   std::memcpy(&len, glb.data() + 12, 4);
   const std::string bin = glb.substr(20 + len);
   std::string out = glb.substr(0, 12);
-  const std::uint32_t total = std::uint32_t(12 + 8 + text.size() + bin.size()), jl = std::uint32_t(text.size());
+  const std::uint32_t total = std::uint32_t(12 + 8 + text.size() + bin.size()),
+                      jl = std::uint32_t(text.size());
   std::memcpy(out.data() + 8, &total, 4);
   out.append(reinterpret_cast<const char*>(&jl), 4);
   return out + "JSON" + text + bin;
@@ -213,7 +216,8 @@ TEST(GltfExport, ChannelsAreInGltfAxes) {
   EXPECT_EQ(j["nodes"][1]["mesh"], 0);
   EXPECT_EQ(j["nodes"][1]["scale"], json({1.0, 1.0, -1.0}));
   for (int p = 0; p < 3; ++p) EXPECT_EQ(j["animations"][0]["channels"][p]["target"]["node"], 0);
-  EXPECT_EQ(j["animations"][0]["samplers"][0]["input"], j["animations"][0]["samplers"][1]["input"]);  // shared times
+  EXPECT_EQ(j["animations"][0]["samplers"][0]["input"],
+            j["animations"][0]["samplers"][1]["input"]);  // shared times
 }
 
 TEST(GltfExport, MeshComesBackThroughTheMeshLoader) {
@@ -227,7 +231,8 @@ TEST(GltfExport, MeshComesBackThroughTheMeshLoader) {
   EXPECT_EQ(back.positions, sphere().positions);
   EXPECT_EQ(back.indices, sphere().indices);
   ASSERT_EQ(back.normals.size(), sphere().normals.size());
-  for (std::size_t i = 0; i < back.normals.size(); ++i) EXPECT_LT(glm::length(back.normals[i] - sphere().normals[i]), 1e-6f);
+  for (std::size_t i = 0; i < back.normals.size(); ++i)
+    EXPECT_LT(glm::length(back.normals[i] - sphere().normals[i]), 1e-6f);
   EXPECT_EQ(back.uvs, sphere().uvs);
   const json j = glb_json(read_file(p));
   EXPECT_EQ(j["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"], double(0.2f));

@@ -4,9 +4,14 @@
 #                   inputs) and `quatskull pose` samples them (run_samples.py)
 #   gltf.validator  Khronos glTF-Validator: 0 errors and 0 warnings for each file and for skull.glb
 #   gltf.threejs.*  three.js GLTFLoader + AnimationMixer: node 0's matrices equal quatskull's poses
+#   gltf.cli        the command line with glTF files (cli_gltf_test.py)
 # Needs node and npm (tools/setup-deps.sh) and the npm registry for gltf.npm_ci.
-find_program(QS_NODE NAMES node nodejs REQUIRED)
-find_program(QS_NPM NAMES npm REQUIRED)
+find_program(QS_NODE NAMES node nodejs)
+find_program(QS_NPM NAMES npm)
+if(NOT QS_NODE OR NOT QS_NPM)
+  message(FATAL_ERROR "tests/gltf needs node and npm: run tools/setup-deps.sh (or leave the suite out with "
+                      "-DQS_TEST_SUITES=\"anim;assets;...\")")
+endif()
 set(npm_dir ${CMAKE_BINARY_DIR}/npm)
 set(samples_dir ${CMAKE_BINARY_DIR}/gltf-samples)
 

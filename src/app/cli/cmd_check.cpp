@@ -33,14 +33,16 @@ void list_gltf(const std::string& file, const assets::GltfAnimationSummary& s) {
               plural(s.nodes.size(), "node").c_str());
   for (std::size_t a = 0; a < s.animations.size(); ++a) {
     const auto& an = s.animations[a];
-    std::printf("  %s: %s\n", named("animation", a, an.name).c_str(), plural(an.channels.size(), "channel").c_str());
+    std::printf("  %s: %s\n", named("animation", a, an.name).c_str(),
+                plural(an.channels.size(), "channel").c_str());
     for (std::size_t c = 0; c < an.channels.size(); ++c) {
       const auto& ch = an.channels[c];
-      const std::string node = ch.node < 0                            ? std::string("no node")
-                               : std::size_t(ch.node) < s.nodes.size() ? named("node", std::size_t(ch.node), s.nodes[std::size_t(ch.node)])
-                                                                       : "node " + std::to_string(ch.node) + " (missing)";
-      std::printf("    channel %zu: %s of %s, %s, %s\n", c, ch.path.c_str(), node.c_str(), ch.interpolation.c_str(),
-                  plural(ch.keys, "key").c_str());
+      const std::string node = ch.node < 0 ? std::string("no node")
+                               : std::size_t(ch.node) < s.nodes.size()
+                                   ? named("node", std::size_t(ch.node), s.nodes[std::size_t(ch.node)])
+                                   : "node " + std::to_string(ch.node) + " (missing)";
+      std::printf("    channel %zu: %s of %s, %s, %s\n", c, ch.path.c_str(), node.c_str(),
+                  ch.interpolation.c_str(), plural(ch.keys, "key").c_str());
     }
   }
 }
@@ -74,9 +76,10 @@ int check_json(const CheckOptions& o) {
     std::fprintf(stderr, "%s: %s\n", o.file.c_str(), plural(errors, "error").c_str());
     return static_cast<int>(kExitBadInput);
   }
-  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", o.file.c_str(), plural(r.clip->size(), "keyframe").c_str(),
-              static_cast<double>(r.clip->start_time()), static_cast<double>(r.clip->end_time()),
-              r.clip->loop() ? "loop" : "no loop", warnings ? (", " + plural(warnings, "warning")).c_str() : "");
+  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", o.file.c_str(),
+              plural(r.clip->size(), "keyframe").c_str(), static_cast<double>(r.clip->start_time()),
+              static_cast<double>(r.clip->end_time()), r.clip->loop() ? "loop" : "no loop",
+              warnings ? (", " + plural(warnings, "warning")).c_str() : "");
   return static_cast<int>(kExitOk);
 }
 

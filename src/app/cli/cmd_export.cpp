@@ -26,8 +26,8 @@ const char* interpolation_name(const anim::Clip& clip, anim::Path p) {
                                                 : clip.tracks().translation.interpolation;
   if (modes.empty()) return "constant";
   return modes.front() == anim::Interpolation::CubicSpline ? "CUBICSPLINE"
-         : modes.front() == anim::Interpolation::Step       ? "STEP"
-                                                            : "LINEAR";
+         : modes.front() == anim::Interpolation::Step      ? "STEP"
+                                                           : "LINEAR";
 }
 
 int run_export(const ExportOptions& o) {
@@ -44,12 +44,13 @@ int run_export(const ExportOptions& o) {
   mat.roughness = m.roughness;
   mat.fresnel_r0 = m.fresnel_r0;
   assets::export_glb(o.out, mesh, mat, a.clip);
-  std::printf("%s: wrote %zu vertices, %zu triangles, material '%s', animation 'skull' (translation %s, rotation %s, "
-              "scale %s; %zu key times, %.2f\u2013%.2f s)\n",
-              o.out.c_str(), mesh.positions.size(), mesh.indices.size() / 3, mat.name.c_str(),
-              interpolation_name(a.clip, anim::Path::Translation), interpolation_name(a.clip, anim::Path::Rotation),
-              interpolation_name(a.clip, anim::Path::Scale), a.clip.times().size(),
-              static_cast<double>(a.clip.start_time()), static_cast<double>(a.clip.end_time()));
+  std::printf(
+      "%s: wrote %zu vertices, %zu triangles, material '%s', animation 'skull' (translation %s, rotation %s, "
+      "scale %s; %zu key times, %.2f\u2013%.2f s)\n",
+      o.out.c_str(), mesh.positions.size(), mesh.indices.size() / 3, mat.name.c_str(),
+      interpolation_name(a.clip, anim::Path::Translation), interpolation_name(a.clip, anim::Path::Rotation),
+      interpolation_name(a.clip, anim::Path::Scale), a.clip.times().size(),
+      static_cast<double>(a.clip.start_time()), static_cast<double>(a.clip.end_time()));
   return static_cast<int>(kExitOk);
 }
 

@@ -21,13 +21,15 @@ bool is_gltf_path(const std::filesystem::path& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-io::LoadResult load_any_keyframes(const std::filesystem::path& path, const assets::AnimationSelection& selection) {
+io::LoadResult load_any_keyframes(const std::filesystem::path& path,
+                                  const assets::AnimationSelection& selection) {
   const std::string file = path.string();
   if (!is_gltf_path(path)) {
     if (selection.animation.empty() && selection.node.empty()) return io::load_keyframes(path);
     io::LoadResult r;
     r.diagnostics.push_back(diagnostic(
-        file, "--animation and --node choose inside a .gltf or .glb file; this is a keyframes JSON file", false));
+        file, "--animation and --node choose inside a .gltf or .glb file; this is a keyframes JSON file",
+        false));
     return r;
   }
   io::LoadResult r;

@@ -17,6 +17,7 @@ bool is_gltf_path(const std::filesystem::path& path);
 // Loads keyframes JSON, or the selected animation and node of a glTF file (assets::load_gltf_animation):
 // a glTF file's refusal becomes one error diagnostic ("FILE: animation ...: what is wrong") and its
 // warnings warning diagnostics. A selection given for a JSON file is an error (it has one animation).
-io::LoadResult load_any_keyframes(const std::filesystem::path& path, const assets::AnimationSelection& selection = {});
+io::LoadResult load_any_keyframes(const std::filesystem::path& path,
+                                  const assets::AnimationSelection& selection = {});
 
 }  // namespace qs::app
