@@ -15,21 +15,22 @@ qs_layer(base SOURCES atomic_file.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
 qs_layer(anim SOURCES clip.cpp clip_build.cpp default_clip.cpp handedness.cpp playback.cpp DEPS qs_math)
 qs_layer(io
-  SOURCES diagnostic.cpp json.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
+  SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim
   PRIVATE_DEPS qs_base qs_math)
 qs_layer(assets
   SOURCES gltf_anim_data.cpp gltf_animation.cpp gltf_animation_extras.cpp gltf_export.cpp gltf_loader.cpp
           gltf_scan.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp textures.cpp
-  DEPS qs_glm qs_anim
-  PRIVATE_DEPS qs_base TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
+  DEPS qs_glm qs_base qs_anim
+  PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
   DEPS Vulkan::Vulkan)
 qs_layer(render
-  SOURCES capture.cpp offscreen_target.cpp png_writer.cpp renderer.cpp scene.cpp window_target.cpp
+  SOURCES capture.cpp frame_bench.cpp offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp scene.cpp
+          static_layer.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
-  PRIVATE_DEPS Threads::Threads)
+  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE)
 
 # The app: a core library, the CLI front end (the quatskull executable) and the window front end.
 add_subdirectory(app)

@@ -6,9 +6,13 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-  libspng-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
+  libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
   xvfb xauth python3 clang-format
+  clang-14 libclang-rt-14-dev llvm-14
 )
+# clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime
+# library package; the separate libfuzzer-14-dev is not needed); llvm-14: llvm-symbolizer for
+# readable sanitizer stacks.
 # node + npm run the glTF checks (tests/gltf: Khronos glTF-Validator, three.js), whose packages CTest
 # installs into the build tree. A node that came with its own npm (e.g. NodeSource's) is kept: Debian's
 # npm package conflicts with it.

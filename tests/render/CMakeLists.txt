@@ -1,13 +1,20 @@
-# Renderer tests. scene_tests needs no GPU (label unit); frames_tests renders on lavapipe with
+# Renderer tests. scene_tests and png_tests need no GPU (label unit); frames_tests renders on lavapipe with
 # validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
 add_executable(render_scene_tests scene_test.cpp)
 target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
 
+add_executable(render_png_tests png_encode_test.cpp)
+target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+target_compile_definitions(render_png_tests PRIVATE
+                           QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
+gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
+
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)
 target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
-target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders")
+target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
+                                                      QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_frames_tests qs_shaders)
 gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
@@ -19,18 +26,20 @@ endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR}/exit)
 file(MAKE_DIRECTORY ${out})
 qs_render_exit(no_vulkan_exit3 3 "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json" render --time 0 --out ${out}/a.png)
-qs_render_exit(bad_device_exit3 3 "${render_env}" render --device 7 --time 0 --out ${out}/b.png)
+qs_render_exit(bad_device_exit2 2 "${render_env}" render --device 7 --time 0 --out ${out}/b.png)
 qs_render_exit(bad_size_exit2 2 "${render_env}" render --size 800-600 --out ${out}/c.png)
 qs_render_exit(bad_msaa_exit2 2 "${render_env}" render --msaa 8 --out ${out}/d.png)
 qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.glb --out ${out}/e.png)
 qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
-qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --out ${out}/seq)
+qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --clean --out ${out}/seq)
+qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
   PASS_REGULAR_EXPRESSION "apt install mesa-vulkan-drivers")
-add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0005.png\" && test ! -e \"$0/frame_0006.png\"" ${out}/seq)
+# Files are named by frame number: 0:24:4 writes frame_0000, frame_0004, ..., frame_0020.
+add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\" && test -s \"$0/frame_0020.png\" && test ! -e \"$0/frame_0001.png\" && test ! -e \"$0/frame_0024.png\"" ${out}/seq)
 set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
 # A PNG that cannot be written mid-sequence (a directory sits at frame_0003.png): exit 1 with the error,
 # and no validation message, i.e. the frames still in flight completed before their readback buffers
@@ -58,3 +67,18 @@ if(XVFB_RUN)
   set_tests_properties(window.overlay_screenshot_opaque PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
+
+# The static-layer cache at the CLI: a sequence over the whole loop rendered with and without
+# --no-static-cache (4x MSAA, validated) decodes to the same bytes frame for frame.
+add_executable(qs_png_same png_same.cpp)
+target_link_libraries(qs_png_same PRIVATE qs_defaults qs_assets)
+add_test(NAME render.no_static_cache_same_bytes
+  COMMAND sh -c "rm -rf \"$2/cache\" \"$2/nocache\" && \"$0\" render --validate --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 160x120 --frames 0:480:60 --out \"$2/nocache\" && cd \"$2\" && \"$1\" $(for i in 0000 0060 0120 0180 0240 0300 0360 0420; do echo cache/frame_$i.png nocache/frame_$i.png; done)"
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
+set_tests_properties(render.no_static_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# `bench --json`: every case, every round, the ratios as documented (checked by the script), validated.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME render.bench_json
+  COMMAND sh -c "\"$0\" bench --validate --json --rounds 2 --frames 3 --warmup 1 --size 64x48 >\"$2/bench.json\" && \"$1\" \"$3\" 2 3 <\"$2/bench.json\""
+  $<TARGET_FILE:quatskull> ${Python3_EXECUTABLE} ${out} ${CMAKE_CURRENT_SOURCE_DIR}/bench_json_check.py)
+set_tests_properties(render.bench_json PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)

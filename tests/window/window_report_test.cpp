@@ -1,9 +1,8 @@
 // The window's --report JSON: read back with the project's JSON reader (io::json, not the code under
 // test), every field present with the values put in, strings escaped, absent values as null.
-#include <deque>
 #include <optional>
+#include <stdexcept>
 #include <string>
-#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -21,26 +20,33 @@ json::Value field(const json::Value object, const char* key) {
   return m->value;
 }
 
-// The parsed report's root. A Document refers to its text, so both are kept for the test's lifetime.
-json::Value parsed(const WindowReport& r) {
-  static std::deque<std::pair<std::string, std::optional<json::Document>>> kept;
-  kept.emplace_back(qs::app::to_json(r), std::nullopt);
-  json::ParseResult p = json::parse(kept.back().first);
-  if (!p.document) throw std::runtime_error("not JSON: " + p.error->message + "\n" + kept.back().first);
-  kept.back().second = std::move(p.document);
-  return kept.back().second->root();
+// The parsed report: the Document refers to its text, so both live here.
+struct Parsed {
+  std::string text;
+  json::Document doc;
+  json::Value root() const { return doc.root(); }
+};
+
+Parsed parse_report(const WindowReport& r) {
+  std::string text = qs::app::to_json(r);
+  json::ParseResult p = json::parse(text);
+  if (!p.document) throw std::runtime_error("not JSON: " + p.error->message + "\n" + text);
+  return Parsed{std::move(text), std::move(*p.document)};
 }
 
 TEST(WindowReport, ASnapshotHasEveryFieldWithNullsForWhatIsNotKnownYet) {
-  const json::Value v = parsed(WindowReport{});
+  const Parsed report = parse_report(WindowReport{});
+  const json::Value v = report.root();
   ASSERT_TRUE(v.is(json::Type::Object));
   EXPECT_FALSE(field(v, "complete").boolean());
   EXPECT_TRUE(field(v, "exit_code").is(json::Type::Null));
   EXPECT_TRUE(field(v, "validation_messages").is(json::Type::Null));
   for (const char* list : {"swapchain_recreations", "minimised_episodes", "reloads", "rejections",
                            "screenshots", "msaa_changes"})
-    EXPECT_TRUE(field(v, list).is(json::Type::Array) && field(v, list).size() == 0) << list;
+    EXPECT_TRUE(field(v, list).is(json::Type::Array) && field(v, list).items().empty()) << list;
   EXPECT_EQ(field(v, "frames_presented").number(), 0.0);
+  EXPECT_TRUE(field(v, "static_cache").boolean());
+  EXPECT_EQ(field(field(v, "frame_time"), "frames").number(), 0.0);
 }
 
 TEST(WindowReport, CarriesTheValuesPutIn) {
@@ -64,7 +70,14 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   d.path = "keyframes[1].time";
   d.message = "expected a number";
   r.rejections = {{20, 1.5, 3, {d}}};
-  const json::Value v = parsed(r);
+  r.static_cache = false;
+  r.interactive = false;
+  r.frame_time = {120, 31.5};
+  r.frame_time_still = {100, 12.25};
+  r.frame_time_moving = {20, 40.75};
+  r.scene_frames = {90, 2, 28, 19};
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
   EXPECT_TRUE(field(v, "complete").boolean());
   EXPECT_EQ(field(v, "exit_code").number(), 1.0);
   EXPECT_EQ(field(v, "frames_presented").number(), 60.0);
@@ -82,7 +95,7 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(shot, "path").text(), "shot.png");
   EXPECT_FALSE(field(shot, "overlay").boolean());
   EXPECT_EQ(field(field(v, "reloads").item(0), "keys").number(), 3.0);
-  EXPECT_TRUE(field(field(v, "reloads").item(0), "errors").size() == 0);
+  EXPECT_TRUE(field(field(v, "reloads").item(0), "errors").items().empty());
   const json::Value rejection = field(v, "rejections").item(0);
   EXPECT_EQ(field(rejection, "frame").number(), 20.0);
   EXPECT_EQ(field(rejection, "animation_time").number(), 1.5);
@@ -92,20 +105,50 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(error, "column").number(), 14.0);
   EXPECT_EQ(field(error, "path").text(), "keyframes[1].time");
   EXPECT_EQ(field(error, "message").text(), "expected a number");
+  EXPECT_FALSE(field(v, "static_cache").boolean());
+  EXPECT_FALSE(field(v, "interactive").boolean());
+  EXPECT_EQ(field(field(v, "frame_time"), "frames").number(), 120.0);
+  EXPECT_EQ(field(field(v, "frame_time"), "median_ms").number(), 31.5);
+  EXPECT_EQ(field(field(v, "frame_time_still_camera"), "frames").number(), 100.0);
+  EXPECT_EQ(field(field(v, "frame_time_still_camera"), "median_ms").number(), 12.25);
+  EXPECT_EQ(field(field(v, "frame_time_moving_camera"), "frames").number(), 20.0);
+  EXPECT_EQ(field(field(v, "frame_time_moving_camera"), "median_ms").number(), 40.75);
+  const json::Value scene = field(v, "scene_frames");
+  EXPECT_EQ(field(scene, "cached").number(), 90.0);
+  EXPECT_EQ(field(scene, "static_redrawn").number(), 2.0);
+  EXPECT_EQ(field(scene, "direct").number(), 28.0);
+  EXPECT_EQ(field(scene, "trilinear").number(), 19.0);
+}
+
+TEST(WindowReport, CarriesTheOverlayPanels) {
+  WindowReport r;
+  r.overlay_viewport = {640, 400};
+  r.panels = {{"timeline", 0, 365, 640, 35}, {"keyframes", 442, 6, 192, 210.5}};
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
+  const json::Value o = field(v, "overlay");
+  EXPECT_EQ(field(field(o, "viewport"), "height").number(), 400.0);
+  const json::Value panels = field(o, "panels");
+  ASSERT_EQ(panels.size(), 2u);
+  EXPECT_EQ(field(panels.item(1), "name").text(), "keyframes");
+  EXPECT_EQ(field(panels.item(1), "x").number(), 442.0);
+  EXPECT_EQ(field(panels.item(1), "height").number(), 210.5);
+  EXPECT_EQ(field(panels.item(0), "y").number(), 365.0);
 }
 
 TEST(WindowReport, EscapesStrings) {
   WindowReport r;
   const std::string odd = "a \"quoted\" back\\slash\nnew line\ttab \x01 \xc3\xa9";
   r.screenshots = {{odd, {1, 1}, true}};
-  const json::Value v = parsed(r);
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
   EXPECT_EQ(field(field(v, "screenshots").item(0), "path").text(), odd);
 }
 
 TEST(WindowReport, TimesReadBackExactly) {
   WindowReport r;
   r.animation_time = static_cast<double>(0.1f);
-  EXPECT_EQ(static_cast<float>(field(parsed(r), "animation_time").number()), 0.1f);
+  EXPECT_EQ(static_cast<float>(field(parse_report(r).root(), "animation_time").number()), 0.1f);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 data: src/app/core/window_report.h), not on its log wording. CTest starts the tests that need a
 display under a private Xvfb (xvfb-run -a) with lavapipe pinned.
 
-Usage: window_test.py QUATSKULL COMPARE WORKDIR [unittest arguments, e.g. HotReloadTest]
-COMPARE is qs_window_compare (the golden suite's tolerance). The window's stderr goes to a log file in
+Usage: window_test.py QUATSKULL COMPARE WORKDIR COVERAGE [unittest arguments, e.g. HotReloadTest]
+COMPARE is qs_window_compare (the golden suite's tolerance), COVERAGE qs_overlay_coverage. The window's stderr goes to a log file in
 WORKDIR that a failing test prints.
 """
 import json
@@ -16,7 +16,7 @@ import sys
 import time
 import unittest
 
-QS = COMPARE = WORKDIR = None
+QS = COMPARE = WORKDIR = COVERAGE = None
 
 
 class Window:
@@ -259,6 +259,66 @@ class QuitWhileMinimisedTest(unittest.TestCase):
         self.assertTrue(1 <= r["minimised_waits"] <= 100, r["minimised_waits"])
 
 
+class StaticCacheTest(unittest.TestCase):
+    """How the window draws, from the report's scene_frames and frame_time: with a still camera the
+    static layer is drawn once and copied into every later frame, --no-static-cache draws every object
+    every frame, both give the headless render's exact bytes; a moving camera (the move hook) draws
+    every object, with trilinear filtering in interactive mode (on by default, off with
+    --no-interactive), and the cache comes back once the camera stops. Frame times are counted per
+    frame interval (still / moving), not judged: timings are the benchmark's business."""
+
+    def still(self, name, *extra):
+        w = Window(self, name)
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "320x240", "--time", "1", "--paused", "--frames", "30", "--validate",
+                      "--screenshot", shot, *extra)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["frame_time"]["frames"], 29)  # every interval after the first frame
+        self.assertEqual(r["frame_time_still_camera"]["frames"], 29)
+        self.assertEqual(r["frame_time_moving_camera"]["frames"], 0)
+        self.assertGreater(r["frame_time"]["median_ms"], 0)
+        return w, shot, r
+
+    def test_still_camera_cached_and_uncached_give_the_headless_bytes(self):
+        _, cached_shot, cached = self.still("cache_on")
+        self.assertTrue(cached["static_cache"])
+        self.assertEqual(cached["scene_frames"], {"cached": 29, "static_redrawn": 1, "direct": 0, "trilinear": 0})
+        w, direct_shot, direct = self.still("cache_off", "--no-static-cache")
+        self.assertFalse(direct["static_cache"])
+        self.assertEqual(direct["scene_frames"], {"cached": 0, "static_redrawn": 0, "direct": 30, "trilinear": 0})
+        headless = os.path.join(w.dir, "headless.png")
+        p = subprocess.run([QS, "render", "--time", "1", "--size", "320x240", "--out", headless],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for png in (cached_shot, direct_shot):
+            c = subprocess.run([COMPARE, headless, png], capture_output=True, text=True)
+            self.assertEqual(c.returncode, 0, c.stdout + c.stderr)
+            self.assertIn("exact yes", c.stdout, f"{png}: {c.stdout}")
+
+    def moving(self, name, *extra):
+        w = Window(self, name)
+        rc, r = w.run("--size", "320x240", "--time", "1", "--paused", "--frames", "40", "--validate",
+                      "--script-window", "10:move=10", *extra)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["frame_time_moving_camera"]["frames"], 10)
+        self.assertEqual(r["frame_time_still_camera"]["frames"], 29)
+        self.assertGreater(r["frame_time_moving_camera"]["median_ms"], 0)
+        return r
+
+    def test_moving_camera_draws_uncached_and_trilinear_in_interactive_mode(self):
+        # Frame 0 draws the cache, 1-9 copy it; 10-19 move (one pass, trilinear); 20 is still but exact
+        # filtering again (a new key: one pass), 21 redraws the cache, 22-39 copy it.
+        r = self.moving("moving_interactive")
+        self.assertTrue(r["interactive"])
+        self.assertEqual(r["scene_frames"], {"cached": 27, "static_redrawn": 2, "direct": 11, "trilinear": 10})
+        # Without interactive mode the frame after the camera stops already redraws the cache.
+        r = self.moving("moving_exact", "--no-interactive")
+        self.assertFalse(r["interactive"])
+        self.assertEqual(r["scene_frames"], {"cached": 28, "static_redrawn": 2, "direct": 10, "trilinear": 0})
+
+
 class NoDisplayTest(unittest.TestCase):
     """Without a display the window exits 4 with a clear message (and writes no report); the headless
     path needs no display at all."""
@@ -286,7 +346,49 @@ class NoDisplayTest(unittest.TestCase):
         self.assertGreater(os.path.getsize(png), 0)
 
 
+class OverlayLayoutTest(unittest.TestCase):
+    """The compact overlay: every panel inside the window after resizes, none overlapping another, and at
+    most 20 % of the 800x600 scene hidden (pixels that differ with the overlay, motion path included)."""
+
+    def check_inside(self, w, r, width, height):
+        o = r["overlay"]
+        self.assertEqual((o["viewport"]["width"], o["viewport"]["height"]), (width, height), r)
+        panels = o["panels"]
+        self.assertEqual(sorted(p["name"] for p in panels), ["keyframes", "stats", "timeline"], panels)
+        for p in panels:
+            self.assertGreaterEqual(p["x"], 0, p)
+            self.assertGreaterEqual(p["y"], 0, p)
+            self.assertLessEqual(p["x"] + p["width"], width, p)
+            self.assertLessEqual(p["y"] + p["height"], height, p)
+            self.assertGreater(p["width"] * p["height"], 0, p)
+        for i, a in enumerate(panels):
+            for b in panels[i + 1:]:
+                apart = (a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"] or
+                         a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"])
+                self.assertTrue(apart, (a, b))
+
+    def test_panels_inside_the_window_after_resizes(self):
+        for width, height in ((640, 400), (1600, 900)):
+            w = Window(self, f"layout_{width}x{height}")
+            rc, r = w.run("--size", "800x600", "--time", "2", "--paused", "--quit-after", "30",
+                          "--script-window", f"5:{width}x{height}")
+            w.assert_complete(rc, r)
+            self.assertEqual((r["final_size"]["width"], r["final_size"]["height"]), (width, height))
+            self.check_inside(w, r, width, height)
+
+    def test_coverage_at_800x600_is_at_most_20_percent(self):
+        w = Window(self, "coverage")
+        scene, shown = os.path.join(w.dir, "scene.png"), os.path.join(w.dir, "shown.png")
+        rc, r = w.run("--size", "800x600", "--time", "2", "--paused", "--quit-after", "10", "--screenshot", scene,
+                      "--screenshot-with-overlay", shown)
+        w.assert_complete(rc, r)
+        self.check_inside(w, r, 800, 600)
+        p = subprocess.run([COVERAGE, scene, shown, "20"], capture_output=True, text=True)
+        print(p.stdout, end="")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+
+
 if __name__ == "__main__":
-    QS, COMPARE, WORKDIR = (os.path.abspath(a) for a in sys.argv[1:4])
+    QS, COMPARE, WORKDIR, COVERAGE = (os.path.abspath(a) for a in sys.argv[1:5])
     os.makedirs(WORKDIR, exist_ok=True)
-    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[4:]])
+    unittest.main(argv=[sys.argv[0], "-v", *sys.argv[5:]])

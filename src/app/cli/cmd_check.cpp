@@ -1,11 +1,11 @@
-// `quatskull check FILE`: validates a keyframes file and reports every problem, compiler style; for a
+// `quatskull check FILE...`: validates keyframes files and reports every problem, compiler style; for a
 // .gltf/.glb it first lists the file's animations, nodes and channels, then checks the selected one.
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
-#include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
 #include "assets/gltf_animation.h"
@@ -16,7 +16,8 @@ namespace qs::app {
 namespace {
 
 struct CheckOptions {
-  std::string file, animation, node;
+  std::vector<std::string> files;
+  std::string animation, node;  // for .gltf/.glb files
 };
 
 std::string plural(std::size_t n, const char* word) {
@@ -47,40 +48,57 @@ void list_gltf(const std::string& file, const assets::GltfAnimationSummary& s) {
   }
 }
 
-int check_gltf(const CheckOptions& o) {
+bool check_gltf(const std::string& file, const CheckOptions& o) {
   try {
-    list_gltf(o.file, assets::summarize_gltf_animations(o.file));
-    const assets::ImportedAnimation a = assets::load_gltf_animation(o.file, {o.animation, o.node});
+    list_gltf(file, assets::summarize_gltf_animations(file));
+    const assets::ImportedAnimation a = assets::load_gltf_animation(file, {o.animation, o.node});
     for (const std::string& w : a.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-    std::printf("%s: ok: %s, %s: %s, %s, %.2f\u2013%.2f s, %s%s\n", o.file.c_str(),
+    std::printf("%s: ok: %s, %s: %s, %s, %.2f\u2013%.2f s, %s%s\n", file.c_str(),
                 named("animation", a.animation_index, a.animation_name).c_str(),
                 named("node", a.node_index, a.node_name).c_str(), plural(a.channels, "channel").c_str(),
                 plural(a.clip.times().size(), "key time").c_str(), static_cast<double>(a.clip.start_time()),
                 static_cast<double>(a.clip.end_time()), a.clip.loop() ? "loop" : "no loop",
                 a.from_extras ? ", keyframes from the quatskull extras" : "");
-    return static_cast<int>(kExitOk);
+    return true;
   } catch (const assets::LoadError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return static_cast<int>(kExitBadInput);
+    return false;
   }
 }
 
-int check_json(const CheckOptions& o) {
-  const io::LoadResult r = io::load_keyframes(o.file);
+// Checks one file ("-": standard input, labelled <stdin>); true when it is valid.
+bool check_json(const std::string& file) {
+  io::LoadResult r;
+  std::string label = file;
+  if (file == "-") {
+    label = "<stdin>";
+    std::string text;
+    char buf[65536];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0 && text.size() <= io::kMaxKeyframesFileBytes)
+      text.append(buf, n);
+    if (text.size() > io::kMaxKeyframesFileBytes) {
+      std::fprintf(stderr, "%s: larger than %ju bytes\n", label.c_str(), io::kMaxKeyframesFileBytes);
+      return false;
+    }
+    r = io::parse_keyframes(text, label);
+  } else {
+    r = io::load_keyframes(file);
+  }
   std::size_t errors = 0, warnings = 0;
   for (const io::Diagnostic& d : r.diagnostics) {
     std::fprintf(stderr, "%s\n", d.to_string().c_str());
     ++(d.warning ? warnings : errors);
   }
   if (!r.clip) {
-    std::fprintf(stderr, "%s: %s\n", o.file.c_str(), plural(errors, "error").c_str());
-    return static_cast<int>(kExitBadInput);
+    std::fprintf(stderr, "%s: %s\n", label.c_str(), plural(errors, "error").c_str());
+    return false;
   }
-  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", o.file.c_str(),
+  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", label.c_str(),
               plural(r.clip->size(), "keyframe").c_str(), static_cast<double>(r.clip->start_time()),
               static_cast<double>(r.clip->end_time()), r.clip->loop() ? "loop" : "no loop",
               warnings ? (", " + plural(warnings, "warning")).c_str() : "");
-  return static_cast<int>(kExitOk);
+  return true;
 }
 
 }  // namespace
@@ -89,14 +107,35 @@ Command add_check_command(CLI::App& app) {
   auto opt = std::make_shared<CheckOptions>();
   Command c;
   c.sub = app.add_subcommand("check",
-                             "Validate a keyframes JSON file (docs/keyframes-format.md). Prints a one-line\n"
-                             "summary on stdout and warnings on stderr, or every error on stderr. For a\n"
-                             ".gltf/.glb file it lists the animations, nodes and channels, then checks the\n"
-                             "animation and node --animation and --node select.\n"
-                             "Exit codes: 0 valid, 1 invalid or unreadable, 2 usage error.");
-  c.sub->add_option("FILE", opt->file, "Keyframes JSON file, or a .gltf/.glb file")->required();
-  add_animation_options(*c.sub, opt->animation, opt->node, opt->file);
-  c.run = [opt] { return is_gltf_path(opt->file) ? check_gltf(*opt) : check_json(*opt); };
+                             "Validate keyframes JSON files (docs/keyframes-format.md); '-' reads standard\n"
+                             "input. Prints a one-line summary per valid file on stdout and warnings on\n"
+                             "stderr, or every error on stderr. For a .gltf/.glb file it first lists the\n"
+                             "animations, nodes and channels, then checks the animation and node that\n"
+                             "--animation and --node select.\n"
+                             "Exit codes: 0 all valid, 1 any invalid or unreadable, 2 usage error.");
+  c.sub->add_option("FILE", opt->files, "Keyframes JSON or .gltf/.glb files ('-' for JSON on standard input)")
+      ->required();
+  CLI::Option* a = c.sub->add_option(
+      "--animation", opt->animation,
+      "For .gltf/.glb files: the animation to check, by name or index (default: the first)");
+  CLI::Option* n = c.sub->add_option(
+      "--node", opt->node, "For .gltf/.glb files: the node, by name or index (default: the first animated)");
+  a->type_name("NAME|INDEX");
+  n->type_name("NAME|INDEX");
+  c.sub->parse_complete_callback([a, n, opt] {
+    if (a->count() == 0 && n->count() == 0) return;
+    for (const std::string& f : opt->files)
+      if (!is_gltf_path(f))
+        throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
+                                   "needs a .gltf or .glb keyframes file (got '" + f + "')");
+  });
+  c.run = [opt] {
+    bool all_ok = true;
+    for (const std::string& f : opt->files)
+      all_ok = (is_gltf_path(f) ? check_gltf(f, *opt) : check_json(f)) && all_ok;
+    std::fflush(stdout);
+    return static_cast<int>(all_ok ? kExitOk : kExitBadInput);
+  };
   return c;
 }
 

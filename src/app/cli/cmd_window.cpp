@@ -16,20 +16,26 @@ std::function<int()> add_window_options(CLI::App& app) {
       ->group(g)
       ->each([o](const std::string&) { o->time_given = true; });
   app.add_flag("--paused", o->paused, "Start paused (stay at --time)")->group(g);
-  app.add_option("--frames", o->frames, "Exit 0 after N presented frames")
+  // --frames N is the older spelling, kept for scripts; --quit-after does not read like render's A:B:S.
+  app.add_option("--quit-after,--frames", o->frames, "Exit 0 after N presented frames (also --frames N)")
       ->check(number_check(1, INT_MAX, NumberKind::Integer, "N"))
       ->group(g);
   app.add_option("--screenshot", o->screenshot,
-                 "On exit (or after --frames), save the last presented frame's scene as PNG, without the "
+                 "On exit (or after --quit-after), save the last presented frame's scene as PNG, without the "
                  "overlay (the same capture as `render`)")
       ->group(g);
   app.add_flag("--no-vsync", o->no_vsync, "Present with MAILBOX (or IMMEDIATE) instead of FIFO")->group(g);
   app.add_flag("--no-overlay", o->no_overlay, "Start with the overlay panels hidden (Tab shows them)")
       ->group(g);
+  app.add_flag("--no-interactive", o->no_interactive,
+               "Start with interactive mode off: anisotropic filtering also while the camera moves (I "
+               "toggles it; on, a moving camera draws with trilinear filtering, about twice as fast on a "
+               "software renderer)")
+      ->group(g);
   app.add_option("--report", o->report,
                  "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "
-                 "reloads, rejections, screenshots, validation messages); rewritten at events while "
-                 "running, complete at exit")
+                 "reloads, rejections, screenshots, validation messages, median frame times with the "
+                 "camera still and moving); rewritten at events while running, complete at exit")
       ->group(g);
   // Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
   app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
@@ -38,10 +44,11 @@ std::function<int()> add_window_options(CLI::App& app) {
       ->group("");
   add_scene_options(app, o->scene);
   add_gpu_options(app, o->gpu);
-  for (CLI::Option* opt : {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
-                           app.get_option("--keyframes"), app.get_option("--animation"),
-                           app.get_option("--node"), app.get_option("--validate"),
-                           app.get_option("--list-devices"), app.get_option("--device")})
+  for (CLI::Option* opt :
+       {app.get_option("--size"), app.get_option("--msaa"), app.get_option("--model"),
+        app.get_option("--keyframes"), app.get_option("--animation"), app.get_option("--node"),
+        app.get_option("--no-static-cache"), app.get_option("--validate"), app.get_option("--list-devices"),
+        app.get_option("--device")})
     opt->group(g);
   app.get_option("--size")->description("Initial window size WxH (the --screenshot has the window's size)");
   app.footer(
