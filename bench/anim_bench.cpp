@@ -161,7 +161,8 @@ Clip clip_with_track_lengths(int nt, int nr, int ns) {
   tr.rotation.times = times(nr);
   tr.scale.times = times(ns);
   for (int i = 0; i < nt; ++i) tr.translation.values.push_back({u(gen) * 10, u(gen) * 10, u(gen) * 10});
-  for (int i = 0; i < nr; ++i) tr.rotation.values.push_back(qs::math::normalize({u(gen), u(gen), u(gen), u(gen)}));
+  for (int i = 0; i < nr; ++i)
+    tr.rotation.values.push_back(qs::math::normalize({u(gen), u(gen), u(gen), u(gen)}));
   for (int i = 0; i < ns; ++i) tr.scale.values.push_back(glm::vec3(0.5f + 0.25f * u(gen)));
   tr.translation.interpolation.assign(nt, qs::anim::Interpolation::Linear);
   tr.rotation.interpolation.assign(nr, qs::anim::Interpolation::Linear);

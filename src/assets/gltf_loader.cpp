@@ -353,9 +353,9 @@ const char* unsupported_geometry_extension(const std::vector<std::string>& requi
 void check_json(std::string_view json, const std::string& name) {
   const JsonOutline o = scan_json_outline(json);
   if (o.too_deep_at)
-    throw LoadError(name + ": JSON nested deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels (line " +
-                    std::to_string(o.too_deep_at->first) + ", column " + std::to_string(o.too_deep_at->second) +
-                    ")");
+    throw LoadError(name + ": JSON nested deeper than " + std::to_string(kMaxGltfJsonDepth) +
+                    " levels (line " + std::to_string(o.too_deep_at->first) + ", column " +
+                    std::to_string(o.too_deep_at->second) + ")");
   if (!o.asset_version.empty() && o.asset_version.rfind("2.", 0) != 0)
     throw LoadError(name + ": glTF version " + o.asset_version.substr(0, 20) +
                     " is not supported; only glTF 2.0 is (convert 1.0 files, e.g. with gltf-pipeline)");
@@ -363,7 +363,8 @@ void check_json(std::string_view json, const std::string& name) {
 
 }  // namespace
 
-tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name,
+                                const std::filesystem::path& base_dir,
                                 std::span<const std::filesystem::path> extra_roots) {
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   std::string error;
@@ -381,7 +382,8 @@ tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name,
   for (const auto& r : extra_roots) files.roots.push_back(std::filesystem::weakly_canonical(r, ec));
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&ignore_image, nullptr);
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{&any_file_exists, &same_path, &read_external, &no_writing, &files});
+  loader.SetFsCallbacks(
+      tinygltf::FsCallbacks{&any_file_exists, &same_path, &read_external, &no_writing, &files});
   tinygltf::Model model;
   std::string err, warn;
   const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();

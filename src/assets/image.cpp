@@ -45,8 +45,8 @@ void check_header(const spng_ihdr& h, std::size_t file_bytes, const std::string&
     throw LoadError(name + ": " + dims + " is larger than the 64-megapixel limit");
   const std::uint64_t min_raw = std::uint64_t(h.width) * h.height * bits_per_pixel(h) / 8;
   if (min_raw > std::uint64_t(file_bytes) * kMaxDeflateRatio)
-    throw LoadError(name + ": header claims " + dims + ", more than the file's " + std::to_string(file_bytes) +
-                    " bytes can hold (truncated or corrupt PNG)");
+    throw LoadError(name + ": header claims " + dims + ", more than the file's " +
+                    std::to_string(file_bytes) + " bytes can hold (truncated or corrupt PNG)");
 }
 
 }  // namespace

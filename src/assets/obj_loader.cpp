@@ -49,7 +49,8 @@ std::string geometry_lines(std::string_view text) {
     std::size_t j = i;
     while (j < end && out[j] != ' ' && out[j] != '\t') ++j;
     const std::string_view word(out.data() + i, j - i);
-    const bool keep = word == "v" || word == "vn" || word == "vt" || word == "f" || word == "o" || word == "g";
+    const bool keep =
+        word == "v" || word == "vn" || word == "vt" || word == "f" || word == "o" || word == "g";
     if (!keep) std::fill(out.begin() + std::ptrdiff_t(start), out.begin() + std::ptrdiff_t(end), ' ');
     start = end + 1;
   }

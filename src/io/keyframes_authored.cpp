@@ -91,9 +91,9 @@ struct Reader {
     k.rotation = span(r);
     if (const std::optional<json::Member> q = r.find("quaternion")) {
       const Value it = q->value;
-      const math::AxisAngle aa = math::to_axis_angle(math::normalize(math::Quat{
-          float(it.item(0).number()), float(it.item(1).number()), float(it.item(2).number()),
-          float(it.item(3).number())}));
+      const math::AxisAngle aa = math::to_axis_angle(
+          math::normalize(math::Quat{float(it.item(0).number()), float(it.item(1).number()),
+                                     float(it.item(2).number()), float(it.item(3).number())}));
       k.fields.axis = aa.axis;
       k.fields.degrees = glm::degrees(aa.radians);  // as the editor's to_row derives it
       return;

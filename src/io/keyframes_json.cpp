@@ -59,7 +59,8 @@ class Validator {
 
   std::vector<Diagnostic> take() {
     if (warnings_ > kMaxWarnings)
-      ds_.push_back({file_, 0, 0, "", std::to_string(warnings_ - kMaxWarnings) + " more warnings not shown", true});
+      ds_.push_back(
+          {file_, 0, 0, "", std::to_string(warnings_ - kMaxWarnings) + " more warnings not shown", true});
     return std::move(ds_);
   }
   bool failed() const { return errors_ > 0; }
@@ -136,9 +137,8 @@ class Validator {
     }
     const std::size_t count = v.size();
     if (count != n) {
-      error(
-          v.pos(), path,
-          "must have " + std::to_string(n) + " numbers " + shape + ", got " + std::to_string(count));
+      error(v.pos(), path,
+            "must have " + std::to_string(n) + " numbers " + shape + ", got " + std::to_string(count));
       return false;
     }
     bool ok = true;
@@ -367,7 +367,8 @@ class Validator {
     const std::optional<Value> keys_v = required(root, "", "keyframes");
     if (!keys_v) return std::nullopt;
     if (!keys_v->is(Type::Array)) {
-      error(keys_v->pos(), "keyframes", std::string("must be an array, got ") + json::type_name(keys_v->type()));
+      error(keys_v->pos(), "keyframes",
+            std::string("must be an array, got ") + json::type_name(keys_v->type()));
       return std::nullopt;
     }
     if (keys_v->items().empty()) {

@@ -216,7 +216,8 @@ TEST(Clip, ExtremeAcceptedKeysSampleFiniteEverywhere) {
   Sampler s(c);
   std::vector<float> times;
   for (const float t : c.times()) {
-    times.insert(times.end(), {t, std::nextafter(t, -1.0f), std::nextafter(t, std::numeric_limits<float>::infinity())});
+    times.insert(times.end(),
+                 {t, std::nextafter(t, -1.0f), std::nextafter(t, std::numeric_limits<float>::infinity())});
   }
   for (std::size_t i = 0; i + 1 < c.times().size(); ++i) {
     const float t0 = c.times()[i], t1 = c.times()[i + 1];

@@ -17,8 +17,8 @@
 #include "assets/image.h"
 #include "assets/load_mesh.h"
 #include "assets/obj_loader.h"
-#include "support/gltf_builder.h"
 #include "support/files.h"
+#include "support/gltf_builder.h"
 #include "support/mesh_shapes.h"
 
 namespace qs::assets {

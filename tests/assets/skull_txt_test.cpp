@@ -114,8 +114,9 @@ TEST(SkullTxt, BadFilesGiveClearErrors) {
 }
 
 TEST(SkullTxt, ZeroNormalIsRecomputedWithAWarning) {
-  const std::string text = "VertexCount: 3\nTriangleCount: 1\nVertexList (pos, normal)\n{\n"
-                           "0 0 0 0 0 0\n0 1 0 0 0 -1\n1 0 0 0 0 -1\n}\nTriangleList\n{\n0 1 2\n}\n";
+  const std::string text =
+      "VertexCount: 3\nTriangleCount: 1\nVertexList (pos, normal)\n{\n"
+      "0 0 0 0 0 0\n0 1 0 0 0 -1\n1 0 0 0 0 -1\n}\nTriangleList\n{\n0 1 2\n}\n";
   const Mesh m = parse_skull_txt(text, "zero.txt");
   ASSERT_EQ(m.warnings.size(), 1u);
   EXPECT_NE(m.warnings[0].find("zero.txt: 1 of 3 vertex normals are invalid"), std::string::npos);

@@ -152,7 +152,8 @@ TEST(Json, EscapedStringsAndKeysDecodeOnDemand) {
 
 // The bound the memory guarantee rests on: at most (n + 1) / 2 values in n bytes.
 TEST(Json, AtMostOneValuePerTwoBytes) {
-  for (const std::string text : {"0", "[0,0,0,0]", "{\"\":0,\"\":[]}", "[[],[[]],{}]", "[1,\"\",true,null]"}) {
+  for (const std::string text :
+       {"0", "[0,0,0,0]", "{\"\":0,\"\":[]}", "[[],[[]],{}]", "[1,\"\",true,null]"}) {
     const auto r = parse(text);
     ASSERT_TRUE(r.document) << text;
     EXPECT_LE(r.document->value_count(), (text.size() + 1) / 2) << text;

@@ -140,12 +140,13 @@ TEST(KeyframesErrors, OutOfRangeNumbers) {
 TEST(KeyframesErrors, ValuesThatWouldInterpolateToInfinity) {
   const std::string tr =
       R"({"time": 0, "translation": [3e38, 0, -3e38], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})";
-  EXPECT_EQ(messages(doc({tr, key("1")})),
-            (std::vector<std::string>{
-                "t.json:2:29: keyframes[0].translation[0]: 3e38 is too large (translation and scale components "
-                "must be within ±8.50706e+37 so that interpolating between keys stays finite)",
-                "t.json:2:38: keyframes[0].translation[2]: -3e38 is too large (translation and scale components "
-                "must be within ±8.50706e+37 so that interpolating between keys stays finite)"}));
+  EXPECT_EQ(
+      messages(doc({tr, key("1")})),
+      (std::vector<std::string>{
+          "t.json:2:29: keyframes[0].translation[0]: 3e38 is too large (translation and scale components "
+          "must be within ±8.50706e+37 so that interpolating between keys stays finite)",
+          "t.json:2:38: keyframes[0].translation[2]: -3e38 is too large (translation and scale components "
+          "must be within ±8.50706e+37 so that interpolating between keys stays finite)"}));
   const std::string sc =
       R"({"time": 0, "translation": [0, 0, 0], "scale": 2e38, "rotation": {"quaternion": [0, 0, 0, 1]}})";
   expect_one(doc({sc}),
@@ -153,7 +154,8 @@ TEST(KeyframesErrors, ValuesThatWouldInterpolateToInfinity) {
              "within ±8.50706e+37 so that interpolating between keys stays finite)");
   const std::string deg =
       R"({"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 3e38}})";
-  expect_one(doc({deg}), "t.json:2:94: keyframes[0].rotation.degrees: 3e38 is too large (at most 1e+38 in magnitude)");
+  expect_one(doc({deg}),
+             "t.json:2:94: keyframes[0].rotation.degrees: 3e38 is too large (at most 1e+38 in magnitude)");
   // The largest accepted values load.
   const std::string max =
       R"({"time": 0, "translation": [8.5e37, 0, -8.5e37], "scale": [8.5e37, 1, 1], "rotation": {"quaternion": [0, 0, 0, 1]}})";

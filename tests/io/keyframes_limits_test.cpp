@@ -42,10 +42,13 @@ TEST(KeyframesLimits, TopLevelThatIsNotAnObjectIsRefusedAtOnce) {
             "deep.json:1:1: must be an object, got an array");
   EXPECT_EQ(only_message(qs::io::parse_keyframes("\xEF\xBB\xBF \r\n\t 12 junk", "n.json")),
             "n.json:2:3: must be an object, got a number");
-  EXPECT_EQ(only_message(qs::io::parse_keyframes("  \"s", "s.json")), "s.json:1:3: must be an object, got a string");
-  EXPECT_EQ(only_message(qs::io::parse_keyframes("nul", "z.json")), "z.json:1:1: must be an object, got null");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("  \"s", "s.json")),
+            "s.json:1:3: must be an object, got a string");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("nul", "z.json")),
+            "z.json:1:1: must be an object, got null");
   // Not a value at all: the parser's own message.
-  EXPECT_EQ(only_message(qs::io::parse_keyframes("  }", "c.json")), "c.json:1:3: expected a value, got character '}'");
+  EXPECT_EQ(only_message(qs::io::parse_keyframes("  }", "c.json")),
+            "c.json:1:3: expected a value, got character '}'");
 }
 
 TEST(KeyframesLimits, DeepObjectsInsideAKey) {

@@ -313,7 +313,7 @@ TEST_F(LiveKeyframesTest, AnEditedKeyKeepsItsFormAndTheRestItsBytes) {
   write(kHandWritten);
   LiveKeyframes k(file_, log_);
   KeyRow r0 = k.rows()[0];
-  r0.degrees = -32.5f;  // axis + degrees stays axis + degrees
+  r0.degrees = -32.5f;         // axis + degrees stays axis + degrees
   r0.scale = glm::vec3(0.3f);  // a uniform scale stays a number
   r0.translation.x = 0.0f;
   ASSERT_TRUE(k.edit(0, r0)) << k.error();
@@ -345,12 +345,16 @@ TEST_F(LiveKeyframesTest, ANewKeyTakesTheBundledFilesStyle) {
   ASSERT_TRUE(k.edit(3, r));
   ASSERT_TRUE(k.save()) << k.error();
   const std::string text = read_file(file_);
-  EXPECT_NE(text.find(R"(    {"time": 4, "translation": [4, 4, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 60}},
+  EXPECT_NE(
+      text.find(
+          R"(    {"time": 4, "translation": [4, 4, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 60}},
     {"time": 5, "translation": [4, 4, 0], "scale": 1,
      "rotation": {"axis": [0, 0, 1], "degrees": 0}}
   ]
 }
-)"), std::string::npos) << text;
+)"),
+      std::string::npos)
+      << text;
 }
 
 TEST_F(LiveKeyframesTest, SaveToACopyLeavesTheOriginalAndWatchesTheCopy) {

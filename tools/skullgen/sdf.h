@@ -68,7 +68,7 @@ float polygon(glm::vec2 p, const std::array<glm::vec2, N>& v) {
     const glm::vec2 e = v[j] - v[i], w = p - v[i];
     const glm::vec2 b = w - e * std::clamp(glm::dot(w, e) / glm::dot(e, e), 0.0f, 1.0f);
     d = std::min(d, glm::dot(b, b));
-    const bool c0 = p.y >= v[i].y, c1 = p.y < v[j].y, c2 = e.x * w.y > e.y * w.x;
+    const bool c0 = p.y >= v[i].y, c1 = p.y<v[j].y, c2 = e.x * w.y> e.y * w.x;
     if ((c0 && c1 && c2) || (!c0 && !c1 && !c2)) s = -s;
   }
   return s * std::sqrt(d);

@@ -104,7 +104,8 @@ float face(float d, vec3 q) {
   // Sphenoid and the backs of the orbits, between the face and the cranial base.
   d = smin(d, ellipsoid(q, {0, 3.1f, -1.9f}, {1.5f, 0.7f, 1.1f}), 0.5f);
   const Arch& a = kUpperArch;
-  const float ridge = elliptic_slab(q, {0, 2.0f, a.z_center}, a.half_width + 0.1f, a.depth + 0.08f, 0.24f, 0.12f);
+  const float ridge =
+      elliptic_slab(q, {0, 2.0f, a.z_center}, a.half_width + 0.1f, a.depth + 0.08f, 0.24f, 0.12f);
   return smin(d, smax(ridge, q.z + 1.6f, 0.45f), 0.35f);
 }
 
@@ -136,16 +137,17 @@ float orbits(float d, vec3 q) {
   // The socket: a rounded square at the rim, narrowing like a cone toward the back.
   const vec3 o = local(q, opening, u, v, w);
   const float taper = 1.0f - 0.45f * std::clamp(o.z / 1.6f, 0.0f, 1.0f);
-  const float socket = taper * round_box(vec3(o.x / taper, o.y / taper, o.z - 0.35f), {0.82f, 0.7f, 1.25f}, 0.5f);
+  const float socket =
+      taper * round_box(vec3(o.x / taper, o.y / taper, o.z - 0.35f), {0.82f, 0.7f, 1.25f}, 0.5f);
   return carve(d, socket, 0.12f);
 }
 
 // Pear-shaped nasal aperture under the nasal bones, the cavity behind it and the conchae.
 float nose(float d, vec3 q) {
   const vec3 v = glm::normalize(vec3(0, 1, 0.35f)), w = glm::cross(vec3(1, 0, 0), v);
-  const float aperture = smin(ellipsoid(local(q, {0, 2.66f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.5f, 0.38f, 1.1f}),
-                              ellipsoid(local(q, {0, 3.2f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.2f, 0.5f, 1.1f}),
-                              0.35f);
+  const float aperture =
+      smin(ellipsoid(local(q, {0, 2.66f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.5f, 0.38f, 1.1f}),
+           ellipsoid(local(q, {0, 3.2f, -4.2f}, {1, 0, 0}, v, w), {0, 0, 0}, {0.2f, 0.5f, 1.1f}), 0.35f);
   d = carve(d, smin(aperture, ellipsoid(q, {0, 2.6f, -3.2f}, {0.45f, 0.5f, 1.0f}), 0.2f), 0.1f);
   d = smin(d, ellipsoid(q, {0.5f, 2.55f, -3.55f}, {0.12f, 0.13f, 0.5f}), 0.1f);
   d = smin(d, capsule(q, {0.1f, 4.0f, -4.2f}, {0.13f, 3.42f, -4.45f}, 0.13f), 0.15f);
@@ -156,19 +158,19 @@ float nose(float d, vec3 q) {
 // with the mandibular notch between them (drawn in the zy plane, slightly splayed in x).
 float ramus(vec3 q) {
   static const std::array<vec2, 14> outline{{{-0.2f, 1.1f},
-                                            {-0.05f, 2.0f},
-                                            {-0.12f, 2.6f},
-                                            {-0.38f, 2.62f},
-                                            {-0.62f, 2.35f},
-                                            {-0.85f, 2.55f},
-                                            {-1.0f, 2.78f},
-                                            {-1.12f, 2.7f},
-                                            {-1.25f, 2.2f},
-                                            {-1.45f, 1.55f},
-                                            {-1.6f, 1.0f},
-                                            {-1.4f, 0.6f},
-                                            {-0.6f, 0.68f},
-                                            {-0.3f, 0.8f}}};
+                                             {-0.05f, 2.0f},
+                                             {-0.12f, 2.6f},
+                                             {-0.38f, 2.62f},
+                                             {-0.62f, 2.35f},
+                                             {-0.85f, 2.55f},
+                                             {-1.0f, 2.78f},
+                                             {-1.12f, 2.7f},
+                                             {-1.25f, 2.2f},
+                                             {-1.45f, 1.55f},
+                                             {-1.6f, 1.0f},
+                                             {-1.4f, 0.6f},
+                                             {-0.6f, 0.68f},
+                                             {-0.3f, 0.8f}}};
   const float d2 = polygon(vec2(q.z, q.y), outline) - 0.12f;
   return extrude(d2, q.x - (2.3f + 0.08f * (q.z + 0.7f)), 0.11f, 0.1f);
 }

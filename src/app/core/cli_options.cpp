@@ -113,7 +113,8 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   add_animation_options(sub, o.animation, o.node, o.keyframes);
 }
 
-void add_animation_options(CLI::App& sub, std::string& animation, std::string& node, const std::string& keyframes) {
+void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
+                           const std::string& keyframes) {
   CLI::Option* a = sub.add_option("--animation", animation,
                                   "With a .gltf/.glb keyframes file: the animation to play, by name or index "
                                   "(default: the first)");

@@ -50,7 +50,8 @@ struct SceneCliOptions {
 void add_scene_options(CLI::App& sub, SceneCliOptions& o);
 // --animation and --node, which choose inside the glTF file `keyframes` names: given with a keyframes
 // file that is not .gltf/.glb (or with none) they are a usage error (exit 2).
-void add_animation_options(CLI::App& sub, std::string& animation, std::string& node, const std::string& keyframes);
+void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
+                           const std::string& keyframes);
 // "WxH" -> extent; the CLI check has already accepted the text.
 VkExtent2D parse_size(const std::string& s);
 

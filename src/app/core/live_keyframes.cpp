@@ -126,8 +126,9 @@ bool LiveKeyframes::rebuild() {
 
 bool LiveKeyframes::editable() {
   if (!clip().keys().empty() || clip().empty()) return true;
-  error_ = "edit: this animation's tracks have their own key times or cubic-spline segments; it plays, but "
-           "cannot be edited as keyframes";
+  error_ =
+      "edit: this animation's tracks have their own key times or cubic-spline segments; it plays, but "
+      "cannot be edited as keyframes";
   return false;
 }
 
@@ -194,7 +195,8 @@ void LiveKeyframes::set_loop(bool loop) {
 
 bool LiveKeyframes::save() {
   if (is_gltf_path(save_path())) {
-    error_ = "save: " + save_path().string() + " is a glTF file; edits are not written into it (save them as keyframes "
+    error_ = "save: " + save_path().string() +
+             " is a glTF file; edits are not written into it (save them as keyframes "
              "JSON, and `quatskull export` makes a GLB from that)";
     return false;
   }

@@ -58,9 +58,10 @@ class LiveKeyframes {
   // --- The overlay's keyframe table -----------------------------------------------------------------
   const std::vector<KeyRow>& rows() const { return rows_; }
   // Edits need the keyframe view (anim::Clip::keys): a glTF clip whose tracks have their own times or
-  // cubic segments is refused with error() saying so. Replaces row i and rebuilds the clip from the edited keys. Only the fields that changed are converted
-  // back, so untouched keys stay bit-identical. An edit that breaks the clip (times out of order, zero
-  // scale or axis) stays in the table and error() says why; the animation keeps the last good clip.
+  // cubic segments is refused with error() saying so. Replaces row i and rebuilds the clip from the edited
+  // keys. Only the fields that changed are converted back, so untouched keys stay bit-identical. An edit that
+  // breaks the clip (times out of order, zero scale or axis) stays in the table and error() says why; the
+  // animation keeps the last good clip.
   bool edit(std::size_t i, const KeyRow& row);
   // Inserts a key after row i (or at the start when the table is empty): halfway to the next key with
   // the pose sampled there, or one second after the last key with its pose.
@@ -85,8 +86,8 @@ class LiveKeyframes {
  private:
   // New clip from the file: keys, rows (from the author's forms in `text` when given) and generation.
   void adopt(anim::Clip c, const std::string* text);
-  bool rebuild();            // clip from keys_ after an edit
-  bool editable();           // the clip has a keyframe view; else error() says why not
+  bool rebuild();   // clip from keys_ after an edit
+  bool editable();  // the clip has a keyframe view; else error() says why not
 
   std::filesystem::path path_, save_path_;
   std::FILE* log_;

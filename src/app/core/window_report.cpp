@@ -42,7 +42,10 @@ std::string to_json(const WindowReport& r) {
         {{"requested", num(std::uint64_t{m.requested})}, {"samples", num(std::uint64_t{m.samples})}});
   };
   const auto panel = [](const WindowReport::Panel& p) {
-    return object({{"name", str(p.name)}, {"x", num(p.x)}, {"y", num(p.y)}, {"width", num(p.width)},
+    return object({{"name", str(p.name)},
+                   {"x", num(p.x)},
+                   {"y", num(p.y)},
+                   {"width", num(p.width)},
                    {"height", num(p.height)}});
   };
   const std::vector<Field> fields = {

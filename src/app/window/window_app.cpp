@@ -462,8 +462,9 @@ void WindowApp::poll_keyframes() {
   const bool changed = watcher_.poll();
   if (changed && keys_.dirty()) {  // never drop the user's edits silently: they choose in the overlay
     state_.disk_conflict = true;
-    state_.status = "file changed on disk - Reload / Keep mine (your unsaved table edits are kept until you "
-                    "choose)";
+    state_.status =
+        "file changed on disk - Reload / Keep mine (your unsaved table edits are kept until you "
+        "choose)";
   }
   const bool reload = state_.want_reload || (changed && !state_.disk_conflict);
   if (reload) {
