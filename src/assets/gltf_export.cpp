@@ -4,10 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "anim/handedness.h"
 #include "assets/gltf_anim_data.h"
@@ -70,9 +74,36 @@ class GlbBuilder {
   json accessors_ = json::array(), views_ = json::array();
 };
 
+// x moved by k floats (k < 0: toward −∞).
+float ulps(float x, int k) {
+  for (; k > 0; --k) x = std::nextafter(x, INFINITY);
+  for (; k < 0; ++k) x = std::nextafter(x, -INFINITY);
+  return x;
+}
+
+// A normal to write for `n`, so that load_gltf, which normalizes every normal it reads (repair_normals:
+// glm::normalize), gets `n` back exactly. Normalizing is not idempotent in float — n·(1/√(n·n)) moves a
+// component by an ulp when n·n does not round to 1 — so a unit normal written as it is can come back an
+// ulp off, and the export would render (slightly) unlike the mesh it came from. Tries n, then vectors
+// within 4 ulps per component; keeps n when none normalizes to it.
+glm::vec3 normal_to_write(glm::vec3 n) {
+  if (glm::normalize(n) == n) return n;
+  for (int r = 1; r <= 4; ++r)
+    for (int dx = -r; dx <= r; ++dx)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dz = -r; dz <= r; ++dz) {
+          if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != r) continue;  // tried at r − 1
+          const glm::vec3 w(ulps(n.x, dx), ulps(n.y, dy), ulps(n.z, dz));
+          if (glm::normalize(w) == n) return w;
+        }
+  return n;
+}
+
 json primitive(GlbBuilder& b, const Mesh& mesh) {
   if (mesh.positions.empty() || mesh.indices.empty())
     throw std::invalid_argument("export: the mesh has no triangles");
+  if (mesh.normals.size() != mesh.positions.size())
+    throw std::invalid_argument("export: the mesh needs one normal per vertex");
   glm::vec3 lo = mesh.positions[0], hi = mesh.positions[0];
   for (const glm::vec3& p : mesh.positions) {
     lo = glm::min(lo, p);
@@ -82,7 +113,9 @@ json primitive(GlbBuilder& b, const Mesh& mesh) {
   json attrs;
   attrs["POSITION"] = b.accessor(mesh.positions.data(), n, kFloat, "VEC3", 3, kArrayBuffer,
                                  {num(lo.x), num(lo.y), num(lo.z)}, {num(hi.x), num(hi.y), num(hi.z)});
-  attrs["NORMAL"] = b.accessor(mesh.normals.data(), n, kFloat, "VEC3", 3, kArrayBuffer);
+  std::vector<glm::vec3> normals(mesh.normals.size());
+  std::transform(mesh.normals.begin(), mesh.normals.end(), normals.begin(), normal_to_write);
+  attrs["NORMAL"] = b.accessor(normals.data(), n, kFloat, "VEC3", 3, kArrayBuffer);
   if (mesh.uvs.size() == n)
     attrs["TEXCOORD_0"] = b.accessor(mesh.uvs.data(), n, kFloat, "VEC2", 2, kArrayBuffer);
   const int indices =

@@ -13,6 +13,7 @@
 #include "assets/gltf_animation.h"
 #include "assets/gltf_export.h"
 #include "assets/gltf_loader.h"
+#include "assets/load_mesh.h"
 #include "io/keyframes_json.h"
 #include "support/files.h"
 #include "support/mesh_shapes.h"
@@ -237,6 +238,24 @@ TEST(GltfExport, MeshComesBackThroughTheMeshLoader) {
   const json j = glb_json(read_file(p));
   EXPECT_EQ(j["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"], double(0.2f));
   EXPECT_EQ(j["meshes"][0]["primitives"][0]["material"], 0);
+}
+
+// The bundled skull as the scene loads it, exported and loaded again: the same vertices bit for bit, normals
+// included (the loader normalizes normals, which is not a no-op on every unit float vector), so that
+// `--model OUT.glb` renders exactly the picture of the bundled model.
+TEST(GltfExport, SkullMeshComesBackBitForBit) {
+  test::ScratchDir dir("gltf_export_skull");
+  const Mesh skull = load_mesh(fs::path(QS_SOURCE_DIR) / "assets/models/skull.glb");
+  const fs::path p = dir.path() / "skull.glb";
+  export_glb(p, skull, {}, skull_json());
+  const Mesh back = load_mesh(p);
+  EXPECT_EQ(back.positions, skull.positions);
+  EXPECT_EQ(back.indices, skull.indices);
+  EXPECT_EQ(back.uvs, skull.uvs);
+  ASSERT_EQ(back.normals.size(), skull.normals.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < back.normals.size(); ++i) differ += back.normals[i] != skull.normals[i];
+  EXPECT_EQ(differ, 0u) << "of " << skull.normals.size() << " normals";
 }
 
 TEST(GltfExport, RefusalsLeaveTheOldFile) {

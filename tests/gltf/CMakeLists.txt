@@ -5,6 +5,7 @@
 #   gltf.validator  Khronos glTF-Validator: 0 errors and 0 warnings for each file and for skull.glb
 #   gltf.threejs.*  three.js GLTFLoader + AnimationMixer: node 0's matrices equal quatskull's poses
 #   gltf.cli        the command line with glTF files (cli_gltf_test.py)
+#   gltf.window     the window with an export as --model and --keyframes (window_gltf_test.py, Xvfb)
 # Needs node and npm (tools/setup-deps.sh) and the npm registry for gltf.npm_ci.
 find_program(QS_NODE NAMES node nodejs)
 find_program(QS_NPM NAMES npm)
@@ -57,3 +58,15 @@ add_test(NAME gltf.cli
                  ${PROJECT_SOURCE_DIR}/assets/animations/skull.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(gltf.cli PROPERTIES LABELS "gltf;cli" TIMEOUT 600
   ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")
+
+# The window with an exported GLB as both model and animation: the bundled skull's picture, byte for byte.
+# Under a private Xvfb like the window suite, sharing its lock (xvfb-run -a races for display numbers).
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gltf.window
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/window_gltf_test.py $<TARGET_FILE:quatskull>
+                   ${PROJECT_SOURCE_DIR}/assets/animations/skull.json ${CMAKE_CURRENT_BINARY_DIR}/window)
+  set_tests_properties(gltf.window PROPERTIES LABELS "gltf;window" RESOURCE_LOCK xvfb TIMEOUT 300
+    ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")
+endif()

@@ -53,7 +53,7 @@ class ExportTest(unittest.TestCase):
         glb = export("render.glb", "--keyframes", SKULL)
         a, b = os.path.join(WORK, "from_glb.png"), os.path.join(WORK, "from_json.png")
         for out, extra in ((a, ["--model", glb, "--keyframes", glb]), (b, [])):
-            code, _, err = run("render", "--time", "3", "--size", "200x150", "--validate", "--out", out, *extra,
+            code, _, err = run("render", "--time", "3", "--size", "320x240", "--validate", "--out", out, *extra,
                                timeout=300)
             self.assertEqual(code, 0, err)
         with open(a, "rb") as fa, open(b, "rb") as fb:
