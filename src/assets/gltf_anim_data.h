@@ -63,12 +63,15 @@ struct ImportedAnimation;
 namespace gltf_anim {
 
 // An exported animation's extras: {"quatskull": {"version": 1, "loop": BOOL, "keyframes": [{"time": T,
-// "interpolation": "linear" | "step"}, ...]}} — what glTF cannot say: the loop flag and, for clips that
-// are keyframe lists, each key's time and interpolation (the values are the channels' own).
-nlohmann::json make_extras(const anim::Clip& clip);
+// "interpolation": "linear" | "step"}, ...], "keyframes_json": TEXT}} — what glTF cannot say: the loop
+// flag and, for clips that are keyframe lists, each key's time and interpolation (the values are the
+// channels' own) and, when given, the text of the keyframes JSON file the clip was read from (the
+// author's forms: axis + degrees, one-number scales, spacing), so nothing of that file is lost.
+nlohmann::json make_extras(const anim::Clip& clip, std::string_view keyframes_json = {});
 // Applies an animation's extras to a clip read from its channels: the loop flag, and the keyframe list
 // when the channels hold exactly those keys (a STEP key in a LINEAR channel is written as a second key
-// one float step before the next key). Extras that do not fit the channels are ignored with a warning.
+// one float step before the next key); with that list, "keyframes_json" goes to out.keyframes_json as it
+// is. Extras that do not fit the channels are ignored with a warning.
 void apply_extras(const nlohmann::json& extras, ImportedAnimation& out, const std::string& label);
 
 }  // namespace gltf_anim

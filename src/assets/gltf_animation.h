@@ -27,7 +27,11 @@ struct ImportedAnimation {
   std::string animation_name, node_name;  // as in the file (may be empty)
   std::size_t channels = 0;               // channels of the node that were read (1 to 3)
   bool from_extras = false;               // keyframes rebuilt from a quatskull export's extras
-  std::vector<std::string> warnings;      // "FILE: animation ...: what was ignored", for the caller to print
+  // With from_extras: the keyframes JSON text the export was made from, as the extras keep it ("" when
+  // they have none). Not checked against the clip here (assets does not parse keyframes JSON): see
+  // app::authored_json, which does.
+  std::string keyframes_json;
+  std::vector<std::string> warnings;  // "FILE: animation ...: what was ignored", for the caller to print
 };
 
 // Reads the selected animation of the node. Refused with LoadError("FILE: animation I 'NAME': channel C

@@ -88,7 +88,7 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
 
 }  // namespace
 
-json make_extras(const anim::Clip& clip) {
+json make_extras(const anim::Clip& clip, std::string_view keyframes_json) {
   json q = {{"version", 1}, {"loop", clip.loop()}};
   if (!clip.keys().empty()) {
     json keys = json::array();
@@ -96,6 +96,7 @@ json make_extras(const anim::Clip& clip) {
       keys.push_back({{"time", double(k.time)},
                       {"interpolation", k.interpolation == anim::Interpolation::Step ? "step" : "linear"}});
     q["keyframes"] = std::move(keys);
+    if (!keyframes_json.empty()) q["keyframes_json"] = std::string(keyframes_json);
   }
   return {{"quatskull", std::move(q)}};
 }
@@ -120,6 +121,12 @@ void apply_extras(const json& extras, ImportedAnimation& out, const std::string&
     if (keys) clip = keyframe_clip(out.clip, *keys, loop, why);
     if (!clip) return ignored(why);
     out.from_extras = true;
+    if (q.contains("keyframes_json")) {
+      if (q["keyframes_json"].is_string())
+        out.keyframes_json = q["keyframes_json"].get<std::string>();
+      else
+        out.warnings.push_back(label + ": extras.quatskull.keyframes_json ignored (not a string)");
+    }
   } else {
     clip = anim::Clip::from_tracks(out.clip.tracks(), loop);
   }

@@ -184,7 +184,8 @@ Written written(const anim::Track<T>& tr, const T& identity, float start, const 
   return w;
 }
 
-json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) {
+json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names,
+               std::string_view keyframes_json) {
   const anim::Tracks t = anim::switch_handedness(clip.tracks());
   const float start = clip.start_time();
   const Written w[3] = {written(t.translation, glm::vec3(0.0f), start, "translation"),
@@ -207,7 +208,7 @@ json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) 
     samplers.push_back({{"input", input}, {"interpolation", w[p].interpolation}, {"output", output}});
     channels.push_back({{"sampler", p}, {"target", {{"node", 0}, {"path", anim::path_name(anim::Path(p))}}}});
   }
-  json extras = gltf_anim::make_extras(clip);
+  json extras = gltf_anim::make_extras(clip, keyframes_json);
   return {{"name", names.animation},
           {"channels", std::move(channels)},
           {"samplers", std::move(samplers)},
@@ -217,7 +218,7 @@ json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) 
 }  // namespace
 
 std::string export_glb_bytes(const Mesh& mesh, const ExportMaterial& mat, const anim::Clip& clip,
-                             const ExportNames& names) {
+                             const ExportNames& names, std::string_view keyframes_json) {
   if (clip.empty()) throw std::invalid_argument("export: the clip has no keys");
   GlbBuilder b;
   json doc;
@@ -229,13 +230,14 @@ std::string export_glb_bytes(const Mesh& mesh, const ExportMaterial& mat, const 
                               {{"name", names.node + " mesh (book axes)"}, {"mesh", 0}, {"scale", mirror}}});
   doc["meshes"] = json::array({{{"name", names.node}, {"primitives", json::array({primitive(b, mesh)})}}});
   doc["materials"] = json::array({material(mat)});
-  doc["animations"] = json::array({animation(b, clip, names)});
+  doc["animations"] = json::array({animation(b, clip, names, keyframes_json)});
   return b.glb(std::move(doc));
 }
 
 void export_glb(const std::filesystem::path& path, const Mesh& mesh, const ExportMaterial& material,
-                const anim::Clip& clip, const ExportNames& names) {
-  base::write_file_atomically(path, export_glb_bytes(mesh, material, clip, names), base::Sync::Durable);
+                const anim::Clip& clip, const ExportNames& names, std::string_view keyframes_json) {
+  base::write_file_atomically(path, export_glb_bytes(mesh, material, clip, names, keyframes_json),
+                              base::Sync::Durable);
 }
 
 }  // namespace qs::assets

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -38,14 +39,16 @@ struct ExportNames {
 // their interpolation; STEP and LINEAR mixed are written as LINEAR with the held value repeated one float
 // step before the next key; an empty track as one key of its identity value. The loop flag and a
 // keyframe clip's key list go in the animation's extras (see gltf_anim_data.h), which is what makes
-// re-import exact. Throws std::invalid_argument for an empty clip or mesh, or a track that mixes
-// CUBICSPLINE with other interpolations.
+// re-import exact, and with them `keyframes_json`, the text of the keyframes file the clip was read from
+// (the author's forms; the caller passes it only when it parses to exactly `clip`, "" for none).
+// Normals are written so that load_gltf gets the mesh's own floats back. Throws std::invalid_argument
+// for an empty clip or mesh, or a track that mixes CUBICSPLINE with other interpolations.
 std::string export_glb_bytes(const Mesh& mesh, const ExportMaterial& material, const anim::Clip& clip,
-                             const ExportNames& names = {});
+                             const ExportNames& names = {}, std::string_view keyframes_json = {});
 
 // Writes export_glb_bytes(...) atomically (base::write_file_atomically): a failed write leaves `path` as
 // it was. Throws std::runtime_error("PATH: what failed").
 void export_glb(const std::filesystem::path& path, const Mesh& mesh, const ExportMaterial& material,
-                const anim::Clip& clip, const ExportNames& names = {});
+                const anim::Clip& clip, const ExportNames& names = {}, std::string_view keyframes_json = {});
 
 }  // namespace qs::assets

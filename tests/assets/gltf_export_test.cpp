@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "assets/gltf_animation.h"
@@ -71,10 +72,10 @@ json glb_json(const std::string& glb) {
   return json::parse(glb.substr(20, len));
 }
 
-// The GLB with its animation's extras removed (JSON re-padded; the BIN chunk kept as it is).
-std::string without_extras(const std::string& glb) {
+// The GLB with its JSON chunk changed by `edit` (re-padded; the BIN chunk kept as it is).
+std::string edited(const std::string& glb, const std::function<void(json&)>& edit) {
   json j = glb_json(glb);
-  j["animations"][0].erase("extras");
+  edit(j);
   std::string text = j.dump();
   while (text.size() % 4) text += ' ';
   std::uint32_t len;
@@ -86,6 +87,10 @@ std::string without_extras(const std::string& glb) {
   std::memcpy(out.data() + 8, &total, 4);
   out.append(reinterpret_cast<const char*>(&jl), 4);
   return out + "JSON" + text + bin;
+}
+
+std::string without_extras(const std::string& glb) {
+  return edited(glb, [](json& j) { j["animations"][0].erase("extras"); });
 }
 
 const Mesh& sphere() {
@@ -113,10 +118,41 @@ TEST(GltfExport, SkullJsonRoundTripsExactly) {
   ASSERT_EQ(back.clip.keys().size(), c.keys().size());
   expect_same_poses(c, back.clip, 1e-6f);
   EXPECT_EQ(io::to_json(back.clip), io::to_json(c));  // the same keyframes file, byte for byte
+  EXPECT_EQ(back.keyframes_json, "");                 // none was given
   // The channels alone (a viewer's view, no extras) give the same poses too.
   const ImportedAnimation plain = reimport(without_extras(glb));
   EXPECT_FALSE(plain.from_extras);
   expect_same_poses(c, plain.clip, 1e-6f);
+}
+
+// The keyframes file's own text rides along in the extras and comes back as it was.
+TEST(GltfExport, KeyframesTextComesBackAsWritten) {
+  const std::string text = read_file(fs::path(QS_SOURCE_DIR) / "assets/animations/skull.json");
+  const anim::Clip c = json_clip(text);
+  const std::string glb = export_glb_bytes(sphere(), {}, c, {}, text);
+  EXPECT_EQ(glb_json(glb)["animations"][0]["extras"]["quatskull"]["keyframes_json"], text);
+  const ImportedAnimation back = reimport(glb);
+  EXPECT_TRUE(back.from_extras);
+  EXPECT_EQ(back.keyframes_json, text);
+  EXPECT_TRUE(back.warnings.empty());
+  // Not a string: ignored with a warning, the keyframes still come from the extras.
+  const ImportedAnimation odd = reimport(edited(
+      glb, [](json& j) { j["animations"][0]["extras"]["quatskull"]["keyframes_json"] = json::array(); }));
+  EXPECT_TRUE(odd.from_extras);
+  EXPECT_EQ(odd.keyframes_json, "");
+  ASSERT_EQ(odd.warnings.size(), 1u);
+  EXPECT_EQ(odd.warnings[0],
+            "out.glb: animation 0 'skull': extras.quatskull.keyframes_json ignored (not a string)");
+  // Clips that are not keyframe lists have no keyframes file to keep.
+  anim::Tracks t;
+  t.translation.times = {0, 1};
+  t.translation.values = {{0, 0, 0}, {1, 0, 0}};
+  t.translation.interpolation.assign(2, anim::Interpolation::Linear);
+  t.scale.times = {0, 2};
+  t.scale.values.assign(2, glm::vec3(1));
+  t.scale.interpolation.assign(2, anim::Interpolation::Linear);
+  const std::string tracks = export_glb_bytes(sphere(), {}, anim::Clip::from_tracks(t), {}, text);
+  EXPECT_FALSE(glb_json(tracks)["animations"][0]["extras"]["quatskull"].contains("keyframes_json"));
 }
 
 TEST(GltfExport, MixedStepAndLinearWithoutLoopRoundTrips) {

@@ -43,6 +43,18 @@ class ExportTest(unittest.TestCase):
         code, out, err = run("pose", "--keyframes", glb, "--animation", "skull", "--node", "0", *TIMES)
         self.assertEqual((code, out), (0, json_poses), err)
 
+    def test_extras_keep_the_keyframes_file(self):
+        glb = export("extras.glb", "--keyframes", SKULL)
+        with open(glb, "rb") as f:
+            data = f.read()
+        length = int.from_bytes(data[12:16], "little")
+        doc = json.loads(data[20:20 + length])
+        q = doc["animations"][0]["extras"]["quatskull"]
+        with open(SKULL) as f:
+            self.assertEqual(q["keyframes_json"], f.read())  # the file's own text, as written
+        self.assertEqual(q["loop"], True)
+        self.assertEqual([k["time"] for k in q["keyframes"]], [0, 2, 4, 6, 8])
+
     def test_default_keyframes_and_model(self):
         glb = export("default.glb")
         code, out, _ = run("pose", "--keyframes", glb, "-t", "1")

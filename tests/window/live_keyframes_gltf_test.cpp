@@ -1,10 +1,12 @@
 // LiveKeyframes on a .glb (issue 12): it plays the file's animation, reloads it, keeps the last good
-// clip on a bad file, edits keyframe-form clips in memory but never writes into the glTF file, and
-// refuses to edit clips whose tracks have their own times.
+// clip on a bad file, edits keyframe-form clips in memory but never writes into the glTF file, shows the
+// author's forms an export keeps in its extras, and refuses to edit clips whose tracks have their own
+// times.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "app/core/keyframes_source.h"
 #include "app/core/live_keyframes.h"
 #include "assets/gltf_export.h"
 #include "assets/shapes.h"
@@ -62,6 +64,54 @@ TEST(LiveKeyframesGltf, PlaysReloadsAndNeverWritesIntoTheGlb) {
   EXPECT_FALSE(k.save());
   EXPECT_NE(k.error().find("is a glTF file; edits are not written into it"), std::string::npos) << k.error();
   EXPECT_EQ(qs::test::read_file(glb), before);
+}
+
+// Rotations as axis + degrees, a one-number scale, a default interpolation, the author's spacing.
+const char* kAuthored = R"({"version": 1, "loop": false,
+  "keyframes": [
+    {"time": 0,   "translation": [1, 2, 3], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
+    {"time": 1.5, "translation": [3, 2, 1], "scale": [1, 2, 3], "rotation": {"axis": [0, 0, 1], "degrees": -30},
+     "interpolation": "step"},
+    {"time": 4,   "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 1, 0, 0]}}
+  ]
+}
+)";
+
+// The export keeps the keyframes file's text in its extras: the table shows the keys as the author wrote
+// them, and saving the unchanged keys as JSON gives that file back byte for byte.
+TEST(LiveKeyframesGltf, TheExportsKeyframesTextGivesTheAuthorsForms) {
+  qs::test::ScratchDir dir("live_gltf_authored");
+  const fs::path glb = dir.path() / "anim.glb";
+  const qs::anim::Clip clip = json_clip(kAuthored);
+  qs::assets::export_glb(glb, qs::assets::make_sphere(1.0f, 8, 4), {}, clip, {}, kAuthored);
+  EXPECT_EQ(qs::app::authored_json(glb, clip), kAuthored);
+  LiveKeyframes k(glb, nullptr);
+  LiveKeyframes from_clip(glb, clip, nullptr);  // the window's constructor
+  for (const LiveKeyframes* x : {&k, &from_clip}) {
+    ASSERT_EQ(x->rows().size(), 3u);
+    EXPECT_EQ(x->rows()[0].axis, glm::vec3(1, 1, 2));  // as written, not normalized
+    EXPECT_EQ(x->rows()[0].degrees, 45.0f);
+    EXPECT_EQ(x->rows()[1].degrees, -30.0f);
+    EXPECT_TRUE(x->rows()[1].step);
+  }
+  k.set_save_path(dir.path() / "copy.json");
+  ASSERT_TRUE(k.save()) << k.error();
+  EXPECT_EQ(qs::test::read_file(dir.path() / "copy.json"), kAuthored);
+}
+
+// A text that does not give the channels' keys (another clip's, as after a tool rewrote the channels and
+// kept the extras) is not used: the rows come from the clip.
+TEST(LiveKeyframesGltf, AKeyframesTextOfOtherKeysIsNotUsed) {
+  qs::test::ScratchDir dir("live_gltf_other_text");
+  const fs::path glb = dir.path() / "anim.glb";
+  const qs::anim::Clip clip = json_clip(kAuthored);
+  qs::assets::export_glb(glb, qs::assets::make_sphere(1.0f, 8, 4), {}, clip, {}, kThreeKeys);
+  EXPECT_EQ(qs::app::authored_json(glb, clip), "");
+  LiveKeyframes k(glb, nullptr);
+  ASSERT_EQ(k.rows().size(), 3u);
+  EXPECT_NE(k.rows()[0].axis, glm::vec3(1, 1, 2));  // from the quaternion: a unit axis
+  EXPECT_NEAR(glm::length(k.rows()[0].axis), 1.0f, 1e-6f);
+  EXPECT_NEAR(k.rows()[0].degrees, 45.0f, 1e-4f);
 }
 
 TEST(LiveKeyframesGltf, TracksWithTheirOwnTimesPlayButAreNotEdited) {

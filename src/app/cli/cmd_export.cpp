@@ -8,6 +8,8 @@
 #include "app/cli/commands.h"
 #include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
+#include "app/core/keyframes_source.h"
+#include "app/core/paths.h"
 #include "app/core/scene_assets.h"
 #include "assets/gltf_export.h"
 
@@ -43,14 +45,18 @@ int run_export(const ExportOptions& o) {
   mat.base_color = m.albedo;
   mat.roughness = m.roughness;
   mat.fresnel_r0 = m.fresnel_r0;
-  assets::export_glb(o.out, mesh, mat, a.clip);
+  // The keyframes file's own text goes into the extras too, so that its forms survive the round trip.
+  const std::string json =
+      authored_json(keyframes_path(o.scene.keyframes), a.clip, {o.scene.animation, o.scene.node});
+  assets::export_glb(o.out, mesh, mat, a.clip, {}, json);
   std::printf(
       "%s: wrote %zu vertices, %zu triangles, material '%s', animation 'skull' (translation %s, rotation %s, "
-      "scale %s; %zu key times, %.2f\u2013%.2f s)\n",
+      "scale %s; %zu key times, %.2f\u2013%.2f s%s)\n",
       o.out.c_str(), mesh.positions.size(), mesh.indices.size() / 3, mat.name.c_str(),
       interpolation_name(a.clip, anim::Path::Translation), interpolation_name(a.clip, anim::Path::Rotation),
       interpolation_name(a.clip, anim::Path::Scale), a.clip.times().size(),
-      static_cast<double>(a.clip.start_time()), static_cast<double>(a.clip.end_time()));
+      static_cast<double>(a.clip.start_time()), static_cast<double>(a.clip.end_time()),
+      json.empty() ? "" : "; the keyframes file's text in extras");
   return static_cast<int>(kExitOk);
 }
 
@@ -63,8 +69,9 @@ Command add_export_command(CLI::App& app) {
       "export",
       "Write one GLB (glTF 2.0, binary) with the skull mesh, its material and the animation as three\n"
       "channels (translation, rotation, scale) in the clip's interpolation, converted to glTF's axes\n"
-      "(right-handed, +Z toward the viewer). The loop flag and the keyframe list go in the animation's\n"
-      "extras, so `render --model OUT.glb --keyframes OUT.glb` plays exactly the same. Written atomically.\n"
+      "(right-handed, +Z toward the viewer). The loop flag, the keyframe list and the keyframes file's\n"
+      "text go in the animation's extras, so `render --model OUT.glb --keyframes OUT.glb` plays exactly\n"
+      "the same and the window's keyframe table shows the keys as written. Written atomically.\n"
       "See docs/keyframes-format.md. Exit codes: 0 ok, 1 bad input or the file cannot be written,\n"
       "2 usage error.");
   c.sub->add_option("-o,--out", opt->out, "The GLB file to write")

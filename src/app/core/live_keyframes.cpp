@@ -1,8 +1,6 @@
 #include "app/core/live_keyframes.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -16,15 +14,11 @@
 namespace qs::app {
 
 namespace {
-// The file's text for the author's forms ("" when unreadable or too large: rows then come from the clip).
-std::string read_text(const std::filesystem::path& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > io::kMaxKeyframesFileBytes) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The text whose author's forms the table shows: a JSON file's own (read_keyframes_text), for a glTF
+// file the keyframes JSON a quatskull export keeps in its extras (authored_json: only when it gives
+// exactly the clip). None for a glTF file without it: rows then come from the clip.
+const std::string* author_forms(bool gltf, const std::string& text) {
+  return gltf && text.empty() ? nullptr : &text;
 }
 }  // namespace
 
@@ -47,17 +41,18 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets:
     if (!d.warning) all += (all.empty() ? "" : "\n") + d.to_string();
   }
   if (!r.clip) throw std::runtime_error(all.empty() ? path_.string() + ": cannot load keyframes" : all);
-  const bool gltf = is_gltf_path(path_);  // no author's form to keep: rows come from the clip
-  const std::string text = gltf ? std::string() : read_text(path_);
-  adopt(std::move(*r.clip), gltf ? nullptr : &text);
+  const bool gltf = is_gltf_path(path_);
+  const std::string text = gltf ? authored_json(path_, *r.clip, selection_) : read_keyframes_text(path_);
+  adopt(std::move(*r.clip), author_forms(gltf, text));
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
 LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log,
                              assets::AnimationSelection selection)
     : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
-  const std::string text = is_gltf_path(path_) ? std::string() : read_text(path_);
-  adopt(std::move(initial), is_gltf_path(path_) ? nullptr : &text);
+  const bool gltf = is_gltf_path(path_);
+  const std::string text = gltf ? authored_json(path_, initial, selection_) : read_keyframes_text(path_);
+  adopt(std::move(initial), author_forms(gltf, text));
 }
 
 void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
@@ -80,12 +75,14 @@ void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
 
 bool LiveKeyframes::reload() {
   const bool gltf = is_gltf_path(path_);
-  const std::string text = gltf ? std::string() : read_text(path_);
+  std::string text =
+      gltf ? std::string() : read_keyframes_text(path_);  // read first: the text that gets parsed
   io::LoadResult r = load_any_keyframes(path_, selection_);
   if (r.clip) {
     for (const io::Diagnostic& d : r.diagnostics)
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
-    adopt(std::move(*r.clip), gltf ? nullptr : &text);
+    if (gltf) text = authored_json(path_, *r.clip, selection_);
+    adopt(std::move(*r.clip), author_forms(gltf, text));
     ++reloads_;
     if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
