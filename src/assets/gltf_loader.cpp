@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -388,10 +389,16 @@ tinygltf::Model read_gltf_model(std::string_view bytes, const std::string& name,
   std::string err, warn;
   const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();
   const auto size = static_cast<unsigned int>(bytes.size());
-  const bool ok =
-      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                           reinterpret_cast<const unsigned char*>(bytes.data()), size, dir)
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, dir);
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                              reinterpret_cast<const unsigned char*>(bytes.data()), size, dir)
+                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, dir);
+  } catch (const std::exception& e) {
+    // tinygltf 2.7 indexes with .at() in places, e.g. a GLB whose buffer 0 says "byteLength": 0 throws
+    // std::out_of_range: still bad input, named with the file.
+    throw LoadError(name + ": not a readable glTF file (tinygltf: " + e.what() + ")");
+  }
   if (!ok) {
     err = trim(err);
     throw LoadError(name + ": " + (err.empty() ? std::string("not a readable glTF file") : err));

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "assets/gltf_animation.h"
+#include "assets/gltf_loader.h"
 #include "gltf_anim_builder.h"
 #include "support/files.h"
 #include "support/mesh_shapes.h"
@@ -353,6 +354,25 @@ TEST(GltfAnimation, GoesThroughTheHardenedLoader) {
   EXPECT_EQ(error_of([&] { load_gltf_animation(glb); }),
             glb.string() + ": not a GLB file (wrong magic, expected 'glTF')");
   EXPECT_EQ(error_of([&] { load_gltf_animation(dir.path()); }), dir.path().string() + ": cannot open file");
+}
+
+// Found by gltf_animation_mutation_test: tinygltf 2.7 throws std::out_of_range for a GLB whose buffer 0
+// has "byteLength": 0; the animation and the mesh loader both refuse it as bad input naming the file.
+TEST(GltfAnimation, GlbBufferOfZeroBytesIsRefusedInWords) {
+  test::ScratchDir dir("gltf_anim_zero_buffer");
+  GltfBuilder g;
+  const std::string rest =
+      test::animation_rest(g, {{"move", {{"translation", "LINEAR", {0, 1}, {0, 0, 0, 1, 0, 0}}}}});
+  std::string glb = g.glb(rest);
+  const std::string key = "\"buffers\":[{\"byteLength\":", length = std::to_string(g.bin.size());
+  const std::size_t at = glb.find(key + length);
+  ASSERT_NE(at, std::string::npos);
+  glb.replace(at + key.size(), length.size(), "0" + std::string(length.size() - 1, ' '));  // same size
+  const fs::path p = dir.write("zero.glb", glb);
+  const std::string expected = p.string() + ": not a readable glTF file (tinygltf: ";
+  EXPECT_EQ(error_of([&] { load_gltf_animation(p); }).rfind(expected, 0), 0u)
+      << error_of([&] { load_gltf_animation(p); });
+  EXPECT_EQ(error_of([&] { load_gltf(p); }).rfind(expected, 0), 0u) << error_of([&] { load_gltf(p); });
 }
 
 TEST(GltfAnimation, SummaryListsAnimationsNodesAndChannels) {
