@@ -13,15 +13,15 @@ endfunction()
 
 qs_layer(base SOURCES atomic_file.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
-qs_layer(anim SOURCES clip.cpp default_clip.cpp playback.cpp DEPS qs_math)
+qs_layer(anim SOURCES clip.cpp clip_build.cpp default_clip.cpp handedness.cpp playback.cpp DEPS qs_math)
 qs_layer(io
   SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim
   PRIVATE_DEPS qs_base qs_math)
 qs_layer(assets
-  SOURCES gltf_loader.cpp gltf_scan.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp
-          textures.cpp
-  DEPS qs_glm qs_base
+  SOURCES gltf_anim_data.cpp gltf_animation.cpp gltf_animation_extras.cpp gltf_export.cpp gltf_loader.cpp
+          gltf_scan.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp textures.cpp
+  DEPS qs_glm qs_base qs_anim
   PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp

@@ -13,6 +13,12 @@ packages=(
 # clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime
 # library package; the separate libfuzzer-14-dev is not needed); llvm-14: llvm-symbolizer for
 # readable sanitizer stacks.
+# node + npm run the glTF checks (tests/gltf: Khronos glTF-Validator, three.js), whose packages CTest
+# installs into the build tree. A node that came with its own npm (e.g. NodeSource's) is kept: Debian's
+# npm package conflicts with it.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,6 +12,7 @@ add_library(qs_app_core STATIC
   core/frame_times.cpp
   core/gpu_run.cpp
   core/json_out.cpp
+  core/keyframes_source.cpp
   core/live_keyframes.cpp
   core/paths.cpp
   core/scene_assets.cpp
@@ -36,6 +37,7 @@ target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_defaults qs_im
 add_executable(quatskull
   cli/cmd_bench.cpp
   cli/cmd_check.cpp
+  cli/cmd_export.cpp
   cli/cmd_pose.cpp
   cli/cmd_render.cpp
   cli/cmd_window.cpp

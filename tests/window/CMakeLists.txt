@@ -2,7 +2,8 @@
 # keyframe editor, controls, run report) and, when the executable exists, window tests under Xvfb
 # (not label unit: they need X and Vulkan).
 add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp frame_times_test.cpp
-  file_watcher_test.cpp live_keyframes_test.cpp window_controls_test.cpp window_report_test.cpp)
+  file_watcher_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp window_controls_test.cpp
+  window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
@@ -48,8 +49,9 @@ if(TARGET quatskull)
     # The overlay layout: a screen large enough for the 1600x900 window.
     add_test(NAME window.overlay_layout
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} OverlayLayoutTest)
+    add_test(NAME window.gltf_hot_reload COMMAND ${xvfb} ${window_test} GltfHotReloadTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
-                         window.static_cache window.overlay_layout PROPERTIES
+                         window.static_cache window.overlay_layout window.gltf_hot_reload PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()
   add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)

@@ -1,4 +1,5 @@
-// `quatskull check FILE...`: validates keyframes files and reports every problem, compiler style.
+// `quatskull check FILE...`: validates keyframes files and reports every problem, compiler style; for a
+// .gltf/.glb it first lists the file's animations, nodes and channels, then checks the selected one.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -6,18 +7,67 @@
 
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
+#include "app/core/keyframes_source.h"
+#include "assets/gltf_animation.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {
 
 namespace {
 
+struct CheckOptions {
+  std::vector<std::string> files;
+  std::string animation, node;  // for .gltf/.glb files
+};
+
 std::string plural(std::size_t n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
+std::string named(const char* kind, std::size_t i, const std::string& name) {
+  return std::string(kind) + " " + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
+}
+
+// What the file holds, on stdout: one line per animation and one per channel.
+void list_gltf(const std::string& file, const assets::GltfAnimationSummary& s) {
+  std::printf("%s: %s, %s\n", file.c_str(), plural(s.animations.size(), "animation").c_str(),
+              plural(s.nodes.size(), "node").c_str());
+  for (std::size_t a = 0; a < s.animations.size(); ++a) {
+    const auto& an = s.animations[a];
+    std::printf("  %s: %s\n", named("animation", a, an.name).c_str(),
+                plural(an.channels.size(), "channel").c_str());
+    for (std::size_t c = 0; c < an.channels.size(); ++c) {
+      const auto& ch = an.channels[c];
+      const std::string node = ch.node < 0 ? std::string("no node")
+                               : std::size_t(ch.node) < s.nodes.size()
+                                   ? named("node", std::size_t(ch.node), s.nodes[std::size_t(ch.node)])
+                                   : "node " + std::to_string(ch.node) + " (missing)";
+      std::printf("    channel %zu: %s of %s, %s, %s\n", c, ch.path.c_str(), node.c_str(),
+                  ch.interpolation.c_str(), plural(ch.keys, "key").c_str());
+    }
+  }
+}
+
+bool check_gltf(const std::string& file, const CheckOptions& o) {
+  try {
+    list_gltf(file, assets::summarize_gltf_animations(file));
+    const assets::ImportedAnimation a = assets::load_gltf_animation(file, {o.animation, o.node});
+    for (const std::string& w : a.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    std::printf("%s: ok: %s, %s: %s, %s, %.2f\u2013%.2f s, %s%s\n", file.c_str(),
+                named("animation", a.animation_index, a.animation_name).c_str(),
+                named("node", a.node_index, a.node_name).c_str(), plural(a.channels, "channel").c_str(),
+                plural(a.clip.times().size(), "key time").c_str(), static_cast<double>(a.clip.start_time()),
+                static_cast<double>(a.clip.end_time()), a.clip.loop() ? "loop" : "no loop",
+                a.from_extras ? ", keyframes from the quatskull extras" : "");
+    return true;
+  } catch (const assets::LoadError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return false;
+  }
+}
+
 // Checks one file ("-": standard input, labelled <stdin>); true when it is valid.
-bool check_one(const std::string& file) {
+bool check_json(const std::string& file) {
   io::LoadResult r;
   std::string label = file;
   if (file == "-") {
@@ -54,17 +104,35 @@ bool check_one(const std::string& file) {
 }  // namespace
 
 Command add_check_command(CLI::App& app) {
-  auto files = std::make_shared<std::vector<std::string>>();
+  auto opt = std::make_shared<CheckOptions>();
   Command c;
   c.sub = app.add_subcommand("check",
                              "Validate keyframes JSON files (docs/keyframes-format.md); '-' reads standard\n"
                              "input. Prints a one-line summary per valid file on stdout and warnings on\n"
-                             "stderr, or every error on stderr.\n"
+                             "stderr, or every error on stderr. For a .gltf/.glb file it first lists the\n"
+                             "animations, nodes and channels, then checks the animation and node that\n"
+                             "--animation and --node select.\n"
                              "Exit codes: 0 all valid, 1 any invalid or unreadable, 2 usage error.");
-  c.sub->add_option("FILE", *files, "Keyframes JSON files ('-' for standard input)")->required();
-  c.run = [files] {
+  c.sub->add_option("FILE", opt->files, "Keyframes JSON or .gltf/.glb files ('-' for JSON on standard input)")
+      ->required();
+  CLI::Option* a = c.sub->add_option(
+      "--animation", opt->animation,
+      "For .gltf/.glb files: the animation to check, by name or index (default: the first)");
+  CLI::Option* n = c.sub->add_option(
+      "--node", opt->node, "For .gltf/.glb files: the node, by name or index (default: the first animated)");
+  a->type_name("NAME|INDEX");
+  n->type_name("NAME|INDEX");
+  c.sub->parse_complete_callback([a, n, opt] {
+    if (a->count() == 0 && n->count() == 0) return;
+    for (const std::string& f : opt->files)
+      if (!is_gltf_path(f))
+        throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
+                                   "needs a .gltf or .glb keyframes file (got '" + f + "')");
+  });
+  c.run = [opt] {
     bool all_ok = true;
-    for (const std::string& f : *files) all_ok = check_one(f) && all_ok;
+    for (const std::string& f : opt->files)
+      all_ok = (is_gltf_path(f) ? check_gltf(f, *opt) : check_json(f)) && all_ok;
     std::fflush(stdout);
     return static_cast<int>(all_ok ? kExitOk : kExitBadInput);
   };

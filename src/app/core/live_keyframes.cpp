@@ -1,13 +1,12 @@
 #include "app/core/live_keyframes.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include <glm/trigonometric.hpp>
 
+#include "app/core/keyframes_source.h"
 #include "base/atomic_file.h"
 #include "io/keyframes_json.h"
 #include "math/quat.h"
@@ -15,15 +14,11 @@
 namespace qs::app {
 
 namespace {
-// The file's text for the author's forms ("" when unreadable or too large: rows then come from the clip).
-std::string read_text(const std::filesystem::path& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > io::kMaxKeyframesFileBytes) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The text whose author's forms the table shows: a JSON file's own (read_keyframes_text), for a glTF
+// file the keyframes JSON a quatskull export keeps in its extras (authored_json: only when it gives
+// exactly the clip). None for a glTF file without it: rows then come from the clip.
+const std::string* author_forms(bool gltf, const std::string& text) {
+  return gltf && text.empty() ? nullptr : &text;
 }
 }  // namespace
 
@@ -37,23 +32,27 @@ KeyRow to_row(const anim::Keyframe& k) {
           .step = k.interpolation == anim::Interpolation::Step};
 }
 
-LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log) : path_(std::move(path)), log_(log) {
-  io::LoadResult r = io::load_keyframes(path_);
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets::AnimationSelection selection)
+    : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
+  io::LoadResult r = load_any_keyframes(path_, selection_);
   std::string all;
   for (const io::Diagnostic& d : r.diagnostics) {
     if (d.warning && log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
     if (!d.warning) all += (all.empty() ? "" : "\n") + d.to_string();
   }
   if (!r.clip) throw std::runtime_error(all.empty() ? path_.string() + ": cannot load keyframes" : all);
-  const std::string text = read_text(path_);
-  adopt(std::move(*r.clip), &text);
+  const bool gltf = is_gltf_path(path_);
+  const std::string text = gltf ? authored_json(path_, *r.clip, selection_) : read_keyframes_text(path_);
+  adopt(std::move(*r.clip), author_forms(gltf, text));
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
-LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log)
-    : path_(std::move(path)), log_(log) {
-  const std::string text = read_text(path_);
-  adopt(std::move(initial), &text);
+LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log,
+                             assets::AnimationSelection selection)
+    : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
+  const bool gltf = is_gltf_path(path_);
+  const std::string text = gltf ? authored_json(path_, initial, selection_) : read_keyframes_text(path_);
+  adopt(std::move(initial), author_forms(gltf, text));
 }
 
 void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
@@ -75,12 +74,15 @@ void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
 }
 
 bool LiveKeyframes::reload() {
-  const std::string text = read_text(path_);
-  io::LoadResult r = io::load_keyframes(path_);
+  const bool gltf = is_gltf_path(path_);
+  std::string text =
+      gltf ? std::string() : read_keyframes_text(path_);  // read first: the text that gets parsed
+  io::LoadResult r = load_any_keyframes(path_, selection_);
   if (r.clip) {
     for (const io::Diagnostic& d : r.diagnostics)
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
-    adopt(std::move(*r.clip), &text);
+    if (gltf) text = authored_json(path_, *r.clip, selection_);
+    adopt(std::move(*r.clip), author_forms(gltf, text));
     ++reloads_;
     if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
@@ -119,8 +121,16 @@ bool LiveKeyframes::rebuild() {
   }
 }
 
+bool LiveKeyframes::editable() {
+  if (!clip().keys().empty() || clip().empty()) return true;
+  error_ =
+      "edit: this animation's tracks have their own key times or cubic-spline segments; it plays, but "
+      "cannot be edited as keyframes";
+  return false;
+}
+
 bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
-  if (i >= rows_.size()) return false;
+  if (i >= rows_.size() || !editable()) return false;
   KeyRow& old = rows_[i];
   anim::Keyframe& k = keys_[i];
   if (row.time != old.time) k.time = row.time;
@@ -143,6 +153,7 @@ bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
 }
 
 bool LiveKeyframes::add_after(std::size_t i) {
+  if (!editable()) return false;
   anim::Keyframe k;
   std::size_t at = 0;
   if (!keys_.empty()) {
@@ -166,7 +177,7 @@ bool LiveKeyframes::add_after(std::size_t i) {
 }
 
 bool LiveKeyframes::remove(std::size_t i) {
-  if (i >= keys_.size()) return false;
+  if (i >= keys_.size() || !editable()) return false;
   keys_.erase(keys_.begin() + static_cast<std::ptrdiff_t>(i));
   rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(i));
   origin_.erase(origin_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -174,12 +185,18 @@ bool LiveKeyframes::remove(std::size_t i) {
 }
 
 void LiveKeyframes::set_loop(bool loop) {
-  if (loop == loop_) return;
+  if (loop == loop_ || !editable()) return;
   loop_ = loop;
   rebuild();
 }
 
 bool LiveKeyframes::save() {
+  if (is_gltf_path(save_path())) {
+    error_ = "save: " + save_path().string() +
+             " is a glTF file; edits are not written into it (save them as keyframes "
+             "JSON, and `quatskull export` makes a GLB from that)";
+    return false;
+  }
   if (edit_invalid_) {
     error_ = "save: the edited keys are not a valid clip; fix them first (nothing written)";
     return false;

@@ -12,6 +12,7 @@
 
 #include "anim/clip.h"
 #include "app/core/clip_player.h"
+#include "assets/gltf_animation.h"
 #include "io/diagnostic.h"
 #include "io/keyframes_authored.h"
 
@@ -26,10 +27,13 @@ class LiveKeyframes {
  public:
   // Loads `path`; throws std::runtime_error with every diagnostic when the first load fails (there is
   // no last good animation to fall back to yet). `log` receives the "keyframes: ..." lines.
-  explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr);
+  // A .gltf/.glb `path` plays the animation and node `selection` picks (see keyframes_source.h).
+  explicit LiveKeyframes(std::filesystem::path path, std::FILE* log = stderr,
+                         assets::AnimationSelection selection = {});
   // Starts from a clip the caller already loaded from `path` (load_scene_assets), so the file is not
   // read and its warnings are not printed twice; later changes are picked up by reload().
-  LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log = stderr);
+  LiveKeyframes(std::filesystem::path path, anim::Clip initial, std::FILE* log = stderr,
+                assets::AnimationSelection selection = {});
 
   // Reads the file again. Valid: it becomes the animation (and the table), logs
   // "keyframes: reloaded FILE (N keys)", returns true. Invalid: the current animation stays, each error
@@ -53,9 +57,11 @@ class LiveKeyframes {
 
   // --- The overlay's keyframe table -----------------------------------------------------------------
   const std::vector<KeyRow>& rows() const { return rows_; }
-  // Replaces row i and rebuilds the clip from the edited keys. Only the fields that changed are converted
-  // back, so untouched keys stay bit-identical. An edit that breaks the clip (times out of order, zero
-  // scale or axis) stays in the table and error() says why; the animation keeps the last good clip.
+  // Edits need the keyframe view (anim::Clip::keys): a glTF clip whose tracks have their own times or
+  // cubic segments is refused with error() saying so. Replaces row i and rebuilds the clip from the edited
+  // keys. Only the fields that changed are converted back, so untouched keys stay bit-identical. An edit that
+  // breaks the clip (times out of order, zero scale or axis) stays in the table and error() says why; the
+  // animation keeps the last good clip.
   bool edit(std::size_t i, const KeyRow& row);
   // Inserts a key after row i (or at the start when the table is empty): halfway to the next key with
   // the pose sampled there, or one second after the last key with its pose.
@@ -68,8 +74,9 @@ class LiveKeyframes {
   // Writes the keys atomically to save_path(), in the author's form (io::write_authored: an unchanged
   // file comes back byte for byte, an edited key keeps its form, a new key takes skull.json's style),
   // then plays what was written; when save_path() differs from path(), the copy becomes path() (the file
-  // watched from then on). Returns false and sets error() when the edited keys do not form a valid clip
-  // or the write fails (the file is then untouched).
+  // watched from then on). Returns false and sets error() when the edited keys do not form a valid clip,
+  // when save_path() is a glTF file (edits are not written into glTF files) or the write fails (the file
+  // is then untouched).
   bool save();
   // Where save() writes: path() unless set, e.g. to a user copy so that the bundled file is never
   // rewritten.
@@ -79,10 +86,12 @@ class LiveKeyframes {
  private:
   // New clip from the file: keys, rows (from the author's forms in `text` when given) and generation.
   void adopt(anim::Clip c, const std::string* text);
-  bool rebuild();  // clip from keys_ after an edit
+  bool rebuild();   // clip from keys_ after an edit
+  bool editable();  // the clip has a keyframe view; else error() says why not
 
   std::filesystem::path path_, save_path_;
   std::FILE* log_;
+  assets::AnimationSelection selection_;
   std::optional<io::AuthoredFile> authored_;  // the file as last read or written
   std::vector<int> origin_;                   // per row: its index in authored_->keys, -1 when added
   ClipPlayer player_;

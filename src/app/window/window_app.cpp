@@ -617,7 +617,8 @@ int run_window(const WindowOptions& o) {
   if (!problem.empty()) throw NoDisplayError(problem);
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
-  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip));
+  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
+                     {o.scene.animation, o.scene.node});
   if (o.scene.keyframes.empty()) keys.set_save_path(user_keyframes_copy());  // never the bundled file
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
