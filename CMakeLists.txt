@@ -34,6 +34,8 @@ find_package(Threads REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # the overlay, and its font for image labels
+# `render --out x.mp4/.webm/.gif`: FFmpeg's libraries (Debian's build links libx264 and libvpx).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Where the executable finds its data: next to itself in the build tree (build/share/quatskull),

@@ -27,10 +27,11 @@ qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
   DEPS Vulkan::Vulkan)
 qs_layer(render
-  SOURCES capture.cpp frame_bench.cpp offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp scene.cpp
-          static_layer.cpp text_stamp.cpp window_target.cpp
+  SOURCES capture.cpp contact_sheet.cpp frame_bench.cpp frame_worker.cpp gif_palette.cpp offscreen_target.cpp
+          png_encode.cpp png_writer.cpp renderer.cpp scene.cpp static_layer.cpp text_stamp.cpp video_encode.cpp
+          video_file.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
-  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI)
+  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)
 
 # The app: a core library, the CLI front end (the quatskull executable) and the window front end.
 add_subdirectory(app)

@@ -7,9 +7,12 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   xvfb xauth python3 clang-format
   clang-14 libclang-rt-14-dev llvm-14
 )
+# libav*-dev: `render --out loop.mp4/.webm/.gif` (bookworm's libavcodec59 links libx264 and libvpx);
+# ffmpeg: ffprobe and decoding in the video tests.
 # clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime
 # library package; the separate libfuzzer-14-dev is not needed); llvm-14: llvm-symbolizer for
 # readable sanitizer stacks.

@@ -32,10 +32,12 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   // while the device renders the next frames.
   OffscreenTarget target(
       ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-        writer.push(
-            shots[tag].out,
-            {e.width, e.height, std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)},
-            options.effort);
+        assets::Image image{e.width, e.height,
+                            std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+        if (options.sink)
+          options.sink->push(tag, std::move(image));
+        else
+          writer.push(shots[tag].out, std::move(image), options.effort);
         ++done;
         if (options.progress) draw_progress(done, shots.size());
         if (options.on_frame) options.on_frame(done, shots.size());
@@ -61,6 +63,7 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
     stats.cpu_seconds_median = cpu[cpu.size() / 2];
   }
   writer.finish();
+  if (options.sink) options.sink->finish();
   stats.frames = shots.size();
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;

@@ -1,5 +1,6 @@
 // Headless capture: renders a list of (time, file) shots through the frames-in-flight renderer and an
-// offscreen target with readback, and writes the PNGs on a worker thread.
+// offscreen target with readback, and writes the PNGs on a worker thread, or hands the frames to a
+// FrameSink (a video, a contact sheet).
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,17 @@ struct Shot {
   std::filesystem::path out;
 };
 
+// Where frames go instead of one PNG file per shot. push() is called on the capturing thread, once per
+// shot, in shot order (index = the shot's position); it should hand the work to another thread so that
+// rendering goes on. finish() is called after the last push and completes (and rethrows) the work.
+// When capture throws, finish() is not called: the sink's destructor must drop what it holds.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void push(std::size_t index, assets::Image image) = 0;
+  virtual void finish() = 0;
+};
+
 struct CaptureStats {
   std::size_t frames = 0;
   double seconds = 0.0;             // wall time of the whole loop, including the last PNG write
@@ -29,6 +41,7 @@ struct CaptureOptions {
   assets::PngEffort effort = assets::PngEffort::Small;  // sequences use Fast
   // Called (on the capturing thread) after each PNG is handed to the writer: (written so far, total).
   std::function<void(std::size_t, std::size_t)> on_frame;
+  FrameSink* sink = nullptr;  // null: each shot's PNG file (Shot::out)
 };
 CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
                      const std::vector<Shot>& shots, const CaptureOptions& options);

@@ -1,5 +1,6 @@
 // `quatskull render`: headless capture of one frame (--time) or a fixed-timestep sequence (--frames)
-// to PNG. Never touches GLFW, works without DISPLAY.
+// to PNG, a video or a contact sheet (those two in render_media.cpp). Never touches GLFW, works without
+// DISPLAY.
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,10 +15,12 @@
 
 #include "anim/playback.h"
 #include "app/cli/commands.h"
+#include "app/cli/render_media.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
+#include "render/video_encode.h"
 
 namespace qs::app {
 namespace {
@@ -31,6 +34,8 @@ struct RenderCliOptions {
   std::string out;
   bool print_driver_key = false;
   bool clean = false;
+  std::string contact_sheet;  // with --frames: one PNG of the frames, labelled with their times
+  int columns = 0;            // the sheet's columns; 0: about square
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
@@ -98,10 +103,16 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
   const fs::path p(out);
   code = kExitUsage;
   if (sequence) {
+    if (render::video_format_for(p)) return "";  // checked with the video's settings (render_media.cpp)
     if (has_png_extension(p))
       return "--out " + out +
              ": with --frames, --out is a directory that receives frame_NNNN.png files; "
              "give a directory name, e.g. --out frames";
+    if (!p.extension().empty() && !fs::is_directory(p, ec))
+      return "--out " + out + ": " + p.extension().string() +
+             " is not a format render writes; with --frames give a video ending in " +
+             render::kVideoExtensions +
+             ", or a directory for frame_NNNN.png files (a directory name with a dot must exist already)";
     code = kExitBadInput;
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
       return "--out " + out +
@@ -114,10 +125,16 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
            (p / "frame.png").string() + " (or use --frames START:END:STEP for a sequence into it)";
   // A FIFO, a device or /dev/stdout is written through as it is; only a file name must say .png.
   const bool special = fs::exists(p, ec) && !fs::is_regular_file(p, ec);
+  if (!special && render::video_format_for(p)) {
+    code = kExitUsage;
+    return "--out " + out +
+           ": a video needs a range of frames; add --frames START:END:STEP, e.g. --frames 0:480:1";
+  }
   if (!special && !has_png_extension(p)) {
     code = kExitUsage;
-    return "--out " + out + ": render writes PNG only; give a file name ending in .png, e.g. --out " +
-           fs::path(p).replace_extension(".png").string();
+    return "--out " + out + ": one frame is written as PNG; give a file name ending in .png, e.g. --out " +
+           fs::path(p).replace_extension(".png").string() + " (with --frames: a video ending in " +
+           render::kVideoExtensions + ")";
   }
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
@@ -182,6 +199,23 @@ std::vector<render::Shot> sequence_shots(const RenderCliOptions& o, const anim::
   return shots;
 }
 
+// A video (--out loop.mp4) or a contact sheet (--contact-sheet sheet.png) of the --frames range.
+int run_media(const RenderCliOptions& o, const std::string& out, bool contact_sheet) {
+  FrameRange range;
+  parse_frames(o.frames, range);
+  const bool tty = isatty(STDERR_FILENO);
+  const MediaRequest r{o.gpu, o.scene, range.start, range.end, range.step,
+                       o.fps, out,     o.columns,   tty,       tty ? nullptr : progress_lines()};
+  int code = kExitOk;
+  const std::string why =
+      contact_sheet ? contact_sheet_request_problem(r, code) : video_request_problem(r, code);
+  if (!why.empty()) {
+    std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
+    return code;
+  }
+  return contact_sheet ? render_contact_sheet(r) : render_video(r);
+}
+
 int run_render(const RenderCliOptions& o) {
   if (o.gpu.list_devices) return run_with_gpu(o.gpu, nullptr);
   if (o.print_driver_key)
@@ -190,6 +224,7 @@ int run_render(const RenderCliOptions& o) {
       return static_cast<int>(kExitOk);
     });
   const bool sequence = !o.frames.empty();
+  if (!o.contact_sheet.empty()) return run_media(o, o.contact_sheet, true);
   if (o.out.empty()) {
     std::fprintf(stderr, "quatskull render: --out is required (a .png file, or a directory with --frames)\n");
     return kExitUsage;
@@ -199,6 +234,7 @@ int run_render(const RenderCliOptions& o) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
     return code;
   }
+  if (sequence && render::video_format_for(o.out)) return run_media(o, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
   std::vector<render::Shot> shots =
@@ -232,10 +268,13 @@ Command add_render_command(CLI::App& app) {
   Command c;
   c.sub = app.add_subcommand(
       "render",
-      "Render the scene headless (no window, no DISPLAY needed) to PNG.\n"
+      "Render the scene headless (no window, no DISPLAY needed) to PNG, a video or a contact sheet.\n"
       "  one frame:  quatskull render --time 2.5 --out frame.png\n"
       "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
+      "  video:      quatskull render --frames 0:480:1 --out loop.mp4   (.mp4 H.264, .webm VP9, .gif)\n"
+      "  sheet:      quatskull render --frames 0:480:60 --contact-sheet sheet.png --columns 8\n"
+      "A video plays in real time: its frame rate is --fps / STEP. H.264 and VP9 need an even --size.\n"
       "Sequence files are named by frame number: --frames 120:122:1 writes frame_0120.png, frame_0121.png.\n"
       "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), then a summary line\n"
       "`wrote N frames (WxH) to OUT in S s`.\n"
@@ -251,11 +290,21 @@ Command add_render_command(CLI::App& app) {
   c.sub->add_option("--fps", opt->fps, "Simulation rate for --frames")
       ->capture_default_str()
       ->check(number_check(1, 10000, NumberKind::Real, "FPS"));
-  c.sub->add_option("-o,--out", opt->out,
-                    "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png");
+  c.sub->add_option(
+      "-o,--out", opt->out,
+      "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png, or a "
+      "video: .mp4 (H.264), .webm (VP9), .gif (one palette, dithered)");
   c.sub->add_flag("--clean", opt->clean,
                   "With --frames: first remove DIR's frame_*.png files outside the new range (without it "
                   "they are kept and a warning names them)");
+  auto* sheet = c.sub
+                    ->add_option("--contact-sheet", opt->contact_sheet,
+                                 "With --frames: one PNG of every frame in a grid, its time printed under it")
+                    ->needs("--frames")
+                    ->excludes("--out");
+  c.sub->add_option("--columns", opt->columns, "The contact sheet's columns (default: about square)")
+      ->check(number_check(1, 1000, NumberKind::Integer, "N"))
+      ->needs(sheet);
   c.sub->add_flag(
       "--print-driver-key", opt->print_driver_key,
       "Print the driver key that golden images are stored under (e.g. lvp-mesa22.3.6-llvm15), then exit");
