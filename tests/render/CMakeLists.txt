@@ -10,6 +10,12 @@ target_compile_definitions(render_png_tests PRIVATE
                            QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
 gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
 
+# Videos, GIF palettes, contact sheets: round trips through FFmpeg's decoders, no GPU.
+add_executable(render_video_tests video_test.cpp)
+target_link_libraries(render_video_tests PRIVATE qs_defaults qs_render qs_base qs_test_support PkgConfig::FFMPEG
+                                                 GTest::gtest_main)
+gtest_discover_tests(render_video_tests PROPERTIES LABELS unit)
+
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)
 target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
@@ -82,3 +88,8 @@ add_test(NAME render.bench_json
   COMMAND sh -c "\"$0\" bench --validate --json --rounds 2 --frames 3 --warmup 1 --size 64x48 >\"$2/bench.json\" && \"$1\" \"$3\" 2 3 <\"$2/bench.json\""
   $<TARGET_FILE:quatskull> ${Python3_EXECUTABLE} ${out} ${CMAKE_CURRENT_SOURCE_DIR}/bench_json_check.py)
 set_tests_properties(render.bench_json PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# Videos and contact sheets at the command line, checked with Debian's ffprobe/ffmpeg (tools/setup-deps.sh).
+find_program(FFPROBE ffprobe REQUIRED)
+add_test(NAME render.video_cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.py $<TARGET_FILE:quatskull>)
+set_tests_properties(render.video_cli PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 300)
