@@ -40,7 +40,7 @@ inline constexpr int kH264Crf = 20;
 inline constexpr int kVp9Crf = 32;
 inline constexpr int kVp9CpuUsed = 4;
 // A GIF's palette comes from the whole clip, which is held as RGB until the last frame: at most 1 GiB
-// (e.g. 480 frames of 480x270 take 180 MiB), so a mistyped range cannot exhaust memory.
+// (e.g. 480 frames of 480x270 take 178 MiB), so a mistyped range cannot exhaust memory.
 inline constexpr std::size_t kGifMaxClipBytes = std::size_t(1) << 30;
 // Encoded files are built in memory before the atomic write: at most 2 GiB.
 inline constexpr std::size_t kVideoMaxFileBytes = std::size_t(2) << 30;
