@@ -63,10 +63,15 @@ std::string video_settings_problem(const VideoSettings& s, std::size_t frames) {
 }
 
 std::string video_settings_note(const VideoSettings& s) {
-  if (s.format == VideoFormat::Gif && double(s.rate_num) / s.rate_den > 50.0)
+  if (playback_fps(s) < double(s.rate_num) / s.rate_den)
     return "note: GIF frame delays are whole hundredths of a second and browsers slow delays under 2 down, "
            "so this GIF plays at 50 fps";
   return "";
+}
+
+double playback_fps(const VideoSettings& s) {
+  const double fps = double(s.rate_num) / s.rate_den;
+  return s.format == VideoFormat::Gif ? std::min(fps, 50.0) : fps;
 }
 
 namespace {

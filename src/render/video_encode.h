@@ -39,6 +39,8 @@ std::string video_settings_problem(const VideoSettings& settings, std::size_t fr
 // A note for the user, or "": GIF frame delays are whole hundredths of a second and browsers slow
 // delays under 2 down to 10, so a GIF above 50 fps is written at 50 fps.
 std::string video_settings_note(const VideoSettings& settings);
+// The rate the file plays at: rate_num / rate_den, at most 50 for a GIF (see above).
+double playback_fps(const VideoSettings& settings);
 
 // Encodes frames one by one. Contract: settings pass video_settings_problem; every frame is
 // width x height RGBA8 (alpha is ignored), given in display order. Throws std::runtime_error naming

@@ -170,11 +170,14 @@ class Refusals(unittest.TestCase):
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertIn("even width and height", p.stderr)
             self.assertIn("--size 98x72", p.stderr)
-            # A GIF has no chroma subsampling: odd sizes are fine.
+            # A GIF has no chroma subsampling: odd sizes are fine. At 60 fps its delays are 2 cs (50 fps).
             p = run("--frames", "0:3:1", "--size", "33x25", "--out", os.path.join(d, "odd.gif"))
             self.assertEqual(p.returncode, 0, p.stderr)
-            s, _ = probe(os.path.join(d, "odd.gif"))
+            self.assertIn("this GIF plays at 50 fps", p.stderr)
+            self.assertRegex(p.stderr, r"wrote 3 frames \(33x25, GIF, 50 fps\)")
+            s, fmt = probe(os.path.join(d, "odd.gif"))
             self.assertEqual((s["width"], s["height"], s["nb_read_frames"]), (33, 25, "3"))
+            self.assertAlmostEqual(float(fmt["duration"]), 0.06, delta=0.001)
             self.assertEqual(sorted(os.listdir(d)), ["odd.gif"])
 
     def test_failed_write_leaves_no_file_and_no_temporary(self):

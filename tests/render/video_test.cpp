@@ -238,6 +238,9 @@ TEST(VideoEncode, FormatsAndSettingsProblems) {
   EXPECT_NE(video_settings_note({VideoFormat::Gif, 64, 48, 60, 1}), "");
   EXPECT_EQ(video_settings_note({VideoFormat::Gif, 64, 48, 50, 1}), "");
   EXPECT_EQ(video_settings_note({VideoFormat::Mp4, 64, 48, 60, 1}), "");
+  EXPECT_EQ(playback_fps({VideoFormat::Gif, 64, 48, 60, 1}), 50.0);
+  EXPECT_EQ(playback_fps({VideoFormat::Gif, 64, 48, 30, 1}), 30.0);
+  EXPECT_EQ(playback_fps({VideoFormat::Mp4, 64, 48, 60000, 1001}), 60000.0 / 1001);
 }
 
 // The atomic writer's system calls, replaced for one test and restored after it.

@@ -127,8 +127,8 @@ int render_video(const MediaRequest& r) {
     char size[32];
     std::snprintf(size, sizeof size, kib < 1024 ? "%.0f KiB" : "%.1f MiB", kib < 1024 ? kib : kib / 1024.0);
     std::fprintf(stderr, "wrote %zu frames (%ux%u, %s, %.6g fps) to %s (%s) in %.1f s\n", p.shots.size(),
-                 s.width, s.height, render::codec_label(s.format), double(s.rate_num) / s.rate_den,
-                 r.out.c_str(), size, seconds);
+                 s.width, s.height, render::codec_label(s.format), render::playback_fps(s), r.out.c_str(),
+                 size, seconds);
   });
 }
 
