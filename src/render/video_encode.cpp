@@ -352,8 +352,9 @@ std::int64_t VideoEncoder::Impl::gif_pts(std::int64_t index) const {
 }
 
 void VideoEncoder::Impl::encode_gif() {
-  // 255 colours: entry 255 stays fully transparent, which lets the encoder mark pixels that did not
-  // change since the previous frame as transparent instead of repeating them (smaller files).
+  // 255 colours: index 255 is never drawn, so FFmpeg's encoder always finds an index unused in the frame
+  // with which to mark pixels unchanged since the previous frame as transparent (smaller files; it
+  // gives that up for a frame that uses all 256).
   PaletteDitherer ditherer(median_cut_palette(histogram, 255));
   for (std::size_t i = 0; i < gif_frames.size(); ++i) {
     const std::vector<std::uint8_t> idx =
