@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
-  xvfb xauth python3 clang-format
+  xvfb xauth python3 clang-format clang-tidy-14
   clang-14 libclang-rt-14-dev llvm-14
 )
 # libav*-dev: `render --out loop.mp4/.webm/.gif` (bookworm's libavcodec59 links libx264 and libvpx);
