@@ -13,7 +13,7 @@ endfunction()
 
 qs_layer(base SOURCES atomic_file.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
-qs_layer(anim SOURCES clip.cpp clip_build.cpp default_clip.cpp handedness.cpp playback.cpp DEPS qs_math)
+qs_layer(anim SOURCES clip.cpp clip_build.cpp compare.cpp default_clip.cpp handedness.cpp playback.cpp DEPS qs_math)
 qs_layer(io
   SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim

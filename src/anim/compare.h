@@ -43,8 +43,11 @@ glm::mat3 rotation_with(const Clip& clip, Method m, float t);
 glm::mat4 world_matrix_with(const Clip& clip, Method m, float t);
 
 // |ω(t)| in rad/s: the angular speed of the rotation part at t, by central differences of the nearest
-// rotation (polar factor) of rotation_with(...), h = 1e-3 s, one-sided at the clip's ends. Finite for every
-// finite t. 0 where the rotation does not change (step segments, before the first / after the last key).
+// rotation (polar factor) of rotation_with(...), h = 1e-3 s, within the rotation segment that holds t:
+// one-sided near its keys (and so at the clip's ends), so a key's kink or a step's jump never blends
+// into a neighbour's speed; at a key's time, the speed of the segment that starts there. Finite for
+// every t (computed in double). 0 where the rotation does not change (step segments, before the first /
+// after the last key, NaN).
 float angular_speed(const Clip& clip, Method m, float t);
 
 // The unit direction of the skull's forward axis (+Z in the book's axes) under the nearest rotation of
