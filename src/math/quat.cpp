@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -169,6 +170,47 @@ Quat slerp(Quat a, Quat b, float t) {
   const float c1 = std::sin((1.0f - t) * theta) / sin_theta;
   const float c2 = std::sin(t * theta) / sin_theta;
   return normalize(add(scale(a, c1), scale(b, c2)));
+}
+
+// log q = (θ·n, 0), θ = atan2(‖u‖, w), n = u/‖u‖
+Quat log(Quat q) {
+  const float s = std::hypot(q.x, q.y, q.z);  // sin θ; hypot: no underflow of tiny angles' squares
+  if (s == 0.0f) return {q.w >= 0.0f ? 0.0f : std::numbers::pi_v<float>, 0.0f, 0.0f, 0.0f};  // e, −e
+  const float k = std::atan2(s, q.w) / s;  // θ/sin θ, finite also for tiny angles
+  return {q.x * k, q.y * k, q.z * k, 0.0f};
+}
+
+// exp((v, a)) = e^a·(sin‖v‖·v/‖v‖, cos‖v‖)
+Quat exp(Quat q) {
+  const float theta = std::hypot(q.x, q.y, q.z);
+  const float ea = std::exp(q.w);
+  if (theta == 0.0f) return {0.0f, 0.0f, 0.0f, ea};
+  const float k = ea * std::sin(theta) / theta;
+  return {q.x * k, q.y * k, q.z * k, ea * std::cos(theta)};
+}
+
+// q^t = exp(t·log q)
+Quat pow(Quat q, float t) {
+  return exp(scale(log(q), t));
+}
+
+// a·(a*b)^t
+Quat slerp_arc(Quat a, Quat b, float t) {
+  return multiply(a, pow(multiply(conjugate(a), b), t));
+}
+
+// s = q·exp(−(d_next·log(q*·prev) + d_prev·log(q*·next)) / (2(d_prev + d_next)))
+Quat squad_control(Quat prev, Quat q, Quat next, float d_prev, float d_next) {
+  if (dot(q, prev) < 0.0f) prev = scale(prev, -1.0f);
+  if (dot(q, next) < 0.0f) next = scale(next, -1.0f);
+  const Quat to_prev = log(multiply(conjugate(q), prev)), to_next = log(multiply(conjugate(q), next));
+  const Quat sum = add(scale(to_prev, d_next), scale(to_next, d_prev));
+  return multiply(q, exp(scale(sum, -1.0f / (2.0f * (d_prev + d_next)))));
+}
+
+// squad = slerp_arc(slerp_arc(q0, q1, u), slerp_arc(s0, s1, u), 2u(1−u))
+Quat squad(Quat q0, Quat q1, Quat s0, Quat s1, float u) {
+  return slerp_arc(slerp_arc(q0, q1, u), slerp_arc(s0, s1, u), 2.0f * u * (1.0f - u));
 }
 
 glm::quat to_glm(Quat q) {

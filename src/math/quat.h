@@ -149,6 +149,38 @@ Quat from_row_matrix_lecture(const Mat3Rows& r);
 // lerp when the inputs are nearly parallel. Inputs must be unit quaternions.  (XMQuaternionSlerp)
 Quat slerp(Quat a, Quat b, float t);
 
+// The exponential map, as for complex numbers (e^{iθ} = cos θ + i sin θ): a unit quaternion is
+// q = (sin θ·n, cos θ) = exp((θ·n, 0)). θ is half the rotation angle.
+//
+// log q = (θ·n, 0) for a unit q = (sin θ·n, cos θ), θ = atan2(‖u‖, w) ∈ [0, π]: a pure quaternion.
+// log e = 0; for q = −e (u = 0, θ = π) the axis is arbitrary and log returns (π, 0, 0, 0), as to_polar.
+// Input must be a unit quaternion (the real part ln‖q‖ of the general log is left out).
+Quat log(Quat unit_q);
+// exp((v, a)) = e^a·(sin‖v‖·v/‖v‖, cos‖v‖); exp((0, a)) = (0, e^a). For a pure quaternion (a = 0) the
+// result is a unit quaternion: the rotation by 2‖v‖ about v.
+Quat exp(Quat q);
+// q^t = exp(t·log q) = (sin(tθ)·n, cos(tθ)) for a unit q = (sin θ·n, cos θ): the rotation by t times
+// q's angle about q's axis. For w ≥ 0 this is slerp(identity(), q, t); for w < 0 it goes the long way
+// round (q and −q are the same rotation, not the same path), where slerp takes −q.
+Quat pow(Quat unit_q, float t);
+
+// Spherical interpolation along the arc from a to b as given, without slerp's shortest-arc flip:
+// a·(a⁻¹b)^t = a·pow(a*·b, t). Inputs must be unit quaternions.
+Quat slerp_arc(Quat a, Quat b, float t);
+
+// Shoemake's SQUAD ("spherical quadrangle"): a C¹ curve through unit keys q_i,
+//   squad(q_i, q_i+1, s_i, s_i+1, u) = slerp_arc(slerp_arc(q_i, q_i+1, u), slerp_arc(s_i, s_i+1, u), 2u(1−u))
+// with the control ("inner") quaternion of each key
+//   s_i = q_i·exp(−(log(q_i⁻¹q_i+1) + log(q_i⁻¹q_i−1))/4)          (keys equally spaced in time)
+//   s_i = q_i·exp(−(d_i·log(q_i⁻¹q_i−1) + d_i−1·log(q_i⁻¹q_i+1)) / (2(d_i−1 + d_i)))   (any spacing)
+// where d_i−1 and d_i are the durations of the segments before and after key i. The weighted form is
+// the one whose angular velocity is continuous at the key in time (not only in u): its tangent there is
+// q_i·(log(q_i⁻¹q_i+1) − log(q_i⁻¹q_i−1))/(d_i−1 + d_i), Catmull-Rom's (p_i+1 − p_i−1)/(t_i+1 − t_i−1)
+// in log space; for d_i−1 = d_i it is the textbook formula. `prev` and `next` are flipped into q's
+// hemisphere first; q_i+1 and s_i+1 of a segment must be in q_i's (squad does not flip).
+Quat squad_control(Quat prev, Quat q, Quat next, float d_prev = 1.0f, float d_next = 1.0f);
+Quat squad(Quat q0, Quat q1, Quat s0, Quat s1, float u);
+
 // Conversions to and from GLM (which stores x,y,z,w but constructs as (w, x, y, z)).
 glm::quat to_glm(Quat q);
 Quat from_glm(glm::quat q);
