@@ -177,11 +177,23 @@ void run_tracks(benchmark::State& state, Order order) {
   measure(state, ts, [&](float t) { return sampler.sample_world(t); });
 }
 
+// The shipped clip's keys made cubic (Catmull-Rom translation and scale, SQUAD rotation). No baseline:
+// the original has no cubic; compare with quatskull_5keys_forward (the same keys, linear).
+void run_cubic(benchmark::State& state, Order order) {
+  const Clip linear = qs::anim::default_clip();
+  std::vector<Keyframe> keys(linear.keys().begin(), linear.keys().end());
+  for (Keyframe& k : keys) k.interpolation = qs::anim::Interpolation::Cubic;
+  const Clip clip = Clip::build(std::move(keys));
+  qs::anim::Sampler sampler(clip);
+  measure(state, times_for(clip, order), [&](float t) { return sampler.sample_world(t); });
+}
+
 }  // namespace
 
 // Pairs: baseline first, quatskull second, same clip and times. Compare ns per iteration (= per sample).
 BENCHMARK_CAPTURE(run, baseline_5keys_forward, false, 5, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, quatskull_5keys_forward, true, 5, Order::Forward60Hz);
+BENCHMARK_CAPTURE(run_cubic, quatskull_5keys_cubic_forward, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, baseline_3000keys_forward, false, 3000, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, quatskull_3000keys_forward, true, 3000, Order::Forward60Hz);
 BENCHMARK_CAPTURE(run, baseline_3000keys_random, false, 3000, Order::Random);

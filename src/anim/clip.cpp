@@ -64,21 +64,60 @@ struct Q4 {  // math::Quat with the operators hermite() needs
   return math::scale(q, 1.0f / std::sqrt(math::norm_squared(q)));
 }
 
-// Rotation in segment i: slerp, step or the cubic Hermite normalized (no shortest-path flip there,
-// as in glTF). A Hermite sum of (near) zero length has no direction: the segment's start key is used.
+// q / ‖q‖, or `fallback` for a sum of (near) zero length, which has no direction.
+inline math::Quat normalized_or(math::Quat q, math::Quat fallback) {
+  const float n2 = math::norm_squared(q);
+  return n2 > 1e-30f ? math::scale(q, 1.0f / std::sqrt(n2)) : fallback;
+}
+
+// Slerp from a to b along the arc as given (θ ∈ [0, π], no flip) with precomputed data: sin and cos of
+// uθ ∈ [0, π] from those of uθ/2, which sin_cos_quarter covers.
+inline math::Quat arc_segment(math::Quat a, math::Quat b, const Clip::Slerp& s, float u) {
+  if (s.inv_sin_theta == 0.0f) return normalized_or(math::add(a, math::scale(math::sub(b, a), u)), a);
+  float sh, ch;
+  math::sin_cos_quarter(0.5f * u * s.theta, sh, ch);
+  const float su = 2.0f * sh * ch, cu = ch * ch - sh * sh;
+  const float c1 = su * s.inv_sin_theta;
+  return normalized_or(math::add(math::scale(a, cu - s.cos_theta * c1), math::scale(b, c1)), a);
+}
+
+// The outer slerp of squad, from a towards b by h = 2u(1 − u) ∈ [0, 1/2]: θ ∈ [0, π] (no flip, as
+// Shoemake's squad: a flip would break continuity), so hθ ≤ π/2.
+inline math::Quat squad_outer(math::Quat a, math::Quat b, float h) {
+  const float d = math::dot(a, b);
+  const float sin_theta = math::norm(math::sub(b, math::scale(a, d)));
+  if (sin_theta < 1e-3f)  // nearly parallel: nlerp (nearly antipodal cannot occur, see Clip::Squad)
+    return normalized_or(math::add(a, math::scale(math::sub(b, a), h)), a);
+  float sh, ch;
+  math::sin_cos_quarter(h * std::atan2(sin_theta, d), sh, ch);
+  const float c1 = sh / sin_theta;
+  return normalized_or(math::add(math::scale(a, ch - d * c1), math::scale(b, c1)), a);
+}
+
+// SQUAD in segment i: squad(q0, q1, s0, s1, u) = slerp(slerp(q0, q1, u), slerp(s0, s1, u), 2u(1 − u)).
+inline math::Quat squad_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s, const Clip::Squad& c,
+                                float u) {
+  const math::Quat a = slerp_segment(q0, q1, s, u);
+  const math::Quat b = arc_segment(c.s0, c.s1, c.controls, u);
+  return squad_outer(a, b, 2.0f * u * (1.0f - u));
+}
+
+// Rotation in segment i: slerp, step, SQUAD or the cubic Hermite normalized (no shortest-path flip
+// there, as in glTF). A Hermite sum of (near) zero length has no direction: the start key is used.
 [[gnu::always_inline]] inline math::Quat segment_rotation(const QuatTrack& tr,
                                                           const std::vector<Clip::Slerp>& slerp,
+                                                          const std::vector<Clip::Squad>& squad,
                                                           std::size_t i, float u) {
   const math::Quat& q0 = tr.values[i];
   const Interpolation mode = tr.interpolation[i];
   if (mode == Interpolation::Step || u <= 0.0f) return q0;  // u ≤ 0: exact at the key's time
   if (mode == Interpolation::Linear) return slerp_segment(q0, tr.values[i + 1], slerp[i], u);
+  if (mode == Interpolation::Cubic) return squad_segment(q0, tr.values[i + 1], slerp[i], squad[i], u);
   const float dt = tr.times[i + 1] - tr.times[i];
   const math::Quat q = hermite(Q4{q0}, Q4{math::scale(tr.out_tangents[i], dt)}, Q4{tr.values[i + 1]},
                                Q4{math::scale(tr.in_tangents[i + 1], dt)}, u)
                            .q;
-  const float n2 = math::norm_squared(q);
-  return n2 > 1e-30f ? math::scale(q, 1.0f / std::sqrt(n2)) : q0;
+  return normalized_or(q, q0);
 }
 
 // One track at t: `identity` when it has no key, its first/last value outside its keys (also for NaN),
@@ -120,9 +159,9 @@ Pose Clip::sample_shared(float t, std::array<std::size_t, 3>& cursors) const {
   i = find_segment(times, cursors[0], t);
   cursors = {i, i, i};
   const float u = (t - times[i]) * inv_dt_[0][i];
-  if (keys_.empty())  // shared times, but modes differ per track or a segment is cubic
+  if (!plain_keys_)  // shared times, but modes differ per track or a segment is cubic
     return {segment_vec3(tracks_.translation, i, u), segment_vec3(tracks_.scale, i, u),
-            segment_rotation(tracks_.rotation, slerp_, i, u)};
+            segment_rotation(tracks_.rotation, slerp_, squad_, i, u)};
   // Keyframe form: one mode per segment for all three tracks, Linear or Step.
   const Vec3Track &tr = tracks_.translation, &sc = tracks_.scale;
   const QuatTrack& ro = tracks_.rotation;
@@ -139,9 +178,9 @@ Pose Clip::sample(float t, std::array<std::size_t, 3>& cursors) const {
   p.translation =
       sample_track(tracks_.translation, inv_dt_[0], cursors[0], t, glm::vec3(0.0f),
                    [&](std::size_t i, float u) { return segment_vec3(tracks_.translation, i, u); });
-  p.rotation =
-      sample_track(tracks_.rotation, inv_dt_[1], cursors[1], t, math::identity(),
-                   [&](std::size_t i, float u) { return segment_rotation(tracks_.rotation, slerp_, i, u); });
+  p.rotation = sample_track(
+      tracks_.rotation, inv_dt_[1], cursors[1], t, math::identity(),
+      [&](std::size_t i, float u) { return segment_rotation(tracks_.rotation, slerp_, squad_, i, u); });
   p.scale = sample_track(tracks_.scale, inv_dt_[2], cursors[2], t, glm::vec3(1.0f),
                          [&](std::size_t i, float u) { return segment_vec3(tracks_.scale, i, u); });
   return p;

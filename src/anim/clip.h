@@ -28,13 +28,17 @@ class Clip {
   // A keyframe list (the JSON format): three tracks sharing the keys' times and interpolation.
   // Requirements: finite values, times strictly increasing with finite gaps, scale components > 0,
   // translation and scale components within ±kMaxMagnitude, rotations non-zero (they are normalized
-  // here), no CubicSpline (keys have no tangents). 0, 1 and 2+ keys are all valid.
+  // here), no CubicSpline (keys have no tangents). 0, 1 and 2+ keys are all valid. A Cubic segment's
+  // translation and scale follow the Catmull-Rom spline m_i = (p_i+1 − p_i−1)/(t_i+1 − t_i−1) (one-sided
+  // (p_1 − p_0)/(t_1 − t_0) and (p_n−1 − p_n−2)/(t_n−1 − t_n−2) at the ends), each component of a
+  // tangent times its segment's length within ±kMaxMagnitude; its rotation is SQUAD with the
+  // time-weighted controls of math::squad_control (s = q at the first and last key).
   static Clip build(std::vector<Keyframe> keys, bool loop = true);
   // Independent tracks (glTF channels). Each track must satisfy the rules above for its own keys and
   // have one interpolation entry per key; a track with a CubicSpline segment needs one in- and one
   // out-tangent per key, finite, with every component of (segment length × tangent) within
   // ±kMaxMagnitude (±kMaxRotationTangent for rotations). Empty tracks leave their property at the
-  // identity.
+  // identity. Cubic segments (no tangents needed) follow the same rules as in build().
   static Clip from_tracks(Tracks tracks, bool loop = true);
   // Either way a built clip samples to finite poses and world matrices at every time.
 
@@ -66,6 +70,13 @@ class Clip {
     float inv_sin_theta = 0.0f;  // 1/sin θ, or 0 when the keys are nearly parallel (use nlerp)
   };
 
+  // Per-segment data precomputed for a rotation track's Cubic (SQUAD) segment i from q_i to q_i+1:
+  // squad(q_i, sign·q_i+1, s0, s1, u), its two inner slerps with the segment's Slerp and `controls`.
+  struct Squad {
+    math::Quat s0{}, s1{};  // s_i and sign·s_i+1 (math::squad_control), in q_i's hemisphere
+    Slerp controls;         // from s0 to s1 along the arc as given: sign 1, θ ∈ [0, π]
+  };
+
   // Samples every track with a cursor each (Path order), updating them: the Sampler's core.
   Pose sample(float t, std::array<std::size_t, 3>& cursors) const;
 
@@ -78,7 +89,9 @@ class Clip {
   std::vector<float> merged_times_;           // empty when every track has the translation track's times
   std::array<std::vector<float>, 3> inv_dt_;  // per track (Path order), per segment: 1/(t1 − t0)
   std::vector<Slerp> slerp_;                  // per rotation segment
+  std::vector<Squad> squad_;                  // per rotation segment when any is Cubic, else empty
   bool shared_times_ = false;                 // all three tracks have the same non-empty time list
+  bool plain_keys_ = false;                   // a keyframe clip with only Linear and Step segments
   bool loop_ = true;
 };
 

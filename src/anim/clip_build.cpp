@@ -4,7 +4,10 @@
 #include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <string>
 #include <utility>
+
+#include <glm/vec3.hpp>
 
 #include "anim/clip.h"
 
@@ -181,6 +184,45 @@ std::vector<Keyframe> keys_from_tracks(const Tracks& t) {
   return keys;
 }
 
+// The Catmull-Rom tangent at key i (value per second): (p_i+1 − p_i−1)/(t_i+1 − t_i−1), one-sided at
+// the first and last key. In double: the difference of two keys within ±FLT_MAX/4 is exact enough, and
+// only the quotient can leave the float range.
+glm::vec3 catmull_rom_tangent(const Vec3Track& tr, std::size_t i) {
+  const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < tr.size() ? i + 1 : i;
+  const glm::dvec3 dp = glm::dvec3(tr.values[b]) - glm::dvec3(tr.values[a]);
+  return glm::vec3(dp / (double(tr.times[b]) - double(tr.times[a])));
+}
+
+// A translation or scale track's Cubic segments become CubicSpline segments with the Catmull-Rom
+// tangents, bounded like explicit ones (check_tangents). `segment(i)` names segment i in a message.
+template <typename Name>
+void derive_tangents(Vec3Track& tr, const char* label, const Name& segment) {
+  if (!tr.has(Interpolation::Cubic)) return;
+  const std::size_t n = tr.size();
+  tr.in_tangents.resize(n, glm::vec3(0.0f));  // one per key, as CubicSpline needs
+  tr.out_tangents.resize(n, glm::vec3(0.0f));
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (tr.interpolation[i] != Interpolation::Cubic) continue;
+    const float dt = tr.times[i + 1] - tr.times[i];
+    const glm::vec3 out = catmull_rom_tangent(tr, i), in = catmull_rom_tangent(tr, i + 1);
+    for (const glm::vec3& m : {out, in})
+      if (!(finite3(m) && finite3(m * dt) && bounded3(m * dt)))
+        throw ClipError(segment(i) + ": 'cubic': the " + label +
+                        " tangent from the neighbouring keys (change per second) is too large to "
+                        "interpolate: each component times the segment length (" +
+                        num(dt) + " s) must be within ±" + num(kMaxMagnitude));
+    tr.out_tangents[i] = out;
+    tr.in_tangents[i + 1] = in;
+    tr.interpolation[i] = Interpolation::CubicSpline;
+  }
+}
+
+template <typename Name>
+void derive_all_tangents(Tracks& t, const Name& segment) {
+  derive_tangents(t.translation, "translation", [&](std::size_t i) { return segment("translation", i); });
+  derive_tangents(t.scale, "scale", [&](std::size_t i) { return segment("scale", i); });
+}
+
 Clip::Slerp slerp_segment(math::Quat q0, math::Quat q1) {
   Clip::Slerp s;
   // Shortest path, decided once here instead of per sample: q and −q are the same rotation.
@@ -196,6 +238,34 @@ Clip::Slerp slerp_segment(math::Quat q0, math::Quat q1) {
   s.cos_theta = d;
   s.inv_sin_theta = sin_theta < 1e-3f ? 0.0f : 1.0f / sin_theta;
   return s;
+}
+
+// Slerp data from a to b along the arc as given (a squad's control pair): no flip, θ ∈ [0, π].
+Clip::Slerp arc_data(math::Quat a, math::Quat b) {
+  Clip::Slerp s;
+  const float d = math::dot(a, b);
+  const float sin_theta = math::norm(math::sub(b, math::scale(a, d)));
+  s.theta = std::atan2(sin_theta, d);
+  s.cos_theta = d;
+  s.inv_sin_theta = sin_theta < 1e-3f ? 0.0f : 1.0f / sin_theta;
+  return s;
+}
+
+// The Squad data of every segment of a rotation track with a Cubic segment (else none).
+std::vector<Clip::Squad> squad_data(const QuatTrack& r, const std::vector<Clip::Slerp>& slerp) {
+  if (!r.has(Interpolation::Cubic)) return {};
+  const std::size_t n = r.size();
+  std::vector<math::Quat> s(r.values);  // s = q at the first and last key
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    s[i] = math::squad_control(r.values[i - 1], r.values[i], r.values[i + 1], r.times[i] - r.times[i - 1],
+                               r.times[i + 1] - r.times[i]);
+  std::vector<Clip::Squad> out(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    out[i].s0 = s[i];
+    out[i].s1 = math::scale(s[i + 1], slerp[i].sign);  // into q_i's hemisphere, with q_i+1
+    out[i].controls = arc_data(out[i].s0, out[i].s1);
+  }
+  return out;
 }
 
 std::vector<float> inverse_gaps(const std::vector<float>& times) {
@@ -217,6 +287,9 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
   Clip c;
   c.loop_ = loop;
   c.tracks_ = tracks_from_keys(keys);
+  derive_all_tangents(c.tracks_, [](const char*, std::size_t i) {
+    return "keyframes[" + std::to_string(i) + "].interpolation";
+  });
   c.keys_ = std::move(keys);
   c.precompute();
   return c;
@@ -224,6 +297,9 @@ Clip Clip::build(std::vector<Keyframe> keys, bool loop) {
 
 Clip Clip::from_tracks(Tracks tracks, bool loop) {
   check_tracks(tracks);
+  derive_all_tangents(tracks, [](const char* label, std::size_t i) {
+    return std::string(label) + ".interpolation[" + std::to_string(i) + "]";
+  });
   Clip c;
   c.loop_ = loop;
   c.keys_ = keys_from_tracks(tracks);
@@ -240,6 +316,8 @@ void Clip::precompute() {
   slerp_.clear();
   if (q.size() >= 2) slerp_.reserve(q.size() - 1);
   for (std::size_t i = 0; i + 1 < q.size(); ++i) slerp_.push_back(slerp_segment(q[i], q[i + 1]));
+  squad_ = squad_data(tracks_.rotation, slerp_);
+  plain_keys_ = !keys_.empty() && squad_.empty();  // a keyframe clip's Cubic shows in its rotation track
   merged_times_.clear();
   const std::vector<float>& tt = tracks_.translation.times;
   shared_times_ = !tt.empty() && tracks_.rotation.times == tt && tracks_.scale.times == tt;

@@ -22,8 +22,10 @@ inline constexpr float kMaxMagnitude = FLT_MAX / 4;  // about 8.5e37
 
 // How the segment that *starts* at a key is interpolated. CubicSpline is glTF's: a Hermite curve through
 // the two keys with the first key's out-tangent and the second key's in-tangent (see track.h); keyframe
-// lists (JSON) have no tangents and use only Linear and Step.
-enum class Interpolation : unsigned char { Linear, Step, CubicSpline };
+// lists (JSON) have no tangents and use Linear, Step and Cubic. Cubic is the keyframes' smooth curve
+// (JSON "cubic"), its tangents taken from the neighbouring keys: Catmull-Rom for translation and scale,
+// Shoemake's SQUAD for the rotation (math::squad_control; see Clip::build).
+enum class Interpolation : unsigned char { Linear, Step, CubicSpline, Cubic };
 
 // Port of the lecture's Keyframe {TimePos, Translation, Scale, RotationQuat}.
 struct Keyframe {

@@ -22,6 +22,10 @@ const char* path_name(Path p);  // "translation", "rotation", "scale"
 // empty. A CubicSpline segment of length d = times[i+1] − times[i] at u = (t − times[i]) / d is
 //   p(u) = (2u³ − 3u² + 1)·v[i] + (u³ − 2u² + u)·d·out[i] + (−2u³ + 3u²)·v[i+1] + (u³ − u²)·d·in[i+1]
 // (glTF 2.0, Appendix C); a rotation's result is then normalized.
+// A Cubic segment (tangents from the neighbours, see keyframe.h) needs no tangents here. Clip::build and
+// Clip::from_tracks turn a translation or scale track's Cubic segments into CubicSpline ones with the
+// Catmull-Rom tangents filled in, so a built clip's tracks() shows them as CubicSpline; a rotation
+// track's Cubic segments stay Cubic (SQUAD), with the control quaternions kept by the clip.
 template <typename T>
 struct Track {
   std::vector<float> times;
@@ -31,9 +35,10 @@ struct Track {
 
   bool empty() const { return times.empty(); }
   std::size_t size() const { return times.size(); }
-  bool has_cubic() const {
+  bool has_cubic() const { return has(Interpolation::CubicSpline); }  // needs tangents
+  bool has(Interpolation mode) const {
     for (std::size_t i = 0; i + 1 < interpolation.size(); ++i)
-      if (interpolation[i] == Interpolation::CubicSpline) return true;
+      if (interpolation[i] == mode) return true;
     return false;
   }
 };
