@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,10 @@ namespace qs::anim {
 // "rotation.times[3]: must be greater than rotation.times[2] (1 <= 1)".
 struct ClipError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
+  ClipError(const std::string& what, std::size_t entry) : std::invalid_argument(what), index(entry) {}
+  // For a cubic segment whose tangent is out of range: the i of "keyframes[i].interpolation" (build) or
+  // "TRACK.interpolation[i]" (from_tracks) that what() names, so a reader can point at that value.
+  std::optional<std::size_t> index;
 };
 
 class Clip {

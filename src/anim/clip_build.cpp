@@ -208,9 +208,10 @@ void derive_tangents(Vec3Track& tr, const char* label, const Name& segment) {
     for (const glm::vec3& m : {out, in})
       if (!(finite3(m) && finite3(m * dt) && bounded3(m * dt)))
         throw ClipError(segment(i) + ": 'cubic': the " + label +
-                        " tangent from the neighbouring keys (change per second) is too large to "
-                        "interpolate: each component times the segment length (" +
-                        num(dt) + " s) must be within ±" + num(kMaxMagnitude));
+                            " tangent from the neighbouring keys (change per second) is too large to "
+                            "interpolate: each component times the segment length (" +
+                            num(dt) + " s) must be within ±" + num(kMaxMagnitude),
+                        i);
     tr.out_tangents[i] = out;
     tr.in_tangents[i + 1] = in;
     tr.interpolation[i] = Interpolation::CubicSpline;

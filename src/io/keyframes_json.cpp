@@ -39,6 +39,12 @@ std::string fmt(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string lowercase(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+  return s;
+}
+
 std::string in_quotes(std::string_view s) {
   return "'" + std::string(s) + "'";
 }
@@ -265,10 +271,15 @@ class Validator {
     }
     if (v.text() == "linear") return anim::Interpolation::Linear;
     if (v.text() == "step") return anim::Interpolation::Step;
+    if (v.text() == "cubic") return anim::Interpolation::Cubic;
     std::string msg = "unknown interpolation " + in_quotes(v.text());
-    const std::string guess = closest_match(v.text(), {"linear", "step"});
+    const std::string guess = closest_match(v.text(), {"linear", "step", "cubic"});
     if (!guess.empty()) msg += " (did you mean " + in_quotes(guess) + "?)";
-    error(v.pos(), path, msg + "; expected 'linear' or 'step'");
+    if (lowercase(v.text()) == "cubicspline")
+      msg +=
+          " (glTF's CUBICSPLINE takes explicit tangents, which keyframes do not have: 'cubic' takes "
+          "them from the neighbouring keys)";
+    error(v.pos(), path, msg + "; expected 'linear', 'step' or 'cubic'");
     return std::nullopt;
   }
 
@@ -388,8 +399,15 @@ class Validator {
     try {
       return anim::Clip::build(std::move(keys), loop);
     } catch (const anim::ClipError& e) {
-      // Every rule build() enforces is checked above; this is a safety net with a position.
-      error(keys_v->pos(), "", e.what());
+      // A cubic key's tangent needs its neighbours, so build() checks it (naming the key): point at
+      // that key's "interpolation". Every other rule is checked above; for them this is a safety net.
+      Position at = keys_v->pos();
+      if (e.index && *e.index < keys_v->size()) {
+        const Value key = keys_v->item(*e.index);
+        const std::optional<json::Member> m = key.find("interpolation");
+        at = m ? m->value.pos() : key.pos();
+      }
+      error(at, "", e.what());
       return std::nullopt;
     }
   }

@@ -47,7 +47,9 @@ std::string to_json(const anim::Clip& clip) {
     out += "    {\"time\": ";
     num(out, k.time);
     out += ", \"interpolation\": ";
-    out += k.interpolation == anim::Interpolation::Step ? "\"step\"" : "\"linear\"";
+    out += k.interpolation == anim::Interpolation::Step    ? "\"step\""
+           : k.interpolation == anim::Interpolation::Cubic ? "\"cubic\""
+                                                           : "\"linear\"";
     out += ",\n     \"translation\": ";
     vec(out, {k.translation.x, k.translation.y, k.translation.z});
     out += ", \"scale\": ";

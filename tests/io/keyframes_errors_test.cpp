@@ -220,10 +220,19 @@ TEST(KeyframesErrors, Interpolation) {
   expect_one(
       doc({R"({"time": 0, "interpolation": "lienar", "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
       "t.json:2:30: keyframes[0].interpolation: unknown interpolation 'lienar' (did you mean 'linear'?); "
-      "expected 'linear' or 'step'");
+      "expected 'linear', 'step' or 'cubic'");
   expect_one(
-      doc({R"({"time": 0, "interpolation": "cubic", "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
-      "t.json:2:30: keyframes[0].interpolation: unknown interpolation 'cubic'; expected 'linear' or 'step'");
+      doc({R"({"time": 0, "interpolation": "cubik", "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
+      "t.json:2:30: keyframes[0].interpolation: unknown interpolation 'cubik' (did you mean 'cubic'?); "
+      "expected 'linear', 'step' or 'cubic'");
+  expect_one(
+      doc({R"({"time": 0, "interpolation": "CUBICSPLINE", "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
+      "t.json:2:30: keyframes[0].interpolation: unknown interpolation 'CUBICSPLINE' (glTF's CUBICSPLINE "
+      "takes explicit tangents, which keyframes do not have: 'cubic' takes them from the neighbouring "
+      "keys); expected 'linear', 'step' or 'cubic'");
+  expect_one(
+      doc({R"({"time": 0, "interpolation": 3, "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
+      "t.json:2:30: keyframes[0].interpolation: must be a string, got a number");
   const auto r = parse_keyframes(
       doc({R"({"time": 0, "interpolation": "step", "translation": [0, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}})"}),
       "t.json");
