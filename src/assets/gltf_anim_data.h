@@ -63,12 +63,13 @@ struct ImportedAnimation;
 namespace gltf_anim {
 
 // An exported animation's extras: {"quatskull": {"version": 1, "loop": BOOL, "keyframes": [{"time": T,
-// "interpolation": "linear" | "step"}, ...]}} — what glTF cannot say: the loop flag and, for clips that
-// are keyframe lists, each key's time and interpolation (the values are the channels' own).
+// "interpolation": "linear" | "step" | "cubic"}, ...]}} — what glTF cannot say: the loop flag and, for
+// clips that are keyframe lists, each key's time and interpolation (the values are the channels' own).
 nlohmann::json make_extras(const anim::Clip& clip);
 // Applies an animation's extras to a clip read from its channels: the loop flag, and the keyframe list
 // when the channels hold exactly those keys (a STEP key in a LINEAR channel is written as a second key
-// one float step before the next key). Extras that do not fit the channels are ignored with a warning.
+// one float step before the next key; a cubic key's SQUAD rotation as samples inside its segment).
+// Extras that do not fit the channels are ignored with a warning.
 void apply_extras(const nlohmann::json& extras, ImportedAnimation& out, const std::string& label);
 
 }  // namespace gltf_anim

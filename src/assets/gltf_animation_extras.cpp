@@ -17,16 +17,29 @@ struct ExtraKey {
   anim::Interpolation mode;
 };
 
-// The channel times a keyframe list explains: every key time, and for a STEP key the float just below
-// the next key's time (where the exporter puts the held value again).
-bool explained(float t, const std::vector<ExtraKey>& keys) {
+// The channel times a keyframe list explains: every key time, for a STEP key the float just below the
+// next key's time (where the exporter puts the held value again), and in the rotation channel any time
+// inside a cubic key's segment (the exporter's samples of its SQUAD).
+bool explained(float t, const std::vector<ExtraKey>& keys, bool rotation) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     if (t == keys[i].time) return true;
     if (i + 1 < keys.size() && keys[i].mode == anim::Interpolation::Step &&
         t == std::nextafter(keys[i + 1].time, -INFINITY))
       return true;
+    if (rotation && i + 1 < keys.size() && keys[i].mode == anim::Interpolation::Cubic && t > keys[i].time &&
+        t < keys[i + 1].time)
+      return true;
   }
   return false;
+}
+
+anim::Interpolation mode_of(const std::string& name) {
+  return name == "step"    ? anim::Interpolation::Step
+         : name == "cubic" ? anim::Interpolation::Cubic
+                           : anim::Interpolation::Linear;
+}
+const char* name_of(anim::Interpolation mode) {
+  return mode == anim::Interpolation::Step ? "step" : mode == anim::Interpolation::Cubic ? "cubic" : "linear";
 }
 
 // The clip from the extras' keys with the channels' values at those times, or why it does not fit.
@@ -42,7 +55,7 @@ std::optional<anim::Clip> keyframe_clip(const anim::Clip& channels, const std::v
         return std::nullopt;
       }
     for (float x : *lists[p])
-      if (!explained(x, keys)) {
+      if (!explained(x, keys, anim::Path(p) == anim::Path::Rotation)) {
         why = "the " + std::string(anim::path_name(anim::Path(p))) + " channel has a key at " +
               std::to_string(x) + " that the keyframes do not have";
         return std::nullopt;
@@ -72,8 +85,8 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
     const auto t = k.is_object() ? k.find("time") : k.end();
     const auto m = k.is_object() ? k.find("interpolation") : k.end();
     if (t == k.end() || !t->is_number() || m == k.end() || !m->is_string() ||
-        (*m != "linear" && *m != "step")) {
-      why = "a key is not {\"time\": number, \"interpolation\": \"linear\" or \"step\"}";
+        (*m != "linear" && *m != "step" && *m != "cubic")) {
+      why = "a key is not {\"time\": number, \"interpolation\": \"linear\", \"step\" or \"cubic\"}";
       return std::nullopt;
     }
     const double time = t->get<double>();  // a double beyond the float range would not convert
@@ -81,7 +94,7 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
       why = "a key time is beyond the float range";
       return std::nullopt;
     }
-    keys.push_back({float(time), *m == "step" ? anim::Interpolation::Step : anim::Interpolation::Linear});
+    keys.push_back({float(time), mode_of(m->get<std::string>())});
   }
   return keys;
 }
@@ -93,8 +106,7 @@ json make_extras(const anim::Clip& clip) {
   if (!clip.keys().empty()) {
     json keys = json::array();
     for (const anim::Keyframe& k : clip.keys())
-      keys.push_back({{"time", double(k.time)},
-                      {"interpolation", k.interpolation == anim::Interpolation::Step ? "step" : "linear"}});
+      keys.push_back({{"time", double(k.time)}, {"interpolation", name_of(k.interpolation)}});
     q["keyframes"] = std::move(keys);
   }
   return {{"quatskull", std::move(q)}};

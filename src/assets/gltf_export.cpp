@@ -4,10 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #include "anim/handedness.h"
 #include "assets/gltf_anim_data.h"
@@ -20,6 +22,13 @@ using json = nlohmann::ordered_json;
 
 constexpr int kFloat = 5126, kUint = 5125;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// A SQUAD rotation segment is exported as slerped samples (glTF has no SQUAD), split until slerp between
+// them is within this many radians of SQUAD in the middle of every piece (0.03°; a piece's worst error
+// is near its middle) ...
+constexpr double kSquadTolerance = 5e-4;
+// ... or into this many pieces, whichever comes first (the bundled clip made cubic needs 32 to 64).
+constexpr std::size_t kMaxSquadPieces = 256;
 
 // float → JSON number that reads back as the same float (exact as a double).
 json num(float v) {
@@ -115,8 +124,21 @@ void put(std::vector<float>& out, const math::Quat& q) {
   out.insert(out.end(), {q.x, q.y, q.z, q.w});
 }
 
+// A linear segment inside a CUBICSPLINE sampler: the Hermite curve with both tangents the segment's slope
+// (p1 − p0)/d is the straight line at constant speed, i.e. the linear segment itself.
 template <typename T>
-Written written(const anim::Track<T>& tr, const T& identity, float start, const char* label) {
+void linear_as_cubic(anim::Track<T>& tr) {
+  for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
+    if (tr.interpolation[i] != anim::Interpolation::Linear) continue;
+    const T slope = (tr.values[i + 1] - tr.values[i]) / (tr.times[i + 1] - tr.times[i]);
+    tr.out_tangents[i] = tr.in_tangents[i + 1] = slope;
+    tr.interpolation[i] = anim::Interpolation::CubicSpline;
+  }
+}
+
+// `keyframes`: the track comes from a keyframe list, whose "cubic" keys may sit next to linear ones.
+template <typename T>
+Written written(anim::Track<T> tr, const T& identity, float start, const char* label, bool keyframes) {
   Written w;
   if (tr.empty()) {
     w.times = {start};
@@ -129,10 +151,17 @@ Written written(const anim::Track<T>& tr, const T& identity, float start, const 
     linear = linear || tr.interpolation[i] == anim::Interpolation::Linear;
     cubic = cubic || tr.interpolation[i] == anim::Interpolation::CubicSpline;
   }
+  if constexpr (!std::is_same_v<T, math::Quat>) {  // a keyframe clip's rotation has no CUBICSPLINE
+    if (cubic && linear && keyframes) {  // "cubic" and "linear" keys: all CUBICSPLINE, the same curves
+      linear_as_cubic(tr);
+      linear = false;
+    }
+  }
   if (cubic && (step || linear))
     throw std::invalid_argument(
         std::string("export: the ") + label +
-        " track mixes CUBICSPLINE with other interpolations, which one glTF sampler cannot hold");
+        " track mixes CUBICSPLINE with other interpolations, which one glTF sampler cannot hold" +
+        (keyframes ? " (keyframes that mix \"cubic\" and \"step\")" : ""));
   w.interpolation = cubic ? "CUBICSPLINE" : step && !linear ? "STEP" : "LINEAR";
   for (std::size_t i = 0; i < tr.size(); ++i) {
     w.times.push_back(tr.times[i]);
@@ -151,12 +180,63 @@ Written written(const anim::Track<T>& tr, const T& identity, float start, const 
   return w;
 }
 
+// The angle of the rotation from p to q (unit quaternions): 4·asin(‖q − p‖/2) with q on p's side,
+// well conditioned near 0 where 2·acos|p·q| is not.
+double rotation_angle(math::Quat p, math::Quat q) {
+  if (math::dot(p, q) < 0.0f) q = math::scale(q, -1.0f);
+  return 4.0 * std::asin(std::min(1.0, 0.5 * double(math::norm(math::sub(q, p)))));
+}
+
+// How many LINEAR pieces stand for the SQUAD segment [t0, t1]: the fewest (a power of two, at most
+// kMaxSquadPieces) for which slerp between the samples stays within kSquadTolerance of SQUAD at every
+// piece's middle.
+std::size_t squad_pieces(const anim::Clip& clip, float t0, float t1) {
+  std::size_t n = 1;
+  for (; n < kMaxSquadPieces; n *= 2) {
+    double worst = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const float a = t0 + (t1 - t0) * float(k) / float(n), b = t0 + (t1 - t0) * float(k + 1) / float(n);
+      const math::Quat between = math::slerp(clip.sample(a).rotation, clip.sample(b).rotation, 0.5f);
+      worst = std::max(worst, rotation_angle(between, clip.sample(0.5f * (a + b)).rotation));
+    }
+    if (worst <= kSquadTolerance) break;
+  }
+  return n;
+}
+
+// The rotation track with its SQUAD (Cubic) segments replaced by slerped (LINEAR) samples of the clip:
+// glTF has no SQUAD. The keys themselves stay exactly as they are.
+anim::QuatTrack sampled_rotation(const anim::Clip& clip) {
+  const anim::QuatTrack& r = clip.tracks().rotation;
+  if (!r.has(anim::Interpolation::Cubic)) return r;
+  anim::QuatTrack out;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    out.times.push_back(r.times[i]);
+    out.values.push_back(r.values[i]);
+    const bool cubic = i + 1 < r.size() && r.interpolation[i] == anim::Interpolation::Cubic;
+    out.interpolation.push_back(cubic ? anim::Interpolation::Linear : r.interpolation[i]);
+    if (!cubic) continue;
+    const std::size_t n = squad_pieces(clip, r.times[i], r.times[i + 1]);
+    for (std::size_t k = 1; k < n; ++k) {
+      const float t = r.times[i] + (r.times[i + 1] - r.times[i]) * float(k) / float(n);
+      if (!(t > out.times.back() && t < r.times[i + 1])) continue;  // segments too short to split
+      out.times.push_back(t);
+      out.values.push_back(clip.sample(t).rotation);
+      out.interpolation.push_back(anim::Interpolation::Linear);
+    }
+  }
+  return out;
+}
+
 json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names) {
-  const anim::Tracks t = anim::switch_handedness(clip.tracks());
+  anim::Tracks book = clip.tracks();
+  book.rotation = sampled_rotation(clip);
+  const anim::Tracks t = anim::switch_handedness(std::move(book));
   const float start = clip.start_time();
-  const Written w[3] = {written(t.translation, glm::vec3(0.0f), start, "translation"),
-                        written(t.rotation, math::identity(), start, "rotation"),
-                        written(t.scale, glm::vec3(1.0f), start, "scale")};
+  const bool keyframes = !clip.keys().empty();
+  const Written w[3] = {written(t.translation, glm::vec3(0.0f), start, "translation", keyframes),
+                        written(t.rotation, math::identity(), start, "rotation", keyframes),
+                        written(t.scale, glm::vec3(1.0f), start, "scale", keyframes)};
   json samplers = json::array(), channels = json::array();
   std::vector<std::pair<const std::vector<float>*, int>> inputs;  // equal time lists share one accessor
   for (int p = 0; p < 3; ++p) {

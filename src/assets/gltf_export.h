@@ -36,10 +36,15 @@ struct ExportNames {
 // node 0's own (rest) scale is (1, 1, −1) too, so that load_gltf, which bakes the rest transforms of a
 // scene into one mesh, gets the mesh back exactly. Tracks: all-STEP / all-LINEAR / all-CUBICSPLINE keep
 // their interpolation; STEP and LINEAR mixed are written as LINEAR with the held value repeated one float
-// step before the next key; an empty track as one key of its identity value. The loop flag and a
-// keyframe clip's key list go in the animation's extras (see gltf_anim_data.h), which is what makes
-// re-import exact. Throws std::invalid_argument for an empty clip or mesh, or a track that mixes
-// CUBICSPLINE with other interpolations.
+// step before the next key; a keyframe clip's translation and scale with "cubic" keys (Catmull-Rom, as
+// CUBICSPLINE with its tangents) and linear ones as CUBICSPLINE, a linear segment with its slope as both
+// tangents (the same line); an empty track as one key of its identity value. A SQUAD rotation segment (keyframes
+// "cubic") has no glTF form: it is written as LINEAR keys sampled from SQUAD, the keys themselves plus
+// as many samples between them (up to 255 per segment) as keep slerp between samples within 5e-4 rad of
+// SQUAD. The loop flag and a keyframe clip's key list go in the animation's extras (see gltf_anim_data.h),
+// which is what makes re-import exact (also of SQUAD). Throws std::invalid_argument for an empty clip or
+// mesh, or a track that mixes CUBICSPLINE with other interpolations otherwise (e.g. "cubic" and
+// "step" keys).
 std::string export_glb_bytes(const Mesh& mesh, const ExportMaterial& material, const anim::Clip& clip,
                              const ExportNames& names = {});
 

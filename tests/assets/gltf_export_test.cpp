@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -249,6 +250,105 @@ TEST(GltfExport, RefusalsLeaveTheOldFile) {
   EXPECT_THROW(export_glb(p, Mesh{}, {}, skull_json()), std::invalid_argument);
   EXPECT_EQ(read_file(p), "old");
   EXPECT_THROW(export_glb(dir.path(), sphere(), {}, skull_json()), std::runtime_error);  // a folder
+}
+
+// The lecture's keys as "cubic" keyframes (plus `last` on key 2, to mix in another interpolation).
+anim::Clip cubic_skull(const char* key2 = "cubic") {
+  return json_clip(
+      std::string(R"({"version": 1, "keyframes": [
+    {"time": 0, "interpolation": "cubic", "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
+    {"time": 2, "interpolation": "cubic", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
+    {"time": 4, "interpolation": ")") +
+      key2 + R"(", "translation": [7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -30}},
+    {"time": 6, "interpolation": "cubic", "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 70}},
+    {"time": 8, "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}}]})");
+}
+
+// The angle of the rotation between two unit quaternions.
+double rotation_angle(math::Quat p, math::Quat q) {
+  if (math::dot(p, q) < 0) q = math::scale(q, -1);
+  return 4 * std::asin(std::min(1.0, 0.5 * double(math::norm(math::sub(q, p)))));
+}
+
+// Translation and scale as CUBICSPLINE with the Catmull-Rom tangents; the SQUAD rotation as LINEAR
+// samples: a viewer (no extras) sees the same translation and scale and a rotation within 5e-4 rad of
+// SQUAD's; quatskull (extras) reads the cubic keyframes back exactly.
+TEST(GltfExport, CubicKeyframesAsCubicSplineAndSampledSquad) {
+  const anim::Clip c = cubic_skull();
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  const json j = glb_json(glb);
+  EXPECT_EQ(j["animations"][0]["samplers"][0]["interpolation"], "CUBICSPLINE");
+  EXPECT_EQ(j["animations"][0]["samplers"][1]["interpolation"], "LINEAR");
+  EXPECT_EQ(j["animations"][0]["samplers"][2]["interpolation"], "CUBICSPLINE");
+  const ImportedAnimation plain = reimport(without_extras(glb));
+  EXPECT_FALSE(plain.from_extras);
+  // The tangents the file holds, back in book axes: key 1's is (p2 − p0)/(t2 − t0) = (14, 0, 0)/4.
+  const anim::Vec3Track& tr = plain.clip.tracks().translation;
+  EXPECT_EQ(tr.in_tangents[1], glm::vec3(3.5f, 0, 0));
+  EXPECT_EQ(tr.out_tangents[1], glm::vec3(3.5f, 0, 0));
+  EXPECT_EQ(tr.out_tangents[0], glm::vec3(3.5f, 1, 5));  // one-sided: (p1 − p0)/2
+  EXPECT_EQ(tr.in_tangents, c.tracks().translation.in_tangents);
+  EXPECT_EQ(plain.clip.tracks().scale.out_tangents, c.tracks().scale.out_tangents);
+  // Every rotation key is a key of the sampled channel, with samples between.
+  const anim::QuatTrack& ro = plain.clip.tracks().rotation;
+  EXPECT_GT(ro.size(), c.size());
+  EXPECT_LE(ro.size(), 4 * 256 + 1);
+  double worst = 0;
+  for (const float t : probe_times(c)) {
+    const anim::Pose a = c.sample(t), b = plain.clip.sample(t);
+    ASSERT_LE(glm::length(a.translation - b.translation), 1e-5f) << t;
+    ASSERT_LE(glm::length(a.scale - b.scale), 1e-6f) << t;
+    worst = std::max(worst, rotation_angle(a.rotation, b.rotation));
+  }
+  std::printf(
+      "cubic export: %zu rotation keys for %zu SQUAD keys; worst rotation error without extras %.2g rad\n",
+      ro.size(), c.size(), worst);
+  EXPECT_LT(worst, 6e-4);
+  // quatskull reads the keyframes back from the extras: the same cubic clip.
+  const ImportedAnimation back = reimport(glb);
+  EXPECT_TRUE(back.from_extras);
+  EXPECT_TRUE(back.warnings.empty());
+  EXPECT_EQ(io::to_json(back.clip), io::to_json(c));
+  expect_same_poses(c, back.clip, 1e-6f);
+}
+
+// Keyframes mixing "cubic" and "linear": translation and scale stay one CUBICSPLINE sampler, a linear
+// segment with its slope as both tangents (the same straight line).
+TEST(GltfExport, CubicMixedWithLinearKeyframes) {
+  const anim::Clip c = cubic_skull("linear");
+  const std::string glb = export_glb_bytes(sphere(), {}, c);
+  EXPECT_EQ(glb_json(glb)["animations"][0]["samplers"][0]["interpolation"], "CUBICSPLINE");
+  const ImportedAnimation plain = reimport(without_extras(glb));
+  for (float t = 4.0f; t <= 6.0f; t += 0.01f) {
+    const glm::vec3 line = glm::vec3(7, 0, 0) + (t - 4.0f) / 2.0f * glm::vec3(-7, 1, -10);
+    ASSERT_LE(glm::length(plain.clip.sample(t).translation - line), 1e-5f) << t;
+  }
+  expect_same_poses(c, reimport(glb).clip, 1e-6f);
+}
+
+TEST(GltfExport, CubicMixedWithStepKeyframesIsRefused) {
+  try {
+    export_glb_bytes(sphere(), {}, cubic_skull("step"));
+    FAIL() << "exported";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "export: the translation track mixes CUBICSPLINE with other interpolations, which one glTF "
+                 "sampler cannot hold (keyframes that mix \"cubic\" and \"step\")");
+  }
+}
+
+// A half turn in one cubic segment still stays within the piece limit, finite and close.
+TEST(GltfExport, SampledSquadOfAHalfTurn) {
+  const anim::Clip c = json_clip(R"({"version": 1, "keyframes": [
+    {"time": 0, "interpolation": "cubic", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+    {"time": 1, "interpolation": "cubic", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 179}},
+    {"time": 1.001, "interpolation": "cubic", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 90}}]})");
+  const ImportedAnimation plain = reimport(without_extras(export_glb_bytes(sphere(), {}, c)));
+  EXPECT_LE(plain.clip.tracks().rotation.size(), 2 * 256 + 1);
+  double worst = 0;
+  for (float t = 0; t <= 1.001f; t += 0.0005f)
+    worst = std::max(worst, rotation_angle(c.sample(t).rotation, plain.clip.sample(t).rotation));
+  EXPECT_LT(worst, 6e-4);
 }
 
 }  // namespace

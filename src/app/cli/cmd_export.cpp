@@ -25,6 +25,8 @@ const char* interpolation_name(const anim::Clip& clip, anim::Path p) {
                       : p == anim::Path::Scale  ? clip.tracks().scale.interpolation
                                                 : clip.tracks().translation.interpolation;
   if (modes.empty()) return "constant";
+  if (p == anim::Path::Rotation && clip.tracks().rotation.has(anim::Interpolation::Cubic))
+    return "LINEAR sampled from SQUAD";
   return modes.front() == anim::Interpolation::CubicSpline ? "CUBICSPLINE"
          : modes.front() == anim::Interpolation::Step      ? "STEP"
                                                            : "LINEAR";
