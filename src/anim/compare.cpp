@@ -137,6 +137,15 @@ Qd squad(const QuatTrack& tr, std::size_t i, double u) {
   return slerp_arc(slerp_arc(q0, q1, u), slerp_arc(s0, s1, u), 2.0 * u * (1.0 - u));
 }
 
+// The rotation by yaw about y, then pitch about x, then roll about z as a quaternion: q = q_y·q_x·q_z
+// (M = Ry·Rx·Rz, so the roll is applied first).
+Qd quat_of(const Euler& e) {
+  const Qd y{0, std::sin(e.yaw / 2), 0, std::cos(e.yaw / 2)},
+      x{std::sin(e.pitch / 2), 0, 0, std::cos(e.pitch / 2)};
+  const Qd z{0, 0, std::sin(e.roll / 2), std::cos(e.roll / 2)};
+  return mul(mul(y, x), z);
+}
+
 // The method's matrix inside segment i at u ∈ (0, 1) (non-rigid for lerp and matrix).
 dmat3 between(const QuatTrack& tr, Method m, std::size_t i, double u) {
   const Qd q0 = key(tr, i);
@@ -247,6 +256,44 @@ glm::mat3 rotation_with(const Clip& clip, Method m, float t) {
   const Where w = locate(tr, t);
   if (!w.inside) return math::to_matrix(tr.values[w.index]);  // a key exactly, as the product draws it
   return glm::mat3(between(tr, m, w.index, w.u));
+}
+
+math::Quat rotation_quat_with(const Clip& clip, Method m, float t) {
+  const QuatTrack& tr = clip.tracks().rotation;
+  if (tr.empty()) return math::identity();
+  const Where w = locate(tr, t);
+  if (!w.inside) return tr.values[w.index];
+  const std::size_t i = w.index;
+  const Qd q0 = key(tr, i);
+  Qd q1 = key(tr, i + 1);
+  if (dot(q0, q1) < 0) q1 = mul(q1, -1.0);
+  Qd q;
+  switch (m) {
+    case Method::Slerp:
+      q = slerp_arc(q0, q1, w.u);
+      break;
+    case Method::Nlerp:
+    case Method::Lerp:
+      q = normalized(add(mul(q0, 1.0 - w.u), mul(q1, w.u)));
+      break;
+    case Method::Euler: {
+      const Euler a = euler_of(matrix_of(q0)), b = euler_of(matrix_of(q1));
+      q = quat_of(Euler{lerp_angle(a.yaw, b.yaw, w.u), lerp_angle(a.pitch, b.pitch, w.u),
+                        lerp_angle(a.roll, b.roll, w.u)});
+      break;
+    }
+    case Method::Matrix: {
+      const math::Quat f = math::from_matrix(glm::mat3(rotation_in(tr, m, i, w.u)));
+      q = {f.x, f.y, f.z, f.w};
+      break;
+    }
+    case Method::Squad:
+      q = squad(tr, i, w.u);
+      break;
+  }
+  if (dot(q, q0) < 0) q = mul(q, -1.0);
+  q = normalized(q);
+  return {float(q.x), float(q.y), float(q.z), float(q.w)};
 }
 
 glm::mat4 world_matrix_with(const Clip& clip, Method m, float t) {

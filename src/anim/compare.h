@@ -38,6 +38,12 @@ std::optional<Method> parse_method(std::string_view name);  // inverse of method
 // Step segments stay step for every method.
 glm::mat3 rotation_with(const Clip& clip, Method m, float t);
 
+// The rotation of rotation_with(...) as a unit quaternion: the method's own quaternion for slerp, nlerp,
+// squad and lerp (normalized: the nearest rotation of lerp's scaling matrix), the yaw-pitch-roll
+// rotation for euler, the quaternion of the polar factor for matrix; in the hemisphere of the segment's
+// first key. Where rotation_with holds a key, that key exactly. (`pose --method` prints it.)
+math::Quat rotation_quat_with(const Clip& clip, Method m, float t);
+
 // World matrix of the clip at t with the rotation by `m`: scale, then rotation_with(...), then translate.
 // For m == Slerp and a non-cubic clip this equals world_matrix(clip.sample(t)) (within float rounding).
 glm::mat4 world_matrix_with(const Clip& clip, Method m, float t);

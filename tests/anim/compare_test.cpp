@@ -231,6 +231,39 @@ TEST(Compare, HalfTurnSegmentsStayFinite) {
   }
 }
 
+// The quaternion is the rotation of rotation_with: itself for the rigid methods, lerp's matrix divided by
+// its scale ‖q‖², matrix lerp's polar factor (whose +Z image forward_axis gives); slerp's is the
+// product's own quaternion, sign included.
+TEST(Compare, QuaternionIsTheMethodsRotation) {
+  const Clip c = random_clip(15, 6);
+  test::Rng rng(8);
+  for (int n = 0; n < 500; ++n) {
+    const float t = rng.uniform(c.start_time() - 0.2f, c.end_time() + 0.2f);
+    for (Method m : kAllMethods) {
+      const math::Quat q = rotation_quat_with(c, m, t);
+      EXPECT_NEAR(math::norm(q), 1.0f, 1e-6f);
+      const glm::mat3 r = math::to_matrix(q), with = rotation_with(c, m, t);
+      if (m == Method::Lerp) {
+        EXPECT_LT(max_abs_diff(r * glm::length(with[0]), with), 2e-6f) << t;
+      } else if (m == Method::Matrix) {
+        EXPECT_TRUE(test::VecNear(r[2], forward_axis(c, m, t), 2e-6f)) << t;
+        // The polar factor: with = r·P with P = rᵀ·with symmetric (and positive definite).
+        const glm::mat3 p = glm::transpose(r) * with;
+        EXPECT_LT(max_abs_diff(p, glm::transpose(p)), 2e-6f) << t;
+        EXPECT_GT(glm::determinant(p), 0.0f);
+      } else {
+        EXPECT_LT(max_abs_diff(r, with), 2e-6f) << method_name(m) << " t = " << t;
+      }
+    }
+    EXPECT_TRUE(test::QuatNear(rotation_quat_with(c, Method::Slerp, t), c.sample(t).rotation, 2e-6f)) << t;
+  }
+  for (const float t : c.times())
+    for (Method m : kAllMethods) {
+      const math::Quat q = rotation_quat_with(c, m, t), key = c.sample(t).rotation;
+      EXPECT_TRUE(math::equal(q, key)) << method_name(m) << " t = " << t;
+    }
+}
+
 // Squad through keys on one great circle, equally spaced in angle and time, is slerp.
 TEST(Compare, SquadIsSlerpOnAGreatCircleWithEqualSpacing) {
   std::vector<Keyframe> keys;
