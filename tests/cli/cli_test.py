@@ -133,6 +133,178 @@ class PoseTest(Helpers):
             self.assertEqual(out, "", args)
 
 
+def method_pose(method, *args):
+    (p,) = poses("--method", method, *args)
+    return p
+
+
+def column_length(world, c):
+    return math.sqrt(sum(world[c * 4 + r] ** 2 for r in range(3)))
+
+
+class MethodTest(Helpers):
+    """pose --method M on two_keys.json: the identity at t = 0 to 90° about z at t = 2, translation
+    (1, 2, 3) -> (3, 6, -1), scale (1, 2, 4) -> 2. Expected values are closed forms."""
+
+    TWO = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.TWO = os.path.join(DATA, "two_keys.json")
+
+    def test_every_method_prints_the_pose_fields_and_angular_speed(self):
+        for m in ("slerp", "nlerp", "lerp", "euler", "matrix", "squad"):
+            p = method_pose(m, "--keyframes", self.TWO, "--time", "0")
+            self.assertEqual(set(p), {"time", "translation", "scale", "rotation", "world", "angular_speed"}, m)
+            self.assertEqual(p["rotation"], [0.0, 0.0, 0.0, 1.0], m)  # a key exactly
+            self.assertEqual(p["world"], [1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1], m)
+            # Outside the keys the rotation does not change.
+            before, after = poses("--method", m, "--keyframes", self.TWO, "--time", "-1", "--time", "3")
+            self.assertEqual((before["angular_speed"], after["angular_speed"]), (0.0, 0.0), m)
+            self.assertEqual(after["translation"], [3.0, 6.0, -1.0])
+
+    def test_slerp_turns_at_constant_speed(self):
+        # 90° in 2 s: pi/4 rad/s everywhere inside the segment; at t = 1 the product's pose.
+        plain = poses("--keyframes", self.TWO, "--time", "1")[0]
+        for t in ("0", "0.3", "1", "1.9", "2"):
+            p = method_pose("slerp", "--keyframes", self.TWO, "--time", t)
+            self.assertAlmostEqual(p["angular_speed"], math.pi / 4, delta=1e-6, msg=t)
+        p = method_pose("slerp", "--keyframes", self.TWO, "--time", "1")
+        self.assertClose(p["rotation"], quat_axis_deg([0, 0, 1], 45))
+        self.assertClose(p["rotation"], plain["rotation"])
+        self.assertClose(p["world"], plain["world"])
+        self.assertEqual(p["translation"], plain["translation"])
+        self.assertWorld(p)
+        # A turn about z alone is a roll alone: Euler and squad (two keys: s = q) are slerp here.
+        for m in ("euler", "squad"):
+            self.assertClose(method_pose(m, "--keyframes", self.TWO, "--time", "1")["rotation"], p["rotation"])
+
+    def test_nlerp_speed_is_not_constant(self):
+        # nlerp from e to (sin a n, cos a), a = 45°: half-angle psi(u) = atan2(u sin a, 1 - u + u cos a),
+        # speed 2 psi'(u) / 2 s with psi' = sin a / ((1 - u + u cos a)^2 + u^2 sin^2 a).
+        a = math.pi / 4
+        for u in (0.1, 0.25, 0.5, 0.9):
+            want = math.sin(a) / ((1 - u + u * math.cos(a)) ** 2 + (u * math.sin(a)) ** 2)
+            p = method_pose("nlerp", "--keyframes", self.TWO, "--time", repr(2 * u))
+            self.assertAlmostEqual(p["angular_speed"], want, delta=1e-5, msg=u)
+            self.assertClose(p["rotation"], quat_axis_deg([0, 0, 1], math.degrees(2 * math.atan2(
+                u * math.sin(a), 1 - u + u * math.cos(a)))))
+
+    def test_lerp_and_matrix_world_shrink(self):
+        # lerp halfway: q = (e + q1)/2 scales by |q|^2 = (1 + cos 45°)/2; the scale there is (1.5, 2, 3).
+        p = method_pose("lerp", "--keyframes", self.TWO, "--time", "1")
+        k = (1 + math.cos(math.pi / 4)) / 2
+        for c, s in enumerate((1.5, 2.0, 3.0)):
+            self.assertAlmostEqual(column_length(p["world"], c), s * k, delta=1e-5)
+        self.assertClose(p["rotation"], quat_axis_deg([0, 0, 1], 45))  # its nearest rotation
+        # matrix halfway: (I + Rz(90°))/2, whose x and y columns have length sqrt(2)/2; z keeps 1.
+        p = method_pose("matrix", "--keyframes", self.TWO, "--time", "1")
+        for c, s in enumerate((1.5 * math.sqrt(0.5), 2.0 * math.sqrt(0.5), 3.0)):
+            self.assertAlmostEqual(column_length(p["world"], c), s, delta=1e-5)
+        self.assertClose(p["rotation"], quat_axis_deg([0, 0, 1], 45))
+        self.assertEqual(p["world"][12:15], [2.0, 4.0, 1.0])
+
+    def test_skull_slerp_speed_per_segment(self):
+        # Segment 0 of skull.json: 30° about y to 45° about (1, 1, 2) in 2 s: 2 acos|q0.q1| / 2 s.
+        q0, q1 = quat_axis_deg([0, 1, 0], 30), quat_axis_deg([1, 1, 2], 45)
+        want = 2 * math.acos(abs(sum(x * y for x, y in zip(q0, q1)))) / 2
+        for p in poses("--method", "slerp", "--time", "0.5", "--time", "1", "--time", "1.5"):
+            self.assertAlmostEqual(p["angular_speed"], want, delta=1e-6)
+
+    def test_unknown_method_exits_2_with_the_list(self):
+        for m, hint in (("slurp", " (did you mean 'slerp'?)"), ("cubic", ""), ("", "")):
+            code, out, err = run("pose", "--method", m, "--time", "0")
+            self.assertEqual(code, 2, m)
+            self.assertEqual(out, "")
+            self.assertIn(f"unknown method '{m}'{hint}; expected one of slerp, nlerp, lerp, euler, matrix, squad",
+                          err)
+        code, out, _ = run("pose", "--time", "0", "--method")
+        self.assertEqual((code, out), (2, ""))
+
+
+def hermite(p0, m0, p1, m1, d, u):
+    h = (2 * u ** 3 - 3 * u ** 2 + 1, u ** 3 - 2 * u ** 2 + u, -2 * u ** 3 + 3 * u ** 2, u ** 3 - u ** 2)
+    return [h[0] * a + h[1] * d * b + h[2] * c + h[3] * d * e for a, b, c, e in zip(p0, m0, p1, m1)]
+
+
+class CubicTest(Helpers):
+    """"interpolation": "cubic" (data/cubic.json): Catmull-Rom translation, SQUAD rotation."""
+
+    CUBIC = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.CUBIC = os.path.join(DATA, "cubic.json")
+
+    def test_check_accepts_cubic(self):
+        code, out, err = run("check", self.CUBIC)
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out, f"{self.CUBIC}: ok: 4 keyframes, 0.00\u20134.00 s, no loop\n")
+        self.assertEqual(err, "")
+
+    def test_pose_is_catmull_rom_through_the_keys(self):
+        ts = [0.0, 1.0, 3.0, 4.0]
+        ps = [[0, 0, 0], [1, 2, 0], [5, 2, -2], [6, 0, 0]]
+
+        def tangent(i):
+            a, b = max(i - 1, 0), min(i + 1, 3)
+            return [(y - x) / (ts[b] - ts[a]) for x, y in zip(ps[a], ps[b])]
+
+        got = poses("--keyframes", self.CUBIC, *sum((["--time", repr(t)] for t in ts), []))
+        self.assertEqual([p["translation"] for p in got], [[float(x) for x in p] for p in ps])
+        self.assertClose(got[2]["rotation"], quat_axis_deg([1, 0, 0], 60), 1e-7)
+        for i, u in ((0, 0.5), (1, 0.25), (1, 0.5), (2, 0.7)):
+            d = ts[i + 1] - ts[i]
+            (p,) = poses("--keyframes", self.CUBIC, "--time", repr(ts[i] + u * d))
+            self.assertClose(p["translation"], hermite(ps[i], tangent(i), ps[i + 1], tangent(i + 1), d, u), 1e-5)
+            self.assertWorld(p)
+
+    def test_method_squad_is_the_files_cubic_and_slerp_is_not(self):
+        for t in ("0.4", "1.7", "3.5"):
+            (plain,) = poses("--keyframes", self.CUBIC, "--time", t)
+            squad = method_pose("squad", "--keyframes", self.CUBIC, "--time", t)
+            slerp_ = method_pose("slerp", "--keyframes", self.CUBIC, "--time", t)
+            self.assertClose(squad["rotation"], plain["rotation"], 1e-5)
+            self.assertEqual(squad["translation"], plain["translation"])
+            self.assertGreater(max(abs(a - b) for a, b in zip(slerp_["rotation"], plain["rotation"])), 1e-3)
+
+    def test_bad_cubic_fields_are_refused_with_their_position(self):
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "k.json")
+            with open(f, "w") as fh:
+                fh.write('{"version": 1, "keyframes": [\n'
+                         '{"time": 0, "interpolation": "Cubic", "translation": [0, 0, 0], "scale": 1,'
+                         ' "rotation": {"quaternion": [0, 0, 0, 1]}}]}\n')
+            code, out, err = run("check", f)
+            self.assertEqual((code, out), (1, ""))
+            self.assertEqual(err.splitlines()[0], f"{f}:2:30: keyframes[0].interpolation: unknown interpolation "
+                             "'Cubic' (did you mean 'cubic'?); expected 'linear', 'step' or 'cubic'")
+            with open(f, "w") as fh:
+                fh.write('{"version": 1, "keyframes": [\n'
+                         '{"time": 0, "translation": [-8e37, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}},\n'
+                         '{"time": 1, "interpolation": "cubic", "translation": [8e37, 0, 0], "scale": 1,'
+                         ' "rotation": {"quaternion": [0, 0, 0, 1]}},\n'
+                         '{"time": 1.5, "translation": [-8e37, 0, 0], "scale": 1, "rotation": {"quaternion": [0, 0, 0, 1]}}]}\n')
+            code, out, err = run("check", f)
+            self.assertEqual((code, out), (1, ""))
+            self.assertEqual(err.splitlines()[0], f"{f}:3:30: keyframes[1].interpolation: 'cubic': the translation "
+                             "tangent from the neighbouring keys (change per second) is too large to interpolate: "
+                             "each component times the segment length (0.5 s) must be within \u00b18.5070587e+37")
+
+    def test_export_writes_squad_as_sampled_linear(self):
+        with tempfile.TemporaryDirectory() as d:
+            out_glb = os.path.join(d, "c.glb")
+            code, out, err = run("export", "--keyframes", self.CUBIC, "--out", out_glb)
+            self.assertEqual(code, 0, err)
+            self.assertIn("(translation CUBICSPLINE, rotation LINEAR sampled from SQUAD, scale CUBICSPLINE;", out)
+            # Read back from its extras: the same cubic poses.
+            for t in ("0.4", "2.2"):
+                (a,) = poses("--keyframes", self.CUBIC, "--time", t)
+                (b,) = poses("--keyframes", out_glb, "--time", t)
+                self.assertClose(b["translation"], a["translation"], 1e-5)
+                self.assertClose(b["rotation"], a["rotation"], 1e-6)
+
+
 class CheckTest(Helpers):
     def test_skull_ok(self):
         code, out, err = run("check", SKULL)

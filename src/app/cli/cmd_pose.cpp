@@ -2,10 +2,12 @@
 // animation can be checked (and scripted) without any GPU.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
+#include "anim/compare.h"
 #include "app/cli/commands.h"
 #include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
@@ -21,6 +23,7 @@ struct PoseOptions {
   std::vector<double> times;
   std::string keyframes;
   std::string animation, node;
+  std::string method;  // empty: the clip's own interpolation, no angular_speed
 };
 
 // %.9g: enough digits for every float to read back bit-identical.
@@ -39,8 +42,8 @@ void put_array(std::string& out, const float* v, int n) {
   out += ']';
 }
 
-std::string pose_line(float t, const anim::Pose& p) {
-  const glm::mat4 m = anim::world_matrix(p);
+// One pose as a JSON line; `angular_speed` (rad/s) is added when given (pose --method).
+std::string pose_line(float t, const anim::Pose& p, const glm::mat4& m, const float* angular_speed) {
   float world[16];
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) world[c * 4 + r] = m[c][r];  // column-major: column c, row r
@@ -58,8 +61,20 @@ std::string pose_line(float t, const anim::Pose& p) {
   put_array(out, q, 4);
   out += ", \"world\": ";
   put_array(out, world, 16);
+  if (angular_speed) {
+    out += ", \"angular_speed\": ";
+    put(out, *angular_speed);
+  }
   out += "}\n";
   return out;
+}
+
+// pose --method M: the rotation interpolated by M (anim/compare.h), translation and scale the clip's.
+std::string method_line(const anim::Clip& clip, anim::Method m, float t) {
+  anim::Pose p = clip.sample(t);
+  p.rotation = anim::rotation_quat_with(clip, m, t);
+  const float speed = anim::angular_speed(clip, m, t);
+  return pose_line(t, p, anim::world_matrix_with(clip, m, t), &speed);
 }
 
 }  // namespace
@@ -74,6 +89,12 @@ Command add_pose_command(CLI::App& app) {
       "   \"world\": [16 numbers, column-major, column vectors: p' = M*p; translation in elements 12..14]}\n"
       "Each time is sampled exactly as given: before the first key or after the last the pose is clamped\n"
       "to that key, and the clip's loop flag is ignored (no wrapping). Numbers use %.9g.\n"
+      "With --method M the rotation between two rotation keys is interpolated by M instead (slerp, nlerp,\n"
+      "lerp, euler, matrix or squad; step segments stay step), and each object also has\n"
+      "  \"angular_speed\": |w| in rad/s (finite differences over 2 ms within the segment)\n"
+      "\"world\" is then M's own matrix (it scales for lerp, shears for matrix) and \"rotation\" its "
+      "nearest\n"
+      "rotation. See docs/interpolation.md.\n"
       "Exit codes: 0 ok, 1 bad keyframes file, 2 usage error.");
   c.sub->add_option("-t,--time", opt->times, "Clip time in seconds (repeat for several poses)")
       ->required()
@@ -81,16 +102,27 @@ Command add_pose_command(CLI::App& app) {
   c.sub->add_option("-k,--keyframes", opt->keyframes,
                     "Keyframes JSON file, or a .gltf/.glb whose animation is sampled (see "
                     "docs/keyframes-format.md; default: the bundled skull.json)");
+  c.sub
+      ->add_option("--method", opt->method,
+                   "Interpolate the rotation by METHOD (slerp, nlerp, lerp, euler, matrix, squad) and add "
+                   "\"angular_speed\" (rad/s)")
+      ->check(method_check());
   add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes);
   c.run = [opt] {
     const io::LoadResult r = load_any_keyframes(keyframes_path(opt->keyframes), {opt->animation, opt->node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) return static_cast<int>(kExitBadInput);
     anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path
+    const std::optional<anim::Method> method = anim::parse_method(opt->method);  // checked when given
     std::string out;
     for (double t : opt->times) {
       const float tf = static_cast<float>(t);
-      out += pose_line(tf, sampler.sample(tf));
+      if (method) {
+        out += method_line(*r.clip, *method, tf);
+      } else {
+        const anim::Pose p = sampler.sample(tf);
+        out += pose_line(tf, p, anim::world_matrix(p), nullptr);
+      }
     }
     std::fputs(out.c_str(), stdout);
     return std::fflush(stdout) == 0 ? static_cast<int>(kExitOk) : static_cast<int>(kExitBadInput);

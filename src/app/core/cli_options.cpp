@@ -1,7 +1,10 @@
 #include "app/core/cli_options.h"
 
+#include "anim/compare.h"
 #include "app/core/keyframes_source.h"
+#include "io/suggest.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -58,6 +61,24 @@ CLI::Validator number_check(double min, double max, NumberKind kind, std::string
 
 CLI::Validator seconds_check() {
   return number_check(-kMaxSeconds, kMaxSeconds, NumberKind::Real, "SECONDS");
+}
+
+CLI::Validator method_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (anim::parse_method(s)) return "";
+        std::string list, guess;
+        std::size_t best = 3;  // suggest only a near miss: at most two edits
+        for (anim::Method m : anim::kAllMethods) {
+          const std::string name = anim::method_name(m);
+          list += (list.empty() ? "" : ", ") + name;
+          const std::size_t d = io::edit_distance(s, name);
+          if (d < best && 2 * d < std::max(s.size(), name.size())) best = d, guess = name;
+        }
+        return "unknown method '" + s + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+               "; expected one of " + list;
+      },
+      "METHOD");
 }
 
 void add_gpu_options(CLI::App& sub, GpuCliOptions& o) {

@@ -30,6 +30,10 @@ enum class NumberKind { Real, Integer };
 CLI::Validator number_check(double min, double max, NumberKind kind, std::string name);
 // Clip times: any finite float, in seconds.
 CLI::Validator seconds_check();
+// An interpolation method of the lab (anim::parse_method): "slerp", "nlerp", "lerp", "euler", "matrix" or
+// "squad"; anything else is refused with that list, e.g. "unknown method 'slurp' (did you mean 'slerp'?);
+// expected one of slerp, nlerp, lerp, euler, matrix, squad".
+CLI::Validator method_check();
 
 struct GpuCliOptions {
   bool validate = false;
