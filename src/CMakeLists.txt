@@ -27,8 +27,8 @@ qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
   DEPS Vulkan::Vulkan)
 qs_layer(render
-  SOURCES capture.cpp frame_bench.cpp offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp scene.cpp
-          static_layer.cpp text_stamp.cpp window_target.cpp
+  SOURCES capture.cpp compare_grid.cpp frame_bench.cpp offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp
+          scene.cpp static_layer.cpp text_stamp.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
   PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI)
 

@@ -8,11 +8,13 @@
 add_library(qs_app_core STATIC
   core/camera.cpp
   core/cli_options.cpp
+  core/compare_options.cpp
   core/file_watcher.cpp
   core/frame_times.cpp
   core/gpu_run.cpp
   core/json_out.cpp
   core/keyframes_source.cpp
+  core/lab_curves.cpp
   core/live_keyframes.cpp
   core/paths.cpp
   core/scene_assets.cpp
@@ -29,6 +31,7 @@ target_compile_definitions(qs_app_core PRIVATE QS_DATA_DIR_NAME="${QS_DATA_DIR_N
 add_library(qs_app_window STATIC
   window/glfw_window.cpp
   window/overlay.cpp
+  window/overlay_lab.cpp
   window/overlay_panels.cpp
   window/overlay_path.cpp
   window/window_app.cpp)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "render/compare_grid.h"
 #include "render/offscreen_target.h"
 #include "render/png_writer.h"
 
@@ -30,12 +31,16 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   std::size_t done = 0;
   // The readback buffer is only valid during the callback: copy it out and let the worker encode it
   // while the device renders the next frames.
+  const GridLayout grid =
+      options.compare.empty()
+          ? GridLayout{}
+          : grid_layout(renderer.extent().width, renderer.extent().height, options.compare.size());
   OffscreenTarget target(
       ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-        writer.push(
-            shots[tag].out,
-            {e.width, e.height, std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)},
-            options.effort);
+        assets::Image img{e.width, e.height,
+                          std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+        if (!grid.cells.empty()) stamp_labels({img.rgba, int(e.width), int(e.height)}, grid, options.compare);
+        writer.push(shots[tag].out, std::move(img), options.effort);
         ++done;
         if (options.progress) draw_progress(done, shots.size());
         if (options.on_frame) options.on_frame(done, shots.size());
@@ -50,8 +55,13 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   CaptureStats stats;
   std::vector<double> cpu;
   anim::Sampler sampler(clip);  // a sequence's times run forward: the cursor's fast path
+  std::vector<glm::mat4> cells(options.compare.size());
   for (std::size_t i = 0; i < shots.size(); ++i) {
-    renderer.render_frame(target, {shots[i].time, sampler.sample_world(shots[i].time), i});
+    FrameInput in{shots[i].time, sampler.sample_world(shots[i].time), i};
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      cells[c] = anim::world_matrix_with(clip, options.compare[c], shots[i].time);
+    in.cells = cells;
+    renderer.render_frame(target, in);
     cpu.push_back(renderer.last_cpu_seconds());
     stats.cpu_seconds += cpu.back();
   }

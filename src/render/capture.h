@@ -1,5 +1,6 @@
 // Headless capture: renders a list of (time, file) shots through the frames-in-flight renderer and an
-// offscreen target with readback, and writes the PNGs on a worker thread.
+// offscreen target with readback, and writes the PNGs on a worker thread; optionally each shot as the
+// interpolation lab's compare grid.
 #pragma once
 
 #include <cstddef>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "anim/clip.h"
+#include "anim/compare.h"
 #include "render/renderer.h"
 
 namespace qs::render {
@@ -29,6 +31,10 @@ struct CaptureOptions {
   assets::PngEffort effort = assets::PngEffort::Small;  // sequences use Fast
   // Called (on the capturing thread) after each PNG is handed to the writer: (written so far, total).
   std::function<void(std::size_t, std::size_t)> on_frame;
+  // Non-empty (at most kMaxCells, no duplicates): every shot is the compare grid (render/compare_grid.h),
+  // cell i showing the skull placed by anim::world_matrix_with(clip, compare[i], time), labelled with
+  // the method's name.
+  std::vector<anim::Method> compare;
 };
 CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Clip& clip,
                      const std::vector<Shot>& shots, const CaptureOptions& options);

@@ -6,6 +6,7 @@
 
 #include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
+#include "render/compare_grid.h"
 #include "render/gpu_types.h"
 
 namespace qs::render {
@@ -255,14 +256,41 @@ void Renderer::create_frames() {
   }
 }
 
+std::size_t Renderer::last_cells() const {
+  return views_.empty() || views_.front().cell == kWholeImage ? 0 : views_.size();
+}
+
 std::uint64_t Renderer::triangles_per_frame() const {
   std::uint64_t n = 0;
   for (const RenderItem& it : scene_.items) n += ranges_[it.mesh].index_count / 3;
   return n;
 }
 
+void Renderer::choose_views(std::size_t cells) {
+  views_.clear();
+  if (cells > kMaxCells || scene_.items.size() + cells * (order_.size() - first_animated_) > kMaxObjects)
+    throw gpu::Error("compare mode: more cells than kMaxCells, or than the object buffer has slots for");
+  const GridLayout grid = cells > 0 ? grid_layout(extent_.width, extent_.height, cells) : GridLayout{};
+  if (grid.cells.empty()) {
+    views_.push_back({{{0, 0}, extent_}, kWholeImage});
+    return;
+  }
+  for (std::uint32_t i = 0; i < grid.cells.size(); ++i) {
+    const CellRect& c = grid.cells[i];
+    views_.push_back({{{std::int32_t(c.x), std::int32_t(c.y)}, {c.width, c.height}}, i});
+  }
+}
+
+// After the scene's own items: each cell's copies of the animated items, cell by cell.
+std::uint32_t Renderer::cell_slot(std::uint32_t cell, std::size_t animated_index) const {
+  const std::size_t animated = order_.size() - first_animated_;
+  return static_cast<std::uint32_t>(scene_.items.size() + cell * animated + animated_index);
+}
+
 StaticKey Renderer::update(Frame& f, const FrameInput& in) {
-  const float aspect = float(extent_.width) / float(extent_.height);
+  // Every view has the same size: the projection's aspect is a cell's, or the image's.
+  const VkExtent2D view = views_.front().rect.extent;
+  const float aspect = float(view.width) / float(view.height);
   const Camera& cam = in.camera ? *in.camera : scene_.camera;
   GpuPass p{};
   p.view = view_matrix(cam);
@@ -272,7 +300,8 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   p.ambient = scene_.ambient;
   for (std::size_t i = 0; i < 3; ++i)
     p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
-  const StaticKey key{p, in.trilinear};
+  const bool grid = views_.front().cell != kWholeImage;
+  const StaticKey key{p, in.trilinear, grid ? static_cast<std::uint32_t>(views_.size()) : 0u};
   p.time = glm::vec4(in.time, 0.0f, 0.0f, 0.0f);
   std::memcpy(f.pass.mapped, &p, sizeof p);
 
@@ -284,6 +313,13 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
+  if (!grid) return key;
+  for (const View& v : views_)
+    for (std::size_t k = first_animated_; k < order_.size(); ++k) {
+      const RenderItem& it = scene_.items[order_[k]];
+      objects[cell_slot(v.cell, k - first_animated_)] = {in.cells[v.cell], it.tex_transform,
+                                                         glm::uvec4(it.material, 0, 0, 0)};
+    }
   return key;
 }
 
@@ -296,6 +332,7 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath pa
   if (path == FramePath::kDirect) {
     begin_images(cmd);
     begin_rendering(cmd, frame_pass(false));
+    clear_cells(cmd);
     draw_items(cmd, f, 0, order_.size(), trilinear);
   } else {
     if (path == FramePath::kRebuilt) draw_static_layer(cmd, f, trilinear);
@@ -329,6 +366,7 @@ void Renderer::draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trili
                         .depth = static_->depth().view,
                         .store_color = true,
                         .store_depth = true});
+  clear_cells(cmd);
   draw_items(cmd, f, 0, first_animated_, trilinear);
   vkCmdEndRendering(cmd);
   static_->end_draw(cmd);
@@ -351,8 +389,22 @@ Renderer::PassImages Renderer::frame_pass(bool load) const {
           .store_color = !msaa};
 }
 
-void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
+void Renderer::clear_cells(VkCommandBuffer cmd) const {
+  if (views_.front().cell == kWholeImage) return;
   const glm::vec4& c = scene_.clear_color;
+  const VkClearAttachment clear{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT,
+                                .colorAttachment = 0,
+                                .clearValue = {.color = {{c.r, c.g, c.b, c.a}}}};
+  std::vector<VkClearRect> rects;
+  for (const View& v : views_) rects.push_back({v.rect, 0, 1});
+  vkCmdClearAttachments(cmd, 1, &clear, static_cast<std::uint32_t>(rects.size()), rects.data());
+}
+
+void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
+  // A compare grid clears to the gap colour; clear_cells then gives each cell the scene's background.
+  const bool grid = views_.front().cell != kWholeImage;
+  const glm::vec4 c = grid ? glm::vec4(kGapColour[0], kGapColour[1], kGapColour[2], kGapColour[3]) / 255.0f
+                           : scene_.clear_color;
   const VkAttachmentLoadOp load = p.load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   const auto store = [](bool keep) {
     return keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
@@ -384,10 +436,6 @@ void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
 
 void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last,
                           bool trilinear) {
-  const VkViewport vp{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent_};
-  vkCmdSetViewport(cmd, 0, 1, &vp);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   const VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
@@ -395,19 +443,31 @@ void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
   const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
-  for (std::size_t k = first; k < last; ++k) {
-    const std::uint32_t i = order_[k];
-    const RenderItem& it = scene_.items[i];
-    const std::uint32_t tex = scene_.materials[it.material].texture;
-    if (tex != bound_texture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &sets[tex], 0,
-                              nullptr);
-      bound_texture = tex;
+  for (const View& v : views_) {
+    const VkViewport vp{float(v.rect.offset.x),
+                        float(v.rect.offset.y),
+                        float(v.rect.extent.width),
+                        float(v.rect.extent.height),
+                        0.0f,
+                        1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &v.rect);
+    for (std::size_t k = first; k < last; ++k) {
+      const RenderItem& it = scene_.items[order_[k]];
+      const std::uint32_t tex = scene_.materials[it.material].texture;
+      if (tex != bound_texture) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &sets[tex], 0,
+                                nullptr);
+        bound_texture = tex;
+      }
+      // The object slot the shaders read: the item's own, or a compare cell's copy of an animated item.
+      const std::uint32_t slot =
+          it.animated && v.cell != kWholeImage ? cell_slot(v.cell, k - first_animated_) : order_[k];
+      vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(std::uint32_t), &slot);
+      const MeshRange& r = ranges_[it.mesh];
+      vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
     }
-    vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(std::uint32_t), &i);
-    const MeshRange& r = ranges_[it.mesh];
-    vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
   }
 }
 
@@ -424,6 +484,7 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   complete(f, slot, target);
   if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
+  choose_views(in.cells.size());
   const StaticKey key = update(f, in);
   const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
   record(f, slot, target, path, in.trilinear);

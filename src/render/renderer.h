@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "assets/image.h"
@@ -39,6 +40,10 @@ struct FrameInput {
   // Trilinear instead of anisotropic filtering: about half the frame time on lavapipe, a blurrier floor
   // far away. Only for the window while its camera moves; headless output never sets it.
   bool trilinear = false;
+  // Compare mode (the interpolation lab, render/compare_grid.h): one grid cell per matrix, each cell the
+  // whole scene from the same camera with the animated items placed by that matrix (skull_world is
+  // unused). At most kMaxCells. Empty, or an image too small for the grid: one view of the whole image.
+  std::span<const glm::mat4> cells{};
 };
 
 class Renderer {
@@ -69,6 +74,8 @@ class Renderer {
   std::uint64_t triangles_per_frame() const;
   // How the last render_frame drew (the static-layer cache's decision).
   FramePath last_path() const { return last_path_; }
+  // Compare cells the last render_frame drew (0: one view of the whole image).
+  std::size_t last_cells() const;
   const gpu::Image& color() const { return color_; }
 
  private:
@@ -94,6 +101,18 @@ class Renderer {
   void create_pipeline(const std::filesystem::path& shader_dir);
   void create_frames();
   // One dynamic-rendering pass: where it draws and whether it starts from the images' contents.
+  // Where a frame draws its items: the whole image (cell == kWholeImage) or one compare cell, whose
+  // animated items use their own object slots (cell_slot).
+  static constexpr std::uint32_t kWholeImage = ~0u;
+  struct View {
+    VkRect2D rect{};
+    std::uint32_t cell = kWholeImage;
+  };
+  // The views of the frame being recorded, from FrameInput::cells and the image size.
+  void choose_views(std::size_t cells);
+  std::uint32_t cell_slot(std::uint32_t cell, std::size_t animated_index) const;
+  // Inside a pass that clears to kGapColour: each cell's background to the scene's clear colour.
+  void clear_cells(VkCommandBuffer cmd) const;
   struct PassImages {
     VkImageView color = VK_NULL_HANDLE, resolve = VK_NULL_HANDLE, depth = VK_NULL_HANDLE;
     bool load = false;         // LOAD (a cached frame) or CLEAR
@@ -107,7 +126,7 @@ class Renderer {
   void begin_images(VkCommandBuffer cmd);
   PassImages frame_pass(bool load) const;
   void begin_rendering(VkCommandBuffer cmd, const PassImages& p);
-  // order_[first, last): static objects first, then the animated ones.
+  // order_[first, last) in every view of the frame: static objects first, then the animated ones.
   void draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last, bool trilinear);
   void draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear);
   void load_static_layer(VkCommandBuffer cmd);
@@ -126,6 +145,7 @@ class Renderer {
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
   bool static_cache_ = true;
   FramePath last_path_ = FramePath::kDirect;
+  std::vector<View> views_;  // this frame's (choose_views)
 
   // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
   // device).

@@ -9,7 +9,7 @@ namespace qs::render {
 // Bit-for-bit: a float that differs in any bit may change a pixel. GpuPass is vec4s and mat4s only,
 // so it has no padding bytes.
 bool StaticKey::operator==(const StaticKey& o) const {
-  return trilinear == o.trilinear && std::memcmp(&pass, &o.pass, sizeof pass) == 0;
+  return trilinear == o.trilinear && cells == o.cells && std::memcmp(&pass, &o.pass, sizeof pass) == 0;
 }
 
 StaticLayer::StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples) {

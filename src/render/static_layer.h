@@ -3,10 +3,12 @@
 // objects drawn on top with the depth test against it. The renderer draws the static objects first and
 // the animated ones last in both ways, and a copy is exact, so a cached frame has the bytes of a frame
 // drawn in one pass. The cache is keyed by what changes those pixels from frame to frame (the pass data
-// but its time, and the filter); a new size or sample count (Renderer::reconfigure, also on every
-// swapchain change) makes a new StaticLayer, a new scene or device a new Renderer.
+// but its time, the filter, and the compare grid's cell count); a new size or sample count
+// (Renderer::reconfigure, also on every swapchain change) makes a new StaticLayer, a new scene or device a
+// new Renderer.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "gpu/image_ops.h"
@@ -27,6 +29,7 @@ enum class FramePath {
 struct StaticKey {
   GpuPass pass{};
   bool trilinear = false;
+  std::uint32_t cells = 0;  // compare grid cells (0: one view of the whole image)
   bool operator==(const StaticKey& o) const;
 };
 

@@ -24,6 +24,7 @@ namespace {
 
 struct Case {
   std::string name, time, size, msaa, model;  // model: "default" or "skull.txt"
+  std::string compare;                        // optional column "compare=LIST": render --compare LIST
 };
 
 std::vector<Case> read_cases(const fs::path& file) {
@@ -39,7 +40,14 @@ std::vector<Case> read_cases(const fs::path& file) {
     Case c;
     if (!(ls >> c.name >> c.time >> c.size >> c.msaa >> c.model))
       throw std::runtime_error(file.string() + ":" + std::to_string(n) +
-                               ": expected NAME TIME WxH MSAA MODEL");
+                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...]");
+    std::string extra;
+    if (ls >> extra && extra[0] != '#') {
+      if (extra.rfind("compare=", 0) != 0)
+        throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": unknown column '" + extra +
+                                 "' (expected compare=METHOD,... or a # comment)");
+      c.compare = extra.substr(8);
+    }
     out.push_back(c);
   }
   return out;
@@ -83,8 +91,9 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
     throw std::runtime_error("case " + c.name + ": model must be 'default' or 'skull.txt'");
   }
   const fs::path actual = dir / "actual.png";
+  const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
   const std::string cmd = quote(p.exe) + " render --validate --time " + c.time + " --size " + c.size +
-                          " --msaa " + c.msaa + model_arg + " --out " + quote(actual.string());
+                          " --msaa " + c.msaa + model_arg + compare_arg + " --out " + quote(actual.string());
   std::printf("$ %s\n", cmd.c_str());
   std::fflush(stdout);
   const int rc = std::system(cmd.c_str());
@@ -98,7 +107,7 @@ void write_report(const fs::path& dir, const Case& c, const std::string& key, co
   std::ofstream j(dir / "results.json");
   j << "{\n  \"case\": \"" << c.name << "\",\n  \"driver_key\": \"" << key << "\",\n  \"time\": " << c.time
     << ",\n  \"size\": \"" << c.size << "\",\n  \"msaa\": " << c.msaa << ",\n  \"model\": \"" << c.model
-    << "\",\n  \"pass\": " << (r.pass ? "true" : "false")
+    << "\",\n  \"compare\": \"" << c.compare << "\",\n  \"pass\": " << (r.pass ? "true" : "false")
     << ",\n  \"exact\": " << (r.exact ? "true" : "false")
     << ",\n  \"same_size\": " << (r.same_size ? "true" : "false") << ",\n  \"max_delta\": [" << r.max_delta[0]
     << ", " << r.max_delta[1] << ", " << r.max_delta[2] << ", " << r.max_delta[3]
@@ -112,6 +121,7 @@ void write_report(const fs::path& dir, const Case& c, const std::string& key, co
        "pixelated}"
     << "</style></head><body><h1>" << c.name << ": " << (r.pass ? "pass" : "FAIL") << "</h1><p>driver " << key
     << ", t = " << c.time << ", " << c.size << ", msaa " << c.msaa << ", model " << c.model
+    << (c.compare.empty() ? "" : ", compare " + c.compare)
     << "<br>max |&Delta;| per channel (RGBA): " << r.max_delta[0] << " " << r.max_delta[1] << " "
     << r.max_delta[2] << " " << r.max_delta[3] << "; pixels off by more than 1: " << r.pixels_over_one
     << " of " << r.pixels << " (budget 0.1%)</p>"

@@ -4,6 +4,10 @@ add_executable(render_scene_tests scene_test.cpp)
 target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
 
+add_executable(render_compare_grid_tests compare_grid_test.cpp)
+target_link_libraries(render_compare_grid_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+gtest_discover_tests(render_compare_grid_tests PROPERTIES LABELS unit)
+
 add_executable(render_png_tests png_encode_test.cpp text_stamp_test.cpp)
 target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 target_compile_definitions(render_png_tests PRIVATE

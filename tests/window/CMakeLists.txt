@@ -1,7 +1,7 @@
 # The window and the app core: pure-logic unit tests (camera, CLI checks, clip player, file watcher,
 # keyframe editor, controls, run report) and, when the executable exists, window tests under Xvfb
 # (not label unit: they need X and Vulkan).
-add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp
+add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp compare_mode_test.cpp
   file_watcher_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp window_controls_test.cpp
   window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)

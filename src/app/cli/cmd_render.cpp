@@ -1,5 +1,6 @@
 // `quatskull render`: headless capture of one frame (--time) or a fixed-timestep sequence (--frames)
-// to PNG. Never touches GLFW, works without DISPLAY.
+// to PNG, optionally as the interpolation lab's compare grid (--compare). Never touches GLFW, works
+// without DISPLAY.
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,10 +15,12 @@
 
 #include "anim/playback.h"
 #include "app/cli/commands.h"
+#include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
+#include "render/compare_grid.h"
 
 namespace qs::app {
 namespace {
@@ -31,6 +34,7 @@ struct RenderCliOptions {
   std::string out;
   bool print_driver_key = false;
   bool clean = false;
+  std::string compare;  // --compare METHOD,...: the grid of methods (empty: the ordinary frame)
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
@@ -199,6 +203,17 @@ int run_render(const RenderCliOptions& o) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
     return code;
   }
+  const std::vector<anim::Method> methods =
+      o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
+  if (!methods.empty()) {
+    const VkExtent2D e = parse_size(o.scene.size);
+    if (render::grid_layout(e.width, e.height, methods.size()).cells.empty()) {
+      std::fprintf(stderr,
+                   "quatskull render: --size %s is too small for %zu compare cells of at least %ux%u\n",
+                   o.scene.size.c_str(), methods.size(), render::kMinCellSide, render::kMinCellSide);
+      return kExitUsage;
+    }
+  }
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
   std::vector<render::Shot> shots =
@@ -217,7 +232,8 @@ int run_render(const RenderCliOptions& o) {
         render::capture(ctx, renderer, clip, shots,
                         {.progress = sequence && tty,
                          .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
-                         .on_frame = sequence && !tty ? progress_lines() : nullptr});
+                         .on_frame = sequence && !tty ? progress_lines() : nullptr,
+                         .compare = methods});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);
@@ -236,6 +252,7 @@ Command add_render_command(CLI::App& app) {
       "  one frame:  quatskull render --time 2.5 --out frame.png\n"
       "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
+      "  compare:    quatskull render --compare slerp,nlerp,euler --time 1 --out grid.png\n"
       "Sequence files are named by frame number: --frames 120:122:1 writes frame_0120.png, frame_0121.png.\n"
       "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), then a summary line\n"
       "`wrote N frames (WxH) to OUT in S s`.\n"
@@ -253,6 +270,13 @@ Command add_render_command(CLI::App& app) {
       ->check(number_check(1, 10000, NumberKind::Real, "FPS"));
   c.sub->add_option("-o,--out", opt->out,
                     "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png");
+  c.sub
+      ->add_option(
+          "--compare", opt->compare,
+          "Interpolation lab: a grid of views, one per method (" + method_names() +
+              "), each the same scene and camera with the skull's rotation interpolated by that method "
+              "and labelled, e.g. --compare slerp,nlerp,euler")
+      ->check(method_list_check());
   c.sub->add_flag("--clean", opt->clean,
                   "With --frames: first remove DIR's frame_*.png files outside the new range (without it "
                   "they are kept and a warning names them)");

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/core/compare_options.h"
 #include "app/window/overlay_panels.h"
 #include "app/window/window_app.h"
 
@@ -31,6 +32,11 @@ std::function<int()> add_window_options(CLI::App& app) {
                "Start with interactive mode off: anisotropic filtering also while the camera moves (I "
                "toggles it; on, a moving camera draws with trilinear filtering, about twice as fast on a "
                "software renderer)")
+      ->group(g);
+  app.add_option("--compare", o->compare,
+                 "Start in compare mode (key C) showing these interpolation methods side by side (" +
+                     method_names() + "), e.g. --compare slerp,nlerp,euler")
+      ->check(method_list_check())
       ->group(g);
   app.add_option("--report", o->report,
                  "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "

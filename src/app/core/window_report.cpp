@@ -72,6 +72,8 @@ std::string to_json(const WindowReport& r) {
                                {"static_redrawn", num(r.scene_frames.redrawn)},
                                {"direct", num(r.scene_frames.direct)},
                                {"trilinear", num(r.scene_frames.trilinear)}})},
+      {"compare", object({{"methods", array(r.compare_methods, [](const std::string& m) { return str(m); })},
+                          {"cells", num(r.compare_cells)}})},
       {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
   };
   return document(fields);

@@ -71,6 +71,10 @@ struct WindowReport {
   SceneFrames scene_frames;
   double animation_time = 0.0;
   Size final_size;
+  // Compare mode (the interpolation lab) in the last frame: the methods shown, in cell order (empty:
+  // off), and the grid cells the renderer drew (0: off, or a window too small for the grid).
+  std::vector<std::string> compare_methods;
+  std::uint64_t compare_cells = 0;
   Size overlay_viewport;      // the window size the panels below were laid out in
   std::vector<Panel> panels;  // empty until a frame drew the panels
 };

@@ -22,6 +22,8 @@ int key_code(const std::string& name, const std::string& step) {
                                                       {"F12", GLFW_KEY_F12},
                                                       {"M", GLFW_KEY_M},
                                                       {"I", GLFW_KEY_I},
+                                                      {"C", GLFW_KEY_C},
+                                                      {"R", GLFW_KEY_R},
                                                       {"Tab", GLFW_KEY_TAB},
                                                       {"Space", GLFW_KEY_SPACE},
                                                       {"Home", GLFW_KEY_HOME},

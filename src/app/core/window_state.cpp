@@ -21,6 +21,29 @@ void restart(WindowState& s) {
   s.clock.restart();
 }
 
+void toggle_compare(WindowState& s) {
+  s.compare = !s.compare;
+  s.status =
+      s.compare ? "compare: one view per interpolation method (C again for the single view)" : "compare off";
+}
+
+bool compare_method_selected(const WindowState& s, anim::Method m) {
+  return std::find(s.compare_methods.begin(), s.compare_methods.end(), m) != s.compare_methods.end();
+}
+
+void set_compare_method(WindowState& s, anim::Method m, bool on) {
+  auto& v = s.compare_methods;
+  const auto it = std::find(v.begin(), v.end(), m);
+  if (on && it == v.end()) v.push_back(m);
+  if (on || it == v.end()) return;
+  if (v.size() == 1) {
+    s.status =
+        std::string("compare: ") + anim::method_name(m) + " is the only method shown; select another first";
+    return;
+  }
+  v.erase(it);
+}
+
 void follow_clip(WindowState& s, const anim::Clip& clip) {
   anim::PlaybackClock c(clip.start_time(), clip.end_time(), clip.loop());
   c.set_speed(s.clock.speed());

@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "anim/clip.h"
+#include "anim/compare.h"
 #include "anim/playback.h"
 
 namespace qs::app {
@@ -32,6 +34,10 @@ struct WindowState {
   anim::PlaybackClock clock{0.0f, 0.0f, true};
   bool show_panels = true;  // Tab
   bool show_path = true;    // M
+  // C: the interpolation lab's compare grid (render/compare_grid.h), one cell per method in
+  // compare_methods (in the order they were chosen; never empty), with the lab panel's plots.
+  bool compare = false;
+  std::vector<anim::Method> compare_methods{anim::kAllMethods.begin(), anim::kAllMethods.end()};
   // I: while the camera moves, draw with trilinear instead of anisotropic filtering (about half the
   // frame time on lavapipe); the first frame after it stops is the exact picture again.
   bool interactive = true;
@@ -52,6 +58,11 @@ void toggle_pause(WindowState& s);
 void change_speed(WindowState& s, double factor);  // × factor, clamped
 void step(WindowState& s, int direction);          // ±kStepSeconds, only while paused
 void restart(WindowState& s);
+void toggle_compare(WindowState& s);
+// The lab panel's checkbox for `m`: on appends it to compare_methods, off removes it, except the last
+// one (the grid always has a cell; the status line says so).
+void set_compare_method(WindowState& s, anim::Method m, bool on);
+bool compare_method_selected(const WindowState& s, anim::Method m);
 // After a new clip (reload or edit): the clock takes the clip's range and loop flag but keeps its time
 // (wrapped into the new range), speed and pause state.
 void follow_clip(WindowState& s, const anim::Clip& clip);

@@ -5,12 +5,14 @@
 
 #include <imgui.h>
 
+#include "app/window/overlay_lab.h"
+
 namespace qs::app {
 
 const char* const kControlsHelp =
     "W/S/A/D     move the camera (10 units/s while held)\n"
     "left drag   look around (0.25 deg/pixel)\n"
-    "C           reset the camera to the start view\n"
+    "R           reset the camera to the start view\n"
     "Space       pause / resume\n"
     "[ / ]       halve / double the playback speed\n"
     "Left/Right  step 1/30 s back / forward (paused)\n"
@@ -19,6 +21,7 @@ const char* const kControlsHelp =
     "F12         save a screenshot PNG (scene only)\n"
     "M           show / hide the motion path\n"
     "I           interactive mode: trilinear filtering while the camera moves\n"
+    "C           compare interpolation methods side by side (the lab panel)\n"
     "Tab         show / hide the overlay\n"
     "Esc         quit";
 
@@ -102,6 +105,9 @@ void strip_controls(WindowState& s, const anim::Clip& clip) {
     s.clock.set_speed(speed);
   flow(70);
   ImGui::Checkbox("path", &s.show_path);
+  flow(80);
+  bool compare = s.compare;
+  if (ImGui::Checkbox("compare", &compare)) toggle_compare(s);
   flow(70);
   bool msaa = s.msaa > 1;
   if (ImGui::Checkbox("MSAA", &msaa)) s.want_msaa_change = true;
@@ -264,12 +270,13 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
 }  // namespace
 
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats) {
+                                   const WindowStats& stats, const LabCurves* lab) {
   std::vector<PanelRect> out;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float strip = timeline_strip(state, keys, out);
   keyframe_panel(state, keys, watcher, vp->Size.y - strip, out);
   const float panel_left = out.back().x;
+  if (state.compare && lab) out.push_back(draw_lab_panel(state, *lab, keys.clip(), vp->Size.y - strip));
   stats_line(stats, std::max(120.0f, panel_left - 3 * kMargin), out);
   return out;
 }

@@ -1,5 +1,6 @@
-// The overlay's ImGui panels: stats, playback (timeline, play/pause, speed), the keyframe table with
-// add / delete / edit / save, the controls help (a popup), and the keyframe file's error. Only widgets
+// The overlay's ImGui panels: stats, playback (timeline, play/pause, speed, compare), the keyframe table
+// with add / delete / edit / save, the controls help (a popup), the keyframe file's error, and in compare
+// mode the interpolation lab (overlay_lab.h). Only widgets
 // here: every action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
 #pragma once
 
@@ -9,6 +10,7 @@
 
 #include "anim/clip.h"
 #include "app/core/file_watcher.h"
+#include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
 
@@ -25,9 +27,10 @@ struct PanelRect {
 
 // A compact layout re-anchored every frame from the window size: one line of stats at the top left, the
 // collapsible Keyframes panel at the right edge, the slim timeline strip (with the Controls popup
-// behind `?`) along the bottom. Returns the rectangles of the panels drawn.
+// behind `?`) along the bottom; in compare mode with `lab` given, the interpolation lab's panel at the
+// bottom left above the strip (overlay_lab.h). Returns the rectangles of the panels drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats);
+                                   const WindowStats& stats, const LabCurves* lab = nullptr);
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

@@ -11,11 +11,14 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "anim/compare.h"
 #include "app/core/camera.h"
+#include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/file_watcher.h"
 #include "app/core/frame_times.h"
 #include "app/core/gpu_run.h"
+#include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/paths.h"
 #include "app/core/scene_assets.h"
@@ -24,8 +27,10 @@
 #include "app/core/window_state.h"
 #include "app/window/glfw_window.h"
 #include "app/window/overlay.h"
+#include "app/window/overlay_lab.h"
 #include "app/window/overlay_panels.h"
 #include "gpu/swapchain.h"
+#include "render/compare_grid.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/window_target.h"
@@ -131,6 +136,10 @@ class WindowApp {
   void snapshot();  // the report so far, for tests that wait on it (no-op without --report)
   void report_frame_times();
   void count_scene_frame(bool trilinear);
+  // Compare mode: the lab's curves for the playing clip (recomputed only when the clip changed) and the
+  // cells' world matrices at `t`.
+  const LabCurves& lab_curves();
+  void compare_cells(float t);
   // Whether `cam` differs from the last frame's, and the interval `dt` logged for that last frame.
   bool track_camera(const render::Camera& cam, double dt);
 
@@ -159,6 +168,9 @@ class WindowApp {
   bool last_moved_ = false;
   FrameTimes frame_times_;
   render::PngWriter png_;
+  LabCurves lab_;
+  std::optional<std::uint64_t> lab_generation_;  // the clip generation lab_ was computed for
+  std::vector<glm::mat4> cell_worlds_;           // this frame's compare cells
 
   std::optional<Surface> surface_;
   std::unique_ptr<gpu::Swapchain> swapchain_;
@@ -205,6 +217,10 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
   state_.clock.set_paused(o.paused);
   state_.show_panels = !o.no_overlay;
   state_.interactive = !o.no_interactive;
+  if (!o.compare.empty()) {
+    state_.compare = true;
+    state_.compare_methods = parse_method_list(o.compare);
+  }
   report_.static_cache = ro.static_cache;
   generation_ = keys_.generation();
 }
@@ -243,8 +259,11 @@ void WindowApp::handle_keys() {
       case GLFW_KEY_HOME:
         restart(state_);
         break;
-      case GLFW_KEY_C:
+      case GLFW_KEY_R:
         camera_.reset();
+        break;
+      case GLFW_KEY_C:
+        toggle_compare(state_);
         break;
       case GLFW_KEY_F2:
         state_.want_msaa_change = true;
@@ -382,7 +401,11 @@ void WindowApp::update_title() {
 void WindowApp::build_overlay(const render::Camera& cam) {
   overlay_->begin_frame();
   const VkExtent2D e = renderer_->extent();
-  if (state_.show_path) {
+  if (state_.compare) {
+    // Where the renderer puts the cells (the motion path is not drawn: it belongs to one full view).
+    draw_cell_labels(render::grid_layout(e.width, e.height, state_.compare_methods.size()),
+                     state_.compare_methods);
+  } else if (state_.show_path) {
     const glm::mat4 vp =
         render::projection_matrix(cam, float(e.width) / float(e.height)) * render::view_matrix(cam);
     const ImVec2 size = ImGui::GetIO().DisplaySize;
@@ -392,7 +415,8 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
     report_.panels.clear();
-    for (const PanelRect& p : draw_panels(state_, keys_, watcher_, stats_))
+    for (const PanelRect& p :
+         draw_panels(state_, keys_, watcher_, stats_, state_.compare ? &lab_curves() : nullptr))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
   }
   overlay_->end_frame();
@@ -499,13 +523,40 @@ render::Camera WindowApp::update_camera(double dt) {
 }
 
 // The scene's PNG through png_capture, recorded in the report once the frame has been read back.
+// In compare mode a scene screenshot gets the cells' labels stamped as `render --compare` does, so the
+// two give the same bytes (the overlay's labels are ImGui's, not in the scene image).
 render::WindowTarget::Capture WindowApp::screenshot(const std::string& path, bool overlay,
                                                     std::string* status) {
-  return
-      [this, path, overlay, write = png_capture(png_, path, status)](const std::uint8_t* rgba, VkExtent2D e) {
-        write(rgba, e);
-        report_.screenshots.push_back({path, {e.width, e.height}, overlay});
-      };
+  std::vector<anim::Method> labels;
+  if (state_.compare && !overlay) labels = state_.compare_methods;
+  return [this, path, overlay, labels, write = png_capture(png_, path, status)](const std::uint8_t* rgba,
+                                                                                VkExtent2D e) {
+    const render::GridLayout grid =
+        labels.empty() ? render::GridLayout{} : render::grid_layout(e.width, e.height, labels.size());
+    if (grid.cells.empty()) {
+      write(rgba, e);
+    } else {
+      std::vector<std::uint8_t> copy(rgba, rgba + std::size_t(e.width) * e.height * 4);
+      render::stamp_labels({copy, int(e.width), int(e.height)}, grid, labels);
+      write(copy.data(), e);
+    }
+    report_.screenshots.push_back({path, {e.width, e.height}, overlay});
+  };
+}
+
+const LabCurves& WindowApp::lab_curves() {
+  if (lab_generation_ != keys_.generation()) {
+    lab_ = compute_lab_curves(keys_.clip());
+    lab_generation_ = keys_.generation();
+  }
+  return lab_;
+}
+
+void WindowApp::compare_cells(float t) {
+  cell_worlds_.clear();
+  if (!state_.compare) return;
+  for (anim::Method m : state_.compare_methods)
+    cell_worlds_.push_back(anim::world_matrix_with(keys_.clip(), m, t));
 }
 
 void WindowApp::request_captures(bool quitting) {
@@ -552,12 +603,18 @@ bool WindowApp::frame(double dt) {
   const bool moving = track_camera(cam, dt);
   const bool trilinear = state_.interactive && moving;
   stats_.trilinear = trilinear;
+  compare_cells(t);
   const render::FrameInput fi{.time = t,
                               .skull_world = keys_.world(t),
                               .tag = target_->presented(),
                               .camera = &cam,
-                              .trilinear = trilinear};
+                              .trilinear = trilinear,
+                              .cells = cell_worlds_};
   if (renderer_->render_frame(*target_, fi)) count_scene_frame(trilinear);
+  report_.compare_methods.clear();
+  if (state_.compare)
+    for (anim::Method m : state_.compare_methods) report_.compare_methods.push_back(anim::method_name(m));
+  report_.compare_cells = renderer_->last_cells();
   if (!up_reported_ && target_->presented() > 0) {
     up_reported_ = true;
     snapshot();  // the window is up

@@ -20,6 +20,7 @@ struct WindowOptions {
   bool no_vsync = false;        // --no-vsync: MAILBOX, else IMMEDIATE
   bool no_overlay = false;      // --no-overlay: start with the panels hidden
   bool no_interactive = false;  // --no-interactive: anisotropic filtering even while the camera moves
+  std::string compare;          // --compare METHOD,...: start in compare mode with these methods
   std::string report;           // --report FILE.json: what the run did (core/window_report.h)
   // Hidden test hooks (not in --help; documented in docs and tests/window):
   std::string script;  // --script-window "F:WxH,F:iconify=MS,..." (see core/window_script.h)

@@ -1,0 +1,58 @@
+#include "app/core/compare_options.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace qs::app {
+
+namespace {
+std::string_view trim(std::string_view s) {
+  const auto space = [](char c) { return c == ' ' || c == '\t'; };
+  while (!s.empty() && space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  return s;
+}
+}  // namespace
+
+std::string method_names() {
+  std::string out;
+  for (anim::Method m : anim::kAllMethods)
+    out += (out.empty() ? "" : ", ") + std::string(anim::method_name(m));
+  return out;
+}
+
+std::vector<anim::Method> parse_method_list(std::string_view text) {
+  const std::string expected = "expected a comma-separated list of methods from " + method_names();
+  if (trim(text).empty()) throw std::invalid_argument("no method given; " + expected);
+  std::vector<anim::Method> out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string_view name = trim(text.substr(begin, comma - begin));
+    if (name.empty())
+      throw std::invalid_argument("empty method name in '" + std::string(text) + "'; " + expected);
+    const std::optional<anim::Method> m = anim::parse_method(name);
+    if (!m) throw std::invalid_argument("unknown method '" + std::string(name) + "'; " + expected);
+    if (std::find(out.begin(), out.end(), *m) != out.end())
+      throw std::invalid_argument("method '" + std::string(name) + "' is listed twice in '" +
+                                  std::string(text) + "'; each method gets one cell");
+    out.push_back(*m);
+    begin = comma + 1;
+  }
+  return out;
+}
+
+CLI::Validator method_list_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        try {
+          parse_method_list(s);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        return "";
+      },
+      "METHOD,...");
+}
+
+}  // namespace qs::app

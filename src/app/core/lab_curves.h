@@ -1,0 +1,36 @@
+// The interpolation lab's plots as data: for every method, the angular speed |ω(t)| and the skull's
+// forward axis at evenly spaced times over the whole clip. Computed once per clip (when it is loaded,
+// reloaded or edited), never per frame; the overlay draws the selected methods' curves from it.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "anim/clip.h"
+#include "anim/compare.h"
+
+namespace qs::app {
+
+// Samples per curve: about 2 px per sample in the overlay's plot, and fine enough that a 2 s segment
+// of the shipped clip has 100 points.
+inline constexpr std::size_t kLabSamples = 401;
+
+struct LabCurve {
+  std::vector<float> speed;        // |ω| in rad/s at LabCurves::times (anim::angular_speed)
+  std::vector<glm::vec3> forward;  // unit forward axis at the same times (anim::forward_axis)
+  float max_speed = 0.0f;
+};
+
+struct LabCurves {
+  std::vector<float> times;  // `samples` times from the clip's start to its end, both included
+  std::array<LabCurve, anim::kAllMethods.size()> curves;  // in kAllMethods order
+  const LabCurve& of(anim::Method m) const { return curves[static_cast<std::size_t>(m)]; }
+};
+
+// `samples` >= 2; an empty or zero-length clip gives `samples` copies of its one time.
+LabCurves compute_lab_curves(const anim::Clip& clip, std::size_t samples = kLabSamples);
+
+}  // namespace qs::app

@@ -1,0 +1,130 @@
+// The interpolation lab's app pieces: --compare's method list, compare mode's state (C, the lab
+// panel's checkboxes, R for the camera now), and the precomputed curves the overlay plots.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "anim/clip.h"
+#include "app/core/compare_options.h"
+#include "app/core/lab_curves.h"
+#include "app/core/window_script.h"
+#include "app/core/window_state.h"
+
+namespace {
+
+using qs::anim::Method;
+using qs::app::parse_method_list;
+
+std::string error_of(const std::string& list) {
+  try {
+    parse_method_list(list);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CompareOptions, ParsesInTheOrderGiven) {
+  EXPECT_EQ(parse_method_list("slerp,nlerp,euler"),
+            (std::vector<Method>{Method::Slerp, Method::Nlerp, Method::Euler}));
+  EXPECT_EQ(parse_method_list("squad, matrix ,lerp"),
+            (std::vector<Method>{Method::Squad, Method::Matrix, Method::Lerp}));
+  EXPECT_EQ(parse_method_list("slerp,nlerp,lerp,euler,matrix,squad").size(), 6u);
+}
+
+TEST(CompareOptions, UnknownNameListsTheSix) {
+  const std::string e = error_of("slerp,cubic");
+  EXPECT_NE(e.find("unknown method 'cubic'"), std::string::npos) << e;
+  EXPECT_NE(e.find("slerp, nlerp, lerp, euler, matrix, squad"), std::string::npos) << e;
+  EXPECT_NE(error_of("Slerp").find("unknown method 'Slerp'"), std::string::npos);
+}
+
+TEST(CompareOptions, DuplicatesAndEmptyListsAreRefused) {
+  EXPECT_NE(error_of("slerp,nlerp,slerp").find("'slerp' is listed twice"), std::string::npos);
+  EXPECT_NE(error_of("").find("no method given"), std::string::npos);
+  EXPECT_NE(error_of("  ").find("no method given"), std::string::npos);
+  EXPECT_NE(error_of("slerp,,nlerp").find("empty method name"), std::string::npos);
+  EXPECT_NE(error_of("slerp,").find("empty method name"), std::string::npos);
+  EXPECT_NE(error_of(",slerp").find("empty method name"), std::string::npos);
+}
+
+TEST(CompareMode, CTogglesAndCheckboxesChooseTheCells) {
+  qs::app::WindowState s;
+  EXPECT_FALSE(s.compare);
+  EXPECT_EQ(s.compare_methods.size(), 6u);  // all six until the checkboxes say otherwise
+  qs::app::toggle_compare(s);
+  EXPECT_TRUE(s.compare);
+  qs::app::set_compare_method(s, Method::Nlerp, false);
+  qs::app::set_compare_method(s, Method::Lerp, false);
+  EXPECT_FALSE(qs::app::compare_method_selected(s, Method::Nlerp));
+  EXPECT_EQ(s.compare_methods,
+            (std::vector<Method>{Method::Slerp, Method::Euler, Method::Matrix, Method::Squad}));
+  qs::app::set_compare_method(s, Method::Nlerp, true);  // back on: appended, one cell more
+  qs::app::set_compare_method(s, Method::Nlerp, true);  // twice on: still one cell
+  EXPECT_EQ(s.compare_methods.back(), Method::Nlerp);
+  EXPECT_EQ(s.compare_methods.size(), 5u);
+  qs::app::toggle_compare(s);
+  EXPECT_FALSE(s.compare);
+}
+
+TEST(CompareMode, TheLastMethodStays) {
+  qs::app::WindowState s;
+  s.compare_methods = {Method::Euler};
+  qs::app::set_compare_method(s, Method::Euler, false);
+  EXPECT_EQ(s.compare_methods, std::vector<Method>{Method::Euler});
+  EXPECT_NE(s.status.find("only method"), std::string::npos) << s.status;
+}
+
+TEST(CompareMode, ScriptKnowsCAndR) {
+  const auto steps = qs::app::parse_script("2:key=C,3:key=R");
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].key, GLFW_KEY_C);
+  EXPECT_EQ(steps[1].key, GLFW_KEY_R);
+}
+
+TEST(LabCurves, EvenTimesOverTheWholeClipAndEveryMethod) {
+  const qs::anim::Clip clip = qs::anim::default_clip();
+  const qs::app::LabCurves c = qs::app::compute_lab_curves(clip, 81);
+  ASSERT_EQ(c.times.size(), 81u);
+  EXPECT_EQ(c.times.front(), clip.start_time());
+  EXPECT_EQ(c.times.back(), clip.end_time());
+  for (std::size_t i = 1; i < c.times.size(); ++i)
+    EXPECT_NEAR(c.times[i] - c.times[i - 1], clip.duration() / 80.0f, 1e-5f);
+  for (Method m : qs::anim::kAllMethods) {
+    const qs::app::LabCurve& k = c.of(m);
+    ASSERT_EQ(k.speed.size(), 81u);
+    ASSERT_EQ(k.forward.size(), 81u);
+    float top = 0.0f;
+    for (std::size_t i = 0; i < 81; ++i) {
+      EXPECT_EQ(k.speed[i], qs::anim::angular_speed(clip, m, c.times[i]));
+      EXPECT_NEAR(glm::length(k.forward[i]), 1.0f, 1e-5f);
+      top = std::max(top, k.speed[i]);
+    }
+    EXPECT_EQ(k.max_speed, top);
+    EXPECT_GT(k.max_speed, 0.0f) << qs::anim::method_name(m);  // the skull turns in every method
+  }
+}
+
+// What the plot is for: within a segment slerp turns at one speed and nlerp does not. The shipped clip's
+// first segment turns 30° about y to 45° about (1, 1, 2) over 2 s; its middle half is sampled (central
+// differences near a key mix two segments).
+TEST(LabCurves, SlerpIsFlatWithinASegmentAndNlerpIsNot) {
+  const qs::anim::Clip clip = qs::anim::default_clip();
+  const qs::app::LabCurves c = qs::app::compute_lab_curves(clip, 401);  // 0.02 s apart
+  const auto spread = [&](Method m) {
+    float lo = 1e9f, hi = 0.0f;
+    for (std::size_t i = 0; i < c.times.size(); ++i)
+      if (c.times[i] >= 0.5f && c.times[i] <= 1.5f) {
+        lo = std::min(lo, c.of(m).speed[i]);
+        hi = std::max(hi, c.of(m).speed[i]);
+      }
+    return (hi - lo) / hi;
+  };
+  EXPECT_LT(spread(Method::Slerp), 0.01f);
+  EXPECT_GT(spread(Method::Nlerp), 0.01f);
+}
+
+}  // namespace
