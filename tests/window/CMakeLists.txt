@@ -44,8 +44,12 @@ if(TARGET quatskull)
     add_test(NAME window.overlay_layout
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} OverlayLayoutTest)
     add_test(NAME window.gltf_hot_reload COMMAND ${xvfb} ${window_test} GltfHotReloadTest)
+    # Compare mode (the interpolation lab); its 1600x900 layout check needs the larger screen too.
+    add_test(NAME window.compare_mode
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} CompareModeTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
-                         window.static_cache window.overlay_layout window.gltf_hot_reload PROPERTIES
+                         window.static_cache window.overlay_layout window.gltf_hot_reload window.compare_mode
+                         PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()
   add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)

@@ -12,6 +12,7 @@
 #include "app/core/lab_curves.h"
 #include "app/core/window_script.h"
 #include "app/core/window_state.h"
+#include "math/quat.h"
 
 namespace {
 
@@ -108,23 +109,23 @@ TEST(LabCurves, EvenTimesOverTheWholeClipAndEveryMethod) {
   }
 }
 
-// What the plot is for: within a segment slerp turns at one speed and nlerp does not. The shipped clip's
-// first segment turns 30° about y to 45° about (1, 1, 2) over 2 s; its middle half is sampled (central
-// differences near a key mix two segments).
+// What the plot is for: within a segment slerp turns at one speed and nlerp does not. One segment of 2 s
+// from the identity to 160° about (1, 1, 0): the keys are Ω = 80° apart on the quaternion sphere, slerp
+// turns at 160°/2 s = 1.3963 rad/s throughout, nlerp at sin Ω / ((1 + cos Ω)/2) = 1.6781 rad/s mid-segment
+// and sin Ω = 0.9848 rad/s at the keys (d/du of atan2(u sin Ω, 1 − u + u cos Ω), doubled, per 2 s).
 TEST(LabCurves, SlerpIsFlatWithinASegmentAndNlerpIsNot) {
-  const qs::anim::Clip clip = qs::anim::default_clip();
-  const qs::app::LabCurves c = qs::app::compute_lab_curves(clip, 401);  // 0.02 s apart
-  const auto spread = [&](Method m) {
-    float lo = 1e9f, hi = 0.0f;
-    for (std::size_t i = 0; i < c.times.size(); ++i)
-      if (c.times[i] >= 0.5f && c.times[i] <= 1.5f) {
-        lo = std::min(lo, c.of(m).speed[i]);
-        hi = std::max(hi, c.of(m).speed[i]);
-      }
-    return (hi - lo) / hi;
-  };
-  EXPECT_LT(spread(Method::Slerp), 0.01f);
-  EXPECT_GT(spread(Method::Nlerp), 0.01f);
+  qs::anim::Keyframe a, b;
+  b.time = 2.0f;
+  b.rotation = qs::math::from_axis_angle({1.0f, 1.0f, 0.0f}, 160.0f * 3.14159265f / 180.0f);
+  const qs::anim::Clip clip = qs::anim::Clip::build({a, b}, false);
+  const qs::app::LabCurves c = qs::app::compute_lab_curves(clip, 201);  // 0.01 s apart
+  const qs::app::LabCurve &slerp = c.of(Method::Slerp), &nlerp = c.of(Method::Nlerp);
+  for (std::size_t i = 0; i < c.times.size(); ++i)
+    EXPECT_NEAR(slerp.speed[i], 1.39626f, 1.4e-3f) << c.times[i];
+  EXPECT_NEAR(nlerp.speed[100], 1.67812f, 1.7e-3f);  // t = 1
+  EXPECT_NEAR(nlerp.max_speed, 1.67812f, 1.7e-3f);
+  EXPECT_NEAR(nlerp.speed[0], 0.98481f, 1e-3f);
+  EXPECT_NEAR(nlerp.speed[200], 0.98481f, 1e-3f);
 }
 
 }  // namespace

@@ -350,11 +350,11 @@ class OverlayLayoutTest(unittest.TestCase):
     """The compact overlay: every panel inside the window after resizes, none overlapping another, and at
     most 20 % of the 800x600 scene hidden (pixels that differ with the overlay, motion path included)."""
 
-    def check_inside(self, w, r, width, height):
+    def check_inside(self, w, r, width, height, names=("keyframes", "stats", "timeline")):
         o = r["overlay"]
         self.assertEqual((o["viewport"]["width"], o["viewport"]["height"]), (width, height), r)
         panels = o["panels"]
-        self.assertEqual(sorted(p["name"] for p in panels), ["keyframes", "stats", "timeline"], panels)
+        self.assertEqual(sorted(p["name"] for p in panels), sorted(names), panels)
         for p in panels:
             self.assertGreaterEqual(p["x"], 0, p)
             self.assertGreaterEqual(p["y"], 0, p)
@@ -386,6 +386,81 @@ class OverlayLayoutTest(unittest.TestCase):
         p = subprocess.run([COVERAGE, scene, shown, "20"], capture_output=True, text=True)
         print(p.stdout, end="")
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+
+
+ALL_METHODS = "slerp,nlerp,lerp,euler,matrix,squad"
+
+
+class CompareModeTest(unittest.TestCase):
+    """The interpolation lab's compare mode: key C (through the script hook) or --compare turns it on,
+    the scene shows one cell per method, and the --screenshot has exactly the bytes of `quatskull render
+    --compare` with the same methods, time and size (labels included), all with --validate; C again
+    turns it off; R puts a moved camera back. With the lab panel the overlay stays inside the window
+    and apart from the other panels."""
+
+    def headless(self, w, name, *args):
+        out = os.path.join(w.dir, name)
+        p = subprocess.run([QS, "render", *args, "--out", out], capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return out
+
+    def assert_same_bytes(self, expected, actual):
+        c = subprocess.run([COMPARE, expected, actual], capture_output=True, text=True)
+        self.assertEqual(c.returncode, 0, c.stdout + c.stderr)
+        self.assertIn("exact yes", c.stdout, f"{actual}: {c.stdout}")
+
+    def test_key_c_shows_six_cells_equal_to_render_compare(self):
+        w = Window(self, "compare_key")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "640x480", "--time", "5", "--paused", "--frames", "12", "--validate",
+                      "--script-window", "3:key=C", "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["compare"], {"methods": ALL_METHODS.split(","), "cells": 6})
+        # Frames 0-2 are the single view (the static layer drawn for it); C changes the cache's key.
+        self.assertEqual(r["scene_frames"]["static_redrawn"], 2, r["scene_frames"])
+        expected = self.headless(w, "headless.png", "--compare", ALL_METHODS, "--time", "5", "--size", "640x480")
+        self.assertEqual(r["screenshots"][0]["size"], {"width": 640, "height": 480})
+        self.assert_same_bytes(expected, shot)
+
+    def test_compare_option_chooses_the_cells_and_c_turns_it_off(self):
+        w = Window(self, "compare_option")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "480x360", "--time", "7", "--paused", "--frames", "8", "--validate",
+                      "--compare", "euler,slerp,matrix", "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        self.assertEqual(r["compare"], {"methods": ["euler", "slerp", "matrix"], "cells": 3})
+        expected = self.headless(w, "headless.png", "--compare", "euler,slerp,matrix", "--time", "7", "--size",
+                                 "480x360")
+        self.assert_same_bytes(expected, shot)
+        w = Window(self, "compare_off")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "480x360", "--time", "7", "--paused", "--frames", "8", "--validate",
+                      "--compare", "slerp", "--script-window", "3:key=C", "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["compare"], {"methods": [], "cells": 0})
+        self.assert_same_bytes(self.headless(w, "plain.png", "--time", "7", "--size", "480x360"), shot)
+
+    def test_r_resets_the_moved_camera(self):
+        w = Window(self, "camera_reset")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "320x240", "--time", "1", "--paused", "--frames", "25", "--validate",
+                      "--script-window", "2:move=8,15:key=R", "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["validation_messages"], 0)
+        # 8 frames walking forward, and the frame R puts it back (a camera change too).
+        self.assertEqual(r["frame_time_moving_camera"]["frames"], 9)
+        self.assert_same_bytes(self.headless(w, "start_view.png", "--time", "1", "--size", "320x240"), shot)
+
+    def test_lab_panel_inside_and_apart(self):
+        for width, height in ((800, 600), (1600, 900)):
+            w = Window(self, f"lab_layout_{width}x{height}")
+            rc, r = w.run("--size", f"{width}x{height}", "--time", "2", "--paused", "--quit-after", "8",
+                          "--compare", ALL_METHODS)
+            w.assert_complete(rc, r)
+            OverlayLayoutTest.check_inside(self, w, r, width, height,
+                                           ("keyframes", "lab", "stats", "timeline"))
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ void restart(WindowState& s) {
 
 void toggle_compare(WindowState& s) {
   s.compare = !s.compare;
+  s.compare_changed = true;
   s.status =
       s.compare ? "compare: one view per interpolation method (C again for the single view)" : "compare off";
 }

@@ -38,6 +38,7 @@ struct WindowState {
   // compare_methods (in the order they were chosen; never empty), with the lab panel's plots.
   bool compare = false;
   std::vector<anim::Method> compare_methods{anim::kAllMethods.begin(), anim::kAllMethods.end()};
+  bool compare_changed = false;  // toggled since the overlay last drew (it folds the Keyframes panel)
   // I: while the camera moves, draw with trilinear instead of anisotropic filtering (about half the
   // frame time on lavapipe); the first frame after it stops is the exact picture again.
   bool interactive = true;

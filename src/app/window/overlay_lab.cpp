@@ -49,8 +49,12 @@ void speed_plot(const WindowState& s, const LabCurves& curves, const anim::Clip&
   ImGui::Dummy(ImVec2(kPlotWidth, kPlotHeight));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, p1, kPlotBackground);
+  // Up to the fastest selected method, but at most 3x slerp's peak: matrix lerp's spike where its
+  // matrix nearly collapses would otherwise flatten every other curve (clipped curves run along the top).
   float top = 0.0f;
   for (anim::Method m : s.compare_methods) top = std::max(top, curves.of(m).max_speed);
+  const float slerp_peak = curves.of(anim::Method::Slerp).max_speed;
+  if (slerp_peak > 0.0f) top = std::min(top, 3.0f * slerp_peak);
   top = top > 0.0f ? top * 1.1f : 1.0f;
   const float t0 = curves.times.front(), t1 = curves.times.back();
   const float span = t1 > t0 ? t1 - t0 : 1.0f;
@@ -115,8 +119,10 @@ void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Cli
 
 }  // namespace
 
-PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip, float bottom) {
-  ImGui::SetNextWindowPos(ImVec2(kMargin, bottom - kMargin), ImGuiCond_Always, ImVec2(0, 1));
+PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip, float bottom,
+                         bool right) {
+  const float x = right ? ImGui::GetMainViewport()->Size.x - kMargin : kMargin;
+  ImGui::SetNextWindowPos(ImVec2(x, bottom - kMargin), ImGuiCond_Always, ImVec2(right ? 1.0f : 0.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.6f);
   PanelRect r{"lab"};
   if (ImGui::Begin("Interpolation lab", nullptr, kAnchored)) {

@@ -15,9 +15,10 @@
 
 namespace qs::app {
 
-// The lab panel, anchored at the bottom-left corner just above `bottom` (the timeline strip's top).
-// Returns its rectangle.
-PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip, float bottom);
+// The lab panel, anchored at the bottom-left (or with `right`, the bottom-right) corner just above
+// `bottom` (the timeline strip's top). Returns its rectangle.
+PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip, float bottom,
+                         bool right);
 
 // Each cell's label (method colour swatch and name) where render::stamp_labels puts it in the
 // screenshots, on ImGui's background list (behind the panels, drawn with the overlay hidden too).

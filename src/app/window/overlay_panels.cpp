@@ -52,8 +52,11 @@ float button_width(const char* label) {
 
 // One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
 // scene); wraps before the side panel.
-void stats_line(const WindowStats& st, float max_width, std::vector<PanelRect>& out) {
-  ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_Always);
+// `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
+// bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
+void stats_line(const WindowStats& st, ImVec2 at, ImVec2 pivot, float max_width,
+                std::vector<PanelRect>& out) {
+  ImGui::SetNextWindowPos(at, ImGuiCond_Always, pivot);
   const ImGuiWindowFlags flags =
       kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoBackground;
   if (ImGui::Begin("stats", nullptr, flags)) {
@@ -91,7 +94,7 @@ void strip_controls(WindowState& s, const anim::Clip& clip) {
   float t = s.clock.time();
   const float t0 = clip.start_time(), t1 = clip.end_time() > t0 ? clip.end_time() : t0 + 1.0f;
   flow(160);
-  ImGui::SetNextItemWidth(std::max(160.0f, ImGui::GetContentRegionAvail().x * 0.3f));
+  ImGui::SetNextItemWidth(std::max(160.0f, ImGui::GetContentRegionAvail().x * 0.25f));
   if (ImGui::SliderFloat("##time", &t, t0, t1, "t = %.2f s")) s.clock.seek(t);
   flow(button_width("1/2x") + button_width("2x") + 100);
   if (ImGui::Button("1/2x")) change_speed(s, 0.5);
@@ -105,9 +108,10 @@ void strip_controls(WindowState& s, const anim::Clip& clip) {
     s.clock.set_speed(speed);
   flow(70);
   ImGui::Checkbox("path", &s.show_path);
-  flow(80);
+  flow(50);
   bool compare = s.compare;
-  if (ImGui::Checkbox("compare", &compare)) toggle_compare(s);
+  if (ImGui::Checkbox("lab", &compare)) toggle_compare(s);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("compare interpolation methods side by side (C)");
   flow(70);
   bool msaa = s.msaa > 1;
   if (ImGui::Checkbox("MSAA", &msaa)) s.want_msaa_change = true;
@@ -234,6 +238,8 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
+  // Compare mode folds the table away (it would hide a cell) and unfolds it again when it ends.
+  if (s.compare_changed) ImGui::SetNextWindowCollapsed(s.compare, ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.6f);
   const bool open = ImGui::Begin("Keyframes", nullptr, kAnchored);
   record_panel(out, "keyframes");
@@ -270,14 +276,23 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
 }  // namespace
 
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats, const LabCurves* lab) {
+                                   const WindowStats& stats, const LabCurves* lab, bool lab_at_right) {
   std::vector<PanelRect> out;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float strip = timeline_strip(state, keys, out);
-  keyframe_panel(state, keys, watcher, vp->Size.y - strip, out);
+  const bool with_lab = state.compare && lab;
+  if (with_lab) out.push_back(draw_lab_panel(state, *lab, keys.clip(), vp->Size.y - strip, lab_at_right));
+  const PanelRect lab_rect = with_lab ? out.back() : PanelRect{};
+  // The side panel ends above the lab panel when that shares the right edge.
+  keyframe_panel(state, keys, watcher, with_lab && lab_at_right ? lab_rect.y : vp->Size.y - strip, out);
+  state.compare_changed = false;
   const float panel_left = out.back().x;
-  if (state.compare && lab) out.push_back(draw_lab_panel(state, *lab, keys.clip(), vp->Size.y - strip));
-  stats_line(stats, std::max(120.0f, panel_left - 3 * kMargin), out);
+  if (!with_lab)
+    stats_line(stats, ImVec2(kMargin, kMargin), ImVec2(0, 0), std::max(120.0f, panel_left - 3 * kMargin),
+               out);
+  else
+    stats_line(stats, ImVec2(lab_rect.x, lab_rect.y - kMargin), ImVec2(0, 1),
+               std::max(120.0f, lab_at_right ? lab_rect.width : panel_left - lab_rect.x - 2 * kMargin), out);
   return out;
 }
 

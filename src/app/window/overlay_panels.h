@@ -28,9 +28,12 @@ struct PanelRect {
 // A compact layout re-anchored every frame from the window size: one line of stats at the top left, the
 // collapsible Keyframes panel at the right edge, the slim timeline strip (with the Controls popup
 // behind `?`) along the bottom; in compare mode with `lab` given, the interpolation lab's panel at the
-// bottom left above the strip (overlay_lab.h). Returns the rectangles of the panels drawn.
+// bottom left above the strip (bottom right with `lab_at_right`: the grid's empty cell is there;
+// overlay_lab.h), and the stats line above it instead of at the top. Returns the rectangles of the
+// panels drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats, const LabCurves* lab = nullptr);
+                                   const WindowStats& stats, const LabCurves* lab = nullptr,
+                                   bool lab_at_right = false);
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

@@ -218,7 +218,7 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
   state_.show_panels = !o.no_overlay;
   state_.interactive = !o.no_interactive;
   if (!o.compare.empty()) {
-    state_.compare = true;
+    state_.compare = state_.compare_changed = true;
     state_.compare_methods = parse_method_list(o.compare);
   }
   report_.static_cache = ro.static_cache;
@@ -415,8 +415,11 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
     report_.panels.clear();
+    // The lab panel goes into the grid's empty cell (bottom right) when there is one.
+    const render::GridLayout grid = render::grid_layout(e.width, e.height, state_.compare_methods.size());
+    const bool lab_right = !grid.cells.empty() && grid.cells.size() < grid.columns * grid.rows;
     for (const PanelRect& p :
-         draw_panels(state_, keys_, watcher_, stats_, state_.compare ? &lab_curves() : nullptr))
+         draw_panels(state_, keys_, watcher_, stats_, state_.compare ? &lab_curves() : nullptr, lab_right))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
   }
   overlay_->end_frame();
