@@ -38,6 +38,19 @@ qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
 qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --clean --out ${out}/seq)
 qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
+# --compare: an unknown, repeated or missing method and a size too small for the cells are usage errors.
+qs_render_exit(compare_unknown_exit2 2 "${render_env}" render --compare slerp,cubic --out ${out}/g.png)
+qs_render_exit(compare_twice_exit2 2 "${render_env}" render --compare nlerp,slerp,nlerp --out ${out}/g.png)
+# (An empty argument cannot pass through qs_render_exit: CMake drops empty list elements.)
+add_test(NAME render.compare_empty_exit2
+  COMMAND sh -c "msg=$(\"$0\" render --compare '' --out \"$1\" 2>&1); rc=$?; echo \"$msg\"; test $rc -eq 2 && echo \"$msg\" | grep -q 'no method given'"
+  $<TARGET_FILE:quatskull> ${out}/g.png)
+set_tests_properties(render.compare_empty_exit2 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+qs_render_exit(compare_empty_name_exit2 2 "${render_env}" render --compare slerp,,euler --out ${out}/g.png)
+qs_render_exit(compare_too_small_exit2 2 "${render_env}" render --compare slerp,nlerp,lerp,euler,matrix,squad --size 40x40 --out ${out}/g.png)
+add_test(NAME render.compare_unknown_lists_the_six COMMAND quatskull render --compare slerp,Squad --out ${out}/g.png)
+set_tests_properties(render.compare_unknown_lists_the_six PROPERTIES LABELS render ENVIRONMENT "${render_env}"
+  PASS_REGULAR_EXPRESSION "unknown method 'Squad'.*slerp, nlerp, lerp, euler, matrix, squad")
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"
@@ -86,3 +99,10 @@ add_test(NAME render.bench_json
   COMMAND sh -c "\"$0\" bench --validate --json --rounds 2 --frames 3 --warmup 1 --size 64x48 >\"$2/bench.json\" && \"$1\" \"$3\" 2 3 <\"$2/bench.json\""
   $<TARGET_FILE:quatskull> ${Python3_EXECUTABLE} ${out} ${CMAKE_CURRENT_SOURCE_DIR}/bench_json_check.py)
 set_tests_properties(render.bench_json PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# The compare grid (render --compare) as a validated sequence: every frame through the static-layer cache
+# (the cells' static objects drawn once, the six skulls on a copy) has the bytes of the one-pass frame
+# (--no-static-cache), 4x MSAA; and a second run gives the same bytes (deterministic, labels included).
+add_test(NAME render.compare_sequence_cache_same_bytes
+  COMMAND sh -c "rm -rf \"$2/cmp_cache\" \"$2/cmp_nocache\" \"$2/cmp_again\" && \"$0\" render --validate --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_nocache\" && \"$0\" render --msaa 4 --size 320x240 --validate --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_again\" && cd \"$2\" && \"$1\" $(for i in 0000 0080 0160 0240 0320 0400; do echo cmp_cache/frame_$i.png cmp_nocache/frame_$i.png cmp_cache/frame_$i.png cmp_again/frame_$i.png; done)"
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
+set_tests_properties(render.compare_sequence_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 180)
