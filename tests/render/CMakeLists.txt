@@ -50,7 +50,7 @@ qs_render_exit(compare_empty_name_exit2 2 "${render_env}" render --compare slerp
 qs_render_exit(compare_too_small_exit2 2 "${render_env}" render --compare slerp,nlerp,lerp,euler,matrix,squad --size 40x40 --out ${out}/g.png)
 add_test(NAME render.compare_unknown_lists_the_six COMMAND quatskull render --compare slerp,Squad --out ${out}/g.png)
 set_tests_properties(render.compare_unknown_lists_the_six PROPERTIES LABELS render ENVIRONMENT "${render_env}"
-  PASS_REGULAR_EXPRESSION "unknown method 'Squad'.*slerp, nlerp, lerp, euler, matrix, squad")
+  PASS_REGULAR_EXPRESSION "unknown method .Squad. \\(did you mean .squad.\\?\\).*slerp, nlerp, lerp, euler, matrix, squad")
 add_test(NAME render.no_vulkan_message COMMAND quatskull render --time 0 --out ${out}/f.png)
 set_tests_properties(render.no_vulkan_message PROPERTIES LABELS render
   ENVIRONMENT "VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json"

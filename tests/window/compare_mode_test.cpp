@@ -40,7 +40,10 @@ TEST(CompareOptions, UnknownNameListsTheSix) {
   const std::string e = error_of("slerp,cubic");
   EXPECT_NE(e.find("unknown method 'cubic'"), std::string::npos) << e;
   EXPECT_NE(e.find("slerp, nlerp, lerp, euler, matrix, squad"), std::string::npos) << e;
-  EXPECT_NE(error_of("Slerp").find("unknown method 'Slerp'"), std::string::npos);
+  EXPECT_EQ(e.find("did you mean"), std::string::npos) << e;  // 'cubic' is near no method
+  EXPECT_NE(error_of("nlerp,slurp").find("unknown method 'slurp' (did you mean 'slerp'?)"),
+            std::string::npos);
+  EXPECT_NE(error_of("Slerp").find("unknown method 'Slerp' (did you mean 'slerp'?)"), std::string::npos);
 }
 
 TEST(CompareOptions, DuplicatesAndEmptyListsAreRefused) {

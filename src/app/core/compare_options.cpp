@@ -3,9 +3,23 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "io/suggest.h"
+
 namespace qs::app {
 
 namespace {
+// " (did you mean 'slerp'?)" for a near miss (at most two edits, less than half the word), else "".
+std::string suggestion(std::string_view name) {
+  std::string guess;
+  std::size_t best = 3;
+  for (anim::Method m : anim::kAllMethods) {
+    const std::string_view candidate = anim::method_name(m);
+    const std::size_t d = io::edit_distance(name, candidate);
+    if (d < best && 2 * d < std::max(name.size(), candidate.size())) best = d, guess = candidate;
+  }
+  return guess.empty() ? "" : " (did you mean '" + guess + "'?)";
+}
+
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t'; };
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
@@ -32,7 +46,9 @@ std::vector<anim::Method> parse_method_list(std::string_view text) {
     if (name.empty())
       throw std::invalid_argument("empty method name in '" + std::string(text) + "'; " + expected);
     const std::optional<anim::Method> m = anim::parse_method(name);
-    if (!m) throw std::invalid_argument("unknown method '" + std::string(name) + "'; " + expected);
+    if (!m)
+      throw std::invalid_argument("unknown method '" + std::string(name) + "'" + suggestion(name) + "; " +
+                                  expected);
     if (std::find(out.begin(), out.end(), *m) != out.end())
       throw std::invalid_argument("method '" + std::string(name) + "' is listed twice in '" +
                                   std::string(text) + "'; each method gets one cell");

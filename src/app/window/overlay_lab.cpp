@@ -15,8 +15,9 @@ constexpr float kMargin = 6.0f;  // as the other anchored panels (overlay_panels
 constexpr ImGuiWindowFlags kAnchored = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
                                        ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoTitleBar;
-constexpr float kPlotWidth = 236.0f, kPlotHeight = 96.0f;  // the |ω(t)| plot
-constexpr float kSphereSide = 96.0f;                       // the forward-axis inset
+// The |ω(t)| plot is 30 % of the window's width within these bounds, 0.4 times as high; the
+// forward-axis inset is a square as high as the plot.
+constexpr float kMinPlotWidth = 236.0f, kMaxPlotWidth = 520.0f, kPlotAspect = 0.4f;
 // The inset's fixed view of the sphere: yawed and pitched so that paths near the poles and the
 // equator both stay visible (a view straight down +z would fold the front and back halves together).
 constexpr float kSphereYaw = 0.6f, kSpherePitch = 0.45f;  // radians
@@ -43,10 +44,11 @@ void method_checkboxes(WindowState& s) {
 }
 
 // |ω(t)| of every selected method over the clip; a vertical line at the current time, ticks at keys.
-void speed_plot(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time) {
+void speed_plot(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time,
+                ImVec2 size) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 p1(p0.x + kPlotWidth, p0.y + kPlotHeight);
-  ImGui::Dummy(ImVec2(kPlotWidth, kPlotHeight));
+  const ImVec2 p1(p0.x + size.x, p0.y + size.y);
+  ImGui::Dummy(ImVec2(size.x, size.y));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, p1, kPlotBackground);
   // Up to the fastest selected method, but at most 3x slerp's peak: matrix lerp's spike where its
@@ -58,14 +60,14 @@ void speed_plot(const WindowState& s, const LabCurves& curves, const anim::Clip&
   top = top > 0.0f ? top * 1.1f : 1.0f;
   const float t0 = curves.times.front(), t1 = curves.times.back();
   const float span = t1 > t0 ? t1 - t0 : 1.0f;
-  const auto x_of = [&](float t) { return p0.x + (t - t0) / span * kPlotWidth; };
-  const auto y_of = [&](float w) { return p1.y - std::clamp(w / top, 0.0f, 1.0f) * (kPlotHeight - 14.0f); };
+  const auto x_of = [&](float t) { return p0.x + (t - t0) / span * size.x; };
+  const auto y_of = [&](float w) { return p1.y - std::clamp(w / top, 0.0f, 1.0f) * (size.y - 14.0f); };
   for (float k : clip.times()) dl->AddLine(ImVec2(x_of(k), p0.y + 14.0f), ImVec2(x_of(k), p1.y), kGrid);
   std::vector<ImVec2> pts(curves.times.size());
   for (anim::Method m : s.compare_methods) {
     const LabCurve& c = curves.of(m);
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = ImVec2(x_of(curves.times[i]), y_of(c.speed[i]));
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour(m), 0, 1.5f);
+    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour(m), 0, 2.0f);
   }
   dl->AddLine(ImVec2(x_of(time), p0.y + 14.0f), ImVec2(x_of(time), p1.y), kTimeMarker, 1.0f);
   char text[64];
@@ -88,13 +90,13 @@ struct SphereView {
   }
 };
 
-void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time) {
+void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time,
+                  float side) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImGui::Dummy(ImVec2(kSphereSide, kSphereSide));
+  ImGui::Dummy(ImVec2(side, side));
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, ImVec2(p0.x + kSphereSide, p0.y + kSphereSide), kPlotBackground);
-  const SphereView view{ImVec2(p0.x + kSphereSide / 2, p0.y + kSphereSide / 2 + 5.0f),
-                        kSphereSide / 2 - 10.0f};
+  dl->AddRectFilled(p0, ImVec2(p0.x + side, p0.y + side), kPlotBackground);
+  const SphereView view{ImVec2(p0.x + side / 2, p0.y + side / 2 + 5.0f), side / 2 - 10.0f};
   dl->AddCircle(view.centre, view.radius, IM_COL32(255, 255, 255, 90), 48);
   bool front = false;
   ImVec2 prev;
@@ -127,10 +129,13 @@ PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim
   PanelRect r{"lab"};
   if (ImGui::Begin("Interpolation lab", nullptr, kAnchored)) {
     const float time = state.clock.time();
+    const float plot_width =
+        std::clamp(ImGui::GetMainViewport()->Size.x * 0.3f, kMinPlotWidth, kMaxPlotWidth);
+    const ImVec2 plot(plot_width, std::round(plot_width * kPlotAspect));
     method_checkboxes(state);
-    speed_plot(state, curves, clip, time);
+    speed_plot(state, curves, clip, time, plot);
     ImGui::SameLine();
-    sphere_inset(state, curves, clip, time);
+    sphere_inset(state, curves, clip, time, plot.y);
     const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
     r = {"lab", p.x, p.y, sz.x, sz.y};
   }
