@@ -1,7 +1,8 @@
 # The window and the app core: pure-logic unit tests (camera, CLI checks, clip player, file watcher,
 # keyframe editor, controls, run report) and, when the executable exists, window tests under Xvfb
 # (not label unit: they need X and Vulkan).
-add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp frame_times_test.cpp
+add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp compare_mode_test.cpp
+  frame_times_test.cpp
   file_watcher_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp window_controls_test.cpp
   window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
@@ -50,8 +51,12 @@ if(TARGET quatskull)
     add_test(NAME window.overlay_layout
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} OverlayLayoutTest)
     add_test(NAME window.gltf_hot_reload COMMAND ${xvfb} ${window_test} GltfHotReloadTest)
+    # Compare mode (the interpolation lab); its 1600x900 layout check needs the larger screen too.
+    add_test(NAME window.compare_mode
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} CompareModeTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
-                         window.static_cache window.overlay_layout window.gltf_hot_reload PROPERTIES
+                         window.static_cache window.overlay_layout window.gltf_hot_reload window.compare_mode
+                         PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()
   add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)

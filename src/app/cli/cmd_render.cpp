@@ -1,6 +1,6 @@
 // `quatskull render`: headless capture of one frame (--time) or a fixed-timestep sequence (--frames)
-// to PNG, a video or a contact sheet (those two in render_media.cpp). Never touches GLFW, works without
-// DISPLAY.
+// to PNG, a video or a contact sheet (those two in render_media.cpp), optionally as the interpolation
+// lab's compare grid (--compare). Never touches GLFW, works without DISPLAY.
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,10 +16,12 @@
 #include "anim/playback.h"
 #include "app/cli/commands.h"
 #include "app/cli/render_media.h"
+#include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
+#include "render/compare_grid.h"
 #include "render/video_encode.h"
 
 namespace qs::app {
@@ -36,6 +38,7 @@ struct RenderCliOptions {
   bool clean = false;
   std::string contact_sheet;  // with --frames: one PNG of the frames, labelled with their times
   int columns = 0;            // the sheet's columns; 0: about square
+  std::string compare;        // --compare METHOD,...: the grid of methods (empty: the ordinary frame)
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
@@ -224,6 +227,12 @@ int run_render(const RenderCliOptions& o) {
       return static_cast<int>(kExitOk);
     });
   const bool sequence = !o.frames.empty();
+  if (!o.compare.empty() && (!o.contact_sheet.empty() || (sequence && render::video_format_for(o.out)))) {
+    std::fprintf(stderr,
+                 "quatskull render: --compare writes PNG frames; a video or contact sheet of the "
+                 "grid is not supported (render the frames, then encode them)\n");
+    return kExitUsage;
+  }
   if (!o.contact_sheet.empty()) return run_media(o, o.contact_sheet, true);
   if (o.out.empty()) {
     std::fprintf(stderr, "quatskull render: --out is required (a .png file, or a directory with --frames)\n");
@@ -233,6 +242,17 @@ int run_render(const RenderCliOptions& o) {
   if (const std::string why = out_problem(o.out, sequence, code); !why.empty()) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
     return code;
+  }
+  const std::vector<anim::Method> methods =
+      o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
+  if (!methods.empty()) {
+    const VkExtent2D e = parse_size(o.scene.size);
+    if (render::grid_layout(e.width, e.height, methods.size()).cells.empty()) {
+      std::fprintf(stderr,
+                   "quatskull render: --size %s is too small for %zu compare cells of at least %ux%u\n",
+                   o.scene.size.c_str(), methods.size(), render::kMinCellSide, render::kMinCellSide);
+      return kExitUsage;
+    }
   }
   if (sequence && render::video_format_for(o.out)) return run_media(o, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
@@ -253,7 +273,8 @@ int run_render(const RenderCliOptions& o) {
         render::capture(ctx, renderer, clip, shots,
                         {.progress = sequence && tty,
                          .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
-                         .on_frame = sequence && !tty ? progress_lines() : nullptr});
+                         .on_frame = sequence && !tty ? progress_lines() : nullptr,
+                         .compare = methods});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);
@@ -272,6 +293,7 @@ Command add_render_command(CLI::App& app) {
       "  one frame:  quatskull render --time 2.5 --out frame.png\n"
       "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
+      "  compare:    quatskull render --compare slerp,nlerp,euler --time 1 --out grid.png\n"
       "  video:      quatskull render --frames 0:480:1 --out loop.mp4   (.mp4 H.264, .webm VP9, .gif)\n"
       "  sheet:      quatskull render --frames 0:480:60 --contact-sheet sheet.png --columns 8\n"
       "A video plays in real time: its frame rate is --fps / STEP. H.264 and VP9 need an even --size.\n"
@@ -294,6 +316,13 @@ Command add_render_command(CLI::App& app) {
       "-o,--out", opt->out,
       "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png, or a "
       "video: .mp4 (H.264), .webm (VP9), .gif (one palette, dithered)");
+  c.sub
+      ->add_option(
+          "--compare", opt->compare,
+          "Interpolation lab: a grid of views, one per method (" + method_names() +
+              "), each the same scene and camera with the skull's rotation interpolated by that method "
+              "and labelled, e.g. --compare slerp,nlerp,euler")
+      ->check(method_list_check());
   c.sub->add_flag("--clean", opt->clean,
                   "With --frames: first remove DIR's frame_*.png files outside the new range (without it "
                   "they are kept and a warning names them)");
