@@ -45,22 +45,25 @@ struct Q4 {  // math::Quat with the operators hermite() needs
   return hermite(v0, tr.out_tangents[i] * dt, v1, tr.in_tangents[i + 1] * dt, u);
 }
 
-// Slerp with the segment's precomputed data, then one rsqrt: slerp of unit inputs is unit up to
-// rounding, nlerp is not, and this keeps both exact-unit.
+// Slerp with the segment's precomputed data, not normalized: unit up to rounding (nlerp, for nearly
+// parallel keys, within 1.3e-7 of it).
+[[gnu::always_inline]] inline math::Quat slerp_raw(math::Quat q0, math::Quat q1, const Clip::Slerp& s,
+                                                   float u) {
+  q1 = math::scale(q1, s.sign);
+  if (s.inv_sin_theta == 0.0f) return math::add(q0, math::scale(math::sub(q1, q0), u));
+  // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
+  float su, cu;
+  math::sin_cos_quarter(u * s.theta, su, cu);
+  const float c1 = su * s.inv_sin_theta;
+  const float c0 = cu - s.cos_theta * c1;
+  return math::add(math::scale(q0, c0), math::scale(q1, c1));
+}
+
+// slerp_raw, then one rsqrt: slerp of unit inputs is unit up to rounding, nlerp is not, and this keeps
+// both exact-unit.
 [[gnu::always_inline]] inline math::Quat slerp_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s,
                                                        float u) {
-  q1 = math::scale(q1, s.sign);
-  math::Quat q;
-  if (s.inv_sin_theta == 0.0f) {
-    q = math::add(q0, math::scale(math::sub(q1, q0), u));  // nlerp for nearly parallel keys
-  } else {
-    // One sin/cos pair instead of two sines: sin((1−u)θ) = sin θ·cos(uθ) − cos θ·sin(uθ).
-    float su, cu;
-    math::sin_cos_quarter(u * s.theta, su, cu);
-    const float c1 = su * s.inv_sin_theta;
-    const float c0 = cu - s.cos_theta * c1;
-    q = math::add(math::scale(q0, c0), math::scale(q1, c1));
-  }
+  const math::Quat q = slerp_raw(q0, q1, s, u);
   return math::scale(q, 1.0f / std::sqrt(math::norm_squared(q)));
 }
 
@@ -70,19 +73,20 @@ inline math::Quat normalized_or(math::Quat q, math::Quat fallback) {
   return n2 > 1e-30f ? math::scale(q, 1.0f / std::sqrt(n2)) : fallback;
 }
 
-// Slerp from a to b along the arc as given (θ ∈ [0, π], no flip) with precomputed data: sin and cos of
-// uθ ∈ [0, π] from those of uθ/2, which sin_cos_quarter covers.
-inline math::Quat arc_segment(math::Quat a, math::Quat b, const Clip::Slerp& s, float u) {
-  if (s.inv_sin_theta == 0.0f) return normalized_or(math::add(a, math::scale(math::sub(b, a), u)), a);
+// Slerp from a to b along the arc as given (θ ∈ [0, π], no flip) with precomputed data, not
+// normalized: sin and cos of uθ ∈ [0, π] from those of uθ/2, which sin_cos_quarter covers.
+inline math::Quat arc_raw(math::Quat a, math::Quat b, const Clip::Slerp& s, float u) {
+  if (s.inv_sin_theta == 0.0f) return math::add(a, math::scale(math::sub(b, a), u));
   float sh, ch;
   math::sin_cos_quarter(0.5f * u * s.theta, sh, ch);
   const float su = 2.0f * sh * ch, cu = ch * ch - sh * sh;
   const float c1 = su * s.inv_sin_theta;
-  return normalized_or(math::add(math::scale(a, cu - s.cos_theta * c1), math::scale(b, c1)), a);
+  return math::add(math::scale(a, cu - s.cos_theta * c1), math::scale(b, c1));
 }
 
 // The outer slerp of squad, from a towards b by h = 2u(1 − u) ∈ [0, 1/2]: θ ∈ [0, π] (no flip, as
-// Shoemake's squad: a flip would break continuity), so hθ ≤ π/2.
+// Shoemake's squad: a flip would break continuity), so hθ ≤ π/2. a and b are unit up to rounding (the
+// inner slerps are not normalized: the result is, once).
 inline math::Quat squad_outer(math::Quat a, math::Quat b, float h) {
   const float d = math::dot(a, b);
   const float sin_theta = math::norm(math::sub(b, math::scale(a, d)));
@@ -97,8 +101,8 @@ inline math::Quat squad_outer(math::Quat a, math::Quat b, float h) {
 // SQUAD in segment i: squad(q0, q1, s0, s1, u) = slerp(slerp(q0, q1, u), slerp(s0, s1, u), 2u(1 − u)).
 inline math::Quat squad_segment(math::Quat q0, math::Quat q1, const Clip::Slerp& s, const Clip::Squad& c,
                                 float u) {
-  const math::Quat a = slerp_segment(q0, q1, s, u);
-  const math::Quat b = arc_segment(c.s0, c.s1, c.controls, u);
+  const math::Quat a = slerp_raw(q0, q1, s, u);
+  const math::Quat b = arc_raw(c.s0, c.s1, c.controls, u);
   return squad_outer(a, b, 2.0f * u * (1.0f - u));
 }
 

@@ -8,8 +8,9 @@
 //   nlerp   normalize((1-u)·q0 + u·q1)                     right path, speed peaks mid-segment
 //   lerp    (1-u)·q0 + u·q1, NOT normalized                its matrix also scales: |q|² shrinks the skull
 //   euler   keys -> yaw-pitch-roll, each angle lerped      another path; gimbal trouble near ±90° pitch
+//           (the shorter way round; roll about z first, then pitch about x, then yaw about y)
 //   matrix  (1-u)·R(q0) + u·R(q1) element-wise             shear and shrink
-//   squad   Shoemake's cubic through the keys (C¹)          smooth across keys
+//   squad   Shoemake's cubic through the keys (C¹)          smooth across keys (math::squad_control)
 #pragma once
 
 #include <array>

@@ -38,9 +38,9 @@ struct ExportNames {
 // their interpolation; STEP and LINEAR mixed are written as LINEAR with the held value repeated one float
 // step before the next key; a keyframe clip's translation and scale with "cubic" keys (Catmull-Rom, as
 // CUBICSPLINE with its tangents) and linear ones as CUBICSPLINE, a linear segment with its slope as both
-// tangents (the same line); an empty track as one key of its identity value. A SQUAD rotation segment (keyframes
-// "cubic") has no glTF form: it is written as LINEAR keys sampled from SQUAD, the keys themselves plus
-// as many samples between them (up to 255 per segment) as keep slerp between samples within 5e-4 rad of
+// tangents (the same line); an empty track as one key of its identity value. A SQUAD rotation segment
+// (keyframes "cubic") has no glTF form: it is written as LINEAR keys sampled from SQUAD, the keys themselves
+// plus as many samples between them (up to 255 per segment) as keep slerp between samples within 5e-4 rad of
 // SQUAD. The loop flag and a keyframe clip's key list go in the animation's extras (see gltf_anim_data.h),
 // which is what makes re-import exact (also of SQUAD). Throws std::invalid_argument for an empty clip or
 // mesh, or a track that mixes CUBICSPLINE with other interpolations otherwise (e.g. "cubic" and
