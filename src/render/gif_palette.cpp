@@ -109,6 +109,7 @@ std::vector<Rgb> median_cut_palette(const ColourHistogram& histogram, int max_co
     boxes.push_back(b);
   }
   std::vector<Rgb> palette;
+  palette.reserve(boxes.size());
   for (const Box& b : boxes) palette.push_back(box_mean(bins, b, histogram));
   return palette;
 }
