@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 #include "assets/image.h"
 #include "render/png_encode.h"
@@ -39,8 +42,9 @@ int colour_type(const std::vector<std::uint8_t>& png) {
 }
 
 Image decode(const std::vector<std::uint8_t>& png, const std::string& name) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("qs_png_encode_" + name + ".png");
+  // CTest runs each test (and each parameter) in its own process, in parallel: the name carries the pid.
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("qs_png_encode_" + name + "_" + std::to_string(::getpid()) + ".png");
   {
     std::FILE* f = std::fopen(path.c_str(), "wb");
     EXPECT_NE(f, nullptr);
