@@ -102,22 +102,6 @@ struct Accessors::View {
 
 namespace {
 
-std::size_t component_bytes(int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-      return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT:
-      return 4;
-    default:
-      return 0;
-  }
-}
-
 const char* type_name(int type) {
   switch (type) {
     case TINYGLTF_TYPE_SCALAR:
@@ -205,7 +189,7 @@ Accessors::View Accessors::view(int index, const std::string& what, int type) co
   if (a.sparse.isSparse)
     bad(acc + " is sparse; sparse accessors are not supported (write the data out in full)");
   if (a.type != type) bad(acc + " has type " + type_name(a.type) + ", expected " + type_name(type));
-  const std::size_t csize = component_bytes(a.componentType);
+  const std::size_t csize = component_size(a.componentType);
   if (csize == 0) bad(acc + " has " + component_name(a.componentType));
   if (a.bufferView < 0 || std::size_t(a.bufferView) >= m_.bufferViews.size())
     bad(acc + " has no valid bufferView (accessors without data are not supported)");
@@ -279,7 +263,7 @@ std::vector<math::Quat> Accessors::quats(int index, const std::string& what) con
     throw LoadError(what + ": accessor " + std::to_string(index) + " has " + component_name(v.component) +
                     (is_int ? " without \"normalized\": true" : "") +
                     ", expected FLOAT (5126) or normalized BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT");
-  const std::size_t csize = component_bytes(v.component);
+  const std::size_t csize = component_size(v.component);
   std::vector<math::Quat> out(v.count);
   for (std::size_t i = 0; i < v.count; ++i) {
     float c[4];

@@ -4,12 +4,30 @@
 
 #include <tiny_gltf.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
 
 namespace qs::assets {
+
+// Bytes of one component of an accessor's componentType (TINYGLTF_COMPONENT_TYPE_*); 0 for an unknown type.
+inline std::size_t component_size(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
+  }
+}
 
 // A .gltf or .glb file's bytes (at most kMaxModelFileBytes, regular files only); a .glb without the GLB
 // magic is refused. Throws LoadError("NAME: ...").
