@@ -11,6 +11,7 @@
 #include "assets/gltf_animation.h"
 #include "assets/gltf_loader.h"
 #include "gltf_anim_builder.h"
+#include "support/errors.h"
 #include "support/files.h"
 #include "support/mesh_shapes.h"
 
@@ -25,14 +26,7 @@ using test::GltfBuilder;
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kInf = std::numeric_limits<float>::infinity();
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+constexpr auto error_of = &test::error_of<LoadError>;
 
 ImportedAnimation import(const std::vector<Animation>& anims, const AnimationSelection& sel = {},
                          const std::string& nodes = "[{\"name\":\"skull\"}]") {

@@ -17,6 +17,7 @@
 #include "assets/image.h"
 #include "assets/load_mesh.h"
 #include "assets/obj_loader.h"
+#include "support/errors.h"
 #include "support/files.h"
 #include "support/gltf_builder.h"
 #include "support/mesh_shapes.h"
@@ -29,14 +30,7 @@ using test::GltfBuilder;
 
 const std::vector<float> kPos = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+constexpr auto error_of = &test::error_of<LoadError>;
 
 // One triangle with POSITION only; `node_extra` goes into the node, `top_extra` into the document.
 std::string triangle_rest(const std::string& node_extra = "", const std::string& top_extra = "") {

@@ -26,6 +26,8 @@
 
 #include "base/atomic_file.h"
 
+#include "support/errors.h"
+
 namespace qs::base {
 namespace {
 
@@ -39,14 +41,7 @@ std::string read(const fs::path& p) {
 }
 
 // The message of the runtime_error f throws, or "(no error)".
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+constexpr auto error_of = &test::error_of<std::runtime_error>;
 
 class AtomicFile : public ::testing::Test {
  protected:
