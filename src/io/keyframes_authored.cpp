@@ -193,23 +193,23 @@ std::string edited_key(const std::string& t, const AuthoredKey& a, const KeyFiel
   const KeyFields& o = a.fields;
   std::vector<std::pair<Span, std::string>> edits;
   std::string appended;
-  if (k.time != o.time) edits.push_back({a.time, shortest(k.time)});
-  if (k.translation != o.translation) edits.push_back({a.translation, vec(k.translation)});
+  if (k.time != o.time) edits.emplace_back(a.time, shortest(k.time));
+  if (k.translation != o.translation) edits.emplace_back(a.translation, vec(k.translation));
   if (k.scale != o.scale) {
     if (a.scale.empty())
       appended += ", \"scale\": " + scale_text(k.scale, true);
     else
-      edits.push_back({a.scale, scale_text(k.scale, a.uniform_scale)});
+      edits.emplace_back(a.scale, scale_text(k.scale, a.uniform_scale));
   }
   if (a.axis_degrees) {
-    if (k.axis != o.axis) edits.push_back({a.axis, vec(k.axis)});
-    if (k.degrees != o.degrees) edits.push_back({a.degrees, shortest(k.degrees)});
+    if (k.axis != o.axis) edits.emplace_back(a.axis, vec(k.axis));
+    if (k.degrees != o.degrees) edits.emplace_back(a.degrees, shortest(k.degrees));
   } else if (k.axis != o.axis || k.degrees != o.degrees) {
-    edits.push_back({a.rotation, quaternion_text(k)});
+    edits.emplace_back(a.rotation, quaternion_text(k));
   }
   if (k.step != o.step) {
     if (!a.interpolation.empty())
-      edits.push_back({a.interpolation, k.step ? "\"step\"" : "\"linear\""});
+      edits.emplace_back(a.interpolation, k.step ? "\"step\"" : "\"linear\"");
     else
       appended += ", \"interpolation\": \"step\"";
   }
