@@ -13,8 +13,13 @@ jobs=$(nproc)
 mapfile -t files < <(git ls-files -- 'src/*.cpp' 'tools/*.cpp')
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
-if ! run-clang-tidy-14 -p "$build" -quiet -j "$jobs" -warnings-as-errors='*' "${files[@]/#/$PWD/}" >"$log" 2>&1; then
-  grep -E "(warning|error):" "$log" | sort -u >&2 || cat "$log" >&2
+# run-clang-tidy-14 has no -warnings-as-errors: a finding is any "file:line:col: warning|error:" line
+# (its own exit status also catches a file clang-tidy could not compile).
+status=0
+run-clang-tidy-14 -p "$build" -quiet -j "$jobs" "${files[@]/#/$PWD/}" >"$log" 2>&1 || status=$?
+sed -i 's/\x1b\[[0-9;]*m//g' "$log"  # it colours its output even into a file
+if [ $status -ne 0 ] || grep -qE "^[^ ]+:[0-9]+:[0-9]+: (warning|error):" "$log"; then
+  grep -E "^[^ ]+:[0-9]+:[0-9]+: (warning|error):" "$log" | sort -u >&2 || tail -20 "$log" >&2
   echo "check-tidy: findings above" >&2
   exit 1
 fi
