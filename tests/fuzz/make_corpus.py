@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
 """Writes the fuzz targets' seed corpora (tests/fuzz/corpus/<target>/seed_*) and dictionaries.
 
-Run from anywhere: python3 tests/fuzz/make_corpus.py. Seeds are small, valid or nearly valid inputs
-that reach deep into each parser; issue11_* are the hostile inputs of issue 11's review (each crashed,
-hung or over-allocated before its fix). Files named crash_* are inputs a fuzzer crashed on, copied in
-by hand as regression tests; this script never touches them.
+Run from anywhere: python3 tests/fuzz/make_corpus.py [QUATSKULL]. Seeds are small, valid or nearly
+valid inputs that reach deep into each parser; issue11_* are the hostile inputs of issue 11's review
+(each crashed, hung or over-allocated before its fix). Files named crash_* are inputs a fuzzer crashed
+on, copied in by hand as regression tests; this script never touches them. The gltf_anim corpus also
+holds export_*.glb: `quatskull export`s of small keyframes files (a triangle mesh, so they stay small),
+rewritten only when the path of a built quatskull is given, and kept otherwise.
 """
 import json
 import os
 import struct
+import subprocess
+import sys
+import tempfile
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -197,6 +202,18 @@ DICTS = {
                   '"KHR_draco_mesh_compression"', '"uri"', '"data:application/octet-stream;base64,"',
                   '"images"', '"5126"', '"5123"', '"5125"', '"5121"', '"glTF"', '"JSON"', '"BIN\\x00"',
                   '"\\x02\\x00\\x00\\x00"'],
+    "gltf_anim.dict": ['"{"', '"}"', '"["', '"]"', '","', '":"', '"asset"', '"version"', '"2.0"', '"buffers"',
+                       '"bufferViews"', '"accessors"', '"nodes"', '"scenes"', '"scene"', '"buffer"',
+                       '"byteOffset"', '"byteLength"', '"byteStride"', '"bufferView"', '"componentType"',
+                       '"count"', '"type"', '"SCALAR"', '"VEC3"', '"VEC4"', '"normalized"', '"sparse"',
+                       '"matrix"', '"translation"', '"rotation"', '"scale"', '"weights"', '"pointer"',
+                       '"animations"', '"channels"', '"samplers"', '"sampler"', '"target"', '"node"',
+                       '"path"', '"input"', '"output"', '"interpolation"', '"LINEAR"', '"STEP"',
+                       '"CUBICSPLINE"', '"extras"', '"quatskull"', '"loop"', '"keyframes"', '"time"',
+                       '"linear"', '"step"', '"cubic"', '"keyframes_json"', '"KHR_animation_pointer"',
+                       '"extensions"', '"name"', '"5126"', '"5122"', '"5123"', '"5120"', '"5121"',
+                       '"data:application/octet-stream;base64,"', '"glTF"', '"JSON"', '"BIN\\x00"',
+                       '"\\x00\\x00\\x80\\x3f"', '"\\x00\\x00\\xc0\\x7f"'],
     "obj.dict": ['"v "', '"vn "', '"vt "', '"f "', '"o "', '"g "', '"s "', '"l "', '"p "', '"mtllib "',
                  '"usemtl "', '"vw "', '"t "', '"/"', '"//"', '"-1"', '"1e308"', '"nan"', '"\\x0d\\x0a"'],
     "skull_txt.dict": ['"VertexCount:"', '"TriangleCount:"', '"VertexList"', '"(pos, normal)"',
@@ -227,6 +244,140 @@ def issue11_inputs():
     write_issue("keyframes", "top_level_array.json", "[" + "0," * 2000 + "0]")
 
 
+class AnimBuilder:
+    """An animated glTF as tests/assets/gltf_anim_builder.h writes it: channels given as key times and
+    flat output floats, one buffer; any accessor can be replaced afterwards to break the file."""
+
+    def __init__(self):
+        self.bin = b""
+        self.views = []
+        self.accessors = []
+
+    def add(self, floats, component=5126, count=None, type_="SCALAR", extra=None):
+        self.bin += b"\0" * (-len(self.bin) % 4)
+        data = struct.pack("<%df" % len(floats), *floats)
+        self.views.append({"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)})
+        self.bin += data
+        comps = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[type_]
+        acc = {"bufferView": len(self.views) - 1, "componentType": component,
+               "count": count if count is not None else len(floats) // comps, "type": type_}
+        acc.update(extra or {})
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
+
+    def doc(self, anims, nodes=None, extras=None):
+        """anims: [(name, [(path, interpolation, times, outputs[, node])])]."""
+        out = []
+        for name, channels in anims:
+            chans, samplers = [], []
+            for i, c in enumerate(channels):
+                path, interp, times, values = c[:4]
+                type_ = "VEC4" if path == "rotation" else "SCALAR" if path == "weights" else "VEC3"
+                samplers.append({"input": self.add(times), "output": self.add(values, type_=type_),
+                                 "interpolation": interp})
+                chans.append({"sampler": i, "target": {"node": c[4] if len(c) > 4 else 0, "path": path}})
+            a = {"name": name, "channels": chans, "samplers": samplers}
+            if extras is not None:
+                a["extras"] = extras
+            out.append(a)
+        return {"nodes": nodes or [{"name": "skull"}], "scenes": [{"nodes": [0]}], "scene": 0,
+                "animations": out, "bufferViews": self.views, "accessors": self.accessors}
+
+    def gltf(self, rest):
+        return json.dumps(gltf_doc(self.bin, "data", rest))
+
+    def glb(self, rest):
+        return glb(gltf_doc(self.bin, "", rest), self.bin)
+
+
+T2, V2, Q2 = [0, 1], [0, 0, 0, 1, 0, 0], [0, 0, 0, 1, 0, 0, 0, 1]
+
+
+def anim_file(target, name, anims, nodes=None, extras=None, patch=None):
+    b = AnimBuilder()
+    rest = b.doc(anims, nodes, extras)
+    if patch:
+        patch(b)
+    write(target, name, b.glb(rest) if name.endswith(".glb") else b.gltf(rest))
+
+
+def gltf_anim_seeds():
+    s = 0.70710677
+    trs = [("translation", "LINEAR", [0, 1, 2.5], [0, 0, 0, 1, 2, 3, -4, 0, 5]),
+           ("rotation", "LINEAR", [0, 2], [0, 0, 0, 1, 0, -s, 0, s]),
+           ("scale", "STEP", [0.5, 1, 3], [1, 1, 1, 2, 2, 2, 0.5, 1, 4])]
+    anim_file("gltf_anim", "trs.gltf", [("move", trs)])
+    anim_file("gltf_anim", "trs.glb", [("move", trs)])
+    cubic = [("translation", "CUBICSPLINE", [0, 1], [0, 0, 0, 1, 2, 3, 1, 0, 0, 0, 1, 0, 4, 5, 6, 0, 0, 1]),
+             ("rotation", "CUBICSPLINE", [0, 2], [0] * 4 + [0, 0, 0, 1] + [0, 0.1, 0, 0] +
+              [0, 0.1, 0, 0] + [0, s, 0, s] + [0] * 4)]
+    anim_file("gltf_anim", "cubicspline.gltf", [("spin", cubic)])
+    two = [("a", [("translation", "LINEAR", T2, V2, 0)]),
+           ("b", [("translation", "STEP", T2, V2, 1), ("scale", "LINEAR", T2, [1, 1, 1, 2, 2, 2], 0)])]
+    anim_file("gltf_anim", "two_animations.gltf", two, nodes=[{"name": "left"}, {"name": "right", "scale": [2, 2, 2]}])
+    extras = {"quatskull": {"version": 1, "loop": False, "keyframes": [
+        {"time": 0, "interpolation": "step"}, {"time": 1, "interpolation": "linear"}],
+        "keyframes_json": '{"version": 1, "loop": false, "keyframes": [{"time": 0}, {"time": 1}]}'}}
+    anim_file("gltf_anim", "extras.gltf", [("move", [("translation", "LINEAR", T2, V2)])], extras=extras)
+
+    def normalized_short(b):  # the rotation as normalized SHORTs: identity, then 90 degrees about Y
+        b.views.append({"buffer": 0, "byteOffset": len(b.bin), "byteLength": 16})
+        b.bin += struct.pack("<8h", 0, 0, 0, 32767, 0, 23170, 0, 23170)
+        b.accessors[1] = {"bufferView": len(b.views) - 1, "componentType": 5122, "count": 2, "type": "VEC4",
+                          "normalized": True}
+    anim_file("gltf_anim", "short_rotation.gltf", [("turn", [("rotation", "LINEAR", T2, Q2)])],
+              patch=normalized_short)
+    # Some of tests/assets/gltf_animation_test.cpp's bad-file corpus (each refused in words there).
+    anim_file("gltf_anim", "bad_weights.gltf", [("move", [("translation", "LINEAR", T2, V2),
+                                                           ("weights", "LINEAR", T2, [0, 1])])])
+    anim_file("gltf_anim", "bad_not_increasing.gltf", [("move", [("translation", "LINEAR", [0, 1, 1], V2 + V2[:3])])])
+    anim_file("gltf_anim", "bad_count_cubic.glb", [("move", [("rotation", "CUBICSPLINE", T2, Q2)])])
+    anim_file("gltf_anim", "bad_duplicate_path.gltf", [("move", [("rotation", "LINEAR", T2, Q2),
+                                                                 ("rotation", "STEP", T2, Q2)])])
+    anim_file("gltf_anim", "bad_zero_quaternion.gltf", [("move", [("rotation", "LINEAR", T2, [0, 0, 0, 1, 0, 0, 0, 0])])])
+    anim_file("gltf_anim", "bad_huge_translation.gltf", [("move", [("translation", "STEP", T2, [0, 0, 0, 3e38, 0, 0])])])
+    anim_file("gltf_anim", "bad_matrix_node.gltf", [("move", [("translation", "LINEAR", T2, V2)])],
+              nodes=[{"name": "skull", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}])
+
+    def sparse(b):
+        b.accessors[1]["sparse"] = {"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
+                                    "values": {"bufferView": 1}}
+    anim_file("gltf_anim", "bad_sparse.gltf", [("move", [("translation", "LINEAR", T2, V2)])], patch=sparse)
+
+    def huge_count(b):
+        b.accessors[0]["count"] = 4000000000000
+    anim_file("gltf_anim", "bad_huge_count.gltf", [("move", [("translation", "LINEAR", T2, V2)])], patch=huge_count)
+
+
+EXPORT_KEYFRAMES = {
+    "linear": os.path.join(ROOT, "assets/animations/skull.json"),
+    "step": json.dumps({"version": 1, "loop": False, "keyframes": [
+        key(0, (1, 2, 3), [1, 2, 4], None, "step"),
+        key(1.5, (0, 0, 0), 0.5, {"axis": [1, 1, 0], "degrees": 90}, "step"), key(2, (0, 1, 0))]}),
+    "cubic": json.dumps({"version": 1, "keyframes": [
+        key(0, (0, 0, 0), 1, None, "cubic"), key(1, (2, 1, 0), 2, {"axis": [0, 1, 0], "degrees": 120}, "cubic"),
+        key(2.5, (0, 3, -1), [1, 2, 3], {"axis": [1, 0, 0], "degrees": -60}, "cubic"), key(3, (1, 1, 1))]}),
+}
+
+
+def export_seeds(quatskull):
+    """`quatskull export` of each EXPORT_KEYFRAMES clip, with the triangle mesh as the model."""
+    d = os.path.join(HERE, "corpus", "gltf_anim")
+    with tempfile.TemporaryDirectory() as tmp:
+        model = os.path.join(tmp, "triangle.obj")
+        with open(model, "w") as f:
+            f.write(OBJ_TRI + "f 1 2 3\n")
+        for name, spec in EXPORT_KEYFRAMES.items():
+            keys = spec
+            if not os.path.isfile(spec):
+                keys = os.path.join(tmp, name + ".json")
+                with open(keys, "w") as f:
+                    f.write(spec)
+            out = os.path.join(d, "export_" + name + ".glb")
+            subprocess.run([quatskull, "export", "--model", model, "--keyframes", keys, "--out", out],
+                           check=True, stdout=subprocess.DEVNULL)
+
+
 def dictionaries():
     for name, tokens in DICTS.items():
         with open(os.path.join(HERE, name), "w") as f:
@@ -242,5 +393,8 @@ if __name__ == "__main__":
     gltf_seeds()
     skull_txt_seeds()
     png_seeds()
+    gltf_anim_seeds()
     issue11_inputs()
     dictionaries()
+    if len(sys.argv) > 1:
+        export_seeds(sys.argv[1])
