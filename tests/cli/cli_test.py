@@ -239,8 +239,29 @@ class CubicTest(Helpers):
     def test_check_accepts_cubic(self):
         code, out, err = run("check", self.CUBIC)
         self.assertEqual(code, 0, err)
-        self.assertEqual(out, f"{self.CUBIC}: ok: 4 keyframes, 0.00\u20134.00 s, no loop\n")
+        # Three keys say "cubic"; the last says nothing, so it is linear (its own mode is unused).
+        self.assertEqual(out, f"{self.CUBIC}: ok: 4 keyframes (1 linear, 3 cubic), 0.00\u20134.00 s, no loop\n")
         self.assertEqual(err, "")
+
+    def test_check_counts_every_mode(self):
+        modes = ["step", None, "cubic", "linear", "cubic", "step", None]
+        keys = [{"time": i, "translation": [i, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 10 * i}}
+                for i in range(len(modes))]
+        for k, m in zip(keys, modes):
+            if m:
+                k["interpolation"] = m
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "modes.json")
+            with open(f, "w") as fh:
+                json.dump({"version": 1, "keyframes": keys}, fh)
+            code, out, err = run("check", f)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(out, f"{f}: ok: 7 keyframes (3 linear, 2 step, 2 cubic), 0.00\u20136.00 s, loop\n")
+            for k in keys:
+                k["interpolation"] = "step"
+            with open(f, "w") as fh:
+                json.dump({"version": 1, "keyframes": keys}, fh)
+            self.assertEqual(run("check", f)[1], f"{f}: ok: 7 keyframes (7 step), 0.00\u20136.00 s, loop\n")
 
     def test_pose_is_catmull_rom_through_the_keys(self):
         ts = [0.0, 1.0, 3.0, 4.0]

@@ -104,6 +104,25 @@ class CheckTest(unittest.TestCase):
         self.assertTrue(lines[5].startswith(f"{glb}: ok: animation 0 'skull', node 0 'skull': 3 channels, 5 key times"),
                         lines[5])
 
+    def test_counts_the_exported_keys_by_interpolation(self):
+        keys = os.path.join(WORK, "modes.json")
+        with open(keys, "w") as f:
+            json.dump({"version": 1, "loop": False, "keyframes": [
+                {"time": 0, "interpolation": "cubic", "translation": [0, 0, 0], "scale": 1,
+                 "rotation": {"axis": [0, 1, 0], "degrees": 0}},
+                {"time": 1, "interpolation": "linear", "translation": [1, 2, 0], "scale": 2,
+                 "rotation": {"axis": [0, 1, 0], "degrees": 40}},
+                {"time": 2, "interpolation": "cubic", "translation": [5, 2, -2], "scale": 1,
+                 "rotation": {"axis": [1, 0, 0], "degrees": 60}},
+                {"time": 4, "translation": [6, 0, 0], "scale": 0.5,
+                 "rotation": {"axis": [0, 0, 1], "degrees": -30}}]}, f)
+        glb = export("modes.glb", "--keyframes", keys)  # (export refuses "cubic" mixed with "step")
+        code, out, err = run("check", glb)
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out.splitlines()[-1],
+                         f"{glb}: ok: animation 0 'skull', node 0 'skull': 3 channels, 4 key times (2 linear, 2 cubic), "
+                         "0.00\u20134.00 s, no loop, keyframes from the quatskull extras")
+
     def test_bad_selection_and_bad_files(self):
         glb = export("sel.glb", "--keyframes", SKULL)
         code, _, err = run("check", glb, "--animation", "walk")

@@ -1,10 +1,14 @@
 // `quatskull check FILE...`: validates keyframes files and reports every problem, compiler style; for a
 // .gltf/.glb it first lists the file's animations, nodes and channels, then checks the selected one.
+#include <array>
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "anim/keyframe.h"
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
@@ -26,6 +30,26 @@ std::string plural(std::size_t n, const char* word) {
 
 std::string named(const char* kind, std::size_t i, const std::string& name) {
   return std::string(kind) + " " + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
+}
+
+// " (1 linear, 3 cubic)": the keys counted by their own interpolation (the one of the segment each
+// starts; JSON's "interpolation", linear when absent), in the order linear, step, cubic. "" when every
+// key is linear (or there are none), so the plain case reads as before.
+std::string interpolation_counts(std::span<const anim::Keyframe> keys) {
+  // Keyframe lists have no CubicSpline keys (anim::Clip::build refuses them).
+  constexpr std::array<std::pair<anim::Interpolation, const char*>, 3> kModes = {{
+      {anim::Interpolation::Linear, "linear"},
+      {anim::Interpolation::Step, "step"},
+      {anim::Interpolation::Cubic, "cubic"},
+  }};
+  std::string out;
+  for (const auto& [mode, word] : kModes) {
+    std::size_t n = 0;
+    for (const anim::Keyframe& k : keys) n += k.interpolation == mode ? 1 : 0;
+    if (mode == anim::Interpolation::Linear && n == keys.size()) return "";
+    if (n > 0) out += (out.empty() ? " (" : ", ") + std::to_string(n) + " " + word;
+  }
+  return out + ")";
 }
 
 // What the file holds, on stdout: one line per animation and one per channel.
@@ -53,10 +77,11 @@ bool check_gltf(const std::string& file, const CheckOptions& o) {
     list_gltf(file, assets::summarize_gltf_animations(file));
     const assets::ImportedAnimation a = assets::load_gltf_animation(file, {o.animation, o.node});
     for (const std::string& w : a.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-    std::printf("%s: ok: %s, %s: %s, %s, %.2f\u2013%.2f s, %s%s\n", file.c_str(),
+    std::printf("%s: ok: %s, %s: %s, %s%s, %.2f\u2013%.2f s, %s%s\n", file.c_str(),
                 named("animation", a.animation_index, a.animation_name).c_str(),
                 named("node", a.node_index, a.node_name).c_str(), plural(a.channels, "channel").c_str(),
-                plural(a.clip.times().size(), "key time").c_str(), static_cast<double>(a.clip.start_time()),
+                plural(a.clip.times().size(), "key time").c_str(),
+                interpolation_counts(a.clip.keys()).c_str(), static_cast<double>(a.clip.start_time()),
                 static_cast<double>(a.clip.end_time()), a.clip.loop() ? "loop" : "no loop",
                 a.from_extras ? ", keyframes from the quatskull extras" : "");
     return true;
@@ -94,9 +119,10 @@ bool check_json(const std::string& file) {
     std::fprintf(stderr, "%s: %s\n", label.c_str(), plural(errors, "error").c_str());
     return false;
   }
-  std::printf("%s: ok: %s, %.2f\u2013%.2f s, %s%s\n", label.c_str(),
-              plural(r.clip->size(), "keyframe").c_str(), static_cast<double>(r.clip->start_time()),
-              static_cast<double>(r.clip->end_time()), r.clip->loop() ? "loop" : "no loop",
+  std::printf("%s: ok: %s%s, %.2f\u2013%.2f s, %s%s\n", label.c_str(),
+              plural(r.clip->size(), "keyframe").c_str(), interpolation_counts(r.clip->keys()).c_str(),
+              static_cast<double>(r.clip->start_time()), static_cast<double>(r.clip->end_time()),
+              r.clip->loop() ? "loop" : "no loop",
               warnings ? (", " + plural(warnings, "warning")).c_str() : "");
   return true;
 }
@@ -108,10 +134,11 @@ Command add_check_command(CLI::App& app) {
   Command c;
   c.sub = app.add_subcommand("check",
                              "Validate keyframes JSON files (docs/keyframes-format.md); '-' reads standard\n"
-                             "input. Prints a one-line summary per valid file on stdout and warnings on\n"
-                             "stderr, or every error on stderr. For a .gltf/.glb file it first lists the\n"
-                             "animations, nodes and channels, then checks the animation and node that\n"
-                             "--animation and --node select.\n"
+                             "input. Prints a one-line summary per valid file on stdout (keys counted by\n"
+                             "interpolation unless all are linear: '4 keyframes (1 linear, 3 cubic)') and\n"
+                             "warnings on stderr, or every error on stderr. For a .gltf/.glb file it first\n"
+                             "lists the animations, nodes and channels, then checks the animation and node\n"
+                             "that --animation and --node select.\n"
                              "Exit codes: 0 all valid, 1 any invalid or unreadable, 2 usage error.");
   c.sub->add_option("FILE", opt->files, "Keyframes JSON or .gltf/.glb files ('-' for JSON on standard input)")
       ->required();
