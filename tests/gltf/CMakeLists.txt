@@ -4,6 +4,7 @@
 #                   inputs) and `quatskull pose` samples them (run_samples.py)
 #   gltf.validator  Khronos glTF-Validator: 0 errors and 0 warnings for each file and for skull.glb
 #   gltf.threejs.*  three.js GLTFLoader + AnimationMixer: node 0's matrices equal quatskull's poses
+#                   (cubic_keys: translation and scale equal, rotation within the export's 5e-4 rad)
 #   gltf.cli        the command line with glTF files (cli_gltf_test.py)
 #   gltf.window     the window with an export as --model and --keyframes (window_gltf_test.py, Xvfb)
 # Needs node and npm (tools/setup-deps.sh) and the npm registry for gltf.npm_ci.
@@ -31,7 +32,7 @@ add_test(NAME gltf.samples
                  ${PROJECT_SOURCE_DIR}/assets/animations/skull.json)
 set_tests_properties(gltf.samples PROPERTIES FIXTURES_SETUP gltf_samples LABELS gltf TIMEOUT 120)
 
-set(samples linear step mixed cubic)
+set(samples linear step mixed cubic cubic_keys)
 set(sample_files)
 foreach(s ${samples})
   list(APPEND sample_files ${samples_dir}/${s}.glb)
@@ -43,10 +44,14 @@ configure_file(three_sample.mjs ${npm_dir}/three_sample.mjs COPYONLY)
 add_test(NAME gltf.validator
          COMMAND ${QS_NODE} ${npm_dir}/validate.mjs ${sample_files}
                  ${PROJECT_SOURCE_DIR}/assets/models/skull.glb)
+# cubic_keys is an export of "cubic" keyframes: its translation and scale are CUBICSPLINE (held to 1e-5
+# like the others), but glTF has no SQUAD, so its rotation is LINEAR samples that the export promises to
+# keep within 5e-4 rad of quatskull's curve (assets/gltf_export.h); that promise is the rotation's limit.
+set(threejs_args_cubic_keys 5e-4)
 foreach(s ${samples})
   add_test(NAME gltf.threejs.${s}
            COMMAND ${QS_NODE} ${npm_dir}/three_sample.mjs ${samples_dir}/${s}.glb
-                   ${samples_dir}/${s}.poses.jsonl)
+                   ${samples_dir}/${s}.poses.jsonl ${threejs_args_${s}})
   list(APPEND node_tests gltf.threejs.${s})
 endforeach()
 set_tests_properties(gltf.validator ${node_tests} PROPERTIES

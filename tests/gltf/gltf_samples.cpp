@@ -1,7 +1,8 @@
 // Writes the inputs of the external checks (run_samples.py): keyframes JSON files — the shipped
-// skull.json (LINEAR), an all-STEP and a STEP/LINEAR clip — and a glTF file with CUBICSPLINE tracks of
-// different lengths (JSON has no tangents), plus for each NAME.times: the times to sample (key times,
-// key times ± 1e-6, random; at least 600). `quatskull export` and `quatskull pose` do the rest.
+// skull.json (LINEAR), an all-STEP, a STEP/LINEAR and a "cubic"-keys clip — and a glTF file with
+// CUBICSPLINE tracks of different lengths (JSON has no tangents), plus for each NAME.times: the times
+// to sample (key times, key times ± 1e-6, random; at least 600). `quatskull export` and `quatskull
+// pose` do the rest.
 //   gltf_samples OUT_DIR MODEL.glb SKULL.json
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +30,15 @@ const char* const kMixedJson = R"({"version": 1, "loop": false, "keyframes": [
   {"time": 1.5, "interpolation": "step", "translation": [0, 2, 10], "scale": 0.5, "rotation": {"axis": [1, 1, 2], "degrees": 45}},
   {"time": 3, "translation": [7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -170}},
   {"time": 5, "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 170}}]}
+)";
+// "cubic" keys at uneven times (one linear segment): the export writes translation and scale as
+// CUBICSPLINE (Catmull-Rom tangents) and the SQUAD rotation as LINEAR samples (gltf_export.h).
+const char* const kCubicKeysJson = R"({"version": 1, "loop": false, "keyframes": [
+  {"time": 0, "interpolation": "cubic", "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 30}},
+  {"time": 1.5, "interpolation": "cubic", "translation": [0, 2, 10], "scale": [0.5, 0.25, 0.75], "rotation": {"axis": [1, 1, 2], "degrees": 45}},
+  {"time": 4, "interpolation": "linear", "translation": [7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": -30}},
+  {"time": 5, "interpolation": "cubic", "translation": [0, 1, -10], "scale": 0.5, "rotation": {"axis": [1, 0, 0], "degrees": 70}},
+  {"time": 8, "interpolation": "cubic", "translation": [-7, 0, 0], "scale": 0.25, "rotation": {"axis": [0, 1, 0], "degrees": 160}}]}
 )";
 
 anim::Clip from_json(const std::string& text) {
@@ -104,6 +114,8 @@ int main(int argc, char** argv) {
     write_times(dir / "step.times", from_json(kStepJson));
     write(dir / "mixed.json", kMixedJson);
     write_times(dir / "mixed.times", from_json(kMixedJson));
+    write(dir / "cubic_keys.json", kCubicKeysJson);
+    write_times(dir / "cubic_keys.times", from_json(kCubicKeysJson));
     // The CUBICSPLINE source is a glTF file (JSON keyframes have no tangents); `quatskull export` reads
     // its animation and writes it again with the skull.
     const anim::Clip cubic = cubic_clip();

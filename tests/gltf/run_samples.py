@@ -11,7 +11,8 @@ import pathlib
 import subprocess
 import sys
 
-SAMPLES = {"linear": "linear.json", "step": "step.json", "mixed": "mixed.json", "cubic": "cubic_source.glb"}
+SAMPLES = {"linear": "linear.json", "step": "step.json", "mixed": "mixed.json", "cubic": "cubic_source.glb",
+           "cubic_keys": "cubic_keys.json"}
 
 
 def run(cmd, **kw):
