@@ -11,7 +11,10 @@ VP9 (CRF 32) in yuv420p halve the chroma resolution, which at 96x72 costs most o
 the floor's texture: measured PSNR 32-36 dB, MAE 2.3-4.0. The bounds, PSNR >= 28 dB and MAE <= 6, leave
 room for other encoder builds, while a wrong frame (the other end of the range, 0.4-0.8 s apart)
 measures ~17 dB and fails. The GIF (255 colours for the whole clip, dithered) measures ~46 dB, MAE 0.7:
-bounds 38 dB and 2.
+bounds 38 dB and 2. With --compare (class CompareMedia: slerp and euler, one cell above the other) every
+frame is the grid; its H.264 frames measure 31-32 dB, MAE 3.7-4.0 against the PNG compare renders of
+the same times, within the same bounds, while the plain frame of the same time measures ~8 dB against
+them and the grid of another time (330 against 376) ~25 dB.
 
 usage: video_cli_test.py QUATSKULL [unittest args]
 """
@@ -245,6 +248,88 @@ class ContactSheet(unittest.TestCase):
                 p = run(*args)
                 self.assertEqual(p.returncode, 2, (args, p.stderr))
                 self.assertIn(why, p.stderr, args)
+            self.assertEqual(os.listdir(d), [])
+
+
+class CompareMedia(unittest.TestCase):
+    """--compare with a video or a contact sheet: every frame is the compare grid, the same picture as the
+    PNG compare render of that time (PSNR/MAE bounds for H.264 as in Video; the sheet's cells exact), and
+    not the ordinary frame."""
+
+    METHODS = "slerp,euler"
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="qs_video_compare_")
+        cls.refs, cls.plain = os.path.join(cls.dir, "refs"), os.path.join(cls.dir, "plain")
+        for out, extra in ((cls.refs, ["--compare", cls.METHODS]), (cls.plain, [])):
+            p = run("--frames", "330:378:46", "--size", f"{W}x{H}", "--out", out, *extra)
+            if p.returncode != 0:
+                raise AssertionError(p.stderr)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir)
+
+    def png(self, folder, frame):
+        return decode_rgb(os.path.join(folder, f"frame_{frame:04d}.png"))[0]
+
+    def test_mp4_frames_are_the_grid(self):
+        out = os.path.join(self.dir, "lab.mp4")
+        p = run("--compare", self.METHODS, "--frames", "330:378:2", "--size", f"{W}x{H}", "--out", out, "--validate")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertRegex(p.stderr, r"(?m)^wrote 24 frames \(96x72, H\.264, 30 fps\) to " + re.escape(out) +
+                         r" \([0-9.]+ [KM]iB\) in [0-9]+\.[0-9] s\nvalidation: 0 messages$")
+        s, _ = probe(out)
+        self.assertEqual((s["codec_name"], s["width"], s["height"], s["nb_read_frames"]), ("h264", W, H, "24"))
+        frames = decode_rgb(out)
+        right = {}
+        for got, frame in ((frames[0], 330), (frames[-1], 376)):
+            mae, psnr = compare(got, self.png(self.refs, frame))
+            right[frame] = psnr
+            print(f"{out}: frame {frame}: MAE {mae:.2f}, PSNR {psnr:.1f} dB", file=sys.stderr)
+            self.assertLessEqual(mae, 6.0, f"frame {frame}: MAE {mae:.2f}, PSNR {psnr:.1f} dB")
+            self.assertGreaterEqual(psnr, 28.0, f"frame {frame}: MAE {mae:.2f}, PSNR {psnr:.1f} dB")
+            # The ordinary frame of that time is another picture: the bounds tell the grid from it.
+            _, plain = compare(got, self.png(self.plain, frame))
+            print(f"{out}: frame {frame} against the plain render: {plain:.1f} dB", file=sys.stderr)
+            self.assertLess(plain, 28.0, f"frame {frame} looks like the plain render ({plain:.1f} dB)")
+        # Each cell is half the frame's height, so the skull covers a quarter of the pixels it covers in
+        # Video and the grid of another time measures ~25 dB, not ~17, too close to 28 dB to tell apart
+        # by the bound: the last frame must be at least 3 dB further from frame 330's grid than from its
+        # own (measured: 25 vs 31 dB).
+        _, wrong = compare(frames[-1], self.png(self.refs, 330))
+        print(f"{out}: frame 376 against frame 330's grid: {wrong:.1f} dB", file=sys.stderr)
+        self.assertLess(wrong, right[376] - 3.0, f"the last frame looks like frame 330 ({wrong:.1f} dB)")
+
+    def test_contact_sheet_cells_are_the_grids(self):
+        sheet = os.path.join(self.dir, "lab.png")
+        p = run("--compare", self.METHODS, "--frames", "330:378:46", "--size", f"{W}x{H}", "--contact-sheet", sheet)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        m = re.search(r"wrote a contact sheet of 2 frames \(2 x 1, ([0-9]+)x([0-9]+) px\) to ", p.stderr)
+        self.assertIsNotNone(m, p.stderr)
+        s, _ = probe(sheet)
+        sw, sh = s["width"], s["height"]
+        self.assertEqual((sw, sh), (int(m.group(1)), int(m.group(2))))
+        self.assertEqual(sw, 2 * W + 3 * 4)  # 4 px margins at text scale 1, as in ContactSheet
+        rgb = subprocess.run(["ffmpeg", "-v", "error", "-i", sheet, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
+                             capture_output=True, check=True).stdout
+
+        def cell(col):
+            x0 = 4 + col * (W + 4)
+            return b"".join(rgb[((4 + y) * sw + x0) * 3:((4 + y) * sw + x0 + W) * 3] for y in range(H))
+        # Bit-identical to the PNG compare renders (lavapipe renders the same bytes every run).
+        self.assertEqual(cell(0), self.png(self.refs, 330))
+        self.assertEqual(cell(1), self.png(self.refs, 376))
+        self.assertNotEqual(cell(0), self.png(self.plain, 330))
+
+    def test_too_small_for_the_cells_exits_2(self):
+        with tempfile.TemporaryDirectory() as d:
+            for out in (["--out", os.path.join(d, "lab.mp4")], ["--contact-sheet", os.path.join(d, "lab.png")]):
+                p = run("--compare", "slerp,nlerp,lerp,euler,matrix,squad", "--frames", "0:4:1", "--size", "40x40",
+                        *out)
+                self.assertEqual(p.returncode, 2, (out, p.stderr))
+                self.assertIn("too small for 6 compare cells", p.stderr, out)
             self.assertEqual(os.listdir(d), [])
 
 

@@ -202,13 +202,16 @@ std::vector<render::Shot> sequence_shots(const RenderCliOptions& o, const anim::
   return shots;
 }
 
-// A video (--out loop.mp4) or a contact sheet (--contact-sheet sheet.png) of the --frames range.
-int run_media(const RenderCliOptions& o, const std::string& out, bool contact_sheet) {
+// A video (--out loop.mp4) or a contact sheet (--contact-sheet sheet.png) of the --frames range, each
+// frame the compare grid of `methods` when there are any.
+int run_media(const RenderCliOptions& o, const std::vector<anim::Method>& methods, const std::string& out,
+              bool contact_sheet) {
   FrameRange range;
   parse_frames(o.frames, range);
   const bool tty = isatty(STDERR_FILENO);
-  const MediaRequest r{o.gpu, o.scene, range.start, range.end, range.step,
-                       o.fps, out,     o.columns,   tty,       tty ? nullptr : progress_lines()};
+  const MediaRequest r{o.gpu,  o.scene, range.start, range.end, range.step,
+                       o.fps,  out,     o.columns,   tty,       tty ? nullptr : progress_lines(),
+                       methods};
   int code = kExitOk;
   const std::string why =
       contact_sheet ? contact_sheet_request_problem(r, code) : video_request_problem(r, code);
@@ -219,6 +222,16 @@ int run_media(const RenderCliOptions& o, const std::string& out, bool contact_sh
   return contact_sheet ? render_contact_sheet(r) : render_video(r);
 }
 
+// False (with the message) when --size cannot hold a cell of at least kMinCellSide per method.
+bool grid_fits(const RenderCliOptions& o, const std::vector<anim::Method>& methods) {
+  if (methods.empty()) return true;
+  const VkExtent2D e = parse_size(o.scene.size);
+  if (!render::grid_layout(e.width, e.height, methods.size()).cells.empty()) return true;
+  std::fprintf(stderr, "quatskull render: --size %s is too small for %zu compare cells of at least %ux%u\n",
+               o.scene.size.c_str(), methods.size(), render::kMinCellSide, render::kMinCellSide);
+  return false;
+}
+
 int run_render(const RenderCliOptions& o) {
   if (o.gpu.list_devices) return run_with_gpu(o.gpu, nullptr);
   if (o.print_driver_key)
@@ -227,13 +240,10 @@ int run_render(const RenderCliOptions& o) {
       return static_cast<int>(kExitOk);
     });
   const bool sequence = !o.frames.empty();
-  if (!o.compare.empty() && (!o.contact_sheet.empty() || (sequence && render::video_format_for(o.out)))) {
-    std::fprintf(stderr,
-                 "quatskull render: --compare writes PNG frames; a video or contact sheet of the "
-                 "grid is not supported (render the frames, then encode them)\n");
-    return kExitUsage;
-  }
-  if (!o.contact_sheet.empty()) return run_media(o, o.contact_sheet, true);
+  const std::vector<anim::Method> methods =
+      o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
+  if (!o.contact_sheet.empty())
+    return grid_fits(o, methods) ? run_media(o, methods, o.contact_sheet, true) : kExitUsage;
   if (o.out.empty()) {
     std::fprintf(stderr, "quatskull render: --out is required (a .png file, or a directory with --frames)\n");
     return kExitUsage;
@@ -243,18 +253,8 @@ int run_render(const RenderCliOptions& o) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
     return code;
   }
-  const std::vector<anim::Method> methods =
-      o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
-  if (!methods.empty()) {
-    const VkExtent2D e = parse_size(o.scene.size);
-    if (render::grid_layout(e.width, e.height, methods.size()).cells.empty()) {
-      std::fprintf(stderr,
-                   "quatskull render: --size %s is too small for %zu compare cells of at least %ux%u\n",
-                   o.scene.size.c_str(), methods.size(), render::kMinCellSide, render::kMinCellSide);
-      return kExitUsage;
-    }
-  }
-  if (sequence && render::video_format_for(o.out)) return run_media(o, o.out, false);
+  if (!grid_fits(o, methods)) return kExitUsage;
+  if (sequence && render::video_format_for(o.out)) return run_media(o, methods, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
   std::vector<render::Shot> shots =
@@ -294,6 +294,7 @@ Command add_render_command(CLI::App& app) {
       "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
       "  compare:    quatskull render --compare slerp,nlerp,euler --time 1 --out grid.png\n"
+      "              (with --frames: PNGs, a video or a contact sheet of grids, e.g. --out lab.mp4)\n"
       "  video:      quatskull render --frames 0:480:1 --out loop.mp4   (.mp4 H.264, .webm VP9, .gif)\n"
       "  sheet:      quatskull render --frames 0:480:60 --contact-sheet sheet.png --columns 8\n"
       "A video plays in real time: its frame rate is --fps / STEP. H.264 and VP9 need an even --size.\n"
@@ -321,7 +322,8 @@ Command add_render_command(CLI::App& app) {
           "--compare", opt->compare,
           "Interpolation lab: a grid of views, one per method (" + method_names() +
               "), each the same scene and camera with the skull's rotation interpolated by that method "
-              "and labelled, e.g. --compare slerp,nlerp,euler")
+              "and labelled, e.g. --compare slerp,nlerp,euler; with --frames every frame of the PNG "
+              "sequence, video or contact sheet is the grid")
       ->check(method_list_check());
   c.sub->add_flag("--clean", opt->clean,
                   "With --frames: first remove DIR's frame_*.png files outside the new range (without it "

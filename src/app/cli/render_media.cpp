@@ -87,9 +87,9 @@ int render_shots(const MediaRequest& r, Prepared& p, render::FrameSink& sink,
     if (renderer.samples() != ro.msaa)
       std::fprintf(stderr, "note: --msaa %u is not supported by this device; using %d\n", ro.msaa,
                    static_cast<int>(renderer.samples()));
-    const render::CaptureStats stats =
-        render::capture(ctx, renderer, p.assets.clip, p.shots,
-                        {.progress = r.progress_bar, .on_frame = r.on_frame, .sink = &sink});
+    const render::CaptureStats stats = render::capture(
+        ctx, renderer, p.assets.clip, p.shots,
+        {.progress = r.progress_bar, .on_frame = r.on_frame, .sink = &sink, .compare = r.compare});
     summary(stats.seconds);
     return static_cast<int>(kExitOk);
   });

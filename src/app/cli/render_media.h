@@ -1,11 +1,14 @@
 // `render`'s outputs other than PNG files, kept apart from cmd_render.cpp's option handling: a video
-// (--frames ... --out loop.mp4 / .webm / .gif) and a contact sheet (--frames ... --contact-sheet s.png).
+// (--frames ... --out loop.mp4 / .webm / .gif) and a contact sheet (--frames ... --contact-sheet s.png),
+// either of them made of compare grids with --compare.
 #pragma once
 
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "anim/compare.h"
 #include "app/core/cli_options.h"
 
 namespace qs::app {
@@ -19,6 +22,7 @@ struct MediaRequest {
   int columns = 0;                                         // contact sheet: 0 picks about square
   bool progress_bar = false;                               // stderr is a terminal
   std::function<void(std::size_t, std::size_t)> on_frame;  // else: progress lines
+  std::vector<anim::Method> compare;  // non-empty: every frame is this compare grid (size checked)
 };
 
 // "" when the request can be rendered, else why, with the exit code in `code` (2: the options do not
