@@ -28,7 +28,7 @@ qs_layer(gpu
   DEPS Vulkan::Vulkan)
 qs_layer(render
   SOURCES capture.cpp compare_grid.cpp contact_sheet.cpp frame_bench.cpp frame_worker.cpp gif_palette.cpp
-          offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp scene.cpp static_layer.cpp text_stamp.cpp
+          offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp run_deflate.cpp scene.cpp static_layer.cpp text_stamp.cpp
           video_encode.cpp video_file.cpp window_target.cpp
   DEPS qs_gpu qs_assets qs_anim qs_glm
   PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)

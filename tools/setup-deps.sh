@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-  libspng-dev libdeflate-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
+  libspng-dev libdeflate-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   xvfb xauth python3 clang-format clang-tidy-14
   clang-14 libclang-rt-14-dev llvm-14

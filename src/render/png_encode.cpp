@@ -8,8 +8,12 @@
 #include <string_view>
 
 #include <libdeflate.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "base/atomic_file.h"
+#include "render/run_deflate.h"
 
 namespace qs::render {
 namespace {
@@ -18,9 +22,10 @@ namespace {
 enum Filter : std::uint8_t { kNone = 0, kSub = 1, kUp = 2, kAverage = 3, kPaeth = 4 };
 constexpr int kFilterCount = 5;
 
-// Sequences: level 1 with SUB, so that encoding keeps up with cached frames (bench case `encode`).
-// Single images: level 6 with a filter per row, where size matters more than a few milliseconds.
-constexpr int kFastLevel = 1;
+// Single images: libdeflate level 6 with a filter per row, where size matters more than a few
+// milliseconds. Sequences use PAETH and run-only deflate (render/run_deflate.h) instead: on the skull's
+// frames that costs about a quarter of libdeflate level 1 with SUB, for files about 4 % larger, and
+// encoding has to keep up with the render loop (bench cases `encode` and `capture`).
 constexpr int kSmallLevel = 6;
 
 std::uint8_t paeth(int a, int b, int c) {
@@ -44,6 +49,44 @@ void filter_row(const std::uint8_t* row, const std::uint8_t* prev, std::size_t n
   }
 }
 
+#if defined(__SSE2__)
+// paeth() on eight 16-bit lanes: p - a = b - c, p - b = a - c, p - c = (a - c) + (b - c).
+__m128i paeth_lanes(__m128i a, __m128i b, __m128i c) {
+  const auto abs16 = [](__m128i v) { return _mm_max_epi16(v, _mm_sub_epi16(_mm_setzero_si128(), v)); };
+  const __m128i bc = _mm_sub_epi16(b, c), ac = _mm_sub_epi16(a, c);
+  const __m128i pa = abs16(bc), pb = abs16(ac), pc = abs16(_mm_add_epi16(bc, ac));
+  const __m128i not_a = _mm_or_si128(_mm_cmpgt_epi16(pa, pb), _mm_cmpgt_epi16(pa, pc));
+  const __m128i not_b = _mm_cmpgt_epi16(pb, pc);
+  const __m128i b_or_c = _mm_or_si128(_mm_and_si128(not_b, c), _mm_andnot_si128(not_b, b));
+  return _mm_or_si128(_mm_and_si128(not_a, b_or_c), _mm_andnot_si128(not_a, a));
+}
+#endif
+
+// The PAETH filter, 16 bytes at a time where SSE2 is there (every x86-64): when encoding, every
+// predictor input is an original byte, so the bytes do not depend on each other. Its predictor is
+// paeth()'s (the encode tests decode every file back to the pixels, with widths that use both loops).
+void paeth_row(const std::uint8_t* row, const std::uint8_t* prev, std::size_t n, std::size_t bpp,
+               std::uint8_t* out) {
+  std::size_t i = 0;
+  for (; i < bpp && i < n; ++i) out[i] = static_cast<std::uint8_t>(row[i] - prev[i]);  // a = c = 0: b
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  const auto load = [](const std::uint8_t* p) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  };
+  for (; i + 16 <= n; i += 16) {
+    const __m128i a = load(row + i - bpp), b = load(prev + i), c = load(prev + i - bpp);
+    const __m128i lo =
+        paeth_lanes(_mm_unpacklo_epi8(a, zero), _mm_unpacklo_epi8(b, zero), _mm_unpacklo_epi8(c, zero));
+    const __m128i hi =
+        paeth_lanes(_mm_unpackhi_epi8(a, zero), _mm_unpackhi_epi8(b, zero), _mm_unpackhi_epi8(c, zero));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
+                     _mm_sub_epi8(load(row + i), _mm_packus_epi16(lo, hi)));
+  }
+#endif
+  for (; i < n; ++i) out[i] = static_cast<std::uint8_t>(row[i] - paeth(row[i - bpp], prev[i], prev[i - bpp]));
+}
+
 // Filters `n` bytes of `row` (bpp bytes per pixel; `prev` is the row above, all zero for the first).
 void filter_row(Filter f, const std::uint8_t* row, const std::uint8_t* prev, std::size_t n, std::size_t bpp,
                 std::uint8_t* out) {
@@ -58,7 +101,7 @@ void filter_row(Filter f, const std::uint8_t* row, const std::uint8_t* prev, std
     case kAverage:
       return filter_row<kAverage>(row, prev, n, bpp, out);
     case kPaeth:
-      return filter_row<kPaeth>(row, prev, n, bpp, out);
+      return paeth_row(row, prev, n, bpp, out);
   }
 }
 
@@ -97,7 +140,7 @@ std::vector<std::uint8_t> filtered_rows(const assets::Image& image, std::size_t 
       for (std::size_t x = 0; x < image.width; ++x) std::memcpy(&cur[x * 3], &src[x * 4], 3);
     }
     const Filter f =
-        effort == assets::PngEffort::Fast ? kSub : best_filter(cur.data(), prev.data(), n, bpp, scratch);
+        effort == assets::PngEffort::Fast ? kPaeth : best_filter(cur.data(), prev.data(), n, bpp, scratch);
     std::uint8_t* dst = &out[y * (n + 1)];
     dst[0] = f;
     filter_row(f, cur.data(), prev.data(), n, bpp, dst + 1);
@@ -140,9 +183,10 @@ std::vector<std::uint8_t> encode_frame_png(const assets::Image& image, assets::P
       image.rgba.size() != std::size_t(image.width) * image.height * 4)
     throw std::invalid_argument("encode_frame_png: pixel buffer does not match width x height x 4");
   const bool rgb = opaque(image);
-  const std::vector<std::uint8_t> idat =
-      zlib_compress(filtered_rows(image, rgb ? 3 : 4, effort),
-                    effort == assets::PngEffort::Fast ? kFastLevel : kSmallLevel);
+  const std::vector<std::uint8_t> rows = filtered_rows(image, rgb ? 3 : 4, effort);
+  const std::vector<std::uint8_t> idat = effort == assets::PngEffort::Fast
+                                             ? zlib_compress_runs(rows.data(), rows.size())
+                                             : zlib_compress(rows, kSmallLevel);
   if (idat.size() > 0x7fffffffu)
     throw std::runtime_error("encode_frame_png: image too large for one PNG chunk");
   std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};

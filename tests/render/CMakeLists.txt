@@ -14,6 +14,13 @@ target_compile_definitions(render_png_tests PRIVATE
                            QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
 gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
 
+# Run-only deflate, checked by inflaters that are not ours (zlib, libdeflate).
+find_package(ZLIB REQUIRED)
+add_executable(render_run_deflate_tests run_deflate_test.cpp)
+target_link_libraries(render_run_deflate_tests PRIVATE qs_defaults qs_render PkgConfig::DEFLATE ZLIB::ZLIB
+                                                       GTest::gtest_main)
+gtest_discover_tests(render_run_deflate_tests PROPERTIES LABELS unit)
+
 # Videos, GIF palettes, contact sheets: round trips through FFmpeg's decoders, no GPU.
 add_executable(render_video_tests video_test.cpp)
 target_link_libraries(render_video_tests PRIVATE qs_defaults qs_render qs_base qs_test_support PkgConfig::FFMPEG

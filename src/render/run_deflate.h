@@ -1,0 +1,24 @@
+// A zlib stream (RFC 1950) of one dynamic-Huffman deflate block (RFC 1951) whose only matches are runs
+// of one byte (distance 1): Huffman coding without a match search. It is the PNG encoder's fast path
+// for frame sequences (render/png_encode.h), where encoding has to keep up with the render loop on the
+// same two cores: several times faster than libdeflate's fastest level on rendered frames, files a few
+// per cent larger (figures in the README's benchmark section).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace qs::render {
+
+// Compresses `size` bytes (any size, 0 included). Every zlib inflater reads the result back to exactly
+// the input. Throws std::bad_alloc only.
+std::vector<std::uint8_t> zlib_compress_runs(const std::uint8_t* data, std::size_t size);
+
+// Huffman code lengths of at most `max_bits` bits for `count` symbols, from their frequencies: a
+// complete prefix code over the symbols with non-zero frequency (and, when fewer than two have one,
+// over symbols 0 and 1 as well, since a deflate decoder needs at least two codes). Exposed for tests.
+// Requires count >= 2 and 2^max_bits >= count.
+void huffman_code_lengths(const std::uint64_t* freq, int count, int max_bits, std::uint8_t* lengths);
+
+}  // namespace qs::render
