@@ -25,6 +25,10 @@ struct RawSampler {
   int input = -1, output = -1;
   std::string interpolation = "LINEAR";
 };
+// The implicit default constructor is noexcept and calls nlohmann::json's noexcept json(nullptr), which
+// cannot throw: clang-tidy 14 follows it into a throw that only other value types reach (json.hpp has
+// the same NOLINT on json(nullptr)).
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct RawAnimation {
   std::string name;
   std::vector<RawChannel> channels;

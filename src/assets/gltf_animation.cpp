@@ -236,8 +236,13 @@ anim::Track<T> Importer::read_track(std::size_t c, int path) const {
     const bool is_value = !cubic || i % 3 == 1;
     const std::string problem =
         is_value ? value_problem(out[i], path) : (finite_value(out[i]) ? "" : "is not finite");
-    if (!problem.empty())
-      fail(where + ": output " + std::to_string(i) + (is_value ? "" : " (a tangent)") + " " + problem);
+    if (problem.empty()) continue;
+    std::string what = where;
+    what.append(": output ")
+        .append(std::to_string(i))
+        .append(is_value ? " " : " (a tangent) ")
+        .append(problem);
+    fail(what);
   }
   tr.interpolation.assign(n, *mode);
   if (!cubic) {

@@ -279,7 +279,7 @@ json animation(GlbBuilder& b, const anim::Clip& clip, const ExportNames& names,
     if (input < 0) {
       input = b.accessor(w[p].times.data(), w[p].times.size(), kFloat, "SCALAR", 1, 0,
                          {num(w[p].times.front())}, {num(w[p].times.back())});
-      inputs.push_back({&w[p].times, input});
+      inputs.emplace_back(&w[p].times, input);
     }
     const std::size_t comps = p == 1 ? 4 : 3;
     const int output =

@@ -308,6 +308,7 @@ std::size_t choose(std::vector<Candidate>& all, int wanted) {
 
 std::vector<DeviceInfo> infos(const std::vector<Candidate>& all) {
   std::vector<DeviceInfo> out;
+  out.reserve(all.size());
   for (const Candidate& c : all) out.push_back(c.info);
   return out;
 }

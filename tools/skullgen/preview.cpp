@@ -119,8 +119,9 @@ void write_previews(const TriMesh& mesh, const std::filesystem::path& dir) {
   const qs::assets::Image* parts[3] = {&front, &side, &three};
   for (int k = 0; k < 3; ++k)
     for (int y = 0; y < kSize; ++y)
-      std::copy_n(&parts[k]->rgba[static_cast<std::size_t>(y) * kSize * 4], kSize * 4,
-                  &sheet.rgba[(static_cast<std::size_t>(y) * sheet.width + k * kSize) * 4]);
+      std::copy_n(
+          &parts[k]->rgba[static_cast<std::size_t>(y) * kSize * 4], kSize * 4,
+          &sheet.rgba[(static_cast<std::size_t>(y) * sheet.width + static_cast<std::size_t>(k) * kSize) * 4]);
   qs::assets::save_png(dir / "views.png", sheet);
 }
 

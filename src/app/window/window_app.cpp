@@ -415,7 +415,7 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     report_.panels.clear();
     // The lab panel goes into the grid's empty cell (bottom right) when there is one.
     const render::GridLayout grid = render::grid_layout(e.width, e.height, state_.compare_methods.size());
-    const bool lab_right = !grid.cells.empty() && grid.cells.size() < grid.columns * grid.rows;
+    const bool lab_right = !grid.cells.empty() && grid.cells.size() < std::size_t{grid.columns} * grid.rows;
     for (const PanelRect& p :
          draw_panels(state_, keys_, watcher_, stats_, state_.compare ? &lab_curves() : nullptr, lab_right))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
@@ -614,7 +614,7 @@ bool WindowApp::frame(double dt) {
   if (renderer_->render_frame(*target_, fi)) count_scene_frame(trilinear);
   report_.compare_methods.clear();
   if (state_.compare)
-    for (anim::Method m : state_.compare_methods) report_.compare_methods.push_back(anim::method_name(m));
+    for (anim::Method m : state_.compare_methods) report_.compare_methods.emplace_back(anim::method_name(m));
   report_.compare_cells = renderer_->last_cells();
   if (!up_reported_ && target_->presented() > 0) {
     up_reported_ = true;
