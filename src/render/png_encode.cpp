@@ -24,7 +24,7 @@ constexpr int kFilterCount = 5;
 
 // Single images: libdeflate level 6 with a filter per row, where size matters more than a few
 // milliseconds. Sequences use PAETH and run-only deflate (render/run_deflate.h) instead: on the skull's
-// frames that costs about a quarter of libdeflate level 1 with SUB, for files about 4 % larger, and
+// frames that costs less than half the CPU of libdeflate level 1 with SUB, files 4-5 % larger, and
 // encoding has to keep up with the render loop (bench cases `encode` and `capture`).
 constexpr int kSmallLevel = 6;
 

@@ -1,6 +1,6 @@
-// The libdeflate PNG encoder (render/png_encode.h): every file decodes (with libspng, the reader the
-// project uses) to exactly the pixels that were encoded, for every filter the encoder picks, as RGB
-// when every pixel is opaque and RGBA otherwise.
+// The frame PNG encoder (render/png_encode.h: libdeflate, or PAETH + run-only deflate for Fast):
+// every file decodes (with libspng, the reader the project uses) to exactly the pixels that were
+// encoded, for every filter the encoder picks, as RGB when every pixel is opaque and RGBA otherwise.
 #include <gtest/gtest.h>
 
 #include <cstdio>
