@@ -1,3 +1,4 @@
+// The PNG writer (see png_writer.h): FrameWorker's queue and thread, with each image's file name.
 #include "render/png_writer.h"
 
 #include "render/config.h"
@@ -5,59 +6,36 @@
 
 namespace qs::render {
 
-PngWriter::PngWriter() : thread_([this] { run(); }) {}
+PngWriter::PngWriter()
+    : worker_([this](std::size_t, assets::Image& image) { write(image); }, kPngQueueDepth) {}
 
 PngWriter::~PngWriter() {
-  {
-    std::lock_guard lock(mutex_);
-    stop_ = true;
+  try {
+    worker_.finish();
+  } catch (...) {  // reported by finish() to callers that want it; a destructor must not throw
   }
-  changed_.notify_all();
-  thread_.join();
 }
 
 void PngWriter::push(std::filesystem::path path, assets::Image image, assets::PngEffort effort) {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kPngQueueDepth || error_; });
-  if (error_) std::rethrow_exception(error_);
-  queue_.push_back({std::move(path), std::move(image), effort});
-  lock.unlock();
-  changed_.notify_all();
+  {
+    const std::lock_guard lock(mutex_);
+    files_.push_back({std::move(path), effort});
+  }
+  worker_.push(0, std::move(image));
 }
 
 void PngWriter::finish() {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return (queue_.empty() && !busy_) || error_; });
-  if (error_) std::rethrow_exception(error_);
+  worker_.finish();
 }
 
-std::size_t PngWriter::written() const {
-  std::lock_guard lock(mutex_);
-  return written_;
-}
-
-void PngWriter::run() {
-  std::unique_lock lock(mutex_);
-  for (;;) {
-    changed_.wait(lock, [&] { return !queue_.empty() || stop_; });
-    if (queue_.empty()) return;  // stop_ and nothing left
-    Job job = std::move(queue_.front());
-    queue_.pop_front();
-    busy_ = true;
-    lock.unlock();
-    changed_.notify_all();  // a slot in the queue is free
-    std::exception_ptr err;
-    try {
-      save_frame_png(job.path, job.image, job.effort);
-    } catch (...) {
-      err = std::current_exception();
-    }
-    lock.lock();
-    busy_ = false;
-    if (err && !error_) error_ = err;
-    if (!err) ++written_;
-    changed_.notify_all();
+void PngWriter::write(assets::Image& image) {
+  File file;
+  {
+    const std::lock_guard lock(mutex_);
+    file = std::move(files_.front());
+    files_.pop_front();
   }
+  save_frame_png(file.path, image, file.effort);
 }
 
 }  // namespace qs::render

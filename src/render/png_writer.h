@@ -1,15 +1,14 @@
-// Writes PNGs on a worker thread so a capture's render loop does not wait for the encoder. The queue is
-// bounded (kPngQueueDepth): push() blocks while it is full, so memory stays bounded.
+// Writes PNGs on a worker thread (render/frame_worker.h) so a capture's render loop does not wait for
+// the encoder. At most kPngQueueDepth images wait: push() blocks while the queue is full, so memory
+// stays bounded.
 #pragma once
 
-#include <condition_variable>
 #include <deque>
-#include <exception>
 #include <filesystem>
 #include <mutex>
-#include <thread>
 
 #include "assets/image.h"
+#include "render/frame_worker.h"
 
 namespace qs::render {
 
@@ -25,24 +24,17 @@ class PngWriter {
             assets::PngEffort effort = assets::PngEffort::Small);
   // Waits until every queued file is written; rethrows the first write error.
   void finish();
-  std::size_t written() const;
 
  private:
-  void run();
-
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  struct Job {
+  struct File {
     std::filesystem::path path;
-    assets::Image image;
-    assets::PngEffort effort;
+    assets::PngEffort effort = assets::PngEffort::Small;
   };
-  std::deque<Job> queue_;
-  bool busy_ = false;
-  bool stop_ = false;
-  std::size_t written_ = 0;
-  std::exception_ptr error_;
-  std::thread thread_;
+  void write(assets::Image& image);  // on the worker: the oldest queued file
+
+  std::mutex mutex_;
+  std::deque<File> files_;  // one per queued image, in push order (the worker consumes in that order)
+  FrameWorker worker_;      // last: its thread uses files_, so it stops first
 };
 
 }  // namespace qs::render
