@@ -44,7 +44,6 @@ void filter_row(const std::uint8_t* row, const std::uint8_t* prev, std::size_t n
     if constexpr (F == kSub) predicted = a;
     if constexpr (F == kUp) predicted = b;
     if constexpr (F == kAverage) predicted = (a + b) / 2;
-    if constexpr (F == kPaeth) predicted = paeth(a, b, i >= bpp ? prev[i - bpp] : 0);
     out[i] = static_cast<std::uint8_t>(row[i] - predicted);
   }
 }
