@@ -29,8 +29,8 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   const auto t0 = std::chrono::steady_clock::now();
   PngWriter writer;
   std::size_t done = 0;
-  // The readback buffer is only valid during the callback: copy it out and let the worker encode it
-  // while the device renders the next frames.
+  // The readback buffer is only valid during the callback: copy it out (into a written frame's buffer
+  // when there is one) and let the worker encode it while the device renders the next frames.
   const GridLayout grid =
       options.compare.empty()
           ? GridLayout{}
@@ -38,7 +38,8 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   OffscreenTarget target(
       ctx, renderer.extent(), [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
         assets::Image image{e.width, e.height,
-                            std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+                            options.sink ? std::vector<std::uint8_t>{} : writer.spare_pixels()};
+        image.rgba.assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
         if (!grid.cells.empty())
           stamp_labels({image.rgba, int(e.width), int(e.height)}, grid, options.compare);
         if (options.sink)

@@ -124,9 +124,10 @@ class Bench {
       }
       default: {
         const Clock::time_point t0 = Clock::now();
+        PngScratch scratch;  // as the capture's worker keeps one (render/png_writer.h)
         for (std::size_t i = 0; i < frames.size(); ++i)
           save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames[i],
-                         assets::PngEffort::Fast);
+                         assets::PngEffort::Fast, scratch);
         return {seconds_since(t0), 0.0};
       }
     }

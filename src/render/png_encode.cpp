@@ -1,5 +1,6 @@
 #include "render/png_encode.h"
 
+#include <array>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -119,96 +120,175 @@ Filter best_filter(const std::uint8_t* row, const std::uint8_t* prev, std::size_
   return best;
 }
 
+// Every alpha byte 255: the AND of all of them, eight bytes at a time (the compiler vectorises it).
 bool opaque(const assets::Image& image) {
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4)
-    if (image.rgba[i] != 255) return false;
-  return true;
+  const std::uint8_t* p = image.rgba.data();
+  const std::size_t n = image.rgba.size();
+  std::array<std::uint8_t, 8> acc;
+  acc.fill(255);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (std::size_t j = 0; j < 8; ++j) acc[j] &= p[i + j];
+  for (; i < n; i += 4) acc[3] &= p[i + 3];  // an odd pixel count leaves one pixel
+  return (acc[3] & acc[7]) == 255;
 }
 
-// The zlib stream's input: per row a filter byte and the filtered pixels (RGB or RGBA).
-std::vector<std::uint8_t> filtered_rows(const assets::Image& image, std::size_t bpp,
-                                        assets::PngEffort effort) {
-  const std::size_t n = std::size_t(image.width) * bpp;
-  std::vector<std::uint8_t> out((n + 1) * image.height);
-  std::vector<std::uint8_t> cur(n), prev(n, 0), scratch;
+// One row of RGBA as RGB. Each pixel is copied as four bytes, the fourth overwritten by the next pixel:
+// `dst` needs one byte of room past 3 * width.
+void rgb_row(const std::uint8_t* src, std::size_t width, std::uint8_t* dst) {
+  for (std::size_t x = 0; x < width; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+}
+
+// Converts source row y into `dst` (RGB or RGBA copy).
+void source_row(const assets::Image& image, std::uint32_t y, std::size_t bpp, std::uint8_t* dst) {
+  const std::uint8_t* src = &image.rgba[std::size_t(y) * image.width * 4];
+  if (bpp == 4)
+    std::memcpy(dst, src, std::size_t(image.width) * 4);
+  else
+    rgb_row(src, image.width, dst);
+}
+
+// Which filtered rows differ from the last Fast frame's, in s.changed: row y's PAETH bytes depend on
+// source rows y and y - 1 only. Every row when the last frame had another shape (or there was none).
+void find_changed_rows(const assets::Image& image, std::size_t bpp, PngScratch& s) {
+  const bool same = s.last_bpp == bpp && s.last_width == image.width && s.last_height == image.height &&
+                    s.last.size() == image.rgba.size();
+  s.changed.assign(image.height, 1);
+  if (!same) return;
+  const std::size_t stride = std::size_t(image.width) * 4;
+  bool above = false;  // source row y - 1 changed
   for (std::uint32_t y = 0; y < image.height; ++y) {
-    const std::uint8_t* src = &image.rgba[std::size_t(y) * image.width * 4];
-    if (bpp == 4) {
-      std::memcpy(cur.data(), src, n);
-    } else {
-      for (std::size_t x = 0; x < image.width; ++x) std::memcpy(&cur[x * 3], &src[x * 4], 3);
-    }
-    const Filter f =
-        effort == assets::PngEffort::Fast ? kPaeth : best_filter(cur.data(), prev.data(), n, bpp, scratch);
-    std::uint8_t* dst = &out[y * (n + 1)];
-    dst[0] = f;
-    filter_row(f, cur.data(), prev.data(), n, bpp, dst + 1);
-    cur.swap(prev);
+    const bool row = std::memcmp(&image.rgba[y * stride], &s.last[y * stride], stride) != 0;
+    s.changed[y] = row || above;
+    above = row;
   }
-  return out;
+}
+
+// The zlib stream's input: per row a filter byte and the filtered pixels (RGB or RGBA), in s.rows. Fast
+// refilters only the rows find_changed_rows marks (the others hold the last frame's bytes).
+void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort effort, PngScratch& s) {
+  const std::size_t n = std::size_t(image.width) * bpp;
+  const bool fast = effort == assets::PngEffort::Fast;
+  if (fast)
+    find_changed_rows(image, bpp, s);
+  else
+    s.changed.assign(image.height, 1);
+  s.rows.resize((n + 1) * image.height);
+  s.cur.resize(n + 1);  // rgb_row's byte of room
+  s.prev.resize(n + 1);
+  std::int64_t in_prev = -1;  // the source row s.prev holds (-1: none)
+  for (std::uint32_t y = 0; y < image.height; ++y) {
+    if (!s.changed[y]) continue;
+    if (y == 0)
+      std::fill(s.prev.begin(), s.prev.end(), std::uint8_t{0});
+    else if (in_prev != std::int64_t(y) - 1)
+      source_row(image, y - 1, bpp, s.prev.data());
+    source_row(image, y, bpp, s.cur.data());
+    const Filter f = fast ? kPaeth : best_filter(s.cur.data(), s.prev.data(), n, bpp, s.filter);
+    std::uint8_t* dst = &s.rows[y * (n + 1)];
+    dst[0] = f;
+    filter_row(f, s.cur.data(), s.prev.data(), n, bpp, dst + 1);
+    s.cur.swap(s.prev);
+    in_prev = y;
+  }
+  if (fast && s.remember) {
+    s.last.assign(image.rgba.begin(), image.rgba.end());
+    s.last_width = image.width, s.last_height = image.height, s.last_bpp = bpp;
+  } else {
+    s.last_bpp = 0;  // the rows are another filter's: the next Fast frame starts afresh
+  }
 }
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<std::uint8_t>(v >> s));
 }
 
-void put_chunk(std::vector<std::uint8_t>& out, const char type[4], const std::uint8_t* data,
-               std::size_t size) {
-  put_u32(out, static_cast<std::uint32_t>(size));
-  const std::size_t start = out.size();
+void put_u32_at(std::uint8_t* p, std::uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) *p++ = static_cast<std::uint8_t>(v >> s);
+}
+
+// Starts a chunk: its length, patched by end_chunk, and its type.
+std::size_t begin_chunk(std::vector<std::uint8_t>& out, const char type[4]) {
+  put_u32(out, 0);
   out.insert(out.end(), type, type + 4);
-  if (size) out.insert(out.end(), data, data + size);
-  put_u32(out, static_cast<std::uint32_t>(libdeflate_crc32(0, &out[start], size + 4)));
+  return out.size() - 8;
+}
+
+// Patches the length of the chunk begun at `start` and appends its CRC (over type and data).
+void end_chunk(std::vector<std::uint8_t>& out, std::size_t start) {
+  const std::size_t size = out.size() - start - 8;
+  if (size > 0x7fffffffu) throw std::runtime_error("encode_frame_png: image too large for one PNG chunk");
+  put_u32_at(&out[start], static_cast<std::uint32_t>(size));
+  put_u32(out, static_cast<std::uint32_t>(libdeflate_crc32(0, &out[start + 4], size + 4)));
 }
 
 struct CompressorDeleter {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-std::vector<std::uint8_t> zlib_compress(const std::vector<std::uint8_t>& in, int level) {
+// libdeflate's zlib stream of `in`, appended to `out`.
+void append_zlib(const std::vector<std::uint8_t>& in, int level, std::vector<std::uint8_t>& out) {
   const std::unique_ptr<libdeflate_compressor, CompressorDeleter> c(libdeflate_alloc_compressor(level));
   if (!c) throw std::runtime_error("encode_frame_png: out of memory");
-  std::vector<std::uint8_t> out(libdeflate_zlib_compress_bound(c.get(), in.size()));
-  const std::size_t size = libdeflate_zlib_compress(c.get(), in.data(), in.size(), out.data(), out.size());
+  const std::size_t start = out.size();
+  out.resize(start + libdeflate_zlib_compress_bound(c.get(), in.size()));
+  const std::size_t size =
+      libdeflate_zlib_compress(c.get(), in.data(), in.size(), &out[start], out.size() - start);
   if (size == 0) throw std::runtime_error("encode_frame_png: compression failed");
-  out.resize(size);
-  return out;
+  out.resize(start + size);
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_frame_png(const assets::Image& image, assets::PngEffort effort) {
+const std::vector<std::uint8_t>& encode_frame_png(const assets::Image& image, assets::PngEffort effort,
+                                                  PngScratch& scratch) {
   if (image.width == 0 || image.height == 0 ||
       image.rgba.size() != std::size_t(image.width) * image.height * 4)
     throw std::invalid_argument("encode_frame_png: pixel buffer does not match width x height x 4");
   const bool rgb = opaque(image);
-  const std::vector<std::uint8_t> rows = filtered_rows(image, rgb ? 3 : 4, effort);
-  const std::vector<std::uint8_t> idat = effort == assets::PngEffort::Fast
-                                             ? zlib_compress_runs(rows.data(), rows.size())
-                                             : zlib_compress(rows, kSmallLevel);
-  if (idat.size() > 0x7fffffffu)
-    throw std::runtime_error("encode_frame_png: image too large for one PNG chunk");
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::vector<std::uint8_t> ihdr;
-  put_u32(ihdr, image.width);
-  put_u32(ihdr, image.height);
+  filter_rows(image, rgb ? 3 : 4, effort, scratch);
+  std::vector<std::uint8_t>& png = scratch.png;
+  png.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+  std::size_t chunk = begin_chunk(png, "IHDR");
+  put_u32(png, image.width);
+  put_u32(png, image.height);
   // Bit depth 8; colour type 2 (RGB) or 6 (RGBA); deflate; adaptive filtering; no interlace.
-  ihdr.insert(ihdr.end(), {8, static_cast<std::uint8_t>(rgb ? 2 : 6), 0, 0, 0});
-  put_chunk(png, "IHDR", ihdr.data(), ihdr.size());
-  put_chunk(png, "IDAT", idat.data(), idat.size());
-  put_chunk(png, "IEND", nullptr, 0);
+  png.insert(png.end(), {8, static_cast<std::uint8_t>(rgb ? 2 : 6), 0, 0, 0});
+  end_chunk(png, chunk);
+  chunk = begin_chunk(png, "IDAT");
+  if (effort == assets::PngEffort::Fast)
+    scratch.deflater.append_zlib(scratch.rows.data(), scratch.rows.size() / image.height, image.height,
+                                 scratch.changed, png);
+  else
+    append_zlib(scratch.rows, kSmallLevel, png);
+  end_chunk(png, chunk);
+  end_chunk(png, begin_chunk(png, "IEND"));
   return png;
 }
 
-void save_frame_png(const std::filesystem::path& path, const assets::Image& image, assets::PngEffort effort) {
-  std::vector<std::uint8_t> png;
+std::vector<std::uint8_t> encode_frame_png(const assets::Image& image, assets::PngEffort effort) {
+  PngScratch scratch;
+  scratch.remember = false;  // one frame: no next one to compare with
+  encode_frame_png(image, effort, scratch);
+  return std::move(scratch.png);
+}
+
+void save_frame_png(const std::filesystem::path& path, const assets::Image& image, assets::PngEffort effort,
+                    PngScratch& scratch) {
+  const std::vector<std::uint8_t>* png = nullptr;
   try {
-    png = encode_frame_png(image, effort);
+    png = &encode_frame_png(image, effort, scratch);
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
-  base::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+  base::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png->data()), png->size()),
                               base::Sync::Fast);
+}
+
+void save_frame_png(const std::filesystem::path& path, const assets::Image& image, assets::PngEffort effort) {
+  PngScratch scratch;
+  scratch.remember = false;
+  save_frame_png(path, image, effort, scratch);
 }
 
 }  // namespace qs::render

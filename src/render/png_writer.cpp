@@ -35,7 +35,17 @@ void PngWriter::write(assets::Image& image) {
     file = std::move(files_.front());
     files_.pop_front();
   }
-  save_frame_png(file.path, image, file.effort);
+  save_frame_png(file.path, image, file.effort, scratch_);
+  const std::lock_guard lock(mutex_);
+  if (spares_.size() < kPngQueueDepth) spares_.push_back(std::move(image.rgba));
+}
+
+std::vector<std::uint8_t> PngWriter::spare_pixels() {
+  const std::lock_guard lock(mutex_);
+  if (spares_.empty()) return {};
+  std::vector<std::uint8_t> v = std::move(spares_.back());
+  spares_.pop_back();
+  return v;
 }
 
 }  // namespace qs::render

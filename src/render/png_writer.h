@@ -6,9 +6,11 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <vector>
 
 #include "assets/image.h"
 #include "render/frame_worker.h"
+#include "render/png_encode.h"
 
 namespace qs::render {
 
@@ -24,6 +26,9 @@ class PngWriter {
             assets::PngEffort effort = assets::PngEffort::Small);
   // Waits until every queued file is written; rethrows the first write error.
   void finish();
+  // A pixel buffer of an image already written (empty when there is none), to fill and push again: a
+  // capture then copies each frame into memory that is already mapped instead of a fresh allocation.
+  std::vector<std::uint8_t> spare_pixels();
 
  private:
   struct File {
@@ -34,7 +39,9 @@ class PngWriter {
 
   std::mutex mutex_;
   std::deque<File> files_;  // one per queued image, in push order (the worker consumes in that order)
-  FrameWorker worker_;      // last: its thread uses files_, so it stops first
+  std::vector<std::vector<std::uint8_t>> spares_;  // written images' pixels, at most kPngQueueDepth
+  PngScratch scratch_;                             // the worker's encoding buffers
+  FrameWorker worker_;                             // last: its thread uses files_, so it stops first
 };
 
 }  // namespace qs::render

@@ -57,18 +57,25 @@ void canonical_codes(const std::uint8_t* lengths, int count, unsigned* codes) {
   for (int s = 0; s < count; ++s) codes[s] = lengths[s] ? reverse_bits(next[lengths[s]]++, lengths[s]) : 0;
 }
 
-// Fills a 64-bit buffer and stores all of it after every code, moving on by the whole bytes filled:
-// no branch per code. The buffer it writes into is sized in advance plus 8 bytes of slack.
+// Fills a 64-bit buffer and stores all of it at each commit, moving on by the whole bytes filled: no
+// branch per code. At most 56 bits are added between commits. The buffer it writes into is sized in
+// advance plus 8 bytes of slack.
 class BitWriter {
  public:
   explicit BitWriter(std::uint8_t* out) : out_(out) {}
-  void put(std::uint64_t bits, int count) {  // count <= 32
+  void add(std::uint64_t bits, int count) {
     buf_ |= bits << used_;
     used_ += count;
+  }
+  void commit() {
     store();
     out_ += used_ >> 3;
-    buf_ >>= used_ & ~7;  // used_ < 40: the shift stays below 64
+    buf_ >>= used_ & ~7;  // used_ < 64: the shift stays below 64
     used_ &= 7;
+  }
+  void put(std::uint64_t bits, int count) {  // count <= 56
+    add(bits, count);
+    commit();
   }
   std::uint8_t* flush() {  // the end of the written bytes
     store();
@@ -88,11 +95,12 @@ class BitWriter {
   int used_ = 0;  // bits of buf_ not yet moved past (< 8 between calls)
 };
 
-// The input as tokens (see kRunToken) and each token's frequency.
+// The input as tokens (see kRunToken), row by row, and each token's frequency over all rows.
 struct Tokens {
-  std::unique_ptr<std::uint16_t[]> list;  // at most one token per input byte
-  std::size_t count = 0;
-  std::array<std::uint64_t, kTokens> freq{};
+  const std::uint16_t* list = nullptr;  // row r's tokens start at list + r * row_bytes
+  const std::size_t* count = nullptr;   // tokens in row r
+  std::size_t row_bytes = 0, rows = 0;
+  const std::uint64_t* freq = nullptr;  // kTokens entries
 };
 
 std::uint64_t load64(const std::uint8_t* p) {
@@ -125,19 +133,19 @@ std::uint64_t run_starts(const std::uint8_t* in, std::size_t i) {
   return zero & (zero >> 8) & (zero >> 16);
 }
 
-Tokens tokenize(const std::uint8_t* in, std::size_t size) {
-  Tokens t;
-  t.list = std::make_unique_for_overwrite<std::uint16_t[]>(size ? size : 1);
-  std::uint16_t* out = t.list.get();
+// One row's tokens into `out` (room for `size`), their frequencies added to `freq`; returns how many.
+// The row's first byte is a literal: no run comes in from the row before.
+std::size_t tokenize(const std::uint8_t* in, std::size_t size, std::uint16_t* out, std::uint64_t* freq) {
+  std::uint16_t* const begin = out;
   const auto literal = [&](std::uint8_t b) {
     *out++ = b;
-    ++t.freq[b];
+    ++freq[b];
   };
   const auto run = [&](std::size_t& i) {  // a run of in[i-1] of at least kMinRun starts at i
     const std::size_t n = run_length(in + i, in[i - 1], kMinRun, std::min<std::size_t>(kMaxRun, size - i));
     const auto token = static_cast<std::uint16_t>(kRunToken + n - kMinRun);
     *out++ = token;
-    ++t.freq[token];
+    ++freq[token];
     i += n;
   };
   std::size_t i = 0;
@@ -157,8 +165,7 @@ Tokens tokenize(const std::uint8_t* in, std::size_t size) {
     else
       literal(in[i++]);
   }
-  t.count = static_cast<std::size_t>(out - t.list.get());
-  return t;
+  return static_cast<std::size_t>(out - begin);
 }
 
 // The code-length sequence (literal/length lengths then distance lengths) in the code-length alphabet:
@@ -335,28 +342,63 @@ void write_block(const BlockCodes& c, const Tokens& t, BitWriter& w) {
     w.put(cl_code[h.symbol], c.cl_lengths[h.symbol]);
     if (kCodeLenExtra[h.symbol]) w.put(h.extra, kCodeLenExtra[h.symbol]);
   }
-  for (std::size_t k = 0; k < t.count; ++k) {
-    const TokenCode& code = c.token[t.list[k]];
-    w.put(code.bits, code.count);
+  // Two tokens per commit (a token's code is at most 15 + 5 + 15 bits: 7 + 2 x 35 would not fit, but a
+  // literal's is at most 15 and a run's 15 + 5 + 1, as distance 1 is one of two 1-bit codes).
+  BitWriter local = w;  // a local copy stays in registers: stores through w would alias it
+  for (std::size_t r = 0; r < t.rows; ++r) {
+    const std::uint16_t* list = t.list + r * t.row_bytes;
+    const std::size_t n = t.count[r];
+    std::size_t k = 0;
+    for (; k + 2 <= n; k += 2) {
+      const TokenCode& a = c.token[list[k]];
+      const TokenCode& b = c.token[list[k + 1]];
+      local.add(a.bits, a.count);
+      local.add(b.bits, b.count);
+      local.commit();
+    }
+    for (; k < n; ++k) local.put(c.token[list[k]].bits, c.token[list[k]].count);
   }
+  w = local;
   w.put(c.end_of_block.bits, c.end_of_block.count);
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> zlib_compress_runs(const std::uint8_t* data, std::size_t size) {
-  const Tokens tokens = tokenize(data, size);
+void RunDeflater::append_zlib(const std::uint8_t* data, std::size_t row_bytes, std::size_t rows,
+                              const std::vector<std::uint8_t>& changed, std::vector<std::uint8_t>& out) {
+  const bool same_shape = row_bytes == row_bytes_ && rows == rows_ && !freq_.empty();
+  if (!same_shape) {
+    row_bytes_ = row_bytes, rows_ = rows;
+    tokens_.resize(row_bytes * rows);
+    count_.assign(rows, 0);
+    freq_.assign(kTokens, 0);
+  }
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (same_shape && r < changed.size() && !changed[r]) continue;  // the same bytes: the same tokens
+    std::uint16_t* list = &tokens_[r * row_bytes];
+    for (std::size_t k = 0; k < count_[r]; ++k) --freq_[list[k]];
+    count_[r] = tokenize(data + r * row_bytes, row_bytes, list, freq_.data());
+  }
+  const Tokens tokens{tokens_.data(), count_.data(), row_bytes, rows, freq_.data()};
   const BlockCodes codes = block_codes(tokens);
   const std::size_t block_bytes = static_cast<std::size_t>((block_bits(codes, tokens) + 7) / 8);
   constexpr std::size_t kSlack = 8;  // the bit writer stores 8 bytes at a time
-  std::vector<std::uint8_t> out(2 + block_bytes + 4 + kSlack);
-  out[0] = 0x78, out[1] = 0x01;  // zlib header: deflate, 32 KiB window, no dictionary, "fastest"
-  BitWriter writer(&out[2]);
+  const std::size_t start = out.size(), stream = 2 + block_bytes + 4;
+  // Room for a few bytes the caller appends next (a PNG chunk's CRC, the IEND chunk) without moving it.
+  out.reserve(start + stream + 64);
+  out.resize(start + stream + kSlack);
+  out[start] = 0x78, out[start + 1] = 0x01;  // zlib header: deflate, 32 KiB window, no dictionary, "fastest"
+  BitWriter writer(&out[start + 2]);
   write_block(codes, tokens, writer);
   std::uint8_t* end = writer.flush();
-  const std::uint32_t adler = libdeflate_adler32(1, data, size);
+  const std::uint32_t adler = libdeflate_adler32(1, data, row_bytes * rows);
   for (int s = 24; s >= 0; s -= 8) *end++ = static_cast<std::uint8_t>(adler >> s);
   out.resize(static_cast<std::size_t>(end - out.data()));
+}
+
+std::vector<std::uint8_t> zlib_compress_runs(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::uint8_t> out;
+  RunDeflater().append_zlib(data, size, size ? 1 : 0, {}, out);
   return out;
 }
 

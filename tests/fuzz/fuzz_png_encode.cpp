@@ -1,6 +1,8 @@
 // The frame PNG encoder (render/png_encode.h, with run-only deflate for sequences): any pixels, any
 // size from the input, both efforts, decode back (through libspng, the project's reader) to exactly
-// the pixels; and run-only deflate of the raw input inflates (libdeflate) to the input.
+// the pixels, alone and in a sequence through one PngScratch (the same file as alone); and run-only
+// deflate of the raw input inflates (libdeflate) to the input.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -41,11 +43,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                         std::vector<std::uint8_t>(data + 1, data + 1 + std::size_t(width) * height * 4)};
   if (opaque)
     for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-  for (const auto effort : {qs::assets::PngEffort::Fast, qs::assets::PngEffort::Small}) {
-    const std::vector<std::uint8_t> png = qs::render::encode_frame_png(img, effort);
+  const auto check = [](const std::vector<std::uint8_t>& png, const qs::assets::Image& expected) {
     const qs::assets::Image back =
         qs::assets::decode_png(qs::fuzz::bytes(png.data(), png.size()), "fuzz.png");
-    qs::fuzz::require(back.width == img.width && back.height == img.height && back.rgba == img.rgba);
+    qs::fuzz::require(back.width == expected.width && back.height == expected.height &&
+                      back.rgba == expected.rgba);
+  };
+  for (const auto effort : {qs::assets::PngEffort::Fast, qs::assets::PngEffort::Small})
+    check(qs::render::encode_frame_png(img, effort), img);
+  // A sequence through one scratch (the capture worker's path, which re-encodes only changed rows):
+  // the image, then the same with its rows rotated by one (every row whose bytes differ changes).
+  qs::assets::Image next = img;
+  const std::size_t stride = std::size_t(width) * 4;
+  std::rotate(next.rgba.begin(), next.rgba.begin() + static_cast<std::ptrdiff_t>(stride), next.rgba.end());
+  qs::render::PngScratch scratch;
+  for (const qs::assets::Image* frame : {&img, &next, &img}) {
+    const std::vector<std::uint8_t>& png =
+        qs::render::encode_frame_png(*frame, qs::assets::PngEffort::Fast, scratch);
+    check(png, *frame);
+    qs::fuzz::require(png == qs::render::encode_frame_png(*frame, qs::assets::PngEffort::Fast));
   }
   return 0;
 }

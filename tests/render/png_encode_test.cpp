@@ -89,6 +89,48 @@ TEST_P(PngEncode, RenderedFrameRoundTripsAndIsSmallerThanLibspng) {
 
 INSTANTIATE_TEST_SUITE_P(Effort, PngEncode, ::testing::Values(PngEffort::Fast, PngEffort::Small));
 
+// A sequence through one PngScratch, as the capture's worker encodes it: Fast re-encodes only the rows
+// that changed since the last Fast frame. Each file must decode to its own pixels and be the very file
+// a fresh encoder writes, whatever came before: rows changed at the top, in the middle, at the bottom,
+// none; a new size; alpha appearing and going; a Small frame in between.
+TEST(PngEncodeSequence, EachFrameIsTheFileAFreshEncoderWrites) {
+  const auto change_rows = [](Image img, std::uint32_t y0, std::uint32_t y1, std::uint8_t v) {
+    for (std::uint32_t y = y0; y < y1; ++y)
+      for (std::uint32_t x = 3; x < img.width; x += 5) img.rgba[(std::size_t(y) * img.width + x) * 4 + 1] = v;
+    return img;
+  };
+  const Image a = test_image(53, 40, true, 3);
+  struct Step {
+    Image image;
+    PngEffort effort;
+    const char* what;
+  };
+  Image translucent = a;
+  translucent.rgba[(20 * 53 + 7) * 4 + 3] = 128;
+  const std::vector<Step> steps = {
+      {a, PngEffort::Fast, "first frame"},
+      {change_rows(a, 0, 1, 1), PngEffort::Fast, "top row changed"},
+      {change_rows(a, 17, 22, 2), PngEffort::Fast, "middle rows changed"},
+      {change_rows(a, 39, 40, 3), PngEffort::Fast, "bottom row changed"},
+      {change_rows(a, 39, 40, 3), PngEffort::Fast, "nothing changed"},
+      {a, PngEffort::Fast, "back to the first"},
+      {test_image(53, 41, true, 3), PngEffort::Fast, "one row taller"},
+      {test_image(52, 41, true, 3), PngEffort::Fast, "one pixel narrower"},
+      {translucent, PngEffort::Fast, "alpha appears"},
+      {a, PngEffort::Fast, "alpha gone"},
+      {change_rows(a, 5, 6, 9), PngEffort::Small, "a Small frame"},
+      {change_rows(a, 5, 6, 9), PngEffort::Fast, "Fast after Small"},
+  };
+  qs::render::PngScratch scratch;
+  for (const Step& step : steps) {
+    const std::vector<std::uint8_t> png = qs::render::encode_frame_png(step.image, step.effort, scratch);
+    EXPECT_TRUE(png == qs::render::encode_frame_png(step.image, step.effort)) << step.what;
+    const Image back = decode(png, "sequence");
+    EXPECT_EQ(back.width, step.image.width) << step.what;
+    EXPECT_TRUE(back.rgba == step.image.rgba) << step.what << ": decoded pixels differ";
+  }
+}
+
 TEST(PngEncodeErrors, MismatchedBufferAndUnwritablePathAreReported) {
   Image bad{4, 4, std::vector<std::uint8_t>(15)};
   EXPECT_THROW(qs::render::encode_frame_png(bad), std::invalid_argument);

@@ -60,6 +60,42 @@ TEST(RunDeflate, RunsOfEveryLengthAtEveryOffset) {
   }
 }
 
+// Row by row through one RunDeflater: rows marked unchanged keep their tokens from the last call, the
+// others are scanned again; a new shape rescans everything. Every stream inflates to that call's bytes
+// and equals a fresh deflater's (so the token counts kept across calls are right too).
+TEST(RunDeflate, RowsReusedAcrossCalls) {
+  constexpr std::size_t kRowBytes = 97, kRows = 12;
+  std::mt19937 rng(99);
+  Bytes rows(kRowBytes * kRows);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    rows[i] = static_cast<std::uint8_t>(i % 7 < 3 ? 0 : rng() % 5);
+  qs::render::RunDeflater deflater;
+  const auto round_trip = [&](const Bytes& in, std::size_t row_bytes, const Bytes& changed,
+                              const char* what) {
+    Bytes z;
+    deflater.append_zlib(in.data(), row_bytes, in.size() / row_bytes, changed, z);
+    Bytes back(in.size() + 1);
+    uLongf n = back.size();
+    ASSERT_EQ(uncompress(back.data(), &n, z.data(), z.size()), Z_OK) << what;
+    back.resize(n);
+    EXPECT_TRUE(back == in) << what << ": inflates to other bytes";
+    Bytes fresh;  // what is reused must not show: the same stream as a new deflater's
+    qs::render::RunDeflater().append_zlib(in.data(), row_bytes, in.size() / row_bytes, {}, fresh);
+    EXPECT_TRUE(z == fresh) << what << ": differs from a fresh deflater's stream";
+  };
+  round_trip(rows, kRowBytes, {}, "first call");
+  for (std::size_t r : {std::size_t{0}, std::size_t{5}, kRows - 1}) {
+    std::fill_n(&rows[r * kRowBytes + 10], 40, static_cast<std::uint8_t>(r + 1));  // a run now
+    Bytes changed(kRows, 0);
+    changed[r] = 1;
+    round_trip(rows, kRowBytes, changed, "one row changed");
+  }
+  round_trip(rows, kRowBytes, Bytes(kRows, 0), "nothing changed");
+  round_trip(rows, kRowBytes * 2, Bytes(kRows / 2, 0), "another shape: all rows scanned though marked");
+  const Bytes flat(kRowBytes * kRows, 42);
+  round_trip(flat, kRowBytes, {}, "changed empty: all rows scanned");
+}
+
 TEST(RunDeflate, RandomBytesAndSmallAlphabets) {
   std::mt19937 rng(12345);
   for (int k = 0; k < 200; ++k) {
