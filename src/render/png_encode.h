@@ -4,6 +4,7 @@
 // filter and compress), else RGBA. Reading PNGs stays with libspng (assets/image.h).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -13,15 +14,15 @@
 
 namespace qs::render {
 
-// Buffers an encoder keeps from one frame to the next (a sequence's worker keeps one): after the first
-// frame of a size, encoding allocates nothing, and Fast encodes only the rows that differ from the last
-// Fast frame's (in a sequence the static scene's rows mostly do not), reusing the others' filtered
-// bytes and tokens. The file is the same whichever frames came before.
+// Buffers an encoder keeps from one frame to the next (a sequence's worker keeps one): after the
+// first frame of a size, encoding allocates no image-sized buffer, and Fast encodes only the rows that
+// differ from the last Fast frame's (in a sequence the static scene's rows mostly do not), reusing the
+// others' filtered bytes and tokens. The file is the same whichever frames came before.
 struct PngScratch {
-  std::vector<std::uint8_t> rows, cur, prev,
-      filter;                         // filtered rows; the row being filtered and the one above
-  std::vector<std::uint8_t> changed;  // per row: filtered anew for this frame
-  std::vector<std::uint8_t> last;     // the last Fast frame's RGBA
+  std::vector<std::uint8_t> rows;               // the filtered rows (the zlib stream's input)
+  std::vector<std::uint8_t> cur, prev, filter;  // the row being filtered, the one above, a trial filter's
+  std::vector<std::uint8_t> changed;            // per row: filtered anew for this frame
+  std::vector<std::uint8_t> last;               // the last Fast frame's RGBA
   std::uint32_t last_width = 0, last_height = 0;
   std::size_t last_bpp = 0;       // 0: no last frame
   bool remember = true;           // keep `last` (false: one frame only)

@@ -8,7 +8,6 @@
 #include <array>
 #include <bit>
 #include <cstring>
-#include <memory>
 
 #include <libdeflate.h>
 
@@ -92,7 +91,7 @@ class BitWriter {
   }
   std::uint8_t* out_;
   std::uint64_t buf_ = 0;
-  int used_ = 0;  // bits of buf_ not yet moved past (< 8 between calls)
+  int used_ = 0;  // bits of buf_ not yet moved past (< 8 after a commit)
 };
 
 // The input as tokens (see kRunToken), row by row, and each token's frequency over all rows.
