@@ -1,6 +1,8 @@
 // Template body of qs::texgen::render (see textures.h).
 #pragma once
 
+#include <cmath>
+
 #include "noise.h"
 
 namespace qs::texgen {
@@ -11,7 +13,7 @@ qs::assets::Image render(F&& shade) {
   img.width = img.height = kSize;
   img.rgba.resize(std::size_t(kSize) * kSize * 4);
   const float inv = 1.0f / static_cast<float>(kSize);
-  auto to8 = [](float c) { return static_cast<std::uint8_t>(clamp01(c) * 255.0f + 0.5f); };
+  auto to8 = [](float c) { return static_cast<std::uint8_t>(std::lround(clamp01(c) * 255.0f)); };
   for (std::uint32_t y = 0; y < kSize; ++y)
     for (std::uint32_t x = 0; x < kSize; ++x) {
       const Rgb c = shade((static_cast<float>(x) + 0.5f) * inv, (static_cast<float>(y) + 0.5f) * inv);
