@@ -5,6 +5,11 @@
 #include "render/png_encode.h"
 
 namespace qs::render {
+namespace {
+// Written images' pixel buffers kept for the capture loop to refill: it takes one per frame as the
+// worker gives one back per file, so two cover the handover; more would only hold memory.
+constexpr std::size_t kSpareBuffers = 2;
+}  // namespace
 
 PngWriter::PngWriter()
     : worker_([this](std::size_t, assets::Image& image) { write(image); }, kPngQueueDepth) {}
@@ -37,7 +42,7 @@ void PngWriter::write(assets::Image& image) {
   }
   save_frame_png(file.path, image, file.effort, scratch_);
   const std::lock_guard lock(mutex_);
-  if (spares_.size() < kPngQueueDepth) spares_.push_back(std::move(image.rgba));
+  if (spares_.size() < kSpareBuffers) spares_.push_back(std::move(image.rgba));
 }
 
 std::vector<std::uint8_t> PngWriter::spare_pixels() {

@@ -1,6 +1,7 @@
 // Writes PNGs on a worker thread (render/frame_worker.h) so a capture's render loop does not wait for
 // the encoder. At most kPngQueueDepth images wait: push() blocks while the queue is full, so memory
-// stays bounded.
+// stays bounded (besides them: two written images' buffers kept for reuse, and the encoder's
+// PngScratch).
 #pragma once
 
 #include <deque>
@@ -39,7 +40,7 @@ class PngWriter {
 
   std::mutex mutex_;
   std::deque<File> files_;  // one per queued image, in push order (the worker consumes in that order)
-  std::vector<std::vector<std::uint8_t>> spares_;  // written images' pixels, at most kPngQueueDepth
+  std::vector<std::vector<std::uint8_t>> spares_;  // written images' pixels, a few (png_writer.cpp)
   PngScratch scratch_;                             // the worker's encoding buffers
   FrameWorker worker_;                             // last: its thread uses files_, so it stops first
 };
