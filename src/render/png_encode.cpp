@@ -151,8 +151,7 @@ void source_row(const assets::Image& image, std::uint32_t y, std::size_t bpp, st
 // Which filtered rows differ from the last Fast frame's, in s.changed: row y's PAETH bytes depend on
 // source rows y and y - 1 only. Every row when the last frame had another shape (or there was none).
 void find_changed_rows(const assets::Image& image, std::size_t bpp, PngScratch& s) {
-  const bool same = s.last_bpp == bpp && s.last_width == image.width && s.last_height == image.height &&
-                    s.last.size() == image.rgba.size();
+  const bool same = s.last_bpp == bpp && s.last_width == image.width && s.last_height == image.height;
   s.changed.assign(image.height, 1);
   if (!same) return;
   const std::size_t stride = std::size_t(image.width) * 4;
@@ -176,12 +175,15 @@ void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort 
   s.rows.resize((n + 1) * image.height);
   s.cur.resize(n + 1);  // rgb_row's byte of room
   s.prev.resize(n + 1);
-  std::int64_t in_prev = -1;  // the source row s.prev holds (-1: none)
+  bool prev_is_above = false;  // s.prev holds source row y - 1 (the last row filtered was y - 1)
   for (std::uint32_t y = 0; y < image.height; ++y) {
-    if (!s.changed[y]) continue;
+    if (!s.changed[y]) {
+      prev_is_above = false;
+      continue;
+    }
     if (y == 0)
       std::fill(s.prev.begin(), s.prev.end(), std::uint8_t{0});
-    else if (in_prev != std::int64_t(y) - 1)
+    else if (!prev_is_above)
       source_row(image, y - 1, bpp, s.prev.data());
     source_row(image, y, bpp, s.cur.data());
     const Filter f = fast ? kPaeth : best_filter(s.cur.data(), s.prev.data(), n, bpp, s.filter);
@@ -189,7 +191,7 @@ void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort 
     dst[0] = f;
     filter_row(f, s.cur.data(), s.prev.data(), n, bpp, dst + 1);
     s.cur.swap(s.prev);
-    in_prev = y;
+    prev_is_above = true;
   }
   if (fast && s.remember) {
     s.last.assign(image.rgba.begin(), image.rgba.end());
@@ -199,12 +201,13 @@ void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort 
   }
 }
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<std::uint8_t>(v >> s));
+void put_u32_at(std::uint8_t* p, std::uint32_t v) {  // big-endian, as PNG stores integers
+  for (int s = 24; s >= 0; s -= 8) *p++ = static_cast<std::uint8_t>(v >> s);
 }
 
-void put_u32_at(std::uint8_t* p, std::uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) *p++ = static_cast<std::uint8_t>(v >> s);
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  out.resize(out.size() + 4);
+  put_u32_at(&out[out.size() - 4], v);
 }
 
 // Starts a chunk: its length, patched by end_chunk, and its type.
