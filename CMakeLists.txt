@@ -61,8 +61,9 @@ if(QS_BUILD_BENCH)
 endif()
 
 install(DIRECTORY assets/ DESTINATION ${QS_DATA_DIR_NAME}/assets)
-# The documents `quatskull --help` points to, with the licence; docs/ kept so the README's links hold.
+# The README, the licence and all of docs/ (pictures and demo clips included) side by side as in the
+# source tree, so every link in them resolves after install (tools/check-links.py --installed checks it).
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES docs/keyframes-format.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 qs_check_defaults()

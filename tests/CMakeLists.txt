@@ -7,7 +7,7 @@ set(QS_TEST_SUITES "" CACHE STRING "Only these test suites (folder names); empty
 
 add_subdirectory(support)
 # golden before window: the window suite reuses the golden comparator when it is configured.
-set(qs_suites anim assets base cli fuzz gltf golden gpu install io math render skullgen window)
+set(qs_suites anim assets base cli docs fuzz gltf golden gpu install io math render skullgen window)
 foreach(suite ${qs_suites})
   if(NOT QS_TEST_SUITES OR suite IN_LIST QS_TEST_SUITES)
     add_subdirectory(${suite})

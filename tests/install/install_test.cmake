@@ -1,12 +1,22 @@
+# Run by install.runs_from_any_directory (see CMakeLists.txt): -DBUILD_DIR -DSOURCE_DIR -DPREFIX -DWORK
+# -DPYTHON -DREADELF. Installs the way the README says (--strip), then checks the installed tree.
 file(REMOVE_RECURSE ${PREFIX} ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} RESULT_VARIABLE rc OUTPUT_QUIET)
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} --strip
+                RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "cmake --install failed (${rc})")
+  message(FATAL_ERROR "cmake --install --strip failed (${rc})")
 endif()
-# The documents `--help` points to, next to the README and the licence.
-foreach(doc README.md LICENSE docs/keyframes-format.md)
-  set(installed ${PREFIX}/share/doc/quatskull/${doc})
+
+# The documents: README, LICENSE and every file of docs/ (pictures, demo clips), byte for byte.
+set(docdir ${PREFIX}/share/doc/quatskull)
+file(GLOB_RECURSE docs RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/docs/*)
+list(LENGTH docs n)
+if(n EQUAL 0)
+  message(FATAL_ERROR "no files under ${SOURCE_DIR}/docs")
+endif()
+foreach(doc README.md LICENSE ${docs})
+  set(installed ${docdir}/${doc})
   if(NOT EXISTS ${installed})
     message(FATAL_ERROR "cmake --install did not install ${installed}")
   endif()
@@ -16,6 +26,29 @@ foreach(doc README.md LICENSE docs/keyframes-format.md)
     message(FATAL_ERROR "${installed} differs from ${SOURCE_DIR}/${doc}")
   endif()
 endforeach()
+# Every relative link and image in the installed README and docs resolves in the installed tree.
+execute_process(COMMAND ${PYTHON} ${SOURCE_DIR}/tools/check-links.py --installed ${docdir}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "broken links in the installed documents (${docdir}):\n${err}${out}")
+endif()
+message(STATUS "${out}")
+
+# No debug information in the installed binary, whatever the build tree's build type keeps for the debugger.
+function(debug_sections exe out_var)
+  execute_process(COMMAND ${READELF} -S -W ${exe} RESULT_VARIABLE rc OUTPUT_VARIABLE sections)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "readelf -S ${exe} failed (${rc})")
+  endif()
+  string(REGEX MATCHALL "\\.debug_[a-z_]+" found "${sections}")
+  set(${out_var} "${found}" PARENT_SCOPE)
+endfunction()
+debug_sections(${PREFIX}/bin/quatskull installed_debug)
+if(installed_debug)
+  list(REMOVE_DUPLICATES installed_debug)
+  message(FATAL_ERROR "the installed ${PREFIX}/bin/quatskull has debug sections: ${installed_debug}")
+endif()
+
 foreach(args "--version" "pose;--time;1" "render;--time;1;--size;64x48;--out;f.png")
   execute_process(COMMAND ${PREFIX}/bin/quatskull ${args} WORKING_DIRECTORY ${WORK}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
