@@ -267,16 +267,18 @@ TEST_F(SkullGlb, VerticesAreInFirstUseOrder) {
   EXPECT_EQ(next, s.pos.size()) << "vertices no triangle uses";
 }
 
-TEST_F(SkullGlb, FaceLooksTowardMinusZ) {
+// The skull sits pitched 25 degrees face-up about +x like the book's (issue 23): the points below are
+// spots of the upright skull (eye-ear line level) turned by that pitch and moved to where the asset
+// rests, written out by hand.
+TEST_F(SkullGlb, FaceLooksTowardMinusZAndUp) {
   const Loaded& s = skull();
-  // Eye sockets are open on the -z side; the same spots mirrored to +z are solid braincase.
-  for (float x : {-1.25f, 1.25f}) {
-    EXPECT_FALSE(inside(s, {x, 3.3f, -3.3f})) << "no eye socket at x = " << x;
-    EXPECT_TRUE(inside(s, {x, 3.3f, 3.3f})) << "back of the cranium is not solid at x = " << x;
+  for (float x : {-1.15f, 1.15f}) {
+    EXPECT_FALSE(inside(s, {x, 4.08f, -2.51f})) << "no eye socket at x = " << x;
+    EXPECT_TRUE(inside(s, {x, 1.85f, 3.33f})) << "back of the cranium is not solid at x = " << x;
   }
-  EXPECT_TRUE(inside(s, {0.0f, 4.5f, 0.0f}));    // braincase
-  EXPECT_FALSE(inside(s, {0.0f, 2.4f, -3.7f}));  // nasal aperture
-  EXPECT_TRUE(inside(s, {0.0f, 0.4f, -3.9f}));   // chin
+  EXPECT_TRUE(inside(s, {0.0f, 3.49f, 1.0f}));     // braincase
+  EXPECT_FALSE(inside(s, {0.0f, 3.15f, -3.24f}));  // nasal aperture
+  EXPECT_TRUE(inside(s, {0.0f, 1.34f, -4.08f}));   // chin
 }
 
 }  // namespace

@@ -69,18 +69,20 @@ float dome(vec3 q, vec3 c, vec3 r, float r_below) {
   return ellipsoid(q, c, {r.x, q.y < c.y ? r_below : r.y, r.z});
 }
 
-// Vault: parietal ovoid, frontal bone, rounded occiput, cut flat underneath where the cranial base is.
+// Vault: a tall parietal ovoid highest just behind the ear opening, a frontal bone rising steeply
+// above the brow ridges, a rounded occiput; cut flat underneath where the cranial base is. Breadth
+// over length about 0.75 (a human cranial index).
 float braincase(vec3 q) {
-  float d = dome(q, {0, 4.0f, 0.5f}, {2.95f, 2.9f, 3.95f}, 1.5f);
-  d = smin(d, dome(q, {0, 4.45f, -1.7f}, {2.45f, 2.3f, 2.6f}, 1.3f), 0.8f);
-  d = smin(d, dome(q, {0, 3.9f, 2.4f}, {2.35f, 1.5f, 2.05f}, 1.1f), 0.6f);
+  float d = dome(q, {0, 4.45f, 0.55f}, {3.06f, 3.35f, 2.95f}, 1.95f);
+  d = smin(d, dome(q, {0, 4.8f, -1.7f}, {2.55f, 2.2f, 2.3f}, 1.4f), 1.6f);
+  d = smin(d, dome(q, {0, 4.4f, 1.6f}, {2.55f, 2.1f, 1.85f}, 1.9f), 0.6f);
   // Cranial base: level under the middle (the sides tuck in above it).
   d = smax(d, 2.45f - q.y, 0.5f);
   // Temporal fossa: the side of the head above the zygomatic arch is flattened, bounded above by a
   // crisp temporal line arching from behind the orbit to above the ear.
-  d = carve(d, ellipsoid(q, {3.5f, 3.75f, -0.9f}, {0.95f, 1.5f, 2.3f}), 0.15f);
+  d = carve(d, ellipsoid(q, {3.55f, 4.0f, -0.6f}, {0.9f, 1.75f, 2.1f}), 0.15f);
   // External occipital protuberance.
-  return smin(d, sphere(q, {0, 3.65f, 4.3f}, 0.2f), 0.3f);
+  return smin(d, sphere(q, {0, 3.75f, 4.05f}, 0.2f), 0.3f);
 }
 
 // Temporal bone below the vault: mastoid process, ear canal, the joint surface the condyle meets.
@@ -111,13 +113,13 @@ float face(float d, vec3 q) {
 
 // Cheekbone, lateral orbital rim and the zygomatic arch, a free bridge back to the temporal bone.
 float zygomatic(float d, vec3 q) {
-  float z = ellipsoid(q, {2.3f, 3.2f, -3.0f}, {0.5f, 0.45f, 0.5f});
+  float z = ellipsoid(q, {2.2f, 3.2f, -3.0f}, {0.45f, 0.45f, 0.5f});
   z = smin(z, capsule(q, {2.2f, 3.4f, -3.3f}, {2.05f, 4.25f, -3.3f}, 0.18f), 0.2f);
   // The maxilla's buttress running down from the cheek to the molars.
   z = smin(z, capsule(q, {2.1f, 3.0f, -2.9f}, {1.65f, 2.1f, -2.55f}, 0.2f), 0.3f);
-  const std::array<PlateEnd, 3> arch{{{{2.55f, 0, -2.8f}, 2.95f, 3.45f, 0.17f},
-                                      {{2.98f, 0, -1.5f}, 3.0f, 3.38f, 0.12f},
-                                      {{2.8f, 0, -0.1f}, 3.05f, 3.4f, 0.14f}}};
+  const std::array<PlateEnd, 3> arch{{{{2.4f, 0, -2.8f}, 2.95f, 3.45f, 0.17f},
+                                      {{2.6f, 0, -1.5f}, 3.0f, 3.38f, 0.12f},
+                                      {{2.5f, 0, -0.1f}, 3.05f, 3.4f, 0.14f}}};
   z = smin(z, plate_chain(q, arch, 0.1f, 0.15f), 0.25f);
   return smin(d, z, 0.3f);
 }
@@ -157,9 +159,9 @@ float nose(float d, vec3 q) {
 // Ramus: the plate from the angle up to the condyle behind and the coronoid process in front,
 // with the mandibular notch between them (drawn in the zy plane, slightly splayed in x).
 float ramus(vec3 q) {
-  static const std::array<vec2, 14> outline{{{-0.2f, 1.1f},
-                                             {-0.05f, 2.0f},
-                                             {-0.12f, 2.6f},
+  static const std::array<vec2, 14> outline{{{-0.5f, 0.55f},
+                                             {-0.15f, 1.5f},
+                                             {-0.06f, 2.6f},
                                              {-0.38f, 2.62f},
                                              {-0.62f, 2.35f},
                                              {-0.85f, 2.55f},
@@ -167,10 +169,10 @@ float ramus(vec3 q) {
                                              {-1.12f, 2.7f},
                                              {-1.25f, 2.2f},
                                              {-1.45f, 1.55f},
-                                             {-1.6f, 1.0f},
-                                             {-1.4f, 0.6f},
-                                             {-0.6f, 0.68f},
-                                             {-0.3f, 0.8f}}};
+                                             {-1.7f, 1.0f},
+                                             {-1.55f, 0.6f},
+                                             {-1.0f, 0.5f},
+                                             {-0.75f, 0.48f}}};
   const float d2 = polygon(vec2(q.z, q.y), outline) - 0.12f;
   return extrude(d2, q.x - (2.3f + 0.08f * (q.z + 0.7f)), 0.11f, 0.1f);
 }
@@ -178,20 +180,33 @@ float ramus(vec3 q) {
 // Body: a U along half an ellipse from the chin back to the angle, under the lower teeth; its lower
 // border rises toward the angle. Round in section.
 float mandible_body(vec3 q) {
-  constexpr float a = 2.0f, b = 3.68f, zc = -0.3f, half = 0.21f, r = 0.18f;
+  constexpr float a = 2.0f, zc = -0.3f, half = 0.21f, r = 0.18f;
+  // The front recedes below the teeth, so the chin sits under the incisors rather than ahead of them.
+  const float b = 3.68f - 0.3f * std::clamp((1.2f - q.y) / 1.2f, 0.0f, 1.0f);
   const float k = glm::length(vec2(q.x / a, (q.z - zc) / b));
   const float back = std::clamp((q.z + 4.0f) / 3.35f, 0.0f, 1.0f);  // 0 at the chin, 1 at the angle
-  const float lo = 0.75f * back * back, hi = 1.2f + 0.1f * back;
+  const float lo = 0.5f * back * back, hi = 1.2f + 0.1f * back;
   const float across = (k - 1.0f) * a;
   const vec2 e(std::abs(across) - half + r, std::abs(q.y - 0.5f * (lo + hi)) - 0.5f * (hi - lo) + r);
   const float d = glm::length(glm::max(e, vec2(0.0f))) + std::min(std::max(e.x, e.y), 0.0f) - r;
   return smax(d, q.z + 0.55f, 0.3f);  // the ramus takes over behind the angle
 }
 
+// The book's keyframes were written for a skull that sits pitched 25 degrees about +x from the upright
+// pose this one is modelled in (eye-ear line level): the face up, the back of the head down (issue 23).
+// The asset carries that pitch and is then moved to rest on y = 0, centred in x and z. cos and sin of
+// 25 degrees are written out, so no libm call enters the field (see sdf.h).
+constexpr float kPitchCos = 0.906307787f, kPitchSin = 0.422618262f;  // 25 degrees
+constexpr vec3 kPlacement{0.0f, -0.59f, -0.9f};
+vec3 to_design(vec3 p) {
+  const vec3 d = p - kPlacement;  // undo the placement, then the pitch (R^T of the rotation about +x)
+  return {d.x, kPitchCos * d.y + kPitchSin * d.z, -kPitchSin * d.y + kPitchCos * d.z};
+}
+
 }  // namespace
 
 float cranium_sdf(vec3 p) {
-  const vec3 q = mirror(p);
+  const vec3 q = mirror(to_design(p));
   float d = braincase(q);
   d = temporal(d, q);
   d = foramen(d, q);
@@ -203,11 +218,11 @@ float cranium_sdf(vec3 p) {
 }
 
 float mandible_sdf(vec3 p) {
-  const vec3 q = mirror(p);
+  const vec3 q = mirror(to_design(p));
   float d = mandible_body(q);
   // Chin: the mental protuberance and tubercles.
-  d = smin(d, ellipsoid(q, {0, 0.28f, -4.02f}, {0.7f, 0.3f, 0.22f}), 0.3f);
-  d = smin(d, sphere(q, {0.42f, 0.16f, -3.98f}, 0.15f), 0.2f);
+  d = smin(d, ellipsoid(q, {0, 0.3f, -3.76f}, {0.7f, 0.3f, 0.22f}), 0.3f);
+  d = smin(d, sphere(q, {0.42f, 0.18f, -3.72f}, 0.15f), 0.2f);
   d = smin(d, ramus(q), 0.25f);
   // Condyle on its neck, meeting the joint surface under the skull.
   d = smin(d, capsule(q, {2.3f, 2.45f, -0.2f}, {2.35f, 2.85f, -0.15f}, 0.12f), 0.15f);
