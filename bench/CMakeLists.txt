@@ -6,3 +6,8 @@ endforeach()
 # anim_bench also measures the window's own per-frame call (app core) on the shipped clip.
 target_link_libraries(anim_bench PRIVATE qs_app_core)
 target_compile_definitions(anim_bench PRIVATE QS_SKULL_JSON="${PROJECT_SOURCE_DIR}/assets/animations/skull.json")
+# media_bench: run-only deflate against libdeflate level 1 on the filtered rows of golden frames.
+add_executable(media_bench media_bench.cpp)
+target_link_libraries(media_bench PRIVATE qs_defaults qs_media qs_assets PkgConfig::DEFLATE benchmark::benchmark)
+target_compile_definitions(media_bench PRIVATE
+                           QS_BENCH_FRAME_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")

@@ -1,4 +1,7 @@
-# One static library per layer; dependencies go one way: base <- math <- anim <- io/assets <- gpu/render <- app.
+# One static library per layer; dependencies go one way: base <- math <- anim <- io/assets <- media/gpu <-
+# render <- app (tools/check-layers.py, run by CTest as lint.layers, fails on an include against it).
+# media is pixels in, files out (PNG, video, contact sheets: no Vulkan, no GLFW); render hands its
+# frames to a media::FrameSink and knows no codec.
 # qs_layer(<name> SOURCES <files in <name>/> [DEPS <public deps>] [PRIVATE_DEPS <deps only its .cpp use>])
 # makes qs_<name>. DEPS are the libraries the layer's own files include (headers: DEPS; .cpp only:
 # PRIVATE_DEPS), not what arrives through another layer. The app (a core library and two front ends)
@@ -26,12 +29,15 @@ qs_layer(assets
 qs_layer(gpu
   SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
   DEPS Vulkan::Vulkan)
+qs_layer(media
+  SOURCES contact_sheet.cpp frame_worker.cpp gif_palette.cpp png_encode.cpp png_writer.cpp run_deflate.cpp text_stamp.cpp
+          video_encode.cpp video_file.cpp
+  DEPS qs_assets Threads::Threads
+  PRIVATE_DEPS qs_base PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)
 qs_layer(render
-  SOURCES capture.cpp compare_grid.cpp contact_sheet.cpp frame_bench.cpp frame_worker.cpp gif_palette.cpp
-          offscreen_target.cpp png_encode.cpp png_writer.cpp renderer.cpp run_deflate.cpp scene.cpp static_layer.cpp text_stamp.cpp
-          video_encode.cpp video_file.cpp window_target.cpp
-  DEPS qs_gpu qs_assets qs_anim qs_glm
-  PRIVATE_DEPS qs_base Threads::Threads PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)
+  SOURCES capture.cpp compare_grid.cpp offscreen_target.cpp renderer.cpp renderer_setup.cpp scene.cpp static_layer.cpp
+          window_target.cpp
+  DEPS qs_gpu qs_media qs_assets qs_anim qs_glm)
 
 # The app: a core library, the CLI front end (the quatskull executable) and the window front end.
 add_subdirectory(app)

@@ -7,9 +7,18 @@ set(QS_TEST_SUITES "" CACHE STRING "Only these test suites (folder names); empty
 
 add_subdirectory(support)
 # golden before window: the window suite reuses the golden comparator when it is configured.
-set(qs_suites anim assets base cli fuzz gltf golden gpu install io math render skullgen window)
+set(qs_suites anim assets base cli fuzz gltf golden gpu install io math media render skullgen window)
 foreach(suite ${qs_suites})
   if(NOT QS_TEST_SUITES OR suite IN_LIST QS_TEST_SUITES)
     add_subdirectory(${suite})
   endif()
 endforeach()
+
+# The layers' include directions (tools/check-layers.py over src/; label lint, and unit so that the
+# default test runs include it), and the checker's own self-test on planted violations.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME lint.layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-layers.py
+                                  ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME lint.layers_self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-layers.py
+                                            --self-test)
+set_tests_properties(lint.layers lint.layers_self_test PROPERTIES LABELS "lint;unit" TIMEOUT 60)

@@ -2,7 +2,7 @@
 # is added here on purpose, never picked up by accident.
 #   qs_app_core    what both front ends and the tests share: camera, playback state, script hook, live
 #                  keyframes and the clip player, file watcher, paths, CLI options and checks, scene
-#                  assets, run_with_gpu, the window's run report
+#                  assets, run_with_gpu, the window's run report, the bench's cases (frame_bench)
 #   qs_app_window  the GLFW window, its loop and the ImGui overlay
 #   quatskull      main.cpp (the one exception -> exit code mapping) and the sub-commands
 add_library(qs_app_core STATIC
@@ -10,6 +10,7 @@ add_library(qs_app_core STATIC
   core/cli_options.cpp
   core/compare_options.cpp
   core/file_watcher.cpp
+  core/frame_bench.cpp
   core/frame_times.cpp
   core/gpu_run.cpp
   core/json_out.cpp
@@ -24,7 +25,7 @@ add_library(qs_app_core STATIC
 target_include_directories(qs_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # glfw: only its key codes, for the script hook's key names (core opens no window).
 target_link_libraries(qs_app_core
-  PUBLIC qs_anim qs_assets qs_gpu qs_io qs_render CLI11::CLI11
+  PUBLIC qs_anim qs_assets qs_gpu qs_io qs_media qs_render CLI11::CLI11
   PRIVATE qs_defaults qs_base qs_math glfw)
 target_compile_definitions(qs_app_core PRIVATE QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")
 

@@ -21,7 +21,7 @@ Image load_png(const std::filesystem::path& path);
 Image decode_png(std::string_view bytes, const std::string& name);
 // How hard the encoder works. Here (libspng): Small is its defaults (adaptive filters, level 6), Fast
 // level 1 with the SUB filter, about 5x faster for rendered frames and ~12% larger. Rendered frames
-// are written by render/png_encode.h, which reads the same two words its own way.
+// are written by media/png_encode.h instead, whose PngEncoding names its own two ways.
 enum class PngEffort { Small, Fast };
 // Encodes RGBA8 to PNG bytes.
 std::vector<std::uint8_t> encode_png(const Image& image, PngEffort effort = PngEffort::Small);

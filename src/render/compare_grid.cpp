@@ -46,7 +46,7 @@ GridLayout grid_layout(std::uint32_t width, std::uint32_t height, std::size_t co
 
 LabelPlacement label_placement(const CellRect& cell, std::string_view text) {
   LabelPlacement p;
-  const int line = text_height(1);
+  const int line = media::text_height(1);
   p.box_x = static_cast<int>(cell.x) + kLabelInset;
   p.box_y = static_cast<int>(cell.y) + kLabelInset;
   p.box_height = line + 2 * kLabelPad;
@@ -55,7 +55,7 @@ LabelPlacement label_placement(const CellRect& cell, std::string_view text) {
   p.swatch_y = p.box_y + kLabelPad + 2;
   p.text_x = p.swatch_x + p.swatch_side + kSwatchGap;
   p.text_y = p.box_y + kLabelPad;
-  p.box_width = p.text_x + text_width(text, 1) + kLabelPad - p.box_x;
+  p.box_width = p.text_x + media::text_width(text, 1) + kLabelPad - p.box_x;
   // A label that would spill into the next cell is left out (only in tiny windows).
   if (p.box_width + kLabelInset > static_cast<int>(cell.width) ||
       p.box_height + kLabelInset > static_cast<int>(cell.height))
@@ -88,9 +88,9 @@ void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const anim
     const std::string_view name = anim::method_name(methods[i]);
     const LabelPlacement p = label_placement(layout.cells[i], name);
     if (p.box_width == 0) continue;
-    fill_rect(image, p.box_x, p.box_y, p.box_width, p.box_height, kLabelBox);
-    fill_rect(image, p.swatch_x, p.swatch_y, p.swatch_side, p.swatch_side, method_colour(methods[i]));
-    draw_text(image, p.text_x, p.text_y, name, 1, kLabelText);
+    media::fill_rect(image, p.box_x, p.box_y, p.box_width, p.box_height, kLabelBox);
+    media::fill_rect(image, p.swatch_x, p.swatch_y, p.swatch_side, p.swatch_side, method_colour(methods[i]));
+    media::draw_text(image, p.text_x, p.text_y, name, 1, kLabelText);
   }
 }
 

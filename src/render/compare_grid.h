@@ -11,9 +11,13 @@
 #include <vector>
 
 #include "anim/compare.h"
-#include "render/text_stamp.h"
+#include "media/text_stamp.h"
 
 namespace qs::render {
+
+// The label colours and images are media's (media/text_stamp.h stamps the text).
+using media::Rgba;
+using media::RgbaView;
 
 // One cell per method at most.
 inline constexpr std::size_t kMaxCells = anim::kAllMethods.size();

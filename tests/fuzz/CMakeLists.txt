@@ -12,7 +12,7 @@ set(qs_fuzz_libs_glb qs_assets)
 set(qs_fuzz_libs_gltf_anim qs_assets qs_io)
 set(qs_fuzz_libs_skull_txt qs_assets)
 set(qs_fuzz_libs_png qs_assets)
-set(qs_fuzz_libs_png_encode qs_render qs_assets PkgConfig::DEFLATE)
+set(qs_fuzz_libs_png_encode qs_media qs_assets PkgConfig::DEFLATE)
 
 if(QS_FUZZ)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

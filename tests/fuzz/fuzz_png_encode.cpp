@@ -1,4 +1,4 @@
-// The frame PNG encoder (render/png_encode.h, with run-only deflate for sequences): any pixels, any
+// The frame PNG encoder (media/png_encode.h, with run-only deflate for sequences): any pixels, any
 // size from the input, both efforts, decode back (through libspng, the project's reader) to exactly
 // the pixels, alone and in a sequence through one PngScratch (the same file as alone); and run-only
 // deflate of the raw input inflates (libdeflate) to the input.
@@ -11,13 +11,13 @@
 
 #include "assets/image.h"
 #include "fuzz_util.h"
-#include "render/png_encode.h"
-#include "render/run_deflate.h"
+#include "media/png_encode.h"
+#include "media/run_deflate.h"
 
 namespace {
 
 void check_run_deflate(const std::uint8_t* data, std::size_t size) {
-  const std::vector<std::uint8_t> z = qs::render::zlib_compress_runs(data, size);
+  const std::vector<std::uint8_t> z = qs::media::zlib_compress_runs(data, size);
   libdeflate_decompressor* d = libdeflate_alloc_decompressor();
   qs::fuzz::require(d != nullptr);
   std::vector<std::uint8_t> back(size);
@@ -49,19 +49,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     qs::fuzz::require(back.width == expected.width && back.height == expected.height &&
                       back.rgba == expected.rgba);
   };
-  for (const auto effort : {qs::assets::PngEffort::Fast, qs::assets::PngEffort::Small})
-    check(qs::render::encode_frame_png(img, effort), img);
+  for (const auto effort : {qs::media::PngEncoding::kPaethRuns, qs::media::PngEncoding::kBestFilterLevel6})
+    check(qs::media::encode_frame_png(img, effort), img);
   // A sequence through one scratch (the capture worker's path, which re-encodes only changed rows):
   // the image, then the same with its rows rotated by one (every row whose bytes differ changes).
   qs::assets::Image next = img;
   const std::size_t stride = std::size_t(width) * 4;
   std::rotate(next.rgba.begin(), next.rgba.begin() + static_cast<std::ptrdiff_t>(stride), next.rgba.end());
-  qs::render::PngScratch scratch;
+  qs::media::PngScratch scratch;
   for (const qs::assets::Image* frame : {&img, &next, &img}) {
     const std::vector<std::uint8_t>& png =
-        qs::render::encode_frame_png(*frame, qs::assets::PngEffort::Fast, scratch);
+        qs::media::encode_frame_png(*frame, qs::media::PngEncoding::kPaethRuns, scratch);
     check(png, *frame);
-    qs::fuzz::require(png == qs::render::encode_frame_png(*frame, qs::assets::PngEffort::Fast));
+    qs::fuzz::require(png == qs::media::encode_frame_png(*frame, qs::media::PngEncoding::kPaethRuns));
   }
   return 0;
 }

@@ -1,5 +1,6 @@
-# Renderer tests. scene_tests and png_tests need no GPU (label unit); frames_tests renders on lavapipe with
-# validation (label render, pinned to the lavapipe ICD). The cli-level checks run the executable.
+# Renderer tests. scene_tests and compare_grid_tests need no GPU (label unit); frames_tests renders on
+# lavapipe with validation (label render, pinned to the lavapipe ICD). The cli-level checks run the
+# executable. The encoders' own tests are in tests/media.
 add_executable(render_scene_tests scene_test.cpp)
 target_link_libraries(render_scene_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
@@ -8,28 +9,9 @@ add_executable(render_compare_grid_tests compare_grid_test.cpp)
 target_link_libraries(render_compare_grid_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_compare_grid_tests PROPERTIES LABELS unit)
 
-add_executable(render_png_tests png_encode_test.cpp text_stamp_test.cpp)
-target_link_libraries(render_png_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
-target_compile_definitions(render_png_tests PRIVATE
-                           QS_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
-gtest_discover_tests(render_png_tests PROPERTIES LABELS unit)
-
-# Run-only deflate, checked by inflaters that are not ours (zlib, libdeflate).
-find_package(ZLIB REQUIRED)
-add_executable(render_run_deflate_tests run_deflate_test.cpp)
-target_link_libraries(render_run_deflate_tests PRIVATE qs_defaults qs_render PkgConfig::DEFLATE ZLIB::ZLIB
-                                                       GTest::gtest_main)
-gtest_discover_tests(render_run_deflate_tests PROPERTIES LABELS unit)
-
-# Videos, GIF palettes, contact sheets: round trips through FFmpeg's decoders, no GPU.
-add_executable(render_video_tests video_test.cpp)
-target_link_libraries(render_video_tests PRIVATE qs_defaults qs_render qs_base qs_test_support PkgConfig::FFMPEG
-                                                 GTest::gtest_main)
-gtest_discover_tests(render_video_tests PROPERTIES LABELS unit)
-
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)
-target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+target_link_libraries(render_frames_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
 target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
                                                       QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_frames_tests qs_shaders)

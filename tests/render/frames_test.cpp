@@ -9,12 +9,12 @@
 #include <filesystem>
 
 #include "anim/clip.h"
+#include "app/core/frame_bench.h"
 #include "assets/image.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
-#include "render/frame_bench.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 
@@ -303,13 +303,13 @@ TEST(FrameBench, EveryCaseRunsEveryRoundOverTheWholeClip) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "qs_frame_bench_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const render::FrameBenchReport rep = render::run_frame_bench(
+  const app::FrameBenchReport rep = app::run_frame_bench(
       ctx, d.scene, d.textures, d.clip, {.extent = {96, 72}, .shader_dir = QS_TEST_SHADER_DIR},
       {.chunk = 4, .rounds = 3, .dir = dir});
   ASSERT_EQ(rep.cases.size(), 5u);
   const std::vector<std::string> names = {"full", "cached", "readback", "capture", "encode"};
   for (std::size_t c = 0; c < names.size(); ++c) {
-    const render::FrameBenchCase& k = rep.cases[c];
+    const app::FrameBenchCase& k = rep.cases[c];
     EXPECT_EQ(k.name, names[c]);
     ASSERT_EQ(k.ms_per_frame.size(), 3u) << k.name;
     for (double ms : k.ms_per_frame) EXPECT_GT(ms, 0.0) << k.name;
@@ -333,12 +333,12 @@ TEST(FrameBench, EveryCaseRunsEveryRoundOverTheWholeClip) {
 }
 
 TEST(FrameBench, SpreadIsMedianMinMax) {
-  const render::Spread odd = render::spread({5.0, 1.0, 3.0});
+  const app::Spread odd = app::spread({5.0, 1.0, 3.0});
   EXPECT_EQ(odd.median, 3.0);
   EXPECT_EQ(odd.min, 1.0);
   EXPECT_EQ(odd.max, 5.0);
-  EXPECT_EQ(render::spread({4.0, 1.0, 2.0, 10.0}).median, 3.0);
-  EXPECT_EQ(render::spread({}).median, 0.0);
+  EXPECT_EQ(app::spread({4.0, 1.0, 2.0, 10.0}).median, 3.0);
+  EXPECT_EQ(app::spread({}).median, 0.0);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // `quatskull bench`: frame times of the headless renderer, side by side in one process, so that the
-// ratios hold on a busy machine (render/frame_bench.h runs the cases interleaved in rounds):
+// ratios hold on a busy machine (app/core/frame_bench.h runs the cases interleaved in rounds):
 //   full      every object drawn every frame (--no-static-cache), nothing read back: the baseline;
 //   cached    the static layer copied in, only the skull drawn;
 //   readback  cached plus each frame copied into host memory and read on the CPU;
@@ -16,10 +16,10 @@
 
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
+#include "app/core/frame_bench.h"
 #include "app/core/gpu_run.h"
 #include "app/core/json_out.h"
 #include "app/core/scene_assets.h"
-#include "render/frame_bench.h"
 
 namespace qs::app {
 namespace {
@@ -54,15 +54,15 @@ struct TempDir {
 
 std::string spread_json(const std::vector<double>& v) {
   if (v.empty()) return "null";
-  const render::Spread s = render::spread(v);
+  const Spread s = spread(v);
   return json::object({{"median", json::num(s.median)},
                        {"min", json::num(s.min)},
                        {"max", json::num(s.max)},
                        {"rounds", json::array(v, [](double x) { return json::num(x); })}});
 }
 
-std::string to_json(const gpu::Context& ctx, const render::FrameBenchReport& r, const BenchCliOptions& o) {
-  const auto bench_case = [](const render::FrameBenchCase& c) {
+std::string to_json(const gpu::Context& ctx, const FrameBenchReport& r, const BenchCliOptions& o) {
+  const auto bench_case = [](const FrameBenchCase& c) {
     const bool has_cpu = c.name != "encode";
     return json::object({{"name", json::str(c.name)},
                          {"what", json::str(c.what)},
@@ -88,7 +88,7 @@ std::string to_json(const gpu::Context& ctx, const render::FrameBenchReport& r, 
   });
 }
 
-void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, const BenchCliOptions& o) {
+void print_table(const gpu::Context& ctx, const FrameBenchReport& r, const BenchCliOptions& o) {
   std::printf(
       "quatskull bench: %ux%u, msaa %d, %u frames in flight; %d rounds of %d frames per case, "
       "interleaved (order reversed every other round), after %d warm-up frames per case\n",
@@ -99,21 +99,21 @@ void print_table(const gpu::Context& ctx, const render::FrameBenchReport& r, con
               r.times.size(), double(r.times.front()), double(r.times.back()));
   std::printf("%-9s %-28s %-44s %-13s %s\n", "case", "ms/frame median (min-max)", "ratio median (min-max)",
               "cpu us/frame", "process cpu ms/frame");
-  for (const render::FrameBenchCase& c : r.cases) {
-    const render::Spread ms = render::spread(c.ms_per_frame);
+  for (const FrameBenchCase& c : r.cases) {
+    const Spread ms = spread(c.ms_per_frame);
     char ms_text[64], ratio_text[96] = "-", cpu_text[32] = "-";
     std::snprintf(ms_text, sizeof ms_text, "%8.2f (%.2f-%.2f)", ms.median, ms.min, ms.max);
     if (!c.ratio.empty()) {
-      const render::Spread q = render::spread(c.ratio);
+      const Spread q = spread(c.ratio);
       std::snprintf(ratio_text, sizeof ratio_text, "%.2fx (%.2f-%.2f) vs %s", q.median, q.min, q.max,
                     c.baseline.c_str());
     }
-    if (c.name != "encode") std::snprintf(cpu_text, sizeof cpu_text, "%.1f", render::spread(c.cpu_us).median);
-    const render::Spread p = render::spread(c.process_cpu_ms);
+    if (c.name != "encode") std::snprintf(cpu_text, sizeof cpu_text, "%.1f", spread(c.cpu_us).median);
+    const Spread p = spread(c.process_cpu_ms);
     std::printf("%-9s %-28s %-44s %-13s %.2f (%.2f-%.2f)\n", c.name.c_str(), ms_text, ratio_text, cpu_text,
                 p.median, p.min, p.max);
   }
-  for (const render::FrameBenchCase& c : r.cases) std::printf("  %-9s %s\n", c.name.c_str(), c.what.c_str());
+  for (const FrameBenchCase& c : r.cases) std::printf("  %-9s %s\n", c.name.c_str(), c.what.c_str());
   std::printf(
       "cpu us/frame: update + record + submit on the calling thread; process cpu: every thread of "
       "this process (lavapipe's, the PNG worker's) per frame\n");
@@ -135,13 +135,12 @@ int run_bench(const BenchCliOptions& o) {
   return run_with_gpu(o.gpu, [&](gpu::Context& ctx) {
     TempDir dir;
     dir.keep = o.keep;
-    const render::FrameBenchReport r =
-        render::run_frame_bench(ctx, a.scene, a.textures, a.clip, renderer_options(o.scene),
-                                {.chunk = o.frames,
-                                 .rounds = o.rounds,
-                                 .warmup = o.warmup,
-                                 .static_cache = !o.scene.no_static_cache,
-                                 .dir = dir.path});
+    const FrameBenchReport r = run_frame_bench(ctx, a.scene, a.textures, a.clip, renderer_options(o.scene),
+                                               {.chunk = o.frames,
+                                                .rounds = o.rounds,
+                                                .warmup = o.warmup,
+                                                .static_cache = !o.scene.no_static_cache,
+                                                .dir = dir.path});
     if (o.json)
       std::fputs(to_json(ctx, r, o).c_str(), stdout);
     else

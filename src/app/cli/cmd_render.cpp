@@ -20,9 +20,10 @@
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
+#include "media/png_writer.h"
+#include "media/video_encode.h"
 #include "render/capture.h"
 #include "render/compare_grid.h"
-#include "render/video_encode.h"
 
 namespace qs::app {
 namespace {
@@ -42,6 +43,8 @@ struct RenderCliOptions {
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
+// The video formats render writes (media/video_encode.h), as --out's errors list them.
+constexpr const char* kVideoExtensions = ".mp4 (H.264), .webm (VP9), .gif";
 
 struct FrameRange {
   long long start = 0, end = 0, step = 1;
@@ -106,15 +109,14 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
   const fs::path p(out);
   code = kExitUsage;
   if (sequence) {
-    if (render::video_format_for(p)) return "";  // checked with the video's settings (render_media.cpp)
+    if (media::video_format_for(p)) return "";  // checked with the video's settings (render_media.cpp)
     if (has_png_extension(p))
       return "--out " + out +
              ": with --frames, --out is a directory that receives frame_NNNN.png files; "
              "give a directory name, e.g. --out frames";
     if (!p.extension().empty() && !fs::is_directory(p, ec))
       return "--out " + out + ": " + p.extension().string() +
-             " is not a format render writes; with --frames give a video ending in " +
-             render::kVideoExtensions +
+             " is not a format render writes; with --frames give a video ending in " + kVideoExtensions +
              ", or a directory for frame_NNNN.png files (a directory name with a dot must exist already)";
     code = kExitBadInput;
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
@@ -128,7 +130,7 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
            (p / "frame.png").string() + " (or use --frames START:END:STEP for a sequence into it)";
   // A FIFO, a device or /dev/stdout is written through as it is; only a file name must say .png.
   const bool special = fs::exists(p, ec) && !fs::is_regular_file(p, ec);
-  if (!special && render::video_format_for(p)) {
+  if (!special && media::video_format_for(p)) {
     code = kExitUsage;
     return "--out " + out +
            ": a video needs a range of frames; add --frames START:END:STEP, e.g. --frames 0:480:1";
@@ -137,7 +139,7 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
     code = kExitUsage;
     return "--out " + out + ": one frame is written as PNG; give a file name ending in .png, e.g. --out " +
            fs::path(p).replace_extension(".png").string() + " (with --frames: a video ending in " +
-           render::kVideoExtensions + ")";
+           kVideoExtensions + ")";
   }
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
@@ -171,7 +173,7 @@ void handle_stale_frames(const std::filesystem::path& dir, const FrameRange& r, 
                stale.front().filename().string().c_str());
 }
 
-// Without a TTY (CI logs), a line every 10 % or every 5 s; with one, capture's progress bar.
+// Without a TTY (CI logs), a line every 10 % or every 5 s; with one, progress_bar() (render_media.h).
 std::function<void(std::size_t, std::size_t)> progress_lines() {
   struct State {
     std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
@@ -189,17 +191,25 @@ std::function<void(std::size_t, std::size_t)> progress_lines() {
   };
 }
 
-std::vector<render::Shot> sequence_shots(const RenderCliOptions& o, const anim::Clip& clip) {
+// What capture renders and where each frame goes: animation times and their PNG files, one each.
+struct Frames {
+  std::vector<float> times;
+  std::vector<std::filesystem::path> files;
+};
+
+Frames sequence_frames(const RenderCliOptions& o, const anim::Clip& clip) {
   FrameRange r;
   parse_frames(o.frames, r);
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
   handle_stale_frames(dir, r, o.clean);
-  std::vector<render::Shot> shots;
-  for (long long f = r.start; f < r.end; f += r.step)
-    shots.push_back({anim::fixed_step_time(f, 1.0 / o.fps, clip.start_time(), clip.end_time(), clip.loop()),
-                     dir / frame_name(f)});
-  return shots;
+  Frames frames;
+  for (long long f = r.start; f < r.end; f += r.step) {
+    frames.times.push_back(
+        anim::fixed_step_time(f, 1.0 / o.fps, clip.start_time(), clip.end_time(), clip.loop()));
+    frames.files.push_back(dir / frame_name(f));
+  }
+  return frames;
 }
 
 // A video (--out loop.mp4) or a contact sheet (--contact-sheet sheet.png) of the --frames range, each
@@ -254,27 +264,26 @@ int run_render(const RenderCliOptions& o) {
     return code;
   }
   if (!grid_fits(o, methods)) return kExitUsage;
-  if (sequence && render::video_format_for(o.out)) return run_media(o, methods, o.out, false);
+  if (sequence && media::video_format_for(o.out)) return run_media(o, methods, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
   const anim::Clip& clip = a.clip;
-  std::vector<render::Shot> shots =
-      sequence ? sequence_shots(o, clip)
-               : std::vector<render::Shot>{
-                     {anim::wrap_time(o.time, clip.start_time(), clip.end_time(), clip.loop()), o.out}};
+  Frames frames =
+      sequence ? sequence_frames(o, clip)
+               : Frames{{anim::wrap_time(o.time, clip.start_time(), clip.end_time(), clip.loop())}, {o.out}};
   return run_with_gpu(o.gpu, [&](gpu::Context& ctx) {
     const render::RendererOptions ro = renderer_options(o.scene);
     render::Renderer renderer(ctx, std::move(a.scene), a.textures, ro);
     if (renderer.samples() != ro.msaa)
       std::fprintf(stderr, "note: --msaa %u is not supported by this device; using %d\n", ro.msaa,
                    static_cast<int>(renderer.samples()));
-    // Sequences trade ~12% file size for ~5x faster PNG encoding, so writing keeps up with rendering.
+    // Sequences trade a few per cent of file size for several times faster PNG encoding, so writing
+    // keeps up with rendering (media/png_encode.h).
+    media::PngFilesSink sink(std::move(frames.files), sequence ? media::PngEncoding::kPaethRuns
+                                                               : media::PngEncoding::kBestFilterLevel6);
     const bool tty = isatty(STDERR_FILENO);
-    const render::CaptureStats stats =
-        render::capture(ctx, renderer, clip, shots,
-                        {.progress = sequence && tty,
-                         .effort = sequence ? assets::PngEffort::Fast : assets::PngEffort::Small,
-                         .on_frame = sequence && !tty ? progress_lines() : nullptr,
-                         .compare = methods});
+    const render::CaptureStats stats = render::capture(
+        ctx, renderer, clip, frames.times, sink,
+        {.on_frame = sequence ? (tty ? progress_bar() : progress_lines()) : nullptr, .compare = methods});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);

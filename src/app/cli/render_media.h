@@ -25,6 +25,9 @@ struct MediaRequest {
   std::vector<anim::Method> compare;  // non-empty: every frame is this compare grid (size checked)
 };
 
+// A progress bar redrawn in place on stderr (a terminal): capture's on_frame with (done, total).
+std::function<void(std::size_t, std::size_t)> progress_bar();
+
 // "" when the request can be rendered, else why, with the exit code in `code` (2: the options do not
 // go together, e.g. an odd --size for H.264; 1: the path does not suit what is on disk). Checked before
 // any asset or GPU work.

@@ -1,6 +1,6 @@
 #include "app/core/frame_times.h"
 
-#include "render/frame_bench.h"
+#include "app/core/frame_bench.h"
 
 namespace qs::app {
 
@@ -17,7 +17,7 @@ WindowReport::FrameTimes FrameTimes::all() const {
 }
 
 WindowReport::FrameTimes FrameTimes::summary(const std::vector<double>& ms) {
-  return {ms.size(), render::spread(ms).median};
+  return {ms.size(), spread(ms).median};
 }
 
 }  // namespace qs::app

@@ -30,8 +30,8 @@
 #include "app/window/overlay_lab.h"
 #include "app/window/overlay_panels.h"
 #include "gpu/swapchain.h"
+#include "media/png_writer.h"
 #include "render/compare_grid.h"
-#include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/window_target.h"
 
@@ -68,7 +68,7 @@ std::string screenshot_name() {
 
 // The capture path of `quatskull render`: the readback's RGBA rows (opaque as rendered), written as
 // PNG (atomically) by the PNG worker thread.
-render::WindowTarget::Capture png_capture(render::PngWriter& writer, std::string path, std::string* status) {
+render::WindowTarget::Capture png_capture(media::PngWriter& writer, std::string path, std::string* status) {
   return [&writer, path = std::move(path), status](const std::uint8_t* rgba, VkExtent2D e) {
     assets::Image img{e.width, e.height,
                       std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
@@ -167,7 +167,7 @@ class WindowApp {
   std::optional<render::Camera> last_camera_;  // the previous frame's, to tell a moving camera
   bool last_moved_ = false;
   FrameTimes frame_times_;
-  render::PngWriter png_;
+  media::PngWriter png_;
   LabCurves lab_;
   std::optional<std::uint64_t> lab_generation_;  // the clip generation lab_ was computed for
   std::vector<glm::mat4> cell_worlds_;           // this frame's compare cells

@@ -3,7 +3,8 @@
 // then hits every case alike), for several rounds in one process; each round gives every case's
 // ms/frame and its ratio to a named baseline in the same round, and the report takes medians and
 // ranges over the rounds. Frames spread over the whole clip (near and far skull), each chunk covering
-// all of it. No printing here: the caller formats the report.
+// all of it. It sits in app because it drives both the renderer and the PNG encoder (media). No
+// printing here: the caller (cli/cmd_bench.cpp) formats the report.
 #pragma once
 
 #include <cstddef>
@@ -13,8 +14,9 @@
 
 #include "anim/clip.h"
 #include "render/renderer.h"
+#include "render/scene.h"
 
-namespace qs::render {
+namespace qs::app {
 
 struct FrameBenchOptions {
   int chunk = 10;             // frames per case per round
@@ -51,9 +53,9 @@ struct FrameBenchReport {
 // warmup >= 0.
 // Returns the cases in the order listed in FrameBenchCase::name. Throws gpu::Error on Vulkan failures
 // and std::runtime_error when a PNG cannot be written.
-FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
+FrameBenchReport run_frame_bench(const gpu::Context& ctx, const render::Scene& scene,
                                  const std::vector<assets::Image>& textures, const anim::Clip& clip,
-                                 const RendererOptions& renderer, const FrameBenchOptions& options);
+                                 const render::RendererOptions& renderer, const FrameBenchOptions& options);
 
 // Median and range of a list of figures (the bench's summary of its rounds).
 struct Spread {
@@ -61,4 +63,4 @@ struct Spread {
 };
 Spread spread(std::vector<double> v);
 
-}  // namespace qs::render
+}  // namespace qs::app

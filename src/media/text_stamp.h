@@ -9,7 +9,7 @@
 #include <span>
 #include <string_view>
 
-namespace qs::render {
+namespace qs::media {
 
 // An RGBA8 image the caller owns: width * height * 4 bytes, row-major, top row first.
 struct RgbaView {
@@ -33,4 +33,4 @@ void draw_text(RgbaView image, int x, int y, std::string_view text, int scale, R
 // Fills the rectangle [x, x + w) × [y, y + h), clipped to the image, with `colour` (opaque).
 void fill_rect(RgbaView image, int x, int y, int w, int h, Rgba colour);
 
-}  // namespace qs::render
+}  // namespace qs::media

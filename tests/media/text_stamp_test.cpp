@@ -1,12 +1,12 @@
-// Text stamped into CPU images (render/text_stamp.h): sizes, placement, clipping, scaling.
-#include "render/text_stamp.h"
+// Text stamped into CPU images (media/text_stamp.h): sizes, placement, clipping, scaling.
+#include "media/text_stamp.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <vector>
 
-namespace qs::render {
+namespace qs::media {
 namespace {
 
 struct Image {
@@ -100,4 +100,4 @@ TEST(TextStamp, FillRectClips) {
 }
 
 }  // namespace
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,13 +1,13 @@
 // The video file sink (see video_file.h).
-#include "render/video_file.h"
+#include "media/video_file.h"
 
 #include <stdexcept>
 #include <string>
 
 #include "base/atomic_file.h"
-#include "render/config.h"
+#include "media/config.h"
 
-namespace qs::render {
+namespace qs::media {
 
 VideoFileSink::VideoFileSink(std::filesystem::path path, const VideoSettings& settings)
     : path_(std::move(path)),
@@ -34,4 +34,4 @@ void VideoFileSink::finish() {
   bytes_ = bytes.size();
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,4 +1,4 @@
-#include "render/png_encode.h"
+#include "media/png_encode.h"
 
 #include <array>
 #include <cstdlib>
@@ -14,9 +14,9 @@
 #endif
 
 #include "base/atomic_file.h"
-#include "render/run_deflate.h"
+#include "media/run_deflate.h"
 
-namespace qs::render {
+namespace qs::media {
 namespace {
 
 // PNG row filter types (PNG specification, section 9.2).
@@ -24,10 +24,10 @@ enum Filter : std::uint8_t { kNone = 0, kSub = 1, kUp = 2, kAverage = 3, kPaeth 
 constexpr int kFilterCount = 5;
 
 // Single images: libdeflate level 6 with a filter per row, where size matters more than a few
-// milliseconds. Sequences use PAETH and run-only deflate (render/run_deflate.h) instead: on the skull's
+// milliseconds. Sequences use PAETH and run-only deflate (media/run_deflate.h) instead: on the skull's
 // frames that costs less than half the CPU of libdeflate level 1 with SUB, files 4-5 % larger, and
-// encoding has to keep up with the render loop (bench cases `encode` and `capture`).
-constexpr int kSmallLevel = 6;
+// encoding has to keep up with the render loop (bench cases `encode` and `capture`; bench/media_bench.cpp).
+constexpr int kBestFilterLevel = 6;
 
 std::uint8_t paeth(int a, int b, int c) {
   const int p = a + b - c;
@@ -148,7 +148,7 @@ void source_row(const assets::Image& image, std::uint32_t y, std::size_t bpp, st
     rgb_row(src, image.width, dst);
 }
 
-// Which filtered rows differ from the last Fast frame's, in s.changed: row y's PAETH bytes depend on
+// Which filtered rows differ from the last kPaethRuns frame's, in s.changed: row y's PAETH bytes depend on
 // source rows y and y - 1 only. Every row when the last frame had another shape (or there was none).
 void find_changed_rows(const assets::Image& image, std::size_t bpp, PngScratch& s) {
   const bool same = s.last_bpp == bpp && s.last_width == image.width && s.last_height == image.height;
@@ -163,11 +163,11 @@ void find_changed_rows(const assets::Image& image, std::size_t bpp, PngScratch& 
   }
 }
 
-// The zlib stream's input: per row a filter byte and the filtered pixels (RGB or RGBA), in s.rows. Fast
+// The zlib stream's input: per row a filter byte and the filtered pixels (RGB or RGBA), in s.rows. kPaethRuns
 // refilters only the rows find_changed_rows marks (the others hold the last frame's bytes).
-void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort effort, PngScratch& s) {
+void filter_rows(const assets::Image& image, std::size_t bpp, PngEncoding encoding, PngScratch& s) {
   const std::size_t n = std::size_t(image.width) * bpp;
-  const bool fast = effort == assets::PngEffort::Fast;
+  const bool fast = encoding == PngEncoding::kPaethRuns;
   if (fast)
     find_changed_rows(image, bpp, s);
   else
@@ -197,7 +197,7 @@ void filter_rows(const assets::Image& image, std::size_t bpp, assets::PngEffort 
     s.last.assign(image.rgba.begin(), image.rgba.end());
     s.last_width = image.width, s.last_height = image.height, s.last_bpp = bpp;
   } else {
-    s.last_bpp = 0;  // the rows are another filter's: the next Fast frame starts afresh
+    s.last_bpp = 0;  // the rows are another filter's: the next kPaethRuns frame starts afresh
   }
 }
 
@@ -243,13 +243,13 @@ void append_zlib(const std::vector<std::uint8_t>& in, int level, std::vector<std
 
 }  // namespace
 
-const std::vector<std::uint8_t>& encode_frame_png(const assets::Image& image, assets::PngEffort effort,
+const std::vector<std::uint8_t>& encode_frame_png(const assets::Image& image, PngEncoding encoding,
                                                   PngScratch& scratch) {
   if (image.width == 0 || image.height == 0 ||
       image.rgba.size() != std::size_t(image.width) * image.height * 4)
     throw std::invalid_argument("encode_frame_png: pixel buffer does not match width x height x 4");
   const bool rgb = opaque(image);
-  filter_rows(image, rgb ? 3 : 4, effort, scratch);
+  filter_rows(image, rgb ? 3 : 4, encoding, scratch);
   std::vector<std::uint8_t>& png = scratch.png;
   png.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
   std::size_t chunk = begin_chunk(png, "IHDR");
@@ -259,28 +259,28 @@ const std::vector<std::uint8_t>& encode_frame_png(const assets::Image& image, as
   png.insert(png.end(), {8, static_cast<std::uint8_t>(rgb ? 2 : 6), 0, 0, 0});
   end_chunk(png, chunk);
   chunk = begin_chunk(png, "IDAT");
-  if (effort == assets::PngEffort::Fast)
+  if (encoding == PngEncoding::kPaethRuns)
     scratch.deflater.append_zlib(scratch.rows.data(), scratch.rows.size() / image.height, image.height,
                                  scratch.changed, png);
   else
-    append_zlib(scratch.rows, kSmallLevel, png);
+    append_zlib(scratch.rows, kBestFilterLevel, png);
   end_chunk(png, chunk);
   end_chunk(png, begin_chunk(png, "IEND"));
   return png;
 }
 
-std::vector<std::uint8_t> encode_frame_png(const assets::Image& image, assets::PngEffort effort) {
+std::vector<std::uint8_t> encode_frame_png(const assets::Image& image, PngEncoding encoding) {
   PngScratch scratch;
   scratch.remember = false;  // one frame: no next one to compare with
-  encode_frame_png(image, effort, scratch);
+  encode_frame_png(image, encoding, scratch);
   return std::move(scratch.png);
 }
 
-void save_frame_png(const std::filesystem::path& path, const assets::Image& image, assets::PngEffort effort,
+void save_frame_png(const std::filesystem::path& path, const assets::Image& image, PngEncoding encoding,
                     PngScratch& scratch) {
   const std::vector<std::uint8_t>* png = nullptr;
   try {
-    png = &encode_frame_png(image, effort, scratch);
+    png = &encode_frame_png(image, encoding, scratch);
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
@@ -288,10 +288,10 @@ void save_frame_png(const std::filesystem::path& path, const assets::Image& imag
                               base::Sync::Fast);
 }
 
-void save_frame_png(const std::filesystem::path& path, const assets::Image& image, assets::PngEffort effort) {
+void save_frame_png(const std::filesystem::path& path, const assets::Image& image, PngEncoding encoding) {
   PngScratch scratch;
   scratch.remember = false;
-  save_frame_png(path, image, effort, scratch);
+  save_frame_png(path, image, encoding, scratch);
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

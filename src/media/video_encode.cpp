@@ -1,5 +1,5 @@
 // MP4 (H.264), WebM (VP9) and GIF encoding through FFmpeg's libraries, into memory (see video_encode.h).
-#include "render/video_encode.h"
+#include "media/video_encode.h"
 
 #include <algorithm>
 #include <cctype>
@@ -16,10 +16,10 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "render/config.h"
-#include "render/gif_palette.h"
+#include "media/config.h"
+#include "media/gif_palette.h"
 
-namespace qs::render {
+namespace qs::media {
 
 std::optional<VideoFormat> video_format_for(const std::filesystem::path& path) {
   std::string e = path.extension().string();
@@ -42,31 +42,15 @@ const char* codec_label(VideoFormat format) {
   return "?";
 }
 
-std::string video_settings_problem(const VideoSettings& s, std::size_t frames) {
-  const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
-  if (s.format != VideoFormat::Gif && (s.width % 2 || s.height % 2)) {
-    const std::string even =
-        std::to_string(s.width + s.width % 2) + "x" + std::to_string(s.height + s.height % 2);
-    return std::string(codec_label(s.format)) +
-           " is written as yuv420p (what browsers play), which needs an even " + "width and height; --size " +
-           size + " is odd, give e.g. --size " + even;
-  }
-  if (s.format == VideoFormat::Gif) {
-    const double bytes = double(frames) * s.width * s.height * 3;
-    if (bytes > double(kGifMaxClipBytes))
-      return "a GIF's palette is built from the whole clip, held in memory: " + std::to_string(frames) +
-             " frames of " + size + " need " + std::to_string(std::llround(bytes / (1 << 20))) +
-             " MiB, over the " + std::to_string(kGifMaxClipBytes >> 20) +
-             " MiB limit; use a smaller --size, a larger STEP, or .mp4/.webm";
-  }
-  return "";
+double gif_clip_bytes(const VideoSettings& s, std::size_t frames) {
+  return double(frames) * s.width * s.height * 3;
 }
 
-std::string video_settings_note(const VideoSettings& s) {
-  if (playback_fps(s) < double(s.rate_num) / s.rate_den)
-    return "note: GIF frame delays are whole hundredths of a second and browsers slow delays under 2 down, "
-           "so this GIF plays at 50 fps";
-  return "";
+VideoProblem video_settings_problem(const VideoSettings& s, std::size_t frames) {
+  if (s.format != VideoFormat::Gif && (s.width % 2 || s.height % 2)) return VideoProblem::kOddSize;
+  if (s.format == VideoFormat::Gif && gif_clip_bytes(s, frames) > double(kGifMaxClipBytes))
+    return VideoProblem::kGifClipTooLarge;
+  return VideoProblem::kNone;
 }
 
 double playback_fps(const VideoSettings& s) {
@@ -377,8 +361,9 @@ void VideoEncoder::Impl::encode_gif() {
 
 VideoEncoder::VideoEncoder(const VideoSettings& settings, std::string name)
     : impl_(std::make_unique<Impl>(settings, std::move(name))) {
-  if (const std::string why = video_settings_problem(settings, 0); !why.empty())
-    throw std::invalid_argument(impl_->name + ": " + why);
+  if (video_settings_problem(settings, 0) != VideoProblem::kNone)
+    throw std::invalid_argument(impl_->name + ": " + codec_label(settings.format) +
+                                " needs an even width and height (yuv420p)");
   av_log_set_level(AV_LOG_ERROR);  // x264's and libvpx's statistics are noise on the user's terminal
   impl_->open();
 }
@@ -414,4 +399,4 @@ std::string VideoEncoder::finish() {
   return std::move(impl_->file.bytes);
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

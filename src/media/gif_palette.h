@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace qs::render {
+namespace qs::media {
 
 // A colour histogram at 5 bits per channel, fed frame by frame (RGB24 pixels, 3 bytes each).
 class ColourHistogram {
@@ -51,4 +51,4 @@ class PaletteDitherer {
   std::vector<std::int16_t> cache_;  // -1: not looked up yet
 };
 
-}  // namespace qs::render
+}  // namespace qs::media

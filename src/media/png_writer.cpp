@@ -1,10 +1,13 @@
 // The PNG writer (see png_writer.h): FrameWorker's queue and thread, with each image's file name.
-#include "render/png_writer.h"
+#include "media/png_writer.h"
 
-#include "render/config.h"
-#include "render/png_encode.h"
+#include <stdexcept>
+#include <string>
 
-namespace qs::render {
+#include "media/config.h"
+#include "media/png_encode.h"
+
+namespace qs::media {
 namespace {
 // Written images' pixel buffers kept for the capture loop to refill: it takes one per frame as the
 // worker gives one back per file, so two cover the handover; more would only hold memory.
@@ -21,10 +24,10 @@ PngWriter::~PngWriter() {
   }
 }
 
-void PngWriter::push(std::filesystem::path path, assets::Image image, assets::PngEffort effort) {
+void PngWriter::push(std::filesystem::path path, assets::Image image, PngEncoding encoding) {
   {
     const std::lock_guard lock(mutex_);
-    files_.push_back({std::move(path), effort});
+    files_.push_back({std::move(path), encoding});
   }
   worker_.push(0, std::move(image));
 }
@@ -40,7 +43,7 @@ void PngWriter::write(assets::Image& image) {
     file = std::move(files_.front());
     files_.pop_front();
   }
-  save_frame_png(file.path, image, file.effort, scratch_);
+  save_frame_png(file.path, image, file.encoding, scratch_);
   const std::lock_guard lock(mutex_);
   if (spares_.size() < kSpareBuffers) spares_.push_back(std::move(image.rgba));
 }
@@ -53,4 +56,10 @@ std::vector<std::uint8_t> PngWriter::spare_pixels() {
   return v;
 }
 
-}  // namespace qs::render
+void PngFilesSink::push(std::size_t index, assets::Image image) {
+  if (index >= paths_.size())
+    throw std::logic_error("PngFilesSink: frame " + std::to_string(index) + " has no file name");
+  writer_.push(paths_[index], std::move(image), encoding_);
+}
+
+}  // namespace qs::media

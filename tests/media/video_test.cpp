@@ -18,15 +18,15 @@ extern "C" {
 }
 
 #include "base/atomic_file.h"
-#include "render/contact_sheet.h"
-#include "render/frame_worker.h"
-#include "render/gif_palette.h"
-#include "render/text_stamp.h"
-#include "render/video_encode.h"
-#include "render/video_file.h"
+#include "media/contact_sheet.h"
+#include "media/frame_worker.h"
+#include "media/gif_palette.h"
+#include "media/text_stamp.h"
+#include "media/video_encode.h"
+#include "media/video_file.h"
 #include "support/files.h"
 
-namespace qs::render {
+namespace qs::media {
 namespace {
 
 namespace fs = std::filesystem;
@@ -226,18 +226,19 @@ TEST(VideoEncode, FormatsAndSettingsProblems) {
   EXPECT_EQ(video_format_for("loop.gif"), VideoFormat::Gif);
   EXPECT_EQ(video_format_for("loop.mkv"), std::nullopt);
   EXPECT_EQ(video_format_for("frames"), std::nullopt);
-  EXPECT_EQ(video_settings_problem({VideoFormat::Mp4, 160, 120, 60, 1}, 30), "");
-  const std::string odd = video_settings_problem({VideoFormat::Mp4, 161, 120, 60, 1}, 30);
-  EXPECT_NE(odd.find("even width and height"), std::string::npos) << odd;
-  EXPECT_NE(odd.find("--size 162x120"), std::string::npos) << odd;
-  EXPECT_NE(video_settings_problem({VideoFormat::Webm, 160, 121, 60, 1}, 30), "");
-  EXPECT_EQ(video_settings_problem({VideoFormat::Gif, 161, 121, 60, 1}, 30), "");
-  // 1000 frames of 800x600 RGB are 1373 MiB: over the 1024 MiB that a GIF's clip may hold.
-  const std::string big = video_settings_problem({VideoFormat::Gif, 800, 600, 60, 1}, 1000);
-  EXPECT_NE(big.find("1373 MiB"), std::string::npos) << big;
-  EXPECT_NE(video_settings_note({VideoFormat::Gif, 64, 48, 60, 1}), "");
-  EXPECT_EQ(video_settings_note({VideoFormat::Gif, 64, 48, 50, 1}), "");
-  EXPECT_EQ(video_settings_note({VideoFormat::Mp4, 64, 48, 60, 1}), "");
+  EXPECT_EQ(video_settings_problem({VideoFormat::Mp4, 160, 120, 60, 1}, 30), VideoProblem::kNone);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Mp4, 161, 120, 60, 1}, 30), VideoProblem::kOddSize);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Webm, 160, 121, 60, 1}, 30), VideoProblem::kOddSize);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Gif, 161, 121, 60, 1}, 30), VideoProblem::kNone);
+  // 1000 frames of 800x600 RGB are 1373 MiB: over the 1024 MiB that a GIF's clip may hold;
+  // 746 frames are just over it, 745 just under.
+  EXPECT_EQ(gif_clip_bytes({VideoFormat::Gif, 800, 600, 60, 1}, 1000), 1000.0 * 800 * 600 * 3);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Gif, 800, 600, 60, 1}, 1000),
+            VideoProblem::kGifClipTooLarge);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Gif, 800, 600, 60, 1}, 746), VideoProblem::kGifClipTooLarge);
+  EXPECT_EQ(video_settings_problem({VideoFormat::Gif, 800, 600, 60, 1}, 745), VideoProblem::kNone);
+  // An odd size does not matter to the GIF encoder, nor a huge clip to H.264.
+  EXPECT_EQ(video_settings_problem({VideoFormat::Mp4, 800, 600, 60, 1}, 1000), VideoProblem::kNone);
   EXPECT_EQ(playback_fps({VideoFormat::Gif, 64, 48, 60, 1}), 50.0);
   EXPECT_EQ(playback_fps({VideoFormat::Gif, 64, 48, 30, 1}), 30.0);
   EXPECT_EQ(playback_fps({VideoFormat::Mp4, 64, 48, 60000, 1001}), 60000.0 / 1001);
@@ -332,9 +333,9 @@ TEST(ContactSheet, LayoutByHand) {
   EXPECT_EQ(contact_sheet_layout(40, 30, labels(10), 0).columns, 4);  // ceil(sqrt(10))
   EXPECT_EQ(contact_sheet_layout(40, 30, labels(3), 8).columns, 3);   // never more columns than frames
   EXPECT_EQ(contact_sheet_layout(800, 600, labels(8), 8).scale, 3);   // 800 / 400 + 1
-  EXPECT_EQ(contact_sheet_problem(l), "");
-  const std::string big = contact_sheet_problem(contact_sheet_layout(800, 600, labels(480), 0));
-  EXPECT_NE(big.find("over the limit"), std::string::npos) << big;
+  EXPECT_TRUE(contact_sheet_fits(l));
+  // 480 frames of 800x600 in 22 columns (scale 3, margin 12): 17876 px wide, over 16384 px a side.
+  EXPECT_FALSE(contact_sheet_fits(contact_sheet_layout(800, 600, labels(480), 0)));
 }
 
 TEST(ContactSheet, LabelsAreTheTimes) {
@@ -390,4 +391,4 @@ TEST(ContactSheet, AFrameNarrowerThanItsLabelIsCentred) {
 }
 
 }  // namespace
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,5 +1,5 @@
 // Text stamped into CPU images with ImGui's built-in font (see text_stamp.h).
-#include "render/text_stamp.h"
+#include "media/text_stamp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <imgui.h>
 
-namespace qs::render {
+namespace qs::media {
 namespace {
 
 // ImGui's font atlas, built once: the default font (ProggyClean, 13 px) as an 8-bit coverage texture.
@@ -101,4 +101,4 @@ void fill_rect(RgbaView image, int x, int y, int w, int h, Rgba colour) {
                 &image.pixels[(static_cast<std::size_t>(py) * image.width + px) * 4]);
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -6,11 +6,11 @@
 #include <cstddef>
 #include <filesystem>
 
-#include "render/capture.h"
-#include "render/frame_worker.h"
-#include "render/video_encode.h"
+#include "media/frame_sink.h"
+#include "media/frame_worker.h"
+#include "media/video_encode.h"
 
-namespace qs::render {
+namespace qs::media {
 
 class VideoFileSink final : public FrameSink {
  public:
@@ -29,4 +29,4 @@ class VideoFileSink final : public FrameSink {
   FrameWorker worker_;  // last: its thread uses the encoder, so it stops first
 };
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -13,7 +13,7 @@
 
 #include "assets/image.h"
 
-namespace qs::render {
+namespace qs::media {
 
 class FrameWorker {
  public:
@@ -44,4 +44,4 @@ class FrameWorker {
   std::thread thread_;  // last: it starts once everything above exists
 };
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,15 +1,15 @@
 // A zlib stream (RFC 1950) of one dynamic-Huffman deflate block (RFC 1951) whose only matches are runs
 // of one byte (distance 1): Huffman coding without a match search. It is the PNG encoder's fast path
-// for frame sequences (render/png_encode.h), where encoding has to keep up with the render loop on the
+// for frame sequences (media/png_encode.h), where encoding has to keep up with the render loop on the
 // same two cores: several times faster than libdeflate's fastest level on rendered frames, files a few
-// per cent larger (figures in the README's benchmark section).
+// per cent larger (bench/media_bench.cpp measures both on the same rows; figures in the README).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace qs::render {
+namespace qs::media {
 
 // Compresses `size` bytes (any size, 0 included). Every zlib inflater reads the result back to exactly
 // the input. Throws std::bad_alloc only.
@@ -39,4 +39,4 @@ class RunDeflater {
 // Requires count >= 2 and 2^max_bits >= count.
 void huffman_code_lengths(const std::uint64_t* freq, int count, int max_bits, std::uint8_t* lengths);
 
-}  // namespace qs::render
+}  // namespace qs::media

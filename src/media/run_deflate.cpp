@@ -2,7 +2,7 @@
 // of the previous byte: a match at distance 1) while their frequencies are counted; then one Huffman
 // block is written from them. The output size is known exactly before the second pass, so the bit
 // writer needs no bounds checks.
-#include "render/run_deflate.h"
+#include "media/run_deflate.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@
 
 #include <libdeflate.h>
 
-namespace qs::render {
+namespace qs::media {
 namespace {
 
 constexpr int kLitLenSymbols = 286;  // 0-255 literals, 256 end of block, 257-285 lengths
@@ -401,4 +401,4 @@ std::vector<std::uint8_t> zlib_compress_runs(const std::uint8_t* data, std::size
   return out;
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,5 +1,5 @@
 // A contact sheet: captured frames in a grid, each with its label (the frame's time) printed under it
-// in ImGui's built-in font (render/text_stamp.h), written as one PNG.
+// in ImGui's built-in font (media/text_stamp.h), written as one PNG.
 #pragma once
 
 #include <cstddef>
@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "assets/image.h"
-#include "render/capture.h"
-#include "render/frame_worker.h"
+#include "media/frame_sink.h"
+#include "media/frame_worker.h"
 
-namespace qs::render {
+namespace qs::media {
 
 struct ContactSheetLayout {
   std::uint32_t frame_width = 0, frame_height = 0;
@@ -30,8 +30,8 @@ struct ContactSheetLayout {
 // widest label; frames are centred in it. Contract: at least one label, frame sides >= 1.
 ContactSheetLayout contact_sheet_layout(std::uint32_t frame_width, std::uint32_t frame_height,
                                         const std::vector<std::string>& labels, int columns);
-// "" when the sheet fits kContactSheetMaxSide / kContactSheetMaxPixels, else why, in words.
-std::string contact_sheet_problem(const ContactSheetLayout& layout);
+// Whether the sheet is within kContactSheetMaxSide a side and kContactSheetMaxPixels (media/config.h).
+bool contact_sheet_fits(const ContactSheetLayout& layout);
 // A clip time as the label shows it: "t = 0.00 s", "t = 1.25 s", "t = 0.017 s" (two decimals unless more
 // are needed, at most three).
 std::string time_label(double seconds);
@@ -49,7 +49,7 @@ class ContactSheet {
 };
 
 // The sheet as a capture's FrameSink: frames are placed on a worker thread; finish() writes the PNG
-// atomically (render/png_encode.h).
+// atomically (media/png_encode.h, PngEncoding::kBestFilterLevel6).
 class ContactSheetSink final : public FrameSink {
  public:
   ContactSheetSink(std::filesystem::path path, const ContactSheetLayout& layout,
@@ -63,4 +63,4 @@ class ContactSheetSink final : public FrameSink {
   FrameWorker worker_;  // last: its thread uses the sheet, so it stops first
 };
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,7 +1,7 @@
 // The frame worker thread (see frame_worker.h).
-#include "render/frame_worker.h"
+#include "media/frame_worker.h"
 
-namespace qs::render {
+namespace qs::media {
 
 FrameWorker::FrameWorker(std::function<void(std::size_t, assets::Image&)> consume, std::size_t depth)
     : consume_(std::move(consume)), depth_(depth ? depth : 1), thread_([this] { run(); }) {}
@@ -56,4 +56,4 @@ void FrameWorker::run() {
   }
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,17 +1,22 @@
-#include "render/frame_bench.h"
+#include "app/core/frame_bench.h"
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <functional>
 
+#include "media/png_encode.h"
+#include "media/png_writer.h"
 #include "render/capture.h"
 #include "render/offscreen_target.h"
-#include "render/png_encode.h"
 
-namespace qs::render {
+namespace qs::app {
 namespace {
 
+using render::OffscreenTarget;
+using render::Renderer;
+using render::RendererOptions;
+using render::Target;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
@@ -72,7 +77,7 @@ enum CaseId : std::size_t { kFull, kCached, kReadback, kCapture, kEncode, kCaseC
 // The renderers, targets and frames the cases share. start_round(k), then run(c) for each case.
 class Bench {
  public:
-  Bench(const gpu::Context& ctx, const Scene& scene, const std::vector<assets::Image>& textures,
+  Bench(const gpu::Context& ctx, const render::Scene& scene, const std::vector<assets::Image>& textures,
         const anim::Clip& clip, const RendererOptions& ro, const FrameBenchOptions& o)
       : ctx_(ctx),
         clip_(clip),
@@ -116,18 +121,19 @@ class Bench {
       case kReadback:
         return draw_chunk(loop(), readback_, clip_, t);
       case kCapture: {
-        std::vector<Shot> shots;
+        std::vector<std::filesystem::path> files;
         for (std::size_t i = 0; i < t.size(); ++i)
-          shots.push_back({t[i], o_.dir / ("capture_" + std::to_string(i) + ".png")});
-        const CaptureStats s = capture(ctx_, loop(), clip_, shots, {.effort = assets::PngEffort::Fast});
+          files.push_back(o_.dir / ("capture_" + std::to_string(i) + ".png"));
+        media::PngFilesSink sink(std::move(files), media::PngEncoding::kPaethRuns);
+        const render::CaptureStats s = render::capture(ctx_, loop(), clip_, t, sink, {});
         return {s.seconds, 1e6 * s.cpu_seconds_median};
       }
       default: {
         const Clock::time_point t0 = Clock::now();
-        PngScratch scratch;  // as the capture's worker keeps one (render/png_writer.h)
+        media::PngScratch scratch;  // as the capture's worker keeps one (media/png_writer.h)
         for (std::size_t i = 0; i < frames.size(); ++i)
-          save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames[i],
-                         assets::PngEffort::Fast, scratch);
+          media::save_frame_png(o_.dir / ("encode_" + std::to_string(i) + ".png"), frames[i],
+                                media::PngEncoding::kPaethRuns, scratch);
         return {seconds_since(t0), 0.0};
       }
     }
@@ -191,7 +197,7 @@ Spread spread(std::vector<double> v) {
   return {median, v.front(), v.back()};
 }
 
-FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
+FrameBenchReport run_frame_bench(const gpu::Context& ctx, const render::Scene& scene,
                                  const std::vector<assets::Image>& textures, const anim::Clip& clip,
                                  const RendererOptions& renderer, const FrameBenchOptions& o) {
   Bench bench(ctx, scene, textures, clip, renderer, o);
@@ -216,4 +222,4 @@ FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
   return rep;
 }
 
-}  // namespace qs::render
+}  // namespace qs::app

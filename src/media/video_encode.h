@@ -1,6 +1,6 @@
 // Video files from rendered RGBA frames through FFmpeg's libraries (libavcodec, libavformat,
 // libswscale): MP4 with H.264 (libx264), WebM with VP9 (libvpx), and GIF with one palette for the whole
-// clip, Floyd–Steinberg dithered (render/gif_palette.h). The file is built in memory and returned as
+// clip, Floyd–Steinberg dithered (media/gif_palette.h). The file is built in memory and returned as
 // bytes, so the caller writes it atomically and a failed encode leaves nothing on disk.
 #pragma once
 
@@ -13,14 +13,12 @@
 
 #include "assets/image.h"
 
-namespace qs::render {
+namespace qs::media {
 
 enum class VideoFormat { Mp4, Webm, Gif };
 
 // The format a file name asks for, by its extension (case-insensitive): .mp4, .webm, .gif.
 std::optional<VideoFormat> video_format_for(const std::filesystem::path& path);
-// What --help and errors list: ".mp4 (H.264), .webm (VP9), .gif".
-inline constexpr const char* kVideoExtensions = ".mp4 (H.264), .webm (VP9), .gif";
 // "H.264", "VP9", "GIF".
 const char* codec_label(VideoFormat format);
 
@@ -31,18 +29,23 @@ struct VideoSettings {
   int rate_num = 60, rate_den = 1;
 };
 
-// "" when the encoder takes these settings for a clip of `frames` frames, else what is wrong, in words:
-// H.264 and VP9 are written as yuv420p (what browsers play), which halves the chroma resolution, so
-// width and height must be even; a GIF's palette is built from the whole clip, which is kept in memory
-// (kGifMaxClipBytes).
-std::string video_settings_problem(const VideoSettings& settings, std::size_t frames);
-// A note for the user, or "": GIF frame delays are whole hundredths of a second and browsers slow
-// delays under 2 down to 10, so a GIF above 50 fps is written at 50 fps.
-std::string video_settings_note(const VideoSettings& settings);
-// The rate the file plays at: rate_num / rate_den, at most 50 for a GIF (see above).
+// What keeps the encoder from taking some settings (the caller words it for its user).
+enum class VideoProblem {
+  kNone,
+  // H.264 and VP9 are written as yuv420p (what browsers play), which halves the chroma resolution, so
+  // width and height must be even.
+  kOddSize,
+  // A GIF's palette is built from the whole clip, which is kept in memory: over kGifMaxClipBytes.
+  kGifClipTooLarge,
+};
+VideoProblem video_settings_problem(const VideoSettings& settings, std::size_t frames);
+// The bytes a GIF's clip of `frames` frames holds as RGB until its palette is built.
+double gif_clip_bytes(const VideoSettings& settings, std::size_t frames);
+// The rate the file plays at: rate_num / rate_den, at most 50 for a GIF (GIF frame delays are whole
+// hundredths of a second and browsers slow delays under 2 down to 10, so a faster GIF is written at 50).
 double playback_fps(const VideoSettings& settings);
 
-// Encodes frames one by one. Contract: settings pass video_settings_problem; every frame is
+// Encodes frames one by one. Contract: video_settings_problem(settings, 0) is kNone; every frame is
 // width x height RGBA8 (alpha is ignored), given in display order. Throws std::runtime_error naming
 // `name` (the output file, for messages only) when FFmpeg refuses or fails.
 class VideoEncoder {
@@ -61,4 +64,4 @@ class VideoEncoder {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace qs::render
+}  // namespace qs::media

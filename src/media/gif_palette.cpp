@@ -1,11 +1,11 @@
 // Median-cut palette and Floyd–Steinberg dithering (see gif_palette.h).
-#include "render/gif_palette.h"
+#include "media/gif_palette.h"
 
 #include <algorithm>
 #include <climits>
 #include <stdexcept>
 
-namespace qs::render {
+namespace qs::media {
 
 namespace {
 
@@ -165,4 +165,4 @@ std::vector<std::uint8_t> PaletteDitherer::dither(std::span<const std::uint8_t> 
   return out;
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,16 +1,16 @@
 // The contact sheet's layout, labels and PNG (see contact_sheet.h).
-#include "render/contact_sheet.h"
+#include "media/contact_sheet.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "render/config.h"
-#include "render/png_encode.h"
-#include "render/text_stamp.h"
+#include "media/config.h"
+#include "media/png_encode.h"
+#include "media/text_stamp.h"
 
-namespace qs::render {
+namespace qs::media {
 
 namespace {
 constexpr Rgba kBackground = {28, 28, 32, 255};
@@ -46,15 +46,9 @@ ContactSheetLayout contact_sheet_layout(std::uint32_t frame_width, std::uint32_t
   return l;
 }
 
-std::string contact_sheet_problem(const ContactSheetLayout& l) {
-  const std::string size = std::to_string(l.width) + "x" + std::to_string(l.height);
-  if (l.width > kContactSheetMaxSide || l.height > kContactSheetMaxSide ||
-      l.width * l.height > kContactSheetMaxPixels)
-    return "a contact sheet of " + std::to_string(l.count) + " frames in " + std::to_string(l.columns) +
-           " columns would be " + size + " px, over the limit of " + std::to_string(kContactSheetMaxSide) +
-           " px a side and " + std::to_string(kContactSheetMaxPixels >> 20) +
-           " megapixels; use a larger STEP, a smaller --size or another --columns";
-  return "";
+bool contact_sheet_fits(const ContactSheetLayout& l) {
+  return l.width <= kContactSheetMaxSide && l.height <= kContactSheetMaxSide &&
+         l.width * l.height <= kContactSheetMaxPixels;
 }
 
 std::string time_label(double seconds) {
@@ -67,7 +61,7 @@ std::string time_label(double seconds) {
 
 ContactSheet::ContactSheet(const ContactSheetLayout& layout, const std::vector<std::string>& labels)
     : layout_(layout) {
-  if (!contact_sheet_problem(layout).empty() || labels.size() != layout.count)
+  if (!contact_sheet_fits(layout) || labels.size() != layout.count)
     throw std::invalid_argument("ContactSheet: the layout is too large or the labels do not match it");
   sheet_.width = std::uint32_t(layout.width);
   sheet_.height = std::uint32_t(layout.height);
@@ -111,7 +105,7 @@ void ContactSheetSink::push(std::size_t index, assets::Image image) {
 
 void ContactSheetSink::finish() {
   worker_.finish();
-  save_frame_png(path_, sheet_.image(), assets::PngEffort::Small);
+  save_frame_png(path_, sheet_.image(), PngEncoding::kBestFilterLevel6);
 }
 
-}  // namespace qs::render
+}  // namespace qs::media

@@ -1,4 +1,4 @@
-// Run-only deflate (render/run_deflate.h): every stream inflates, with two inflaters that are not ours
+// Run-only deflate (media/run_deflate.h): every stream inflates, with two inflaters that are not ours
 // (zlib and libdeflate), to exactly the input; runs are found at every offset and of every length;
 // the Huffman code lengths are complete prefix codes within their limit, and optimal where the limit
 // does not bind.
@@ -14,7 +14,7 @@
 #include <libdeflate.h>
 #include <zlib.h>
 
-#include "render/run_deflate.h"
+#include "media/run_deflate.h"
 
 namespace {
 
@@ -22,7 +22,7 @@ using Bytes = std::vector<std::uint8_t>;
 
 // Inflates with zlib and with libdeflate; both must give `in` back.
 void expect_round_trip(const Bytes& in, const char* what) {
-  const Bytes z = qs::render::zlib_compress_runs(in.data(), in.size());
+  const Bytes z = qs::media::zlib_compress_runs(in.data(), in.size());
   Bytes back(in.size() + 1);
   uLongf n = back.size();
   ASSERT_EQ(uncompress(back.data(), &n, z.data(), z.size()), Z_OK) << what << ": zlib refuses the stream";
@@ -69,7 +69,7 @@ TEST(RunDeflate, RowsReusedAcrossCalls) {
   Bytes rows(kRowBytes * kRows);
   for (std::size_t i = 0; i < rows.size(); ++i)
     rows[i] = static_cast<std::uint8_t>(i % 7 < 3 ? 0 : rng() % 5);
-  qs::render::RunDeflater deflater;
+  qs::media::RunDeflater deflater;
   const auto round_trip = [&](const Bytes& in, std::size_t row_bytes, const Bytes& changed,
                               const char* what) {
     Bytes z;
@@ -80,7 +80,7 @@ TEST(RunDeflate, RowsReusedAcrossCalls) {
     back.resize(n);
     EXPECT_TRUE(back == in) << what << ": inflates to other bytes";
     Bytes fresh;  // what is reused must not show: the same stream as a new deflater's
-    qs::render::RunDeflater().append_zlib(in.data(), row_bytes, in.size() / row_bytes, {}, fresh);
+    qs::media::RunDeflater().append_zlib(in.data(), row_bytes, in.size() / row_bytes, {}, fresh);
     EXPECT_TRUE(z == fresh) << what << ": differs from a fresh deflater's stream";
   };
   round_trip(rows, kRowBytes, {}, "first call");
@@ -111,7 +111,7 @@ TEST(RunDeflate, RandomBytesAndSmallAlphabets) {
 TEST(RunDeflate, FlatInputCompresses) {
   const Bytes in(1 << 20, 42);
   expect_round_trip(in, "flat");
-  EXPECT_LT(qs::render::zlib_compress_runs(in.data(), in.size()).size(), 4096u);
+  EXPECT_LT(qs::media::zlib_compress_runs(in.data(), in.size()).size(), 4096u);
 }
 
 // Kraft sum over the used symbols, times 2^15: exactly 2^15 for a complete prefix code.
@@ -154,7 +154,7 @@ std::uint64_t cost(const std::vector<std::uint64_t>& freq, const std::vector<std
 
 std::vector<std::uint8_t> lengths_of(const std::vector<std::uint64_t>& freq, int max_bits) {
   std::vector<std::uint8_t> lengths(freq.size(), 99);
-  qs::render::huffman_code_lengths(freq.data(), static_cast<int>(freq.size()), max_bits, lengths.data());
+  qs::media::huffman_code_lengths(freq.data(), static_cast<int>(freq.size()), max_bits, lengths.data());
   return lengths;
 }
 
