@@ -37,7 +37,7 @@ target_include_directories(qs_imgui PUBLIC ${IMGUI_INCLUDE_DIRS} ${IMGUI_INCLUDE
 target_link_libraries(qs_imgui PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 # Third-party code: it does not link qs_defaults, so our -Wall -Wextra -Werror never reach it.
 
-# Only the window uses the backends (src/app/window/overlay*.cpp). The headless renderer uses only ImGui's
+# Only the window uses the backends (src/app/window/overlay*.cpp). The media layer uses only ImGui's
 # built-in font, rasterised on the CPU, to label images (src/media/text_stamp.cpp).
 if(TARGET quatskull)
   target_link_libraries(quatskull PRIVATE qs_imgui)
