@@ -92,8 +92,8 @@ TEST(CompareGrid, LabelBoxHoldsSwatchAndTextInsideTheCell) {
   EXPECT_LE(p.box_x + p.box_width, 401 + 399);
   EXPECT_LE(p.box_y + p.box_height, 200 + 198);
   EXPECT_GE(p.text_x, p.swatch_x + p.swatch_side);
-  EXPECT_EQ(p.text_x + text_width("matrix", 1) < p.box_x + p.box_width, true);
-  EXPECT_LE(p.text_y + text_height(1), p.box_y + p.box_height);
+  EXPECT_EQ(p.text_x + media::text_width("matrix", 1) < p.box_x + p.box_width, true);
+  EXPECT_LE(p.text_y + media::text_height(1), p.box_y + p.box_height);
   // A cell too small for its label gets none.
   EXPECT_EQ(label_placement({0, 0, 30, 30}, "matrix").box_width, 0);
 }
