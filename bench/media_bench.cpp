@@ -5,6 +5,8 @@
 // at 480x360), built by media::encode_frame_png exactly as for a sequence's frame. Every row is
 // compressed anew in each iteration (the encoder's reuse of unchanged rows would only favour run-only
 // deflate further). Counters: the zlib stream's size in bytes (out_bytes) next to the input (in_bytes).
+// QS_MEDIA_BENCH_PNG=FILE adds one more frame as case 3 (e.g. an 800x600 `quatskull render` output, the
+// size a default sequence writes).
 //
 //   build/bench/media_bench --benchmark_repetitions=5 --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -12,6 +14,7 @@
 #include <libdeflate.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,15 +25,20 @@
 
 namespace {
 
-const char* const kFrames[] = {"t2", "t6", "t7_compare"};
+const char* const kFrames[] = {"t2", "t6", "t7_compare", "QS_MEDIA_BENCH_PNG"};
+constexpr int kGoldenFrames = 3;
+
+const char* extra_png() {
+  return std::getenv("QS_MEDIA_BENCH_PNG");
+}
 
 struct Rows {
   std::vector<std::uint8_t> bytes;  // per row a filter byte and the filtered pixels (RGB)
   std::size_t row_bytes = 0, rows = 0;
 };
 
-Rows paeth_rows(const std::string& name) {
-  const qs::assets::Image image = qs::assets::load_png(std::string(QS_BENCH_FRAME_DIR "/") + name + ".png");
+Rows paeth_rows(const std::string& path) {
+  const qs::assets::Image image = qs::assets::load_png(path);
   qs::media::PngScratch scratch;
   scratch.remember = false;
   qs::media::encode_frame_png(image, qs::media::PngEncoding::kPaethRuns, scratch);
@@ -40,7 +48,9 @@ Rows paeth_rows(const std::string& name) {
 const Rows& frame_rows(std::int64_t i) {
   static const std::vector<Rows> rows = [] {
     std::vector<Rows> v;
-    for (const char* f : kFrames) v.push_back(paeth_rows(f));
+    for (int i = 0; i < kGoldenFrames; ++i)
+      v.push_back(paeth_rows(std::string(QS_BENCH_FRAME_DIR "/") + kFrames[i] + ".png"));
+    if (extra_png()) v.push_back(paeth_rows(extra_png()));
     return v;
   }();
   return rows[static_cast<std::size_t>(i)];
@@ -98,9 +108,19 @@ void BM_Libdeflate1(benchmark::State& state) {
   report(state, r, z);
 }
 
-BENCHMARK(BM_RunOnlyDeflate)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Libdeflate1)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  const int last = extra_png() ? kGoldenFrames : kGoldenFrames - 1;
+  benchmark::RegisterBenchmark("BM_RunOnlyDeflate", BM_RunOnlyDeflate)
+      ->DenseRange(0, last)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_Libdeflate1", BM_Libdeflate1)
+      ->DenseRange(0, last)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
