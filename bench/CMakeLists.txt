@@ -3,6 +3,9 @@ foreach(name anim_bench)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE qs_defaults qs_anim benchmark::benchmark)
 endforeach()
+# io_bench: the keyframes reader on the inputs whose speed the tests no longer time.
+add_executable(io_bench io_bench.cpp)
+target_link_libraries(io_bench PRIVATE qs_defaults qs_io benchmark::benchmark)
 # anim_bench also measures the window's own per-frame call (app core) on the shipped clip.
 target_link_libraries(anim_bench PRIVATE qs_app_core)
 target_compile_definitions(anim_bench PRIVATE QS_SKULL_JSON="${PROJECT_SOURCE_DIR}/assets/animations/skull.json")

@@ -1,7 +1,8 @@
-// Hostile and large inputs: each gives a clear error or a success, quickly, never a crash or a hang.
+// Hostile and large inputs: each gives a clear error or a success, never a crash. How long they take is
+// bench/io_bench.cpp's job (a wall-clock bound here would pass or fail with the machine's load); the
+// over-size file's "refused before it is read" is an address-space bound in keyframes_memory_test.cpp.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,24 +14,16 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Generous limits: the work is milliseconds, but sanitizer builds on a busy 2-core machine are slow.
-constexpr double kFast = 3.0;
 
 std::string only_message(const qs::io::LoadResult& r) {
   return r.diagnostics.size() == 1 ? r.diagnostics[0].to_string()
                                    : "(" + std::to_string(r.diagnostics.size()) + " diagnostics)";
 }
 
+// The reader stops at its depth limit: column 69 is the bracket that opens the 65th level, where it
+// refuses instead of descending through all 100000 (which would overflow the stack and crash the test).
 TEST(KeyframesLimits, HundredThousandOpenBrackets) {
-  const auto t0 = Clock::now();
   const auto r = qs::io::parse_keyframes("{\"a\":" + std::string(100000, '['), "deep.json");
-  EXPECT_LT(seconds_since(t0), kFast);
   EXPECT_FALSE(r.clip);
   EXPECT_EQ(only_message(r), "deep.json:1:69: nesting deeper than 64 levels");
 }
@@ -62,14 +55,12 @@ TEST(KeyframesLimits, DeepObjectsInsideAKey) {
 }
 
 TEST(KeyframesLimits, TenMegabytesOfSpaces) {
-  const auto t0 = Clock::now();
   const auto r = qs::io::parse_keyframes(std::string(10u << 20, ' '), "spaces.json");
-  EXPECT_LT(seconds_since(t0), kFast);
   EXPECT_EQ(only_message(r),
             "spaces.json:1:" + std::to_string((10u << 20) + 1) + ": expected a value, got end of input");
 }
 
-TEST(KeyframesLimits, ThreeThousandKeysLoadFast) {
+TEST(KeyframesLimits, ThreeThousandKeysLoad) {
   std::string text = "{\"version\": 1, \"loop\": false, \"keyframes\": [\n";
   for (int i = 0; i < 3000; ++i) {
     text += (i ? ",\n" : "") + std::string("{\"time\": ") + std::to_string(i) +
@@ -81,9 +72,7 @@ TEST(KeyframesLimits, ThreeThousandKeysLoadFast) {
   const qs::test::ScratchDir dir("io_many");
   const fs::path p = dir.path() / "many.json";
   std::ofstream(p) << text;
-  const auto t0 = Clock::now();
   const auto r = qs::io::load_keyframes(p);
-  EXPECT_LT(seconds_since(t0), kFast);
   ASSERT_TRUE(r.clip) << only_message(r);
   EXPECT_EQ(r.clip->size(), 3000u);
   EXPECT_EQ(r.clip->end_time(), 2999.0f);
@@ -95,9 +84,7 @@ TEST(KeyframesLimits, FileOverTheSizeLimit) {
   const fs::path p = dir.path() / "huge.json";
   { std::ofstream(p) << " "; }
   fs::resize_file(p, qs::io::kMaxKeyframesFileBytes + 1);  // sparse: costs no disk
-  const auto t0 = Clock::now();
   const auto r = qs::io::load_keyframes(p);
-  EXPECT_LT(seconds_since(t0), kFast);
   EXPECT_EQ(only_message(r), p.string() + ": file is too large (the limit is 64 MiB)");
 }
 

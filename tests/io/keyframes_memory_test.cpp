@@ -46,15 +46,15 @@ struct Outcome {
   char first_message[200] = {};
 };
 
-// Loads `file` in a child limited to its current size plus kBudget x the file size.
-Outcome load_with_budget(const fs::path& file) {
+// Loads `file` in a child limited to its current size plus `extra` bytes (default: kBudget x the file).
+Outcome load_with_budget(const fs::path& file, std::size_t extra = 0) {
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0) return {};
-  const std::size_t bytes = fs::file_size(file);
+  if (extra == 0) extra = kBudget * fs::file_size(file);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(pipe_fds[0]);
-    const rlim_t limit = rlim_t(vm_size() + kBudget * bytes);
+    const rlim_t limit = rlim_t(vm_size() + extra);
     const rlimit rl{limit, limit};
     if (::setrlimit(RLIMIT_AS, &rl) != 0) ::_exit(90);
     Outcome o;
@@ -166,6 +166,17 @@ TEST_F(KeyframesMemory, LargestValidClips) {
   expect_within_budget(clean, 0, "(ok)");
   const fs::path warned = keys("warned.json", "[0,0,0,1.0005]");
   expect_within_budget(warned, 0, warned.string() + ":1:");
+}
+
+// A file over the size limit is refused before any of it is read: with 1 MiB of address space to spare,
+// reading the 64 MiB (sparse) file would fail with bad_alloc (status 77) instead.
+TEST_F(KeyframesMemory, FileOverTheSizeLimitIsRefusedUnread) {
+  const fs::path p = dir_ / "huge.json";
+  { std::ofstream(p) << " "; }
+  fs::resize_file(p, qs::io::kMaxKeyframesFileBytes + 1);  // sparse: costs no disk
+  const Outcome o = load_with_budget(p, std::size_t(1) << 20);
+  EXPECT_EQ(o.status, 1) << "77 = bad_alloc: the file was read";
+  EXPECT_EQ(std::string(o.first_message), p.string() + ": file is too large (the limit is 64 MiB)");
 }
 
 }  // namespace
