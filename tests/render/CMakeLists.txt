@@ -73,9 +73,10 @@ add_test(NAME render.sequence_files COMMAND sh -c "test -s \"$0/frame_0000.png\"
 set_tests_properties(render.sequence_files PROPERTIES LABELS render DEPENDS render.sequence_validated_exit0)
 # A PNG that cannot be written mid-sequence (a directory sits at frame_0003.png): exit 1 with the error,
 # and no validation message, i.e. the frames still in flight completed before their readback buffers
-# were destroyed (before the fix this was VUID-vkDestroyBuffer-buffer-00922 and often a crash).
+# were destroyed (before the fix this was VUID-vkDestroyBuffer-buffer-00922 and often a crash). The
+# count is the run's own line, which --validate prints on failure too: a reworded message cannot pass.
 add_test(NAME render.png_error_in_sequence_exit1
-  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/frame_0003.png\" && \"$0\" render --validate --frames 0:40:1 --size 160x120 --out \"$1\" >\"$1.log\" 2>&1; rc=$?; cat \"$1.log\"; test $rc -eq 1 && grep -q 'frame_0003.png' \"$1.log\" && ! grep -qi 'validation error' \"$1.log\""
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/frame_0003.png\" && \"$0\" render --validate --frames 0:40:1 --size 160x120 --out \"$1\" >\"$1.log\" 2>&1; rc=$?; cat \"$1.log\"; test $rc -eq 1 && grep -q 'frame_0003.png' \"$1.log\" && grep -qx 'validation: 0 messages' \"$1.log\""
   $<TARGET_FILE:quatskull> ${out}/pngerr)
 set_tests_properties(render.png_error_in_sequence_exit1 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
 

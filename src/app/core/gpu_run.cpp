@@ -1,6 +1,7 @@
 #include "app/core/gpu_run.h"
 
 #include <cstdio>
+#include <exception>
 #include <memory>
 
 #include "app/core/exit_codes.h"
@@ -15,19 +16,25 @@ int run_with_gpu(const GpuCliOptions& o, const std::function<int(gpu::Context&)>
   }
   std::shared_ptr<const std::atomic<std::uint32_t>> counter;
   int rc = kExitOk;
+  std::exception_ptr error;  // a failed run is counted too: its error path is where leaks hide
   {
     gpu::Context ctx({.validate = o.validate,
                       .device_index = o.device,
                       .instance_extensions = request.instance_extensions,
                       .device_extensions = request.device_extensions});
     counter = ctx.validation_counter();
-    rc = body(ctx);
+    try {
+      rc = body(ctx);
+    } catch (...) {
+      error = std::current_exception();
+    }
   }
   if (o.validate) {
     const std::uint32_t n = counter->load();
     std::fprintf(stderr, "validation: %u messages\n", n);
     if (n > 0 && rc == kExitOk) rc = kExitBadInput;
   }
+  if (error) std::rethrow_exception(error);
   return rc;
 }
 

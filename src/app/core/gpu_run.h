@@ -18,8 +18,8 @@ struct GpuRequest {
 // --list-devices: prints every device and returns 0 (body is not called and may be empty). Otherwise
 // opens the device the options ask for and returns body(ctx); with --validate, once the context is gone
 // (so destroy-time reports such as leaks count too) it prints "validation: N messages" and turns a 0
-// result into 1 when N > 0. Throws gpu::NoDeviceError (exit 3, see cli/main.cpp) when Vulkan or a
-// suitable device is missing.
+// result into 1 when N > 0; when body throws, it prints the count before the exception goes on.
+// Throws gpu::NoDeviceError (exit 3, see cli/main.cpp) when Vulkan or a suitable device is missing.
 int run_with_gpu(const GpuCliOptions& o, const std::function<int(gpu::Context&)>& body,
                  const GpuRequest& request = {});
 
