@@ -45,7 +45,8 @@ add_executable(quatskull
   cli/cmd_render.cpp
   cli/cmd_window.cpp
   cli/main.cpp
-  cli/render_media.cpp)
+  cli/render_media.cpp
+  cli/usage_hint.cpp)
 target_link_libraries(quatskull PRIVATE qs_defaults qs_app_core qs_app_window)
 target_compile_definitions(quatskull PRIVATE QS_VERSION="${PROJECT_VERSION}")
 # The executable lives in build/bin so that ../share/quatskull is its data both in the build

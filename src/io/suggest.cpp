@@ -9,6 +9,18 @@ namespace {
 char lower(char c) {
   return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
 }
+
+template <class Names>
+std::string closest_of(std::string_view word, const Names& candidates) {
+  std::string best;
+  std::size_t best_d = static_cast<std::size_t>(-1);
+  for (std::string_view c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = std::string(c);
+  }
+  if (best_d <= 2 && 2 * best_d < std::max(word.size(), best.size())) return best;
+  return "";
+}
 }  // namespace
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -32,14 +44,11 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string closest_match(std::string_view word, std::initializer_list<std::string_view> candidates) {
-  std::string best;
-  std::size_t best_d = static_cast<std::size_t>(-1);
-  for (std::string_view c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) best_d = d, best = std::string(c);
-  }
-  if (best_d <= 2 && 2 * best_d < std::max(word.size(), best.size())) return best;
-  return "";
+  return closest_of(word, candidates);
+}
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  return closest_of(word, candidates);
 }
 
 }  // namespace qs::io

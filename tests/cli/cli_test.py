@@ -442,6 +442,42 @@ class GeneralTest(Helpers):
         self.assertIn("quatskull render --size", err)
         self.assertFalse(os.path.exists("/tmp/never.png"))
 
+    def test_misspelt_commands_and_options_suggest_the_nearest(self):
+        with tempfile.TemporaryDirectory() as d:
+            png = os.path.join(d, "a.png")
+            cases = [
+                (["rendr", "--time", "1", "--out", png], "quatskull: unknown command 'rendr' (did you mean 'render'?)"),
+                (["render", "--tme", "2"], "quatskull render: unknown option '--tme' (did you mean '--time'?)"),
+                (["render", "--tme=2"], "quatskull render: unknown option '--tme' (did you mean '--time'?)"),
+                (["pose", "--tim", "1"], "quatskull pose: unknown option '--tim' (did you mean '--time'?)"),
+                (["--scrennshot", png], "quatskull: unknown option '--scrennshot' (did you mean '--screenshot'?)"),
+                (["render", "--out", png, "--bogus"], "quatskull render: unknown option '--bogus'\n"),
+                (["frobnicate"], "quatskull: unknown command 'frobnicate'; the commands are render, pose, check, "
+                                 "bench, export (none: the window)"),
+                (["render", "--out", png, "5", "6"],
+                 "quatskull render: the following arguments were not expected: 5 6\n"),
+            ]
+            for args, words in cases:
+                code, out, err = run(*args)
+                self.assertEqual(code, 2, (args, err))
+                self.assertEqual(out, "", args)
+                self.assertIn(words, err, args)
+                self.assertIn("Run with --help for more information.", err, args)
+                self.assertNotIn("did you mean", err.replace(words, ""), args)  # one suggestion, where given
+            self.assertEqual(os.listdir(d), [])
+
+    def test_size_out_of_range_names_the_limits(self):
+        for size in ("20000x20000", "0x0", "8193x600", "800x0", "99999999x2"):
+            code, _, err = run("render", "--size", size, "--out", "/tmp/never.png")
+            self.assertEqual(code, 2, (size, err))
+            self.assertIn(f"--size: each side must be 1 to 8192 pixels (and even for an .mp4 or .webm video), "
+                          f"got '{size}'", err)
+        for size in ("800", "800X600", "x600", "-800x600"):
+            code, _, err = run("render", "--size", size, "--out", "/tmp/never.png")
+            self.assertEqual(code, 2, (size, err))
+            self.assertIn(f"--size: expected WxH, e.g. 800x600, got '{size}'", err)
+        self.assertFalse(os.path.exists("/tmp/never.png"))
+
     def test_render_out_mistakes_say_what_to_give(self):
         with tempfile.TemporaryDirectory() as d:
             # A name of the wrong kind is a usage error (2); a path that does not suit the disk, bad input (1).

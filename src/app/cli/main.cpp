@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/usage_hint.h"
 #include "app/core/exit_codes.h"
 #include "app/window/glfw_window.h"
 #include "app/window/window_app.h"
@@ -72,22 +73,25 @@ int run(int argc, char** argv) {
   const Command commands[] = {add_render_command(app), add_pose_command(app), add_check_command(app),
                               add_bench_command(app), add_export_command(app)};
   const Command window{&app, add_window_options(app)};
+  const auto chosen_command = [&] {
+    const Command* chosen = &window;
+    for (const Command& c : commands)
+      if (c.sub->parsed()) chosen = &c;
+    return chosen;
+  };
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::ParseError& e) {  // --help and --version too: CLI11 prints them, exit code 0
+    // A word CLI11 did not take is named first: a misspelt `--tme` is also why `--time` is "required".
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) || dynamic_cast<const CLI::RequiredError*>(&e))
+      if (const std::string m = unexpected_arguments_message(app, *chosen_command()->sub, argc, argv);
+          !m.empty()) {
+        std::fputs(m.c_str(), stderr);
+        return kExitUsage;
+      }
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  } catch (const CLI::CallForVersion& e) {
-    app.exit(e);
-    return kExitOk;
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitUsage;
   }
-  const Command* chosen = &window;
-  for (const Command& c : commands)
-    if (c.sub->parsed()) chosen = &c;
+  const Command* chosen = chosen_command();
   if (chosen != &window) {
     if (const std::string misplaced = window_option_given(app); !misplaced.empty()) {
       std::fprintf(stderr,

@@ -92,21 +92,24 @@ void add_gpu_options(CLI::App& sub, GpuCliOptions& o) {
 }
 
 namespace {
-bool parse_size_text(const std::string& s, std::uint32_t& w, std::uint32_t& h) {
+// "" when `s` is a size render and the window accept, otherwise what is wrong with it.
+std::string size_problem(const std::string& s, std::uint32_t& w, std::uint32_t& h) {
   const std::size_t x = s.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 >= s.size()) return false;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (i != x && (s[i] < '0' || s[i] > '9')) return false;
-  if (x > 5 || s.size() - x - 1 > 5) return false;
+  bool digits = x != std::string::npos && x > 0 && x + 1 < s.size();
+  for (std::size_t i = 0; digits && i < s.size(); ++i) digits = i == x || (s[i] >= '0' && s[i] <= '9');
+  if (!digits) return "expected WxH, e.g. 800x600, got '" + s + "'";
+  const std::string limits = "each side must be 1 to " + std::to_string(kMaxSide) +
+                             " pixels (and even for an .mp4 or .webm video), got '" + s + "'";
+  if (x > 5 || s.size() - x - 1 > 5) return limits;  // also keeps stoul below overflow
   w = static_cast<std::uint32_t>(std::stoul(s.substr(0, x)));
   h = static_cast<std::uint32_t>(std::stoul(s.substr(x + 1)));
-  return w > 0 && h > 0 && w <= kMaxSide && h <= kMaxSide;
+  return w > 0 && h > 0 && w <= kMaxSide && h <= kMaxSide ? "" : limits;
 }
 }  // namespace
 
 VkExtent2D parse_size(const std::string& s) {
   std::uint32_t w = 0, h = 0;
-  if (!parse_size_text(s, w, h)) throw CLI::ValidationError("--size", s);
+  if (!size_problem(s, w, h).empty()) throw CLI::ValidationError("--size", s);
   return {w, h};
 }
 
@@ -116,7 +119,7 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
       ->check(CLI::Validator(
           [](std::string& s) -> std::string {
             std::uint32_t w, h;
-            return parse_size_text(s, w, h) ? "" : "expected WxH, e.g. 800x600, got '" + s + "'";
+            return size_problem(s, w, h);
           },
           "WxH"));
   sub.add_option("--msaa", o.msaa, "Samples per pixel: 1 or 4")
