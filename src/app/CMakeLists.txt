@@ -16,6 +16,7 @@ add_library(qs_app_core STATIC
   core/keyframes_source.cpp
   core/lab_curves.cpp
   core/live_keyframes.cpp
+  core/output_check.cpp
   core/paths.cpp
   core/scene_assets.cpp
   core/window_report.cpp

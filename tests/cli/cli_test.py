@@ -390,6 +390,21 @@ class CheckTest(Helpers):
         self.assertTrue(p.stderr.startswith("<stdin>:1:"), p.stderr)
 
 
+def unwritable_folder(parent):
+    """A folder in which this user cannot create a file: a mode 0555 folder in `parent`, or for root (who
+    may write into those) /sys, where root cannot either. None when neither works here."""
+    if os.geteuid() != 0:
+        ro = os.path.join(parent, "ro")
+        os.mkdir(ro, 0o555)
+        return ro
+    try:
+        os.close(os.open("/sys/quatskull-probe", os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+        os.unlink("/sys/quatskull-probe")
+        return None
+    except OSError:
+        return "/sys"
+
+
 class GeneralTest(Helpers):
     def test_help_and_version_exit_0(self):
         for args in (["--help"], ["pose", "--help"], ["check", "--help"], ["--version"]):
@@ -478,6 +493,49 @@ class GeneralTest(Helpers):
             self.assertIn(f"--size: expected WxH, e.g. 800x600, got '{size}'", err)
         self.assertFalse(os.path.exists("/tmp/never.png"))
 
+    def test_outputs_that_cannot_be_created_fail_before_any_frame(self):
+        """Without a Vulkan driver and without a display, so that a check made after opening the device
+        would exit 3 and the window's after opening its window 4: exit 1 with the sentence shows that it
+        comes first, before any frame, and that nothing is left behind."""
+        env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+        env.update(VK_DRIVER_FILES="/nonexistent/icd.json", VK_ICD_FILENAMES="/nonexistent/icd.json")
+        with tempfile.TemporaryDirectory() as d:
+            ro = unwritable_folder(d)
+            if ro is None:
+                self.skipTest("no folder here refuses this user a new file")
+            a_file, missing = os.path.join(d, "file"), os.path.join(d, "missing")
+            open(a_file, "w").close()
+            not_writable = f"the folder {ro} is not writable ("
+            does_not_exist = f"the folder {missing} does not exist"
+            cases = [
+                (["render", "--frames", "0:480:1", "--out", f"{ro}/v.mp4"], f"--out {ro}/v.mp4: {not_writable}"),
+                (["render", "--frames", "0:480:1", "--out", f"{missing}/v.mp4"],
+                 f"--out {missing}/v.mp4: {does_not_exist}; create it first (mkdir -p {missing})"),
+                (["render", "--frames", "0:4:1", "--out", f"{ro}/seq"], f"--out {ro}/seq: {not_writable}"),
+                (["render", "--frames", "0:4:1", "--out", f"{ro}/new/seq"], f"--out {ro}/new/seq: {not_writable}"),
+                (["render", "--frames", "0:4:1", "--out", f"{a_file}/seq"],
+                 f"--out {a_file}/seq: the folder {a_file} does not exist ({a_file} is not a folder)"),
+                (["render", "--time", "0", "--out", f"{ro}/x.png"], f"--out {ro}/x.png: {not_writable}"),
+                (["render", "--time", "0", "--out", f"{missing}/x.png"], f"--out {missing}/x.png: {does_not_exist}"),
+                (["render", "--frames", "0:4:1", "--contact-sheet", f"{ro}/s.png"],
+                 f"--contact-sheet {ro}/s.png: {not_writable}"),
+                (["--screenshot", f"{missing}/x.png", "--frames", "3"],
+                 f"quatskull: --screenshot {missing}/x.png: {does_not_exist}"),
+                (["--screenshot-with-overlay", f"{ro}/x.png"],
+                 f"quatskull: --screenshot-with-overlay {ro}/x.png: {not_writable}"),
+                (["--report", f"{a_file}/r.json"],
+                 f"quatskull: --report {a_file}/r.json: the folder {a_file} does not exist"),
+            ]
+            for args, words in cases:
+                p = subprocess.run([QS, *args], capture_output=True, text=True, env=env, timeout=60)
+                self.assertEqual(p.returncode, 1, (args, p.stderr))
+                self.assertIn(words, p.stderr, args)
+                self.assertEqual(p.stdout, "", args)
+            self.assertEqual(sorted(os.listdir(d)), sorted(["file"] + (["ro"] if ro.startswith(d) else [])))
+            if ro.startswith(d):
+                self.assertEqual(os.listdir(ro), [])
+                os.chmod(ro, 0o755)
+
     def test_render_out_mistakes_say_what_to_give(self):
         with tempfile.TemporaryDirectory() as d:
             # A name of the wrong kind is a usage error (2); a path that does not suit the disk, bad input (1).
@@ -501,6 +559,14 @@ class RenderTest(Helpers):
         p = subprocess.run([QS, "render", "--size", "64x48", *args], stdin=stdin, capture_output=True,
                            text=True, timeout=120)
         return p.returncode, p.stdout, p.stderr
+
+    def test_sequence_creates_its_missing_folders(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "new", "deeper")
+            code, _, err = self.render("--frames", "0:2:1", "--out", out)
+            self.assertEqual(code, 0, err)
+            self.assertEqual(sorted(os.listdir(out)), ["frame_0000.png", "frame_0001.png"])
+            self.assertEqual(os.listdir(d), ["new"])  # and no probe file left where it was tried
 
     def test_sequence_without_tty_logs_progress_and_summary(self):
         with tempfile.TemporaryDirectory() as d:

@@ -203,7 +203,7 @@ class Refusals(unittest.TestCase):
             try:
                 p = run("--frames", "0:4:1", "--size", "64x48", "--out", os.path.join(d, "loop.webm"))
                 self.assertEqual(p.returncode, 1, p.stderr)
-                self.assertIn("cannot create a temporary file", p.stderr)
+                self.assertIn(f"the folder {d} is not writable", p.stderr)  # checked before any frame
                 self.assertEqual(os.listdir(d), [])
             finally:
                 os.chmod(d, 0o755)

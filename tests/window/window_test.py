@@ -259,6 +259,20 @@ class QuitWhileMinimisedTest(unittest.TestCase):
         self.assertTrue(1 <= r["minimised_waits"] <= 100, r["minimised_waits"])
 
 
+class ScreenshotFolderTest(unittest.TestCase):
+    """A --screenshot into a folder that does not exist fails before the window opens (it used to run
+    every frame and fail at exit): exit 1 with the sentence, and no report, since no frame ran."""
+
+    def test_missing_folder_fails_before_the_first_frame(self):
+        w = Window(self, "screenshot_folder")
+        missing = os.path.join(w.dir, "missing")
+        rc, r = w.run("--size", "160x120", "--frames", "30", "--screenshot", os.path.join(missing, "x.png"))
+        self.assertEqual(rc, 1, w.log())
+        self.assertIn(f"--screenshot {missing}/x.png: the folder {missing} does not exist", w.log())
+        self.assertIsNone(r, "the window opened and reported")
+        self.assertEqual(sorted(os.listdir(w.dir)), ["window.log"])
+
+
 class StaticCacheTest(unittest.TestCase):
     """How the window draws, from the report's scene_frames and frame_time: with a still camera the
     static layer is drawn once and copied into every later frame, --no-static-cache draws every object

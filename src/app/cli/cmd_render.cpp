@@ -19,6 +19,7 @@
 #include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
+#include "app/core/output_check.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
 #include "render/compare_grid.h"
@@ -120,7 +121,8 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
       return "--out " + out +
              ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
-    return "";
+    const std::string why = output_folder_problem(p);  // a missing folder is created, an unwritable one not
+    return why.empty() ? "" : "--out " + out + ": " + why;
   }
   code = kExitBadInput;
   if (fs::is_directory(p, ec))
@@ -139,11 +141,8 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
            fs::path(p).replace_extension(".png").string() + " (with --frames: a video ending in " +
            render::kVideoExtensions + ")";
   }
-  const fs::path parent = p.parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    return "--out " + out + ": the directory " + parent.string() +
-           " does not exist; create it first (mkdir -p " + parent.string() + ") or give another path";
-  return "";
+  const std::string why = output_file_problem(p);
+  return why.empty() ? "" : "--out " + out + ": " + why;
 }
 
 // frame_*.png files in `dir` that this run will not rewrite: removed with --clean, else a warning, so

@@ -1,13 +1,40 @@
 // The window (no sub-command): its options on the root app, the controls in --help.
 #include <climits>
+#include <cstdio>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "app/core/compare_options.h"
+#include "app/core/exit_codes.h"
+#include "app/core/output_check.h"
 #include "app/window/overlay_panels.h"
 #include "app/window/window_app.h"
 
 namespace qs::app {
+
+namespace {
+// The files the window writes, checked before it opens: a --screenshot into a folder that does not
+// exist would otherwise fail at exit, after every frame has run. "" when all can be written.
+std::string window_output_problem(const WindowOptions& o) {
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--screenshot", &o.screenshot},
+      {"--screenshot-with-overlay", &o.screenshot_with_overlay},
+      {"--report", &o.report}};
+  for (const auto& [flag, file] : outputs)
+    if (!file->empty())
+      if (const std::string why = output_file_problem(*file); !why.empty())
+        return std::string(flag) + " " + *file + ": " + why;
+  return "";
+}
+
+int run_window_checked(const WindowOptions& o) {
+  if (const std::string why = o.gpu.list_devices ? "" : window_output_problem(o); !why.empty()) {
+    std::fprintf(stderr, "quatskull: %s\n", why.c_str());
+    return kExitBadInput;
+  }
+  return run_window(o);
+}
+}  // namespace
 
 std::function<int()> add_window_options(CLI::App& app) {
   auto o = std::make_shared<WindowOptions>();
@@ -61,7 +88,7 @@ std::function<int()> add_window_options(CLI::App& app) {
       std::string("Window controls:\n") + kControlsHelp +
       "\nThe keyframes file is watched: saving it reloads the animation (an invalid file keeps the last\n"
       "good one and shows the error). Without a display the window exits with code 4.");
-  return [o] { return run_window(*o); };
+  return [o] { return run_window_checked(*o); };
 }
 
 }  // namespace qs::app

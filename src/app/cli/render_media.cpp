@@ -11,6 +11,7 @@
 #include "anim/playback.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
+#include "app/core/output_check.h"
 #include "app/core/scene_assets.h"
 #include "render/capture.h"
 #include "render/contact_sheet.h"
@@ -37,17 +38,14 @@ render::VideoSettings video_settings(const MediaRequest& r) {
   return {*render::video_format_for(r.out), e.width, e.height, int(num), int(den)};
 }
 
-// A file the command will write: its folder must exist, and it must not be a directory.
+// A file the command will write: not a directory, in a folder that exists and can be written.
 std::string file_out_problem(const std::string& flag, const std::string& out, int& code) {
   std::error_code ec;
   const fs::path p(out);
   code = kExitBadInput;
   if (fs::is_directory(p, ec)) return flag + " " + out + ": is a directory; give a file name";
-  const fs::path parent = p.parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    return flag + " " + out + ": the directory " + parent.string() +
-           " does not exist; create it first (mkdir -p " + parent.string() + ") or give another path";
-  return "";
+  const std::string why = output_file_problem(p);
+  return why.empty() ? "" : flag + " " + out + ": " + why;
 }
 
 // Without labels (before the clip is loaded) the sheet is as small as it can be: a first check.
