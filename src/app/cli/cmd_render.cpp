@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "anim/playback.h"
@@ -192,7 +194,9 @@ std::vector<render::Shot> sequence_shots(const RenderCliOptions& o, const anim::
   FrameRange r;
   parse_frames(o.frames, r);
   const std::filesystem::path dir(o.out);
-  std::filesystem::create_directories(dir);
+  std::error_code ec;  // out_problem checked the folder; this is what can still happen (a full disk, a race)
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("--out " + o.out + ": cannot create the folder: " + ec.message());
   handle_stale_frames(dir, r, o.clean);
   std::vector<render::Shot> shots;
   for (long long f = r.start; f < r.end; f += r.step)

@@ -98,8 +98,8 @@ std::string size_problem(const std::string& s, std::uint32_t& w, std::uint32_t& 
   bool digits = x != std::string::npos && x > 0 && x + 1 < s.size();
   for (std::size_t i = 0; digits && i < s.size(); ++i) digits = i == x || (s[i] >= '0' && s[i] <= '9');
   if (!digits) return "expected WxH, e.g. 800x600, got '" + s + "'";
-  const std::string limits = "each side must be 1 to " + std::to_string(kMaxSide) +
-                             " pixels (and even for an .mp4 or .webm video), got '" + s + "'";
+  std::string limits = "each side must be 1 to " + std::to_string(kMaxSide) +
+                       " pixels (and even for an .mp4 or .webm video), got '" + s + "'";
   if (x > 5 || s.size() - x - 1 > 5) return limits;  // also keeps stoul below overflow
   w = static_cast<std::uint32_t>(std::stoul(s.substr(0, x)));
   h = static_cast<std::uint32_t>(std::stoul(s.substr(x + 1)));
