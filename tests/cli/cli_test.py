@@ -468,9 +468,10 @@ class GeneralTest(Helpers):
                 (["--scrennshot", png], "quatskull: unknown option '--scrennshot' (did you mean '--screenshot'?)"),
                 (["render", "--out", png, "--bogus"], "quatskull render: unknown option '--bogus'\n"),
                 (["frobnicate"], "quatskull: unknown command 'frobnicate'; the commands are render, pose, check, "
-                                 "bench, export (none: the window)"),
+                                 "bench, export (or none, for the window)"),
                 (["render", "--out", png, "5", "6"],
                  "quatskull render: the following arguments were not expected: 5 6\n"),
+                (["pose", "5"], "--time is required\n"),  # a stray value does not explain a missing option
             ]
             for args, words in cases:
                 code, out, err = run(*args)

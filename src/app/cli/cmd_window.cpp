@@ -2,6 +2,8 @@
 #include <climits>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "app/cli/commands.h"
 #include "app/core/compare_options.h"

@@ -83,8 +83,10 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {  // --help and --version too: CLI11 prints them, exit code 0
     // A word CLI11 did not take is named first: a misspelt `--tme` is also why `--time` is "required".
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) || dynamic_cast<const CLI::RequiredError*>(&e))
-      if (const std::string m = unexpected_arguments_message(app, *chosen_command()->sub, argc, argv);
+    const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    if (required || dynamic_cast<const CLI::ExtrasError*>(&e))
+      if (const std::string m =
+              unexpected_arguments_message(app, *chosen_command()->sub, argc, argv, required);
           !m.empty()) {
         std::fputs(m.c_str(), stderr);
         return kExitUsage;

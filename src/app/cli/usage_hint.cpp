@@ -1,3 +1,4 @@
+// CLI11's leftover arguments as the first unknown word with the nearest known one (see usage_hint.h).
 #include "app/cli/usage_hint.h"
 
 #include <algorithm>
@@ -57,7 +58,7 @@ std::string did_you_mean(const std::string& guess) {
 }  // namespace
 
 std::string unexpected_arguments_message(const CLI::App& root, const CLI::App& command, int argc,
-                                         const char* const* argv) {
+                                         const char* const* argv, bool options_only) {
   const std::vector<std::string> extras = left_over(root, argc, argv);
   const bool window = &command == &root;
   const std::string who = window ? "quatskull: " : "quatskull " + command.get_name() + ": ";
@@ -68,11 +69,12 @@ std::string unexpected_arguments_message(const CLI::App& root, const CLI::App& c
     const std::string name = first.substr(0, first.find('='));
     return who + "unknown option '" + name + "'" + did_you_mean(nearest_option(command, name)) + more;
   }
+  if (options_only) return "";
   if (window) {
     const std::vector<std::string> commands = command_names(root);
     const std::string guess = io::closest_match(first, commands);
     return who + "unknown command '" + first + "'" +
-           (guess.empty() ? "; the commands are " + joined(commands, ", ") + " (none: the window)"
+           (guess.empty() ? "; the commands are " + joined(commands, ", ") + " (or none, for the window)"
                           : did_you_mean(guess)) +
            more;
   }

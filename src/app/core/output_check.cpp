@@ -1,3 +1,4 @@
+// Output checks by trying: a temporary file created and removed in the folder (see output_check.h).
 #include "app/core/output_check.h"
 
 #include <fcntl.h>
