@@ -17,6 +17,7 @@ add_library(qs_app_core STATIC
   core/keyframes_source.cpp
   core/lab_curves.cpp
   core/live_keyframes.cpp
+  core/output_check.cpp
   core/paths.cpp
   core/scene_assets.cpp
   core/window_report.cpp
@@ -46,7 +47,8 @@ add_executable(quatskull
   cli/cmd_render.cpp
   cli/cmd_window.cpp
   cli/main.cpp
-  cli/render_media.cpp)
+  cli/render_media.cpp
+  cli/usage_hint.cpp)
 target_link_libraries(quatskull PRIVATE qs_defaults qs_app_core qs_app_window)
 target_compile_definitions(quatskull PRIVATE QS_VERSION="${PROJECT_VERSION}")
 # The executable lives in build/bin so that ../share/quatskull is its data both in the build

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "anim/playback.h"
@@ -19,6 +21,7 @@
 #include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
+#include "app/core/output_check.h"
 #include "app/core/scene_assets.h"
 #include "media/png_writer.h"
 #include "media/video_encode.h"
@@ -122,7 +125,8 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
     if (fs::exists(p, ec) && !fs::is_directory(p, ec))
       return "--out " + out +
              ": exists and is not a directory; with --frames give a directory, e.g. --out frames";
-    return "";
+    const std::string why = output_folder_problem(p);  // a missing folder is created, an unwritable one not
+    return why.empty() ? "" : "--out " + out + ": " + why;
   }
   code = kExitBadInput;
   if (fs::is_directory(p, ec))
@@ -141,11 +145,8 @@ std::string out_problem(const std::string& out, bool sequence, int& code) {
            fs::path(p).replace_extension(".png").string() + " (with --frames: a video ending in " +
            kVideoExtensions + ")";
   }
-  const fs::path parent = p.parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    return "--out " + out + ": the directory " + parent.string() +
-           " does not exist; create it first (mkdir -p " + parent.string() + ") or give another path";
-  return "";
+  const std::string why = output_file_problem(p);
+  return why.empty() ? "" : "--out " + out + ": " + why;
 }
 
 // frame_*.png files in `dir` that this run will not rewrite: removed with --clean, else a warning, so
@@ -201,7 +202,9 @@ Frames sequence_frames(const RenderCliOptions& o, const anim::Clip& clip) {
   FrameRange r;
   parse_frames(o.frames, r);
   const std::filesystem::path dir(o.out);
-  std::filesystem::create_directories(dir);
+  std::error_code ec;  // out_problem checked the folder; this is what can still happen (a full disk, a race)
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("--out " + o.out + ": cannot create the folder: " + ec.message());
   handle_stale_frames(dir, r, o.clean);
   Frames frames;
   for (long long f = r.start; f < r.end; f += r.step) {
