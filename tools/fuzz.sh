@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the project's input parsers with libFuzzer (tests/fuzz/, README "Fuzzing").
+# Fuzzes the project's input parsers with libFuzzer (tests/fuzz/; docs/testing.md "Fuzzing").
 #   tools/fuzz.sh TARGET SECONDS [libFuzzer options...]
 # TARGET is json, keyframes, obj, gltf, glb, gltf_anim, skull_txt, png or png_encode, or "all" for each
 # in turn (SECONDS each). Builds the `fuzz` preset (clang-14, build-fuzz/) and runs one fuzzing process per target.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders the skull from the front, three-quarter, side and top with `quatskull render` and joins the
-# views into docs/skull-views.png (the contact sheet the README shows). Needs a build (tools/demo.sh or
+# views into docs/skull-views.png (the contact sheet docs/architecture.md shows). Needs a build (tools/demo.sh or
 # tools/test.sh) and, for the sheet, ImageMagick's `convert` (apt-get install imagemagick).
 #   tools/render-skull-views.sh [MODEL [OUT.png [VIEWS_DIR]]]
 # MODEL defaults to the bundled skull, OUT.png to docs/skull-views.png; OUT.png "-" writes no sheet.

@@ -2,7 +2,7 @@
 // of one byte (distance 1): Huffman coding without a match search. It is the PNG encoder's fast path
 // for frame sequences (media/png_encode.h), where encoding has to keep up with the render loop on the
 // same two cores: several times faster than libdeflate's fastest level on rendered frames, files a few
-// per cent larger (bench/media_bench.cpp measures both on the same rows; figures in the README).
+// per cent larger (bench/media_bench.cpp measures both on the same rows; figures in docs/performance.md).
 #pragma once
 
 #include <cstddef>
