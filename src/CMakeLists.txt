@@ -11,13 +11,16 @@ function(qs_layer name)
   target_link_libraries(qs_${name} PUBLIC ${L_DEPS} PRIVATE qs_defaults ${L_PRIVATE_DEPS})
 endfunction()
 
-qs_layer(base SOURCES atomic_file.cpp read_file.cpp)
+qs_layer(base SOURCES atomic_file.cpp format_number.cpp json_write.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp quat.cpp DEPS qs_glm)
-qs_layer(anim SOURCES clip.cpp clip_build.cpp compare.cpp default_clip.cpp handedness.cpp playback.cpp DEPS qs_math)
+qs_layer(anim
+  SOURCES clip.cpp clip_build.cpp compare.cpp default_clip.cpp handedness.cpp playback.cpp
+  DEPS qs_math
+  PRIVATE_DEPS qs_base)
 qs_layer(io
   SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
-  DEPS qs_anim
-  PRIVATE_DEPS qs_base qs_math)
+  DEPS qs_anim qs_base
+  PRIVATE_DEPS qs_math)
 qs_layer(assets
   SOURCES gltf_anim_data.cpp gltf_animation.cpp gltf_animation_extras.cpp gltf_export.cpp gltf_loader.cpp
           gltf_scan.cpp image.cpp load_mesh.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skull_txt.cpp textures.cpp
