@@ -2,9 +2,13 @@
 // No Vulkan, no JSON here: the JSON format lives in src/io.
 #pragma once
 
+#include <array>
 #include <cfloat>
 #include <cstddef>
+#include <optional>
 #include <span>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -26,6 +30,25 @@ inline constexpr float kMaxMagnitude = FLT_MAX / 4;  // about 8.5e37
 // (JSON "cubic"), its tangents taken from the neighbouring keys: Catmull-Rom for translation and scale,
 // Shoemake's SQUAD for the rotation (math::squad_control; see Clip::build).
 enum class Interpolation : unsigned char { Linear, Step, CubicSpline, Cubic };
+
+// The keyframes format's words for a keyframe list's interpolations, in that order: JSON's
+// "interpolation" (src/io) and the glTF extras (src/assets) both use them.
+inline constexpr std::array<std::pair<Interpolation, std::string_view>, 3> kInterpolationWords = {{
+    {Interpolation::Linear, "linear"},
+    {Interpolation::Step, "step"},
+    {Interpolation::Cubic, "cubic"},
+}};
+// "linear", "step" or "cubic"; CubicSpline, which no keyframe list has, reads "linear".
+inline std::string_view interpolation_word(Interpolation m) {
+  for (const auto& [mode, word] : kInterpolationWords)
+    if (mode == m) return word;
+  return "linear";
+}
+inline std::optional<Interpolation> interpolation_from_word(std::string_view w) {
+  for (const auto& [mode, word] : kInterpolationWords)
+    if (word == w) return mode;
+  return std::nullopt;
+}
 
 // Port of the lecture's Keyframe {TimePos, Translation, Scale, RotationQuat}.
 struct Keyframe {

@@ -33,15 +33,6 @@ bool explained(float t, const std::vector<ExtraKey>& keys, bool rotation) {
   return false;
 }
 
-anim::Interpolation mode_of(const std::string& name) {
-  return name == "step"    ? anim::Interpolation::Step
-         : name == "cubic" ? anim::Interpolation::Cubic
-                           : anim::Interpolation::Linear;
-}
-const char* name_of(anim::Interpolation mode) {
-  return mode == anim::Interpolation::Step ? "step" : mode == anim::Interpolation::Cubic ? "cubic" : "linear";
-}
-
 // The clip from the extras' keys with the channels' values at those times, or why it does not fit.
 std::optional<anim::Clip> keyframe_clip(const anim::Clip& channels, const std::vector<ExtraKey>& keys,
                                         bool loop, std::string& why) {
@@ -84,8 +75,9 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
   for (const json& k : list) {
     const auto t = k.is_object() ? k.find("time") : k.end();
     const auto m = k.is_object() ? k.find("interpolation") : k.end();
-    if (t == k.end() || !t->is_number() || m == k.end() || !m->is_string() ||
-        (*m != "linear" && *m != "step" && *m != "cubic")) {
+    const std::optional<anim::Interpolation> mode =
+        m != k.end() && m->is_string() ? anim::interpolation_from_word(m->get<std::string>()) : std::nullopt;
+    if (t == k.end() || !t->is_number() || !mode) {
       why = "a key is not {\"time\": number, \"interpolation\": \"linear\", \"step\" or \"cubic\"}";
       return std::nullopt;
     }
@@ -94,7 +86,7 @@ std::optional<std::vector<ExtraKey>> read_keys(const json& list, std::string& wh
       why = "a key time is beyond the float range";
       return std::nullopt;
     }
-    keys.push_back({float(time), mode_of(m->get<std::string>())});
+    keys.push_back({float(time), *mode});
   }
   return keys;
 }
@@ -106,7 +98,8 @@ json make_extras(const anim::Clip& clip, std::string_view keyframes_json) {
   if (!clip.keys().empty()) {
     json keys = json::array();
     for (const anim::Keyframe& k : clip.keys())
-      keys.push_back({{"time", double(k.time)}, {"interpolation", name_of(k.interpolation)}});
+      keys.push_back({{"time", double(k.time)},
+                      {"interpolation", std::string(anim::interpolation_word(k.interpolation))}});
     q["keyframes"] = std::move(keys);
     if (!keyframes_json.empty()) q["keyframes_json"] = std::string(keyframes_json);
   }
