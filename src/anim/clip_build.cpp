@@ -2,7 +2,6 @@
 // finite), and the per-segment data the sampler needs.
 #include <algorithm>
 #include <cfloat>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -10,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "anim/clip.h"
+#include "base/format_number.h"
 
 namespace qs::anim {
 namespace {
@@ -28,12 +28,9 @@ bool bounded4(math::Quat q, float limit) {
          std::fabs(q.w) <= limit;
 }
 
-// Shortest text that reads back to v: ostream's default 6 digits printed 1.0000001 <= 1 as "1 <= 1".
-std::string num(float v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+// Numbers in messages are the shortest text that reads back to them: ostream's default 6 digits
+// printed 1.0000001 <= 1 as "1 <= 1".
+using base::shortest;
 
 // The time rules for element i of a time list; `name(i)` is how a message names time i.
 template <typename Name>
@@ -43,22 +40,22 @@ void check_time(std::span<const float> times, std::size_t i, const Name& name) {
   if (i == 0) return;
   const float prev = times[i - 1];
   if (!(t > prev))
-    throw ClipError(name(i) + ": must be greater than " + name(i - 1) + " (" + num(t) + " <= " + num(prev) +
-                    ")");
+    throw ClipError(name(i) + ": must be greater than " + name(i - 1) + " (" + shortest(t) +
+                    " <= " + shortest(prev) + ")");
   // A gap that overflows (−3e38 to 3e38) would make 1/Δt zero and (t − t0)·0 NaN.
   if (!std::isfinite(t - prev))
-    throw ClipError(name(i) + ": too far from " + name(i - 1) + " (" + num(t) + " - " + num(prev) +
+    throw ClipError(name(i) + ": too far from " + name(i - 1) + " (" + shortest(t) + " - " + shortest(prev) +
                     " is beyond the float range)");
   // Denormal gaps (≲ 3e-39 s) would make the segment's 1/Δt infinite and every sample in it NaN.
   if (!std::isfinite(1.0f / (t - prev)))
-    throw ClipError(name(i) + ": too close to " + name(i - 1) + " (" + num(t) + " - " + num(prev) +
+    throw ClipError(name(i) + ": too close to " + name(i - 1) + " (" + shortest(t) + " - " + shortest(prev) +
                     " is below the float range)");
 }
 
 void check_translation(glm::vec3 v, const std::string& name) {
   if (!finite3(v)) throw ClipError(name + ": must be finite");
   if (!bounded3(v))
-    throw ClipError(name + ": every component must be within ±" + num(kMaxMagnitude) +
+    throw ClipError(name + ": every component must be within ±" + shortest(kMaxMagnitude) +
                     " (so that interpolation stays finite)");
 }
 
@@ -66,7 +63,7 @@ void check_scale(glm::vec3 v, const std::string& name) {
   if (!finite3(v) || !(v.x > 0.0f && v.y > 0.0f && v.z > 0.0f))
     throw ClipError(name + ": every component must be finite and greater than 0");
   if (!bounded3(v))
-    throw ClipError(name + ": every component must be at most " + num(kMaxMagnitude) +
+    throw ClipError(name + ": every component must be at most " + shortest(kMaxMagnitude) +
                     " (so that interpolation stays finite)");
 }
 
@@ -118,7 +115,7 @@ void check_tangents(const Track<T>& tr, const std::string& label, const Bounded&
     const auto check = [&](const T& tangent, const char* which, std::size_t k) {
       if (!bounded(tangent, dt))
         throw ClipError(label + "." + which + "[" + std::to_string(k) +
-                        "]: must be finite, and each component times the segment length (" + num(dt) +
+                        "]: must be finite, and each component times the segment length (" + shortest(dt) +
                         " s) small enough to interpolate");
     };
     check(tr.out_tangents[i], "out_tangents", i);
@@ -210,7 +207,7 @@ void derive_tangents(Vec3Track& tr, const char* label, const Name& segment) {
         throw ClipError(segment(i) + ": 'cubic': the " + label +
                             " tangent from the neighbouring keys (change per second) is too large to "
                             "interpolate: each component times the segment length (" +
-                            num(dt) + " s) must be within ±" + num(kMaxMagnitude),
+                            shortest(dt) + " s) must be within ±" + shortest(kMaxMagnitude),
                         i);
     tr.out_tangents[i] = out;
     tr.in_tangents[i + 1] = in;

@@ -12,7 +12,6 @@ add_library(qs_app_core STATIC
   core/file_watcher.cpp
   core/frame_times.cpp
   core/gpu_run.cpp
-  core/json_out.cpp
   core/keyframes_source.cpp
   core/lab_curves.cpp
   core/live_keyframes.cpp
@@ -24,8 +23,8 @@ add_library(qs_app_core STATIC
 target_include_directories(qs_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # glfw: only its key codes, for the script hook's key names (core opens no window).
 target_link_libraries(qs_app_core
-  PUBLIC qs_anim qs_assets qs_gpu qs_io qs_render CLI11::CLI11
-  PRIVATE qs_defaults qs_base qs_math glfw)
+  PUBLIC qs_anim qs_assets qs_base qs_gpu qs_io qs_render CLI11::CLI11
+  PRIVATE qs_defaults qs_math glfw)
 target_compile_definitions(qs_app_core PRIVATE QS_DATA_DIR_NAME="${QS_DATA_DIR_NAME}")
 
 add_library(qs_app_window STATIC

@@ -1,13 +1,13 @@
 // The importer's raw animation list and its accessor reads (see gltf_anim_data.h).
 #include "assets/gltf_anim_data.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 #include "assets/gltf_scan.h"
 #include "assets/mesh.h"
+#include "base/format_number.h"
 
 namespace qs::assets::gltf_anim {
 namespace {
@@ -142,11 +142,7 @@ const char* component_name(int c) {
   }
 }
 
-std::string num(float v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+using base::shortest;  // numbers in messages read back exactly
 
 float read_float(const unsigned char* p) {
   float f;
@@ -231,12 +227,12 @@ std::vector<float> Accessors::times(int index, const std::string& what) const {
   std::vector<float> t(v.count);
   for (std::size_t i = 0; i < v.count; ++i) {
     t[i] = read_float(v.data + i * v.stride);
-    const std::string at = what + ": time " + std::to_string(i) + " (" + num(t[i]) + ")";
+    const std::string at = what + ": time " + std::to_string(i) + " (" + shortest(t[i]) + ")";
     if (!std::isfinite(t[i]))
       throw LoadError(what + ": time " + std::to_string(i) + " is not a finite number");
     if (i == 0 && t[i] < 0.0f) throw LoadError(at + " is negative; key times start at 0 or later");
     if (i > 0 && !(t[i] > t[i - 1]))
-      throw LoadError(at + " is not greater than time " + std::to_string(i - 1) + " (" + num(t[i - 1]) +
+      throw LoadError(at + " is not greater than time " + std::to_string(i - 1) + " (" + shortest(t[i - 1]) +
                       "); key times must strictly increase");
   }
   return t;

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cfloat>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
 
 #include "anim/handedness.h"
 #include "assets/gltf_anim_data.h"
+#include "base/format_number.h"
 
 namespace qs::assets {
 namespace {
@@ -21,11 +21,7 @@ using gltf_anim::RawChannel;
 
 constexpr const char* kPaths[3] = {"translation", "rotation", "scale"};
 
-std::string num(float v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+using base::shortest;  // numbers in messages read back exactly
 
 std::string named(const char* kind, std::size_t i, const std::string& name) {
   return std::string(kind) + " " + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
@@ -197,7 +193,8 @@ bool finite_value(math::Quat q) {
 std::string value_problem(glm::vec3 v, int path) {
   if (!finite_value(v)) return "is not finite";
   for (int c = 0; c < 3; ++c) {
-    if (std::fabs(v[c]) > anim::kMaxMagnitude) return "has a component beyond ±" + num(anim::kMaxMagnitude);
+    if (std::fabs(v[c]) > anim::kMaxMagnitude)
+      return "has a component beyond ±" + shortest(anim::kMaxMagnitude);
     if (path == 2 && !(v[c] > 0.0f))
       return "has a component <= 0 (zero and negative scales are not supported)";
   }

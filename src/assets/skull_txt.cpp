@@ -6,6 +6,7 @@
 #include "assets/mesh_utils.h"
 #include "assets/model_file.h"
 #include "base/atomic_file.h"
+#include "base/format_number.h"
 
 namespace qs::assets {
 namespace {
@@ -139,23 +140,14 @@ void write_skull_txt(const std::filesystem::path& path, const Mesh& mesh) {
     throw std::runtime_error(path.string() + ": mesh has mismatched normals or a partial triangle");
   std::string out;
   out.reserve(mesh.positions.size() * 64 + mesh.indices.size() * 8 + 128);
-  auto put = [&out](auto v) {
-    char buf[32];
-    // Shortest text that reads back to exactly the same float: the round trip is lossless.
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    (void)ec;
-    out.append(buf, end);
-  };
-  out += "VertexCount: ";
-  put(mesh.positions.size());
-  out += "\nTriangleCount: ";
-  put(mesh.indices.size() / 3);
+  out += "VertexCount: " + std::to_string(mesh.positions.size());
+  out += "\nTriangleCount: " + std::to_string(mesh.indices.size() / 3);
   out += "\nVertexList (pos, normal)\n{\n";
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
     for (const float v : {p.x, p.y, p.z, n.x, n.y, n.z}) {
       out += ' ';
-      put(v);
+      out += base::shortest(v);  // the shortest text that reads back to exactly v: lossless
     }
     out += '\n';
   }
@@ -163,7 +155,7 @@ void write_skull_txt(const std::filesystem::path& path, const Mesh& mesh) {
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
     for (const std::uint32_t v : {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]}) {
       out += ' ';
-      put(v);
+      out += std::to_string(v);
     }
     out += '\n';
   }

@@ -2,24 +2,19 @@
 #include "io/keyframes_authored.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 
 #include <glm/trigonometric.hpp>
 
+#include "base/format_number.h"
+#include "base/json_write.h"
 #include "io/json.h"
 #include "io/keyframes_json.h"
 #include "math/quat.h"
 
 namespace qs::io {
-
-std::string shortest(float v) {
-  if (v == 0.0f) return "0";  // also -0
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip, "C" locale
-  return std::string(buf, r.ptr);
-}
 
 namespace {
 
@@ -157,8 +152,14 @@ std::optional<AuthoredFile> read_authored(std::string text) {
 
 namespace {
 
+// The shortest text that reads back as `v` ("0.25", "30", "1e-07"), and "0" for -0: an edited value
+// is written as a person would type it.
+std::string shortest(float v) {
+  return v == 0.0f ? "0" : base::shortest(v);
+}
+
 std::string vec(glm::vec3 v) {
-  return "[" + shortest(v.x) + ", " + shortest(v.y) + ", " + shortest(v.z) + "]";
+  return base::json::array(std::initializer_list<float>{v.x, v.y, v.z}, shortest);
 }
 
 std::string scale_text(glm::vec3 s, bool uniform_allowed) {
@@ -167,8 +168,8 @@ std::string scale_text(glm::vec3 s, bool uniform_allowed) {
 
 std::string quaternion_text(const KeyFields& k) {
   const math::Quat q = math::from_axis_angle(k.axis, glm::radians(k.degrees));
-  return "{\"quaternion\": [" + shortest(q.x) + ", " + shortest(q.y) + ", " + shortest(q.z) + ", " +
-         shortest(q.w) + "]}";
+  return base::json::object(
+      {{"quaternion", base::json::array(std::initializer_list<float>{q.x, q.y, q.z, q.w}, shortest)}});
 }
 
 // Spaces before the key's '{' on its line: a new key's second line is indented one more.

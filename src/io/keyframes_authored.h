@@ -55,7 +55,4 @@ std::optional<AuthoredFile> read_authored(std::string text);
 std::string write_authored(const AuthoredFile& f, const std::vector<KeyFields>& keys,
                            const std::vector<int>& origin, bool loop);
 
-// The shortest decimal that reads back as `v` ("0.25", "30", "1e-07"); 0 for -0.
-std::string shortest(float v);
-
 }  // namespace qs::io

@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/format_number.h"
 #include "io/json.h"
 #include "io/suggest.h"
 #include "math/quat.h"
@@ -31,12 +32,9 @@ constexpr double kQuatWarn = 1e-3;
 // Degrees are converted with deg·π/180 in float: beyond this deg·π overflows.
 constexpr float kMaxDegrees = 1e38f;
 
-// Six digits (%.6g, but locale-independent): enough to see how far off a length is, without float
-// noise like 1.00199997.
+// Six digits: enough to see how far off a length is, without float noise like 1.00199997.
 std::string fmt(double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
+  return base::significant(v, base::kMessageDigits);
 }
 
 std::string lowercase(std::string s) {

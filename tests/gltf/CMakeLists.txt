@@ -18,7 +18,7 @@ set(npm_dir ${CMAKE_BINARY_DIR}/npm)
 set(samples_dir ${CMAKE_BINARY_DIR}/gltf-samples)
 
 add_executable(gltf_samples gltf_samples.cpp)
-target_link_libraries(gltf_samples PRIVATE qs_defaults qs_assets qs_io)
+target_link_libraries(gltf_samples PRIVATE qs_defaults qs_assets qs_base qs_io)
 
 add_test(NAME gltf.npm_ci
          COMMAND ${CMAKE_COMMAND} -DNPM=${QS_NPM} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DDEST=${npm_dir}

@@ -12,6 +12,7 @@
 
 #include "assets/gltf_export.h"
 #include "assets/load_mesh.h"
+#include "base/format_number.h"
 #include "io/keyframes_json.h"
 
 namespace {
@@ -84,11 +85,7 @@ void write_times(const fs::path& file, const anim::Clip& c) {
   std::uniform_real_distribution<float> u(0.0f, c.end_time());
   while (ts.size() < 600) ts.push_back(u(gen));
   std::string out;
-  char buf[32];
-  for (const float t : ts) {
-    std::snprintf(buf, sizeof buf, "%.9g\n", double(t));
-    out += buf;
-  }
+  for (const float t : ts) out += base::significant(t, base::kFloatDigits) + "\n";
   std::ofstream(file, std::ios::binary) << out;
 }
 

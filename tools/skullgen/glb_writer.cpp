@@ -1,26 +1,69 @@
 #include "glb_writer.h"
 
-#include <charconv>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/common.hpp>
 
 #include "base/atomic_file.h"
+#include "base/json_write.h"
 
 namespace qs::skullgen {
 namespace {
 
-// %.9g round-trips every float exactly; to_chars gives exactly printf's %.9g text in the "C" locale,
-// whatever LC_NUMERIC says (snprintf would follow it, e.g. "0,5").
-std::string num(float f) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(f), std::chars_format::general, 9);
-  return std::string(buf, r.ptr);
+using base::json::Field;
+using base::json::Layout;
+using base::json::num;
+using base::json::str;
+
+std::string obj(std::initializer_list<Field> fields) {
+  return base::json::object(fields, Layout::Compact);
+}
+std::string list(std::initializer_list<std::string> items) {
+  return base::json::array(
+      items, [](const std::string& s) { return s; }, Layout::Compact);
 }
 std::string vec(glm::vec3 v) {
-  return "[" + num(v.x) + "," + num(v.y) + "," + num(v.z) + "]";
+  return base::json::numbers({v.x, v.y, v.z}, Layout::Compact);
+}
+std::string count(std::size_t n) {
+  return num(std::uint64_t{n});
+}
+
+// The JSON chunk: one node, one mesh, three accessors (POSITION with its bounds, NORMAL, indices) over
+// three views of the one buffer.
+std::string gltf_json(const TriMesh& mesh, glm::vec3 lo, glm::vec3 hi, std::size_t bin_bytes) {
+  const std::size_t nv = mesh.positions.size(), ni = mesh.indices.size();
+  const std::size_t vbytes = nv * 12, ibytes = ni * 4;
+  const auto view = [](std::size_t offset, std::size_t bytes, const char* target) {
+    return obj(
+        {{"buffer", "0"}, {"byteOffset", count(offset)}, {"byteLength", count(bytes)}, {"target", target}});
+  };
+  const auto accessor = [](const char* view, const char* component, std::size_t n, const char* type) {
+    return std::vector<Field>{
+        {"bufferView", view}, {"componentType", component}, {"count", count(n)}, {"type", str(type)}};
+  };
+  std::vector<Field> position = accessor("0", "5126", nv, "VEC3");
+  position.emplace_back("min", vec(lo));
+  position.emplace_back("max", vec(hi));
+  const std::string primitive =
+      obj({{"attributes", obj({{"POSITION", "0"}, {"NORMAL", "1"}})}, {"indices", "2"}, {"mode", "4"}});
+  return obj({
+      {"asset", obj({{"version", str("2.0")}, {"generator", str("quatskull skullgen")}})},
+      {"scene", "0"},
+      {"scenes", list({obj({{"nodes", "[0]"}})})},
+      {"nodes", list({obj({{"mesh", "0"}, {"name", str("skull")}})})},
+      {"meshes", list({obj({{"name", str("skull")}, {"primitives", list({primitive})}})})},
+      {"accessors", list({base::json::object(position, Layout::Compact),
+                          base::json::object(accessor("1", "5126", nv, "VEC3"), Layout::Compact),
+                          base::json::object(accessor("2", "5125", ni, "SCALAR"), Layout::Compact)})},
+      {"bufferViews",
+       list({view(0, vbytes, "34962"), view(vbytes, vbytes, "34962"), view(2 * vbytes, ibytes, "34963")})},
+      {"buffers", list({obj({{"byteLength", count(bin_bytes)}})})},
+  });
 }
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
@@ -42,43 +85,13 @@ std::vector<std::uint8_t> encode_glb(const TriMesh& mesh) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  const std::size_t nv = mesh.positions.size(), ni = mesh.indices.size();
-  const std::size_t vbytes = nv * 12, ibytes = ni * 4;
-
   // BIN chunk: positions, normals, indices (all 4-byte aligned already).
   std::vector<std::uint8_t> bin;
   put_raw(bin, mesh.positions);
   put_raw(bin, mesh.normals);
   put_raw(bin, mesh.indices);
 
-  const std::string sv = std::to_string(vbytes);
-  std::string json =
-      "{\"asset\":{\"version\":\"2.0\",\"generator\":\"quatskull skullgen\"},"
-      "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"name\":\"skull\"}],"
-      "\"meshes\":[{\"name\":\"skull\",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1},"
-      "\"indices\":2,\"mode\":4}]}],"
-      "\"accessors\":["
-      "{\"bufferView\":0,\"componentType\":5126,\"count\":" +
-      std::to_string(nv) + ",\"type\":\"VEC3\",\"min\":" + vec(lo) + ",\"max\":" + vec(hi) +
-      "},"
-      "{\"bufferView\":1,\"componentType\":5126,\"count\":" +
-      std::to_string(nv) +
-      ",\"type\":\"VEC3\"},"
-      "{\"bufferView\":2,\"componentType\":5125,\"count\":" +
-      std::to_string(ni) +
-      ",\"type\":\"SCALAR\"}],"
-      "\"bufferViews\":["
-      "{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" +
-      sv +
-      ",\"target\":34962},"
-      "{\"buffer\":0,\"byteOffset\":" +
-      sv + ",\"byteLength\":" + sv +
-      ",\"target\":34962},"
-      "{\"buffer\":0,\"byteOffset\":" +
-      std::to_string(2 * vbytes) + ",\"byteLength\":" + std::to_string(ibytes) +
-      ",\"target\":34963}],"
-      "\"buffers\":[{\"byteLength\":" +
-      std::to_string(bin.size()) + "}]}";
+  std::string json = gltf_json(mesh, lo, hi, bin.size());
   while (json.size() % 4) json += ' ';  // the JSON chunk is padded with spaces
 
   std::vector<std::uint8_t> out;

@@ -13,6 +13,7 @@
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
+#include "base/json_write.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {
@@ -26,47 +27,24 @@ struct PoseOptions {
   std::string method;  // empty: the clip's own interpolation, no angular_speed
 };
 
+// One pose as a JSON line; `angular_speed` (rad/s) is added when given (pose --method). Numbers are
 // %.9g: enough digits for every float to read back bit-identical.
-void put(std::string& out, float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  out += buf;
-}
-
-void put_array(std::string& out, const float* v, int n) {
-  out += '[';
-  for (int i = 0; i < n; ++i) {
-    if (i) out += ", ";
-    put(out, v[i]);
-  }
-  out += ']';
-}
-
-// One pose as a JSON line; `angular_speed` (rad/s) is added when given (pose --method).
 std::string pose_line(float t, const anim::Pose& p, const glm::mat4& m, const float* angular_speed) {
   float world[16];
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) world[c * 4 + r] = m[c][r];  // column-major: column c, row r
   }
-  const float tr[3] = {p.translation.x, p.translation.y, p.translation.z};
-  const float sc[3] = {p.scale.x, p.scale.y, p.scale.z};
-  const float q[4] = {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w};
-  std::string out = "{\"time\": ";
-  put(out, t);
-  out += ", \"translation\": ";
-  put_array(out, tr, 3);
-  out += ", \"scale\": ";
-  put_array(out, sc, 3);
-  out += ", \"rotation\": ";
-  put_array(out, q, 4);
-  out += ", \"world\": ";
-  put_array(out, world, 16);
-  if (angular_speed) {
-    out += ", \"angular_speed\": ";
-    put(out, *angular_speed);
-  }
-  out += "}\n";
-  return out;
+  using base::json::num;
+  using base::json::numbers;
+  std::vector<base::json::Field> fields = {
+      {"time", num(t)},
+      {"translation", numbers({p.translation.x, p.translation.y, p.translation.z})},
+      {"scale", numbers({p.scale.x, p.scale.y, p.scale.z})},
+      {"rotation", numbers({p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w})},
+      {"world", base::json::array(world, [](float v) { return num(v); })},
+  };
+  if (angular_speed) fields.emplace_back("angular_speed", num(*angular_speed));
+  return base::json::object(fields) + "\n";
 }
 
 // pose --method M: the rotation interpolated by M (anim/compare.h), translation and scale the clip's.

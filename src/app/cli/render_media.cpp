@@ -12,6 +12,7 @@
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/scene_assets.h"
+#include "base/format_number.h"
 #include "render/capture.h"
 #include "render/contact_sheet.h"
 #include "render/video_file.h"
@@ -126,8 +127,9 @@ int render_video(const MediaRequest& r) {
     const double kib = double(sink.bytes_written()) / 1024.0;
     char size[32];
     std::snprintf(size, sizeof size, kib < 1024 ? "%.0f KiB" : "%.1f MiB", kib < 1024 ? kib : kib / 1024.0);
-    std::fprintf(stderr, "wrote %zu frames (%ux%u, %s, %.6g fps) to %s (%s) in %.1f s\n", p.shots.size(),
-                 s.width, s.height, render::codec_label(s.format), render::playback_fps(s), r.out.c_str(),
+    std::fprintf(stderr, "wrote %zu frames (%ux%u, %s, %s fps) to %s (%s) in %.1f s\n", p.shots.size(),
+                 s.width, s.height, render::codec_label(s.format),
+                 base::significant(render::playback_fps(s), base::kMessageDigits).c_str(), r.out.c_str(),
                  size, seconds);
   });
 }

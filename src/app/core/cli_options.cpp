@@ -2,13 +2,13 @@
 
 #include "anim/compare.h"
 #include "app/core/keyframes_source.h"
+#include "base/format_number.h"
 #include "io/suggest.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace qs::app {
@@ -17,9 +17,7 @@ namespace {
 
 // Bounds as people write them: 1, 0.5, 1e+06, 3.40282e+38.
 std::string bound(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return base::significant(v, base::kMessageDigits);
 }
 
 std::string expectation(double min, double max, NumberKind kind) {
