@@ -19,21 +19,6 @@ std::string version_string(std::uint32_t v) {
          std::to_string(VK_API_VERSION_PATCH(v));
 }
 
-const char* type_name(VkPhysicalDeviceType t) {
-  switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
-      return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
-      return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
-      return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU:
-      return "CPU";
-    default:
-      return "other";
-  }
-}
-
 // Preference among suitable devices: real GPUs first, but a CPU device (lavapipe) is fine.
 int type_score(VkPhysicalDeviceType t) {
   switch (t) {
@@ -130,7 +115,7 @@ Candidate describe(VkPhysicalDevice pd, int index) {
   }
   const VkPhysicalDeviceProperties& p = props.properties;
   c.info.name = p.deviceName;
-  c.info.type = type_name(p.deviceType);
+  c.info.type = device_type_name(p.deviceType);
   c.info.api_version = version_string(p.apiVersion);
   c.info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
   c.score = type_score(p.deviceType);

@@ -26,7 +26,7 @@ struct ContextOptions {
 struct DeviceInfo {
   int index = 0;
   std::string name;
-  std::string type;         // "discrete GPU", "CPU", ...
+  std::string type;         // vk::to_string's: "DiscreteGpu", "Cpu", ...
   std::string api_version;  // "1.3.230"
   std::string driver;       // "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
   bool suitable = false;

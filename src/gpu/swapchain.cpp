@@ -23,21 +23,6 @@ VkPresentModeKHR choose_present_mode(const std::vector<VkPresentModeKHR>& availa
   return VK_PRESENT_MODE_FIFO_KHR;  // always supported
 }
 
-const char* present_mode_name(VkPresentModeKHR m) {
-  switch (m) {
-    case VK_PRESENT_MODE_FIFO_KHR:
-      return "FIFO";
-    case VK_PRESENT_MODE_MAILBOX_KHR:
-      return "MAILBOX";
-    case VK_PRESENT_MODE_IMMEDIATE_KHR:
-      return "IMMEDIATE";
-    case VK_PRESENT_MODE_FIFO_RELAXED_KHR:
-      return "FIFO_RELAXED";
-    default:
-      return "other";
-  }
-}
-
 Swapchain::Swapchain(const Context& ctx, VkSurfaceKHR surface, VkExtent2D extent, const SwapchainOptions& o)
     : ctx_(ctx), surface_(surface), options_(o) {
   VkBool32 present = VK_FALSE;

@@ -83,6 +83,5 @@ class Swapchain {
 // and the window would no longer match the headless PNGs. Exposed for tests and logs.
 VkSurfaceFormatKHR choose_surface_format(const std::vector<VkSurfaceFormatKHR>& available);
 VkPresentModeKHR choose_present_mode(const std::vector<VkPresentModeKHR>& available, bool vsync);
-const char* present_mode_name(VkPresentModeKHR m);
 
 }  // namespace qs::gpu

@@ -39,8 +39,11 @@ struct NoSuchDeviceError : NoDeviceError {
 // The C spelling of a VkResult ("VK_ERROR_OUT_OF_DEVICE_MEMORY"), or "VkResult -12345" for a value
 // this Vulkan header does not know.
 std::string result_name(VkResult r);
-// vk::to_string's name of a format, e.g. "B8G8R8A8Unorm".
+// vk::to_string's names: "B8G8R8A8Unorm", "DiscreteGpu" or "Cpu", "Fifo" or "Mailbox". The present
+// mode's name lives as long as the process.
 std::string format_name(VkFormat f);
+std::string device_type_name(VkPhysicalDeviceType t);
+const char* present_mode_name(VkPresentModeKHR m);
 
 // Where a call is written. This is std::source_location's idea from the builtins behind it: clang 14
 // (clang-tidy in CI) cannot compile libstdc++ 12's <source_location>. Used as a default argument,
