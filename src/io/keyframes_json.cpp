@@ -3,8 +3,8 @@
 #include "io/keyframes_json.h"
 
 #include <cfloat>
-#include <charconv>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <numbers>
 #include <stdexcept>
@@ -81,11 +81,15 @@ class Validator {
   void warning(Position p, const std::string& path, std::string message) {
     if (warnings_++ < kMaxWarnings) ds_.push_back({file_, p.line, p.column, path, std::move(message), true});
   }
+  // "must be <expected>, got a string": `v` has the wrong JSON type.
+  void wrong_type(const Value& v, const std::string& path, const std::string& expected) {
+    error(v.pos(), path, "must be " + expected + ", got " + json::type_name(v.type()));
+  }
 
   // Reports unknown fields (with a suggestion) and duplicates. True when `v` is an object.
   bool object(const Value& v, const std::string& path, std::initializer_list<std::string_view> known) {
     if (!v.is(Type::Object)) {
-      error(v.pos(), path, std::string("must be an object, got ") + json::type_name(v.type()));
+      wrong_type(v, path, "an object");
       return false;
     }
     const auto members = v.members();
@@ -123,7 +127,7 @@ class Validator {
   // A finite number that fits a 32-bit float.
   std::optional<float> number(const Value& v, const std::string& path) {
     if (!v.is(Type::Number)) {
-      error(v.pos(), path, std::string("must be a number, got ") + json::type_name(v.type()));
+      wrong_type(v, path, "a number");
       return std::nullopt;
     }
     if (v.out_of_range() || !std::isfinite(v.number()) || std::fabs(v.number()) > FLT_MAX) {
@@ -136,7 +140,7 @@ class Validator {
   // An array of exactly n numbers; each bad element is reported on its own.
   bool numbers(const Value& v, const std::string& path, std::size_t n, float* out, const char* shape) {
     if (!v.is(Type::Array)) {
-      error(v.pos(), path, std::string("must be an array ") + shape + ", got " + json::type_name(v.type()));
+      wrong_type(v, path, std::string("an array ") + shape);
       return false;
     }
     const std::size_t count = v.size();
@@ -175,8 +179,7 @@ class Validator {
       return glm::vec3(*s);
     }
     if (!v.is(Type::Array)) {
-      error(v.pos(), path,
-            std::string("must be a number or an array [x, y, z], got ") + json::type_name(v.type()));
+      wrong_type(v, path, "a number or an array [x, y, z]");
       return std::nullopt;
     }
     float s[3];
@@ -264,12 +267,10 @@ class Validator {
 
   std::optional<anim::Interpolation> interpolation(const Value& v, const std::string& path) {
     if (!v.is(Type::String)) {
-      error(v.pos(), path, std::string("must be a string, got ") + json::type_name(v.type()));
+      wrong_type(v, path, "a string");
       return std::nullopt;
     }
-    if (v.text() == "linear") return anim::Interpolation::Linear;
-    if (v.text() == "step") return anim::Interpolation::Step;
-    if (v.text() == "cubic") return anim::Interpolation::Cubic;
+    if (const std::optional<anim::Interpolation> m = anim::interpolation_from_word(v.text())) return m;
     std::string msg = "unknown interpolation " + in_quotes(v.text());
     const std::string guess = closest_match(v.text(), {"linear", "step", "cubic"});
     if (!guess.empty()) msg += " (did you mean " + in_quotes(guess) + "?)";
@@ -288,74 +289,81 @@ class Validator {
     Value v;
   };
 
+  // Key i's time: a number, not negative, greater than the previous valid key's time. `prev` becomes
+  // this key when its time is usable for the next key's check.
+  std::optional<float> key_time(const Value& t, const std::string& path, std::optional<PrevTime>& prev,
+                                std::size_t i) {
+    const std::optional<float> time = number(t, path);
+    if (!time) return std::nullopt;
+    if (*time < 0.0f) {
+      error(t.pos(), path, "must not be negative (got " + t.text() + ")");
+      return std::nullopt;
+    }
+    const std::optional<PrevTime> before = std::exchange(prev, PrevTime{i, *time, t});
+    if (before && *time <= before->value) {
+      const std::string other = index("keyframes", before->index) + ".time";
+      std::string msg = "must be greater than " + other + " (" + t.text() + " <= " + before->v.text() + ")";
+      if (t.number() > before->v.number()) msg += " at 32-bit float precision";
+      error(t.pos(), path, msg);
+      return std::nullopt;
+    }
+    return time;
+  }
+
+  std::optional<glm::vec3> translation(const Value& t, const std::string& path) {
+    float c[3];
+    bool ok = numbers(t, path, 3, c, "[x, y, z]");
+    if (ok)
+      for (std::size_t i = 0; i < 3; ++i) ok = bounded(t.item(i), index(path, i), c[i]) && ok;
+    if (!ok) return std::nullopt;
+    return glm::vec3(c[0], c[1], c[2]);
+  }
+
+  // Reads field `name` of `obj` with `read(value, path)` into `out`. False when it is missing (and
+  // `name` is required) or `read` found it invalid; an absent optional field leaves `out` as it is.
+  template <typename T, typename Read>
+  bool field(const Value& obj, const std::string& path, std::string_view name, T& out, Read&& read,
+             bool is_required = true) {
+    std::optional<Value> f;
+    if (is_required) {
+      f = required(obj, path, name);
+    } else if (const std::optional<json::Member> m = obj.find(name)) {
+      f = m->value;
+    } else {
+      return true;
+    }
+    if (!f) return false;
+    const std::optional<T> value = read(*f, join(path, name));
+    if (value) out = *value;
+    return value.has_value();
+  }
+
   std::optional<anim::Keyframe> key(const Value& v, const std::string& path, std::optional<PrevTime>& prev,
                                     std::size_t i) {
     if (!object(v, path, {"time", "translation", "scale", "rotation", "interpolation"})) return std::nullopt;
     anim::Keyframe k;
-    bool ok = true;
-    if (const std::optional<Value> t = required(v, path, "time")) {
-      const std::string tp = join(path, "time");
-      const std::optional<float> time = number(*t, tp);
-      ok = ok && time.has_value();
-      if (time && *time < 0.0f) {
-        error(t->pos(), tp, "must not be negative (got " + t->text() + ")");
-        ok = false;
-      } else if (time && prev && *time <= prev->value) {
-        const std::string other = index("keyframes", prev->index) + ".time";
-        std::string msg = "must be greater than " + other + " (" + t->text() + " <= " + prev->v.text() + ")";
-        if (t->number() > prev->v.number()) msg += " at 32-bit float precision";
-        error(t->pos(), tp, msg);
-        ok = false;
-      }
-      if (time && *time >= 0.0f) prev = PrevTime{i, *time, *t};
-      if (time) k.time = *time;
-    } else {
-      ok = false;
-    }
-    if (const std::optional<Value> t = required(v, path, "translation")) {
-      float c[3];
-      const std::string tp = join(path, "translation");
-      bool tr_ok = numbers(*t, tp, 3, c, "[x, y, z]");
-      if (tr_ok)
-        for (std::size_t i = 0; i < 3; ++i) tr_ok = bounded(t->item(i), index(tp, i), c[i]) && tr_ok;
-      if (tr_ok) k.translation = glm::vec3(c[0], c[1], c[2]);
-      ok = ok && tr_ok;
-    } else {
-      ok = false;
-    }
-    if (const std::optional<Value> s = required(v, path, "scale")) {
-      const std::optional<glm::vec3> sc = scale(*s, join(path, "scale"));
-      if (sc) k.scale = *sc;
-      ok = ok && sc.has_value();
-    } else {
-      ok = false;
-    }
-    if (const std::optional<Value> r = required(v, path, "rotation")) {
-      const std::optional<math::Quat> q = rotation(*r, join(path, "rotation"));
-      if (q) k.rotation = *q;
-      ok = ok && q.has_value();
-    } else {
-      ok = false;
-    }
-    if (const std::optional<json::Member> m = v.find("interpolation")) {
-      const std::optional<anim::Interpolation> in = interpolation(m->value, join(path, "interpolation"));
-      if (in) k.interpolation = *in;
-      ok = ok && in.has_value();
-    }
+    bool ok = field(v, path, "time", k.time,
+                    [&](const Value& t, const std::string& p) { return key_time(t, p, prev, i); });
+    ok = field(v, path, "translation", k.translation, std::bind_front(&Validator::translation, this)) && ok;
+    ok = field(v, path, "scale", k.scale, std::bind_front(&Validator::scale, this)) && ok;
+    ok = field(v, path, "rotation", k.rotation, std::bind_front(&Validator::rotation, this)) && ok;
+    ok = field(v, path, "interpolation", k.interpolation, std::bind_front(&Validator::interpolation, this),
+               false) &&
+         ok;
     if (!ok) return std::nullopt;
     return k;
   }
 
   std::optional<anim::Clip> document(const Value& root) {
     if (!root.is(Type::Object)) {
-      error(root.pos(), "", std::string("must be an object, got ") + json::type_name(root.type()));
+      wrong_type(root, "", "an object");
       return std::nullopt;
     }
     // The version comes first: another version may have other fields and rules, so stop rather than
     // report misleading errors.
     if (const std::optional<Value> ver = required(root, "", "version")) {
       if (!ver->is(Type::Number)) {
-        error(ver->pos(), "version", std::string("must be a number, got ") + json::type_name(ver->type()));
+        wrong_type(*ver, "version", "a number");
       } else if (ver->out_of_range() || ver->number() != kKeyframesFormatVersion) {
         error(ver->pos(), "version",
               "unsupported version " + ver->text() + " (this program reads version " +
@@ -369,15 +377,13 @@ class Validator {
       if (m->value.is(Type::Boolean)) {
         loop = m->value.boolean();
       } else {
-        error(m->value.pos(), "loop",
-              std::string("must be true or false, got ") + json::type_name(m->value.type()));
+        wrong_type(m->value, "loop", "true or false");
       }
     }
     const std::optional<Value> keys_v = required(root, "", "keyframes");
     if (!keys_v) return std::nullopt;
     if (!keys_v->is(Type::Array)) {
-      error(keys_v->pos(), "keyframes",
-            std::string("must be an array, got ") + json::type_name(keys_v->type()));
+      wrong_type(*keys_v, "keyframes", "an array");
       return std::nullopt;
     }
     if (keys_v->items().empty()) {
