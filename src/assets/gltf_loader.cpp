@@ -338,7 +338,7 @@ const char* unsupported_geometry_extension(const std::vector<std::string>& requi
 void check_json(std::string_view json, const std::string& name) {
   const JsonOutline o = scan_json_outline(json);
   if (o.too_deep_at)
-    throw LoadError(name + ": JSON nested deeper than " + std::to_string(kMaxGltfJsonDepth) +
+    throw LoadError(name + ": JSON nested deeper than " + std::to_string(base::kMaxJsonDepth) +
                     " levels (line " + std::to_string(o.too_deep_at->first) + ", column " +
                     std::to_string(o.too_deep_at->second) + ")");
   if (!o.asset_version.empty() && o.asset_version.rfind("2.", 0) != 0)

@@ -60,7 +60,7 @@ JsonOutline scan_json_outline(std::string_view text) {
       continue;
     }
     if (c == '[' || c == '{') {
-      if (++depth > kMaxGltfJsonDepth) {
+      if (++depth > base::kMaxJsonDepth) {
         out.too_deep_at = line_column(text, i);
         return out;
       }

@@ -9,12 +9,12 @@
 #include <string>
 #include <string_view>
 
+#include "base/json_depth.h"
+
 namespace qs::assets {
 
-inline constexpr int kMaxGltfJsonDepth = 64;  // like the keyframes reader; real files use < 10
-
 struct JsonOutline {
-  // Set when arrays/objects nest deeper than kMaxGltfJsonDepth: 1-based line and column (bytes) of
+  // Set when arrays/objects nest deeper than base::kMaxJsonDepth: 1-based line and column (bytes) of
   // the bracket that went one level too deep.
   std::optional<std::pair<std::size_t, std::size_t>> too_deep_at;
   // The string value of the top-level "asset" object's "version", as written; empty if absent.

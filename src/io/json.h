@@ -19,6 +19,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "base/json_depth.h"
+
 namespace qs::io::json {
 
 // 1-based. Columns count Unicode code points (a tab is one column), like most editors show them.
@@ -175,12 +177,10 @@ struct ParseResult {
   std::optional<SyntaxError> error;  // set on failure
 };
 
-inline constexpr int kDefaultMaxDepth = 64;
-
 // Parses one JSON text (a leading UTF-8 byte-order mark is skipped). Arrays/objects nested deeper than
 // max_depth are an error, as is a text of 4 GiB or more. Strings must be valid UTF-8. The Document
 // refers to `text`: keep it alive.
-ParseResult parse(std::string_view text, int max_depth = kDefaultMaxDepth);
+ParseResult parse(std::string_view text, int max_depth = base::kMaxJsonDepth);
 
 // The type the top-level value has by its first character, without parsing the rest, and where that
 // character is; nullopt when no value can start there. Lets a caller refuse by shape at once.

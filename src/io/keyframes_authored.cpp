@@ -132,7 +132,7 @@ std::optional<AuthoredFile> read_authored(std::string text) {
   AuthoredFile f;
   f.text = std::move(text);
   // The Document reads from the text it parsed: parse f.text itself, which outlives it here.
-  json::ParseResult p = json::parse(f.text, kMaxJsonDepth);
+  json::ParseResult p = json::parse(f.text);
   if (!p.document) return std::nullopt;
   Reader r{f.text};
   for (const json::Member m : p.document->root().members()) {

@@ -434,7 +434,7 @@ LoadResult parse_keyframes(std::string_view text, std::string file_name) {
                              std::string("must be an object, got ") + json::type_name(*t), false});
     return r;
   }
-  const json::ParseResult parsed = json::parse(text, kMaxJsonDepth);
+  const json::ParseResult parsed = json::parse(text);
   if (parsed.error) {
     r.diagnostics.push_back(
         {file_name, parsed.error->pos.line, parsed.error->pos.column, "", parsed.error->message, false});

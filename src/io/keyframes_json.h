@@ -17,7 +17,6 @@ namespace qs::io {
 
 inline constexpr int kKeyframesFormatVersion = 1;
 inline constexpr std::uintmax_t kMaxKeyframesFileBytes = 64u << 20;  // 64 MiB
-inline constexpr int kMaxJsonDepth = 64;
 inline constexpr std::size_t kMaxErrors = 50;  // after this many errors the validator stops
 // After this many warnings the rest are only counted (one summary warning at the end): a warning per
 // key would otherwise cost more memory than the key's text (issue 11: at most 8x the file size).

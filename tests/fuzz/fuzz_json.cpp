@@ -11,7 +11,7 @@
 namespace {
 
 void walk(const qs::io::json::Value& v, int depth) {
-  qs::fuzz::require(depth <= qs::io::json::kDefaultMaxDepth + 1);
+  qs::fuzz::require(depth <= qs::base::kMaxJsonDepth + 1);
   const qs::io::json::Position p = v.pos();
   qs::fuzz::require(p.line >= 1 && p.column >= 1);
   (void)v.text();
