@@ -1,5 +1,6 @@
-// A small strict RFC 8259 JSON reader that remembers where every value and key starts (line:column),
-// because the keyframes validator must point at the offending value and nlohmann::json cannot.
+// A small strict RFC 8259 JSON reader that keeps where every value and key starts (its byte offset,
+// turned into line:column when asked), which nlohmann::json cannot: the keyframes validator points at
+// the offending value, and the editor (keyframes_authored.h) rewrites only the values that changed.
 // Recursion is bounded by a nesting limit, so hostile input gives an error, never a stack overflow.
 //
 // Memory is bounded per input byte, for any input: the tree is 12 bytes per value in one flat,

@@ -1,7 +1,7 @@
 // Where a rendered frame goes. The renderer always draws into its own colour + depth images and records
 // the same commands for every target; the target then adds its hand-off at the end of the frame's
-// command buffer: the offscreen target copies the image into a per-frame readback buffer, a window
-// target (later) would blit it into the acquired swapchain image and present. Chosen at run time.
+// command buffer: the offscreen target copies the image into a per-frame readback buffer, the window
+// target (window_target.h) blits it into the acquired swapchain image and presents. Chosen at run time.
 #pragma once
 
 #include <cstdint>
