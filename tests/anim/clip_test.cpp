@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/clip.h"
+#include "support/errors.h"
 #include "support/random_quat.h"
 
 namespace qs::anim {
@@ -175,12 +176,7 @@ TEST(Clip, RejectsBadKeys) {
 }
 
 std::string build_error(std::vector<Keyframe> keys) {
-  try {
-    Clip::build(std::move(keys));
-  } catch (const ClipError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_of<ClipError>([&] { Clip::build(std::move(keys)); });
 }
 
 // Issue 11: translations of ±3e38 passed validation and interpolated to inf.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "anim/clip.h"
+#include "support/errors.h"
 #include "support/random_quat.h"
 
 namespace qs::anim {
@@ -41,12 +42,7 @@ QuatTrack quat_track(std::vector<float> times, std::vector<Quat> values, Interpo
 }
 
 std::string from_tracks_error(Tracks t) {
-  try {
-    Clip::from_tracks(std::move(t));
-  } catch (const ClipError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_of<ClipError>([&] { Clip::from_tracks(std::move(t)); });
 }
 
 TEST(Tracks, SharedTimesGiveTheKeyframeClipBitForBit) {

@@ -21,23 +21,13 @@
 #include "assets/gltf_model.h"
 #include "assets/shapes.h"
 
+#include "support/cubic_tracks.h"
+
 namespace qs::assets {
 namespace {
 
 anim::Clip tracks_clip() {
-  anim::Tracks t;
-  t.translation.times = {0.5f, 1.25f, 4.0f};
-  t.translation.values = {{1, 2, 3}, {-1, 0, 2}, {0, 4, -1}};
-  t.translation.in_tangents = {{0, 1, 0}, {2, 0, 0}, {0, 0, 3}};
-  t.translation.out_tangents = {{1, 0, 0}, {0, -2, 0}, {0, 0, 0}};
-  t.translation.interpolation.assign(3, anim::Interpolation::CubicSpline);
-  t.rotation.times = {0, 2};
-  t.rotation.values = {math::identity(), math::from_axis_angle({0, 1, 1}, 2)};
-  t.rotation.interpolation.assign(2, anim::Interpolation::Linear);
-  t.scale.times = {1, 2, 3};
-  t.scale.values = {glm::vec3(1), glm::vec3(2), glm::vec3(0.5f)};
-  t.scale.interpolation.assign(3, anim::Interpolation::Step);
-  return anim::Clip::from_tracks(std::move(t));
+  return anim::Clip::from_tracks(test::cubic_tracks());
 }
 
 std::string exported(const anim::Clip& c) {

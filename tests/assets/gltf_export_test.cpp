@@ -17,6 +17,7 @@
 #include "assets/gltf_loader.h"
 #include "assets/load_mesh.h"
 #include "io/keyframes_json.h"
+#include "support/cubic_tracks.h"
 #include "support/files.h"
 #include "support/mesh_shapes.h"
 
@@ -185,26 +186,8 @@ TEST(GltfExport, AllStepClipIsWrittenAsStep) {
   for (int p = 0; p < 3; ++p) EXPECT_EQ(j["animations"][0]["samplers"][p]["interpolation"], "STEP");
 }
 
-anim::Tracks cubic_tracks() {
-  anim::Tracks t;
-  t.translation.times = {0.5f, 1.25f, 4.0f};
-  t.translation.values = {{1, 2, 3}, {-1, 0, 2}, {0, 4, -1}};
-  t.translation.in_tangents = {{0, 1, 0}, {2, 0, 0}, {0, 0, 3}};
-  t.translation.out_tangents = {{1, 0, 0}, {0, -2, 0}, {0, 0, 0}};
-  t.translation.interpolation.assign(3, anim::Interpolation::CubicSpline);
-  t.rotation.times = {0, 2};
-  t.rotation.values = {math::identity(), math::from_axis_angle({0, 1, 1}, 2)};
-  t.rotation.in_tangents = {{0, 0, 0, 0}, {0.1f, 0.2f, -0.3f, 0}};
-  t.rotation.out_tangents = {{0.5f, 0, 0, 0}, {0, 0, 0, 0}};
-  t.rotation.interpolation.assign(2, anim::Interpolation::CubicSpline);
-  t.scale.times = {1, 2, 3, 5};
-  t.scale.values = {glm::vec3(1), glm::vec3(2), glm::vec3(0.5f), glm::vec3(1, 2, 3)};
-  t.scale.interpolation.assign(4, anim::Interpolation::Step);
-  return t;
-}
-
 TEST(GltfExport, CubicAndDifferentlyTimedTracksComeBackBitForBit) {
-  const anim::Clip c = anim::Clip::from_tracks(cubic_tracks(), false);
+  const anim::Clip c = anim::Clip::from_tracks(test::cubic_tracks(), false);
   const std::string glb = export_glb_bytes(sphere(), {}, c);
   const json j = glb_json(glb);
   EXPECT_EQ(j["animations"][0]["samplers"][0]["interpolation"], "CUBICSPLINE");
@@ -299,7 +282,7 @@ TEST(GltfExport, RefusalsLeaveTheOldFile) {
   test::ScratchDir dir("gltf_export_refuse");
   const fs::path p = dir.write("keep.glb", "old");
   EXPECT_THROW(export_glb(p, sphere(), {}, anim::Clip{}), std::invalid_argument);
-  anim::Tracks t = cubic_tracks();
+  anim::Tracks t = test::cubic_tracks();
   t.translation.interpolation[1] = anim::Interpolation::Linear;
   EXPECT_THROW(export_glb(p, sphere(), {}, anim::Clip::from_tracks(t)), std::invalid_argument);
   EXPECT_THROW(export_glb(p, Mesh{}, {}, skull_json()), std::invalid_argument);

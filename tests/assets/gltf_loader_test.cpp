@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/errors.h"
 #include "support/files.h"
 #include "support/gltf_builder.h"
 #include "support/mesh_shapes.h"
@@ -31,12 +32,7 @@ std::string one_node(const std::string& primitive, const std::string& node_extra
 }
 
 std::string error_of(const std::filesystem::path& p) {
-  try {
-    load_gltf(p);
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_of<LoadError>([&] { load_gltf(p); });
 }
 
 void expect_near(glm::vec3 a, glm::vec3 b, const char* what) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/errors.h"
 #include "support/files.h"
 #include "support/mesh_shapes.h"
 
@@ -9,12 +10,7 @@ namespace qs::assets {
 namespace {
 
 std::string error_of(const std::filesystem::path& p) {
-  try {
-    load_obj(p);
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_of<LoadError>([&] { load_obj(p); });
 }
 
 TEST(ObjLoader, QuadIsTriangulatedAndCornersDeduplicated) {

@@ -14,9 +14,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -27,30 +25,20 @@
 #include "base/atomic_file.h"
 
 #include "support/errors.h"
+#include "support/files.h"
 
 namespace qs::base {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_file;
 
 // The message of the runtime_error f throws, or "(no error)".
 constexpr auto error_of = &test::error_of<std::runtime_error>;
 
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("qs_atomic_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   static std::vector<std::string> entries(const fs::path& d) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
@@ -58,18 +46,19 @@ class AtomicFile : public ::testing::Test {
     return names;
   }
   std::vector<std::string> entries() const { return entries(dir_); }
-  fs::path dir_;
+  const test::ScratchDir scratch_{"atomic"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(AtomicFile, CreatesAndReplaces) {
   const fs::path f = dir_ / "a.txt";
   write_file_atomically(f, "first");
-  EXPECT_EQ(read(f), "first");
+  EXPECT_EQ(read_file(f), "first");
   EXPECT_EQ(fs::status(f).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
   ::chmod(f.c_str(), 0600);
   write_file_atomically(f, "second, longer", Sync::Fast);
-  EXPECT_EQ(read(f), "second, longer");
+  EXPECT_EQ(read_file(f), "second, longer");
   EXPECT_EQ(fs::status(f).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
   EXPECT_EQ(entries().size(), 1u);
 }
@@ -88,7 +77,7 @@ TEST_F(AtomicFile, FailedWriteKeepsTheOldFile) {
   ::setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, handler);
   EXPECT_NE(err.find(f.string() + ": cannot write"), std::string::npos) << err;
-  EXPECT_EQ(read(f), "original");
+  EXPECT_EQ(read_file(f), "original");
   EXPECT_EQ(entries().size(), 1u);
 }
 
@@ -128,9 +117,9 @@ TEST_F(AtomicFile, SymlinkStaysAndItsTargetIsReplaced) {
   fs::create_symlink("real/keys.json", dir_ / "relative.json");     // relative to the link's folder
   fs::create_symlink(dir_ / "relative.json", dir_ / "chain.json");  // absolute, to another link
   write_file_atomically(dir_ / "relative.json", "via relative link");
-  EXPECT_EQ(read(target), "via relative link");
+  EXPECT_EQ(read_file(target), "via relative link");
   write_file_atomically(dir_ / "chain.json", "via two links", Sync::Fast);
-  EXPECT_EQ(read(target), "via two links");
+  EXPECT_EQ(read_file(target), "via two links");
   EXPECT_TRUE(fs::is_symlink(dir_ / "relative.json"));
   EXPECT_TRUE(fs::is_symlink(dir_ / "chain.json"));
   EXPECT_EQ(fs::read_symlink(dir_ / "relative.json"), "real/keys.json");
@@ -143,7 +132,7 @@ TEST_F(AtomicFile, DanglingSymlinkCreatesItsTarget) {
   fs::create_symlink("made.txt", dir_ / "link.txt");
   write_file_atomically(dir_ / "link.txt", "new");
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.txt"));
-  EXPECT_EQ(read(dir_ / "made.txt"), "new");
+  EXPECT_EQ(read_file(dir_ / "made.txt"), "new");
 }
 
 TEST_F(AtomicFile, SymlinkLoopIsAnErrorAndLeavesNothing) {
@@ -158,7 +147,7 @@ TEST_F(AtomicFile, FifoIsWrittenInPlace) {
   const fs::path fifo = dir_ / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string got;
-  std::thread reader([&] { got = read(fifo); });
+  std::thread reader([&] { got = read_file(fifo); });
   const std::string big(300000, 'p');  // more than a pipe buffer: the writer must stream it
   write_file_atomically(fifo, big);
   reader.join();
@@ -217,7 +206,7 @@ TEST_F(AtomicFile, NamesUpToTheFileSystemLimitWork) {
     const fs::path f = dir_ / std::string(len, 'n');
     write_file_atomically(f, "one");
     write_file_atomically(f, "two");
-    EXPECT_EQ(read(f), "two") << len;
+    EXPECT_EQ(read_file(f), "two") << len;
     EXPECT_EQ(entries().size(), 1u) << len;
     fs::remove(f);
   }
@@ -230,7 +219,7 @@ TEST_F(AtomicFile, NamesUpToTheFileSystemLimitWork) {
   EXPECT_EQ(tmp_name.substr(tmp_name.size() - 11), ".tmp.XXXXXX");
   EXPECT_EQ((tmp_name.size() - 12) % 2, 0u) << tmp_name;
   write_file_atomically(dir_ / wide, "wide");
-  EXPECT_EQ(read(dir_ / wide), "wide");
+  EXPECT_EQ(read_file(dir_ / wide), "wide");
   EXPECT_EQ(entries().size(), 1u);
 }
 
@@ -320,14 +309,14 @@ TEST_F(AtomicFile, EveryFailurePathKeepsTheOldFileAndLeavesNoTemporary) {
     FakeCalls fake;
     c.inject(detail::writer_calls());
     EXPECT_EQ(error_of([&] { write_file_atomically(f, "replacement"); }), f.string() + ": " + c.message);
-    EXPECT_EQ(read(f), "original") << c.message;
+    EXPECT_EQ(read_file(f), "original") << c.message;
     EXPECT_EQ(entries(), std::vector<std::string>{"keep.txt"}) << c.message;
   }
   {
     FakeCalls fake;
     detail::writer_calls().write = &short_write;
     write_file_atomically(f, "written three bytes at a time");
-    EXPECT_EQ(read(f), "written three bytes at a time");
+    EXPECT_EQ(read_file(f), "written three bytes at a time");
   }
   {
     // The folder's fsync fails after the rename: the new file is in place, the error says so.
@@ -336,7 +325,7 @@ TEST_F(AtomicFile, EveryFailurePathKeepsTheOldFileAndLeavesNoTemporary) {
     detail::writer_calls().fsync = &second_fsync_fails;
     EXPECT_EQ(error_of([&] { write_file_atomically(f, "new"); }),
               f.string() + ": written, but its folder could not be flushed to disk: Input/output error");
-    EXPECT_EQ(read(f), "new");
+    EXPECT_EQ(read_file(f), "new");
     EXPECT_EQ(entries(), std::vector<std::string>{"keep.txt"});
   }
 }

@@ -11,6 +11,8 @@
 
 #include "base/read_file.h"
 
+#include "support/files.h"
+
 namespace qs::base {
 namespace {
 
@@ -18,19 +20,14 @@ namespace fs = std::filesystem;
 
 class ReadFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("qs_read_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // The error for reading p with the given limit, or "ok:" + the bytes.
   static std::string outcome(const fs::path& p, std::uintmax_t limit) {
     std::string error = "stale";
     const std::optional<std::string> bytes = read_regular_file(p, limit, error);
     return bytes ? "ok:" + *bytes : error;
   }
-  fs::path dir_;
+  const test::ScratchDir scratch_{"read"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(ReadFile, RegularFileUpToTheLimit) {

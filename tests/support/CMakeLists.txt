@@ -4,6 +4,7 @@
 #   mesh_shapes.h   icosphere, outward_fraction (needs qs_assets)
 #   gltf_builder.h  small hand-built glTF/GLB files
 #   errors.h        error_of<E>(f): the message f throws, for tests of error wording
+#   cubic_tracks.h  tracks with CUBICSPLINE translation and rotation and a STEP scale (needs qs_anim)
 # A suite links qs_test_support plus the layer a header it uses is about.
 add_library(qs_test_support INTERFACE)
 target_include_directories(qs_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests)
