@@ -316,39 +316,38 @@ class Parser {
     return true;
   }
 
-  void parse_array(int depth) {
-    bump();  // [
+  // The elements of an array or the members of an object, after its opening bracket: `item()` reads
+  // one; they are separated by ',' and end with `close` (no trailing comma).
+  template <typename Item>
+  void parse_items(char close, const char* what, Item&& item) {
+    bump();  // [ or {
     skip_ws();
-    if (peek() == ']') {
+    if (peek() == close) {
       bump();
       return;
     }
     for (;;) {
       skip_ws();
-      if (peek() == ']') fail("trailing comma before ']'");
-      parse_value(depth);
+      if (peek() == close) fail(std::string("trailing comma before '") + close + "'");
+      item();
       skip_ws();
       if (peek() == ',') {
         bump();
-      } else if (peek() == ']') {
+      } else if (peek() == close) {
         bump();
         return;
       } else {
-        fail("expected ',' or ']' after an array element, got " + describe());
+        fail(std::string("expected ',' or '") + close + "' after " + what + ", got " + describe());
       }
     }
   }
 
+  void parse_array(int depth) {
+    parse_items(']', "an array element", [&] { parse_value(depth); });
+  }
+
   void parse_object(int depth) {
-    bump();  // {
-    skip_ws();
-    if (peek() == '}') {
-      bump();
-      return;
-    }
-    for (;;) {
-      skip_ws();
-      if (peek() == '}') fail("trailing comma before '}'");
+    parse_items('}', "an object member", [&] {
       if (peek() != '"') {
         fail(peek() == '\'' ? "strings must use double quotes"
                             : "expected a string key in double quotes, got " + describe());
@@ -362,16 +361,7 @@ class Parser {
       bump();
       skip_ws();
       parse_value(depth);
-      skip_ws();
-      if (peek() == ',') {
-        bump();
-      } else if (peek() == '}') {
-        bump();
-        return;
-      } else {
-        fail("expected ',' or '}' after an object member, got " + describe());
-      }
-    }
+    });
   }
 
   void parse_number() {
