@@ -320,20 +320,21 @@ class Parser {
   // one; they are separated by ',' and end with `close` (no trailing comma).
   template <typename Item>
   void parse_items(char close, const char* what, Item&& item) {
-    bump();  // [ or {
+    const auto end = static_cast<unsigned char>(close);  // peek()'s type
+    bump();                                              // [ or {
     skip_ws();
-    if (peek() == close) {
+    if (peek() == end) {
       bump();
       return;
     }
     for (;;) {
       skip_ws();
-      if (peek() == close) fail(std::string("trailing comma before '") + close + "'");
+      if (peek() == end) fail(std::string("trailing comma before '") + close + "'");
       item();
       skip_ws();
       if (peek() == ',') {
         bump();
-      } else if (peek() == close) {
+      } else if (peek() == end) {
         bump();
         return;
       } else {
