@@ -1,5 +1,6 @@
-// A small strict RFC 8259 JSON reader that remembers where every value and key starts (line:column),
-// because the keyframes validator must point at the offending value and nlohmann::json cannot.
+// A small strict RFC 8259 JSON reader that keeps where every value and key starts (its byte offset,
+// turned into line:column when asked), which nlohmann::json cannot: the keyframes validator points at
+// the offending value, and the editor (keyframes_authored.h) rewrites only the values that changed.
 // Recursion is bounded by a nesting limit, so hostile input gives an error, never a stack overflow.
 //
 // Memory is bounded per input byte, for any input: the tree is 12 bytes per value in one flat,
@@ -18,6 +19,8 @@
 #include <string_view>
 #include <type_traits>
 #include <vector>
+
+#include "base/json_depth.h"
 
 namespace qs::io::json {
 
@@ -175,12 +178,10 @@ struct ParseResult {
   std::optional<SyntaxError> error;  // set on failure
 };
 
-inline constexpr int kDefaultMaxDepth = 64;
-
 // Parses one JSON text (a leading UTF-8 byte-order mark is skipped). Arrays/objects nested deeper than
 // max_depth are an error, as is a text of 4 GiB or more. Strings must be valid UTF-8. The Document
 // refers to `text`: keep it alive.
-ParseResult parse(std::string_view text, int max_depth = kDefaultMaxDepth);
+ParseResult parse(std::string_view text, int max_depth = base::kMaxJsonDepth);
 
 // The type the top-level value has by its first character, without parsing the rest, and where that
 // character is; nullopt when no value can start there. Lets a caller refuse by shape at once.
