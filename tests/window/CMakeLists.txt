@@ -1,16 +1,18 @@
 # The window and the app core: pure-logic unit tests (camera, CLI checks, clip player, file watcher,
-# keyframe editor, controls, run report) and, when the executable exists, window tests under Xvfb
-# (not label unit: they need X and Vulkan).
-add_executable(window_unit_tests camera_test.cpp cli_options_test.cpp clip_player_test.cpp compare_mode_test.cpp
-  frame_times_test.cpp
-  file_watcher_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp window_controls_test.cpp
-  window_report_test.cpp)
+# keyframe editor and editor session, keys and controls, script runner, frame stats, capture decisions,
+# minimised episodes and status log, run report) and, when the executable exists, window tests under
+# Xvfb (not label unit: they need X and Vulkan).
+add_executable(window_unit_tests camera_test.cpp capture_controller_test.cpp cli_options_test.cpp
+  clip_player_test.cpp compare_mode_test.cpp editor_session_test.cpp frame_stats_test.cpp frame_times_test.cpp
+  file_watcher_test.cpp key_actions_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp
+  script_runner_test.cpp window_controls_test.cpp window_events_test.cpp window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
-# The overlay's widgets in a headless ImGui context (no window, no GPU).
-add_executable(window_overlay_tests overlay_panels_test.cpp)
-target_link_libraries(window_overlay_tests PRIVATE qs_defaults qs_app_window qs_imgui qs_test_support
+# The window layer without a window: the overlay's widgets in a headless ImGui context (no GPU) and
+# the GLFW key mapping (GLFW's header only: glfwInit is never called).
+add_executable(window_overlay_tests glfw_keys_test.cpp overlay_panels_test.cpp)
+target_link_libraries(window_overlay_tests PRIVATE qs_defaults qs_app_window qs_imgui qs_test_support glfw
                                                    GTest::gtest_main)
 gtest_discover_tests(window_overlay_tests PROPERTIES LABELS unit TIMEOUT 60)
 

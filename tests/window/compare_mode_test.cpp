@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include "anim/clip.h"
@@ -85,8 +84,8 @@ TEST(CompareMode, TheLastMethodStays) {
 TEST(CompareMode, ScriptKnowsCAndR) {
   const auto steps = qs::app::parse_script("2:key=C,3:key=R");
   ASSERT_EQ(steps.size(), 2u);
-  EXPECT_EQ(steps[0].key, GLFW_KEY_C);
-  EXPECT_EQ(steps[1].key, GLFW_KEY_R);
+  EXPECT_EQ(steps[0].key, qs::app::Key::kC);
+  EXPECT_EQ(steps[1].key, qs::app::Key::kR);
 }
 
 TEST(LabCurves, EvenTimesOverTheWholeClipAndEveryMethod) {
@@ -129,6 +128,21 @@ TEST(LabCurves, SlerpIsFlatWithinASegmentAndNlerpIsNot) {
   EXPECT_NEAR(nlerp.max_speed, 1.67812f, 1.7e-3f);
   EXPECT_NEAR(nlerp.speed[0], 0.98481f, 1e-3f);
   EXPECT_NEAR(nlerp.speed[200], 0.98481f, 1e-3f);
+}
+
+// The window recomputes the curves only for a new clip generation (a reload or an edit), not per frame.
+TEST(LabCurves, CacheRecomputesOnlyForANewGeneration) {
+  qs::anim::Keyframe a, b, c;
+  b.time = 2.0f;
+  c.time = 6.0f;
+  const qs::anim::Clip two_s = qs::anim::Clip::build({a, b}, false);
+  const qs::anim::Clip six_s = qs::anim::Clip::build({a, c}, false);
+  qs::app::LabCurvesCache cache;
+  EXPECT_EQ(cache.get(two_s, 1).times.back(), 2.0f);
+  EXPECT_EQ(cache.get(six_s, 1).times.back(), 2.0f);  // same generation: the curves computed before
+  EXPECT_EQ(cache.get(six_s, 2).times.back(), 6.0f);
+  EXPECT_EQ(cache.get(two_s, 1).times.back(), 2.0f);  // any other generation recomputes
+  EXPECT_EQ(cache.get(two_s, 1).times.size(), qs::app::kLabSamples);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // The controls' actions (Space, [ ], ←/→, Home) and the --script-window test-hook parser.
 #include <stdexcept>
 
-#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include "app/core/window_script.h"
@@ -81,13 +80,13 @@ TEST(WindowScript, ParsesEveryAction) {
   EXPECT_EQ(steps[2].milliseconds, 500);
   EXPECT_EQ(steps[3].kind, qs::app::ScriptStep::Kind::kRestore);
   EXPECT_EQ(steps[4].kind, qs::app::ScriptStep::Kind::kKey);
-  EXPECT_EQ(steps[4].key, GLFW_KEY_F2);
-  EXPECT_EQ(steps[5].key, GLFW_KEY_LEFT_BRACKET);
+  EXPECT_EQ(steps[4].key, qs::app::Key::kF2);
+  EXPECT_EQ(steps[5].key, qs::app::Key::kLeftBracket);
   const std::vector<qs::app::ScriptStep> move = qs::app::parse_script("3:move=12,4:key=I");
   ASSERT_EQ(move.size(), 2u);
   EXPECT_EQ(move[0].kind, qs::app::ScriptStep::Kind::kMove);
   EXPECT_EQ(move[0].frames, 12);
-  EXPECT_EQ(move[1].key, GLFW_KEY_I);
+  EXPECT_EQ(move[1].key, qs::app::Key::kI);
   EXPECT_TRUE(qs::app::parse_script("").empty());
 }
 

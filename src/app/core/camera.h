@@ -61,7 +61,7 @@ class CameraController {
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
   glm::vec3 look() const { return look_; }
-  // Back to the start pose (the window's C key).
+  // Back to the start pose (the window's R key).
   void reset() { *this = CameraController(); }
 
  private:

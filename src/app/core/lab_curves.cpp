@@ -24,4 +24,12 @@ LabCurves compute_lab_curves(const anim::Clip& clip, std::size_t samples) {
   return out;
 }
 
+const LabCurves& LabCurvesCache::get(const anim::Clip& clip, std::uint64_t generation) {
+  if (generation_ != generation) {
+    curves_ = compute_lab_curves(clip);
+    generation_ = generation;
+  }
+  return curves_;
+}
+
 }  // namespace qs::app

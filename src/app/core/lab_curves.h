@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -32,5 +34,16 @@ struct LabCurves {
 
 // `samples` >= 2; an empty or zero-length clip gives `samples` copies of its one time.
 LabCurves compute_lab_curves(const anim::Clip& clip, std::size_t samples = kLabSamples);
+
+// The curves of the clip that plays, recomputed only when its generation (LiveKeyframes::generation:
+// a reload or an edit) differs from the one they were computed for.
+class LabCurvesCache {
+ public:
+  const LabCurves& get(const anim::Clip& clip, std::uint64_t generation);
+
+ private:
+  LabCurves curves_;
+  std::optional<std::uint64_t> generation_;
+};
 
 }  // namespace qs::app

@@ -1,11 +1,9 @@
 #include "app/core/window_script.h"
 
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
-
-#include <GLFW/glfw3.h>
 
 namespace qs::app {
 
@@ -17,23 +15,8 @@ long long number(const std::string& s, const std::string& step) {
     throw std::invalid_argument("--script-window: bad number '" + s + "' in '" + step + "'");
   return v;
 }
-int key_code(const std::string& name, const std::string& step) {
-  static const std::pair<const char*, int> kKeys[] = {{"F2", GLFW_KEY_F2},
-                                                      {"F12", GLFW_KEY_F12},
-                                                      {"M", GLFW_KEY_M},
-                                                      {"I", GLFW_KEY_I},
-                                                      {"C", GLFW_KEY_C},
-                                                      {"R", GLFW_KEY_R},
-                                                      {"Tab", GLFW_KEY_TAB},
-                                                      {"Space", GLFW_KEY_SPACE},
-                                                      {"Home", GLFW_KEY_HOME},
-                                                      {"Left", GLFW_KEY_LEFT},
-                                                      {"Right", GLFW_KEY_RIGHT},
-                                                      {"[", GLFW_KEY_LEFT_BRACKET},
-                                                      {"]", GLFW_KEY_RIGHT_BRACKET},
-                                                      {"Escape", GLFW_KEY_ESCAPE}};
-  for (const auto& [n, code] : kKeys)
-    if (name == n) return code;
+Key key_code(const std::string& name, const std::string& step) {
+  if (const std::optional<Key> k = key_from_name(name)) return *k;
   throw std::invalid_argument("--script-window: unknown key '" + name + "' in '" + step + "'");
 }
 }  // namespace

@@ -3,18 +3,20 @@
 //
 //   --script-window "5:640x480,10:1024x700,15:iconify=400,20:restore,25:800x600"
 //
-// `F:WxH` calls glfwSetWindowSize(W, H) once F frames have been presented; `F:iconify=MS` calls
-// glfwIconifyWindow and then treats the window as minimised for MS milliseconds (an X server without
-// a window manager, such as a bare Xvfb, ignores iconify requests, so the hook does not rely on the
-// window actually being unmapped), after which it calls glfwRestoreWindow; `F:restore` restores at once;
-// `F:key=NAME` acts as if the key was pressed (NAME: F2, F12, M, I, C, R, Tab, Space, Home, Left, Right,
-// [, ], Escape),
-// through the same handler as real key presses; `F:move=N` moves the camera forward for the next N
-// frames as if W were held (a moving camera for the frame-time report and interactive mode).
+// `F:WxH` resizes the window to W x H once F frames have been presented; `F:iconify=MS` iconifies it and
+// then treats the window as minimised for MS milliseconds (an X server without a window manager, such as
+// a bare Xvfb, ignores iconify requests, so the hook does not rely on the window actually being
+// unmapped), after which it restores it; `F:restore` restores at once; `F:key=NAME` acts as if the key
+// was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, Tab, Space, Home, Left, Right, [, ],
+// Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
+// next N frames as if W were held (a moving camera for the frame-time report and interactive mode).
+// ScriptRunner (script_runner.h) plays the steps.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "app/core/key.h"
 
 namespace qs::app {
 
@@ -24,7 +26,7 @@ struct ScriptStep {
   Kind kind = Kind::kResize;
   int width = 0, height = 0;  // kResize
   int milliseconds = 0;       // kIconify
-  int key = 0;                // kKey: the GLFW key code
+  Key key = Key::kEscape;     // kKey
   int frames = 0;             // kMove
 };
 

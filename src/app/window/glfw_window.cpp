@@ -6,6 +6,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "app/window/glfw_keys.h"
+
 namespace qs::app {
 
 std::string display_problem() {
@@ -85,8 +87,28 @@ void GlfwWindow::set_title(const std::string& title) {
   glfwSetWindowTitle(window_, title.c_str());
 }
 
-std::vector<int> GlfwWindow::take_key_presses() {
-  std::vector<int> out;
+void GlfwWindow::poll_events() {
+  glfwPollEvents();
+}
+void GlfwWindow::wait_events(double seconds) {
+  glfwWaitEventsTimeout(seconds);
+}
+double GlfwWindow::time() {
+  return glfwGetTime();
+}
+
+void GlfwWindow::resize(int width, int height) {
+  glfwSetWindowSize(window_, width, height);
+}
+void GlfwWindow::iconify() {
+  glfwIconifyWindow(window_);
+}
+void GlfwWindow::restore() {
+  glfwRestoreWindow(window_);
+}
+
+std::vector<Key> GlfwWindow::take_key_presses() {
+  std::vector<Key> out;
   out.swap(presses_);
   return out;
 }
@@ -112,9 +134,11 @@ void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
   GlfwWindow* s = self(w);
   // Tab and Esc always reach the window (hide the overlay / quit even while a text field is active).
   const bool always = key == GLFW_KEY_TAB || key == GLFW_KEY_ESCAPE;
-  if ((action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
+  const std::optional<Key> k = key_from_glfw(key);
+  if (k &&
+      (action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
       (always || !s->ui_keyboard_))
-    s->presses_.push_back(key);
+    s->presses_.push_back(*k);
   KeyHold* hold = key == GLFW_KEY_W   ? &s->hold_w_
                   : key == GLFW_KEY_S ? &s->hold_s_
                   : key == GLFW_KEY_A ? &s->hold_a_

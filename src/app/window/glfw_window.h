@@ -11,6 +11,8 @@
 #include <vulkan/vulkan.h>
 
 #include "app/core/camera.h"
+#include "app/core/key.h"
+#include "app/core/script_runner.h"
 
 struct GLFWwindow;
 
@@ -24,12 +26,13 @@ struct NoDisplayError : std::runtime_error {
 // "" when DISPLAY or WAYLAND_DISPLAY is set, else the sentence to print.
 std::string display_problem();
 
-class GlfwWindow {
+// Also the script hook's target (ScriptTarget): its steps resize, iconify, restore and press keys here.
+class GlfwWindow final : public ScriptTarget {
  public:
   // glfwInit + a resizable window without a GL context. Throws NoDisplayError when GLFW cannot
   // initialise or has no Vulkan surface support.
   GlfwWindow(int width, int height, const std::string& title);
-  ~GlfwWindow();
+  ~GlfwWindow() override;
   GlfwWindow(const GlfwWindow&) = delete;
   GlfwWindow& operator=(const GlfwWindow&) = delete;
 
@@ -42,16 +45,18 @@ class GlfwWindow {
   void request_close();
   bool iconified() const;
   void set_title(const std::string& title);
+  // glfwPollEvents; glfwWaitEventsTimeout (blocks until an event or `seconds` passed); glfwGetTime.
+  static void poll_events();
+  static void wait_events(double seconds);
+  static double time();
 
-  // Input since the last take_*: key presses (GLFW key codes) and the left-drag in pixels. A drag that
-  // started on the overlay (ImGui wanted the mouse) is not a camera drag.
-  std::vector<int> take_key_presses();
+  // Input since the last take_*: presses of the keys the window acts on (glfw_keys.h) and the left-drag
+  // in pixels. A drag that started on the overlay (ImGui wanted the mouse) is not a camera drag.
+  std::vector<Key> take_key_presses();
   void take_drag(float& dx, float& dy);
   // Seconds W/S/A/D were held since the last call (press/release times from glfwGetTime); a key
   // pressed while ImGui had the keyboard does not count.
   HeldSeconds take_held_movement();
-  // A key press from the test script, handled exactly like a real one.
-  void inject_key(int glfw_key) { presses_.push_back(glfw_key); }
   // The framebuffer size changed (GLFW's callback) since the last call.
   bool take_resized();
   // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the window ignores them.
@@ -60,6 +65,13 @@ class GlfwWindow {
     ui_keyboard_ = keyboard;
   }
 
+  // ScriptTarget: glfwSetWindowSize, glfwIconifyWindow, glfwRestoreWindow, and a key press from the test
+  // script, handled exactly like a real one.
+  void resize(int width, int height) override;
+  void iconify() override;
+  void restore() override;
+  void press(Key k) override { presses_.push_back(k); }
+
  private:
   static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
   static void on_mouse_button(GLFWwindow* w, int button, int action, int mods);
@@ -67,7 +79,7 @@ class GlfwWindow {
   static void on_framebuffer_size(GLFWwindow* w, int width, int height);
 
   GLFWwindow* window_ = nullptr;
-  std::vector<int> presses_;
+  std::vector<Key> presses_;
   bool dragging_ = false;
   double last_x_ = 0.0, last_y_ = 0.0;
   float drag_dx_ = 0.0f, drag_dy_ = 0.0f;

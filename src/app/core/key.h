@@ -1,0 +1,33 @@
+// The keys the window acts on, as the project's own names: the controls (key_actions.h) and the script
+// hook (window_script.h) use these, so app/core needs no GLFW. window/glfw_keys.h maps GLFW's key codes
+// onto them; a key without a name here does nothing.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace qs::app {
+
+enum class Key {
+  kEscape,
+  kTab,
+  kSpace,
+  kHome,
+  kLeft,
+  kRight,
+  kLeftBracket,   // [
+  kRightBracket,  // ]
+  kF2,
+  kF12,
+  kC,
+  kI,
+  kM,
+  kR,
+};
+
+// The name the script hook uses for `k` ("Escape", "Tab", "Space", "Home", "Left", "Right", "[", "]",
+// "F2", "F12", "C", "I", "M", "R"), and the key of such a name (nullopt for any other string).
+const char* key_name(Key k);
+std::optional<Key> key_from_name(std::string_view name);
+
+}  // namespace qs::app

@@ -1,0 +1,52 @@
+#include "app/core/key_actions.h"
+
+namespace qs::app {
+
+void apply_key(Key k, WindowState& state, CameraController& camera) {
+  switch (k) {
+    case Key::kEscape:
+      state.want_quit = true;
+      break;
+    case Key::kSpace:
+      toggle_pause(state);
+      break;
+    case Key::kLeftBracket:
+      change_speed(state, 0.5);
+      break;
+    case Key::kRightBracket:
+      change_speed(state, 2.0);
+      break;
+    case Key::kLeft:
+      step(state, -1);
+      break;
+    case Key::kRight:
+      step(state, +1);
+      break;
+    case Key::kHome:
+      restart(state);
+      break;
+    case Key::kR:
+      camera.reset();
+      break;
+    case Key::kC:
+      toggle_compare(state);
+      break;
+    case Key::kF2:
+      state.want_msaa_change = true;
+      break;
+    case Key::kF12:
+      state.want_screenshot = true;
+      break;
+    case Key::kM:
+      state.show_path = !state.show_path;
+      break;
+    case Key::kI:
+      toggle_interactive(state);
+      break;
+    case Key::kTab:
+      state.show_panels = !state.show_panels;
+      break;
+  }
+}
+
+}  // namespace qs::app

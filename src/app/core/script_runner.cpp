@@ -1,0 +1,55 @@
+#include "app/core/script_runner.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace qs::app {
+
+ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps, std::FILE* log)
+    : steps_(std::move(steps)), log_(log) {}
+
+void ScriptRunner::run_due(std::uint64_t presented, Clock::time_point now, ScriptTarget& target) {
+  while (next_ < steps_.size() && presented >= std::uint64_t(steps_[next_].frame))
+    run(steps_[next_++], presented, now, target);
+}
+
+void ScriptRunner::run(const ScriptStep& s, std::uint64_t presented, Clock::time_point now,
+                       ScriptTarget& target) {
+  switch (s.kind) {
+    case ScriptStep::Kind::kResize:
+      if (log_) std::fprintf(log_, "window: script: resize to %dx%d\n", s.width, s.height);
+      target.resize(s.width, s.height);
+      break;
+    case ScriptStep::Kind::kIconify:
+      if (log_) std::fprintf(log_, "window: script: iconify for %d ms\n", s.milliseconds);
+      target.iconify();
+      minimised_until_ = now + std::chrono::milliseconds(s.milliseconds);
+      break;
+    case ScriptStep::Kind::kRestore:
+      if (log_) std::fprintf(log_, "window: script: restore\n");
+      target.restore();
+      minimised_until_.reset();
+      break;
+    case ScriptStep::Kind::kKey:
+      if (log_) std::fprintf(log_, "window: script: key %s\n", key_name(s.key));
+      target.press(s.key);
+      break;
+    case ScriptStep::Kind::kMove:
+      if (log_) std::fprintf(log_, "window: script: move forward for %d frames\n", s.frames);
+      move_until_ = presented + std::uint64_t(s.frames);
+      break;
+  }
+}
+
+double ScriptRunner::minimised_wait(Clock::time_point now, double max_wait, ScriptTarget& target) {
+  if (!minimised_until_) return max_wait;
+  if (now >= *minimised_until_) {
+    minimised_until_.reset();
+    target.restore();
+    if (log_) std::fprintf(log_, "window: script: restore\n");
+    return 0.0;
+  }
+  return std::min(max_wait, std::chrono::duration<double>(*minimised_until_ - now).count());
+}
+
+}  // namespace qs::app

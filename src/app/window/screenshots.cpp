@@ -1,0 +1,44 @@
+#include "app/window/screenshots.h"
+
+#include <cstdio>
+#include <utility>
+
+#include "render/compare_grid.h"
+
+namespace qs::app {
+
+namespace {
+
+// The capture path of `quatskull render`: the readback's RGBA rows (opaque as rendered), written as
+// PNG (atomically) by the PNG worker thread.
+void write_png(render::PngWriter& writer, const std::string& path, const std::uint8_t* rgba, VkExtent2D e,
+               std::string* status) {
+  assets::Image img{e.width, e.height,
+                    std::vector<std::uint8_t>(rgba, rgba + std::size_t(e.width) * e.height * 4)};
+  writer.push(path, std::move(img));
+  std::fprintf(stderr, "window: screenshot %s (%ux%u)\n", path.c_str(), e.width, e.height);
+  if (status) *status = "saved " + path;
+}
+
+}  // namespace
+
+render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
+                                                 std::vector<anim::Method> labels, render::PngWriter& png,
+                                                 WindowReport& report, std::string* status) {
+  if (request.overlay) labels.clear();
+  return [&png, &report, status, path = request.path, overlay = request.overlay, labels = std::move(labels)](
+             const std::uint8_t* rgba, VkExtent2D e) {
+    const render::GridLayout grid =
+        labels.empty() ? render::GridLayout{} : render::grid_layout(e.width, e.height, labels.size());
+    if (grid.cells.empty()) {
+      write_png(png, path, rgba, e, status);
+    } else {
+      std::vector<std::uint8_t> copy(rgba, rgba + std::size_t(e.width) * e.height * 4);
+      render::stamp_labels({copy, int(e.width), int(e.height)}, grid, labels);
+      write_png(png, path, copy.data(), e, status);
+    }
+    report.screenshots.push_back({path, {e.width, e.height}, overlay});
+  };
+}
+
+}  // namespace qs::app

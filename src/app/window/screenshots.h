@@ -1,0 +1,25 @@
+// A CaptureRequest (app/core/capture_controller.h) as the window target's readback callback: the frame's
+// RGBA rows, written as PNG (atomically) by the PNG worker thread and recorded in the run report once
+// read back. A scene screenshot in compare mode gets the cells' labels stamped as `render --compare`
+// does, so the two give the same bytes (the overlay's labels are ImGui's, not in the scene image).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "anim/compare.h"
+#include "app/core/capture_controller.h"
+#include "app/core/window_report.h"
+#include "render/png_writer.h"
+#include "render/window_target.h"
+
+namespace qs::app {
+
+// `labels`: the compare grid's methods, in cell order (empty: one view, nothing stamped; ignored for an
+// overlay screenshot). `status`, when given, receives "saved PATH". `png`, `report` and `status` must
+// outlive the capture.
+render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
+                                                 std::vector<anim::Method> labels, render::PngWriter& png,
+                                                 WindowReport& report, std::string* status);
+
+}  // namespace qs::app

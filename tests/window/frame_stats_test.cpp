@@ -1,0 +1,61 @@
+// The window's frame numbers (app/core/frame_stats.h) against values worked out by hand: the overlay's
+// rate over half-second windows, intervals logged as still or moving by the frame they end, and the
+// scene-path counts of the report.
+#include <gtest/gtest.h>
+
+#include "app/core/frame_stats.h"
+
+namespace {
+
+using qs::app::FrameStats;
+
+TEST(FrameStats, RateChangesOncePerHalfSecondWindow) {
+  FrameStats s;
+  s.add_interval(0.2);
+  s.add_interval(0.2);
+  EXPECT_EQ(s.fps(), 0.0);  // 0.4 s gathered: no window complete yet
+  s.add_interval(0.2);      // 3 frames in 0.6 s
+  EXPECT_DOUBLE_EQ(s.fps(), 5.0);
+  EXPECT_DOUBLE_EQ(s.frame_ms(), 200.0);
+  for (int i = 0; i < 9; ++i) s.add_interval(0.05);  // 0.45 s of a new window: unchanged
+  EXPECT_DOUBLE_EQ(s.fps(), 5.0);
+  s.add_interval(0.15);  // 10 frames in 0.6 s
+  EXPECT_NEAR(s.fps(), 10.0 / 0.6, 1e-9);
+  EXPECT_NEAR(s.frame_ms(), 60.0, 1e-9);
+}
+
+TEST(FrameStats, IntervalsCountForTheFrameTheyEnd) {
+  FrameStats s;
+  qs::render::Camera a, b;
+  b.eye.x += 1.0f;
+  EXPECT_FALSE(s.track_camera(a, 1.0));     // first frame: its interval includes the start-up, not logged
+  EXPECT_FALSE(s.track_camera(a, 0.010));   // ends frame 1 (still)
+  EXPECT_TRUE(s.track_camera(b, 0.020));    // ends frame 2 (still); this frame moved
+  EXPECT_FALSE(s.track_camera(b, 0.030));   // ends frame 3, which moved
+  EXPECT_FALSE(s.track_camera(b, 0.040));   // ends frame 4 (still)
+  b.fov_y *= 0.5f;                          // a zoom is a camera change too
+  EXPECT_TRUE(s.track_camera(b, 0.050));    // ends frame 5 (still)
+  EXPECT_EQ(s.times().still().frames, 4u);  // 10, 20, 40, 50 ms
+  EXPECT_DOUBLE_EQ(s.times().still().median_ms, 30.0);
+  EXPECT_EQ(s.times().moving().frames, 1u);  // 30 ms
+  EXPECT_DOUBLE_EQ(s.times().moving().median_ms, 30.0);
+  EXPECT_EQ(s.times().all().frames, 5u);
+}
+
+TEST(FrameStats, CountsScenePathsAndTrilinearFrames) {
+  FrameStats s;
+  using qs::render::FramePath;
+  s.count_scene_frame(FramePath::kRebuilt, false);
+  s.count_scene_frame(FramePath::kCached, false);
+  s.count_scene_frame(FramePath::kCached, false);
+  s.count_scene_frame(FramePath::kDirect, true);
+  s.count_scene_frame(FramePath::kDirect, true);
+  s.count_scene_frame(FramePath::kDirect, false);
+  const auto& n = s.scene_frames();
+  EXPECT_EQ(n.redrawn, 1u);
+  EXPECT_EQ(n.cached, 2u);
+  EXPECT_EQ(n.direct, 3u);
+  EXPECT_EQ(n.trilinear, 2u);
+}
+
+}  // namespace

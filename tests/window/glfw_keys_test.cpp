@@ -1,0 +1,37 @@
+// GLFW's key codes onto the project's keys (app/window/glfw_keys.h): every key the window acts on, and
+// nothing for the others (no window: a pure table).
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "app/window/glfw_keys.h"
+
+namespace {
+
+using qs::app::Key;
+
+TEST(GlfwKeys, EveryControlKey) {
+  const std::pair<int, Key> expected[] = {{GLFW_KEY_ESCAPE, Key::kEscape},
+                                          {GLFW_KEY_TAB, Key::kTab},
+                                          {GLFW_KEY_SPACE, Key::kSpace},
+                                          {GLFW_KEY_HOME, Key::kHome},
+                                          {GLFW_KEY_LEFT, Key::kLeft},
+                                          {GLFW_KEY_RIGHT, Key::kRight},
+                                          {GLFW_KEY_LEFT_BRACKET, Key::kLeftBracket},
+                                          {GLFW_KEY_RIGHT_BRACKET, Key::kRightBracket},
+                                          {GLFW_KEY_F2, Key::kF2},
+                                          {GLFW_KEY_F12, Key::kF12},
+                                          {GLFW_KEY_C, Key::kC},
+                                          {GLFW_KEY_I, Key::kI},
+                                          {GLFW_KEY_M, Key::kM},
+                                          {GLFW_KEY_R, Key::kR}};
+  for (const auto& [code, key] : expected) EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
+}
+
+TEST(GlfwKeys, OtherKeysDoNothing) {
+  // W/A/S/D move the camera through held-key timing, not presses; the rest have no action.
+  for (int code : {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_Q, GLFW_KEY_F1, GLFW_KEY_ENTER,
+                   GLFW_KEY_UNKNOWN})
+    EXPECT_FALSE(qs::app::key_from_glfw(code).has_value()) << code;
+}
+
+}  // namespace
