@@ -21,7 +21,7 @@ qs_layer(anim
   DEPS qs_math
   PRIVATE_DEPS qs_base)
 qs_layer(io
-  SOURCES diagnostic.cpp json.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
+  SOURCES diagnostic.cpp json.cpp json_value.cpp keyframes_authored.cpp keyframes_file.cpp keyframes_json.cpp keyframes_writer.cpp suggest.cpp
   DEPS qs_anim qs_base
   PRIVATE_DEPS qs_math)
 qs_layer(assets

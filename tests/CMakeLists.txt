@@ -21,4 +21,7 @@ add_test(NAME lint.layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/to
                                   ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME lint.layers_self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-layers.py
                                             --self-test)
-set_tests_properties(lint.layers lint.layers_self_test PROPERTIES LABELS "lint;unit" TIMEOUT 60)
+# No file in src/ over 500 lines (function length is clang-tidy's readability-function-size, CI step 2).
+add_test(NAME lint.file_sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-file-sizes.py
+                                      ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(lint.layers lint.layers_self_test lint.file_sizes PROPERTIES LABELS "lint;unit" TIMEOUT 60)

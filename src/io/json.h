@@ -45,6 +45,10 @@ struct Node {
   std::uint8_t flags;  // kTrue, kOutOfRange, kEscaped
 };
 inline constexpr std::uint8_t kTrue = 1, kOutOfRange = 2, kEscaped = 4;
+// The line:column bookkeeping of one byte (columns count code points: continuation bytes don't).
+void advance(Position& p, unsigned char c);
+// Decodes the body of a string the parser has already checked (escapes well formed, UTF-8 valid).
+std::string decode(std::string_view raw);
 }  // namespace detail
 
 // A handle on one value of a Document: two words, copied freely, valid while the Document lives.
