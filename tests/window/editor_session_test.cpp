@@ -13,6 +13,7 @@
 #include "app/core/window_report.h"
 #include "app/core/window_state.h"
 #include "support/files.h"
+#include "support/keyframe_texts.h"
 
 namespace {
 
@@ -28,10 +29,7 @@ const char* kThreeKeys = R"({"version": 1, "loop": true, "keyframes": [
   {"time": 2, "translation": [4, 0, 0], "scale": 2, "rotation": {"axis": [0, 1, 0], "degrees": 90}},
   {"time": 4, "translation": [4, 4, 0], "scale": 1, "rotation": {"axis": [1, 0, 0], "degrees": 60}}]}
 )";
-const char* kTwoKeys = R"({"version": 1, "loop": false, "keyframes": [
-  {"time": 0, "translation": [1, 2, 3], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
-  {"time": 1, "translation": [3, 2, 1], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}
-)";
+const char* const kTwoKeys = qs::test::kTwoKeysJson;
 // Line 2: a string where the time must be a number.
 const char* kInvalid = R"({"version": 1, "keyframes": [
   {"time": "two", "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}

@@ -16,6 +16,7 @@
 #include "app/core/live_keyframes.h"
 #include "io/keyframes_json.h"
 #include "support/files.h"
+#include "support/keyframe_texts.h"
 
 namespace {
 
@@ -33,10 +34,7 @@ const char* kThreeKeys = R"({
   ]
 }
 )";
-const char* kTwoKeys = R"({"version": 1, "loop": false, "keyframes": [
-  {"time": 0, "translation": [1, 2, 3], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
-  {"time": 1, "translation": [3, 2, 1], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}}]}
-)";
+const char* const kTwoKeys = qs::test::kTwoKeysJson;
 // Line 3, column 12: a string where the time must be a number.
 const char* kInvalid = R"({"version": 1, "keyframes": [
   {"time": 0, "translation": [0, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 0}},
