@@ -24,7 +24,8 @@ qs_layer(assets
   DEPS qs_glm qs_base qs_anim
   PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu
-  SOURCES context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp swapchain.cpp vk.cpp
+  SOURCES allocator.cpp context.cpp handle.cpp image_ops.cpp pipeline.cpp resources.cpp suballoc.cpp swapchain.cpp
+          validation_allow.cpp vk.cpp
   DEPS Vulkan::Vulkan)
 qs_layer(render
   SOURCES capture.cpp compare_grid.cpp contact_sheet.cpp frame_bench.cpp frame_worker.cpp gif_palette.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -10,6 +11,10 @@ namespace qs::gpu {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+// AMD, NVIDIA and IMG, not Arm: see ContextOptions::best_practices.
+constexpr const char* kVendorChecks =
+    "VALIDATION_CHECK_ENABLE_VENDOR_SPECIFIC_AMD:VALIDATION_CHECK_ENABLE_VENDOR_SPECIFIC_NVIDIA:"
+    "VALIDATION_CHECK_ENABLE_VENDOR_SPECIFIC_IMG";
 constexpr const char* kInstallDriver =
     "no usable Vulkan driver was found: install one, e.g. `sudo apt install mesa-vulkan-drivers` "
     "(lavapipe renders on the CPU)";
@@ -167,9 +172,7 @@ std::string why_unsuitable(VkPhysicalDevice pd, const DeviceInfo& info, std::uin
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   if ((fp.optimalTilingFeatures & need_color) != need_color)
     return "R8G8B8A8_UNORM cannot be rendered/read back";
-  vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_D32_SFLOAT, &fp);
-  if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-    return "no D32_SFLOAT depth";
+  // No depth check: Vulkan guarantees D16 and one of D32/X8_D24; the renderer picks among them.
   return "";
 }
 
@@ -202,7 +205,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
                                           VkDebugUtilsMessageTypeFlagsEXT,
                                           const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   // Only warnings and errors are registered for, so every call is one counted message.
-  static_cast<std::atomic<std::uint32_t>*>(user)->fetch_add(1);
+  auto* tally = static_cast<ValidationTally*>(user);
+  const char* id = data->pMessageIdName ? data->pMessageIdName : "";
+  if (const AllowedMessage* a = find_allowed(id, tally->memory_priority.load())) {
+    tally->allowed[allowed_index(*a)].fetch_add(1);
+    return VK_FALSE;  // summed up by print_allowed
+  }
+  tally->failing.fetch_add(1);
   std::fprintf(stderr, "validation %s: %s\n",
                severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
                data->pMessage ? data->pMessage : "(no message)");
@@ -220,12 +229,15 @@ UniqueInstance create_instance(const ContextOptions& o, const VkDebugUtilsMessen
   std::vector<const char*> layers;
   // Synchronization validation is off by default in the layer; VK_EXT_layer_settings does not exist in
   // the 1.3.239 layer, so it is switched on through VkValidationFeaturesEXT.
-  const VkValidationFeatureEnableEXT enables[] = {
-      VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
+                                                  VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT};
   VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
                                    .pNext = messenger,
-                                   .enabledValidationFeatureCount = 1,
+                                   .enabledValidationFeatureCount = o.best_practices ? 2u : 1u,
                                    .pEnabledValidationFeatures = enables};
+  // The vendor checks have no VkValidationFeatureEnableEXT: the 1.3.239 layer reads them from its
+  // settings, of which VK_LAYER_ENABLES is the one a program can set before vkCreateInstance.
+  if (o.validate && o.best_practices) setenv("VK_LAYER_ENABLES", kVendorChecks, 0);
   const void* next = nullptr;
   if (o.validate) {
     if (!has_layer(kValidationLayer))
@@ -325,18 +337,42 @@ UniqueMessenger create_messenger(VkInstance instance, const VkDebugUtilsMessenge
   return {instance, m};
 }
 
-// One graphics queue; synchronization2 and dynamic rendering required, `features` enabled as given.
+bool has_device_extension(VkPhysicalDevice pd, const char* name) {
+  std::uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> exts(n);
+  vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, exts.data());
+  return std::any_of(exts.begin(), exts.end(),
+                     [&](const VkExtensionProperties& e) { return !std::strcmp(e.extensionName, name); });
+}
+
+// VK_EXT_memory_priority with its feature: used when the device has it (NVIDIA does, lavapipe not).
+bool supports_memory_priority(VkPhysicalDevice pd) {
+  if (!has_device_extension(pd, VK_EXT_MEMORY_PRIORITY_EXTENSION_NAME)) return false;
+  VkPhysicalDeviceMemoryPriorityFeaturesEXT mp{
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PRIORITY_FEATURES_EXT};
+  VkPhysicalDeviceFeatures2 f{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &mp};
+  vkGetPhysicalDeviceFeatures2(pd, &f);
+  return mp.memoryPriority == VK_TRUE;
+}
+
+// One graphics queue; synchronization2 and dynamic rendering required, `features` enabled as given,
+// memory priority when `memory_priority`.
 UniqueDevice create_device(VkPhysicalDevice physical, std::uint32_t queue_family,
-                           const VkPhysicalDeviceFeatures& features,
-                           const std::vector<const char*>& extensions) {
+                           const VkPhysicalDeviceFeatures& features, std::vector<const char*> extensions,
+                           bool memory_priority) {
   const float priority = 1.0f;
   const VkDeviceQueueCreateInfo qci{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
                                     .queueFamilyIndex = queue_family,
                                     .queueCount = 1,
                                     .pQueuePriorities = &priority};
+  VkPhysicalDeviceMemoryPriorityFeaturesEXT mp{
+      .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PRIORITY_FEATURES_EXT, .memoryPriority = VK_TRUE};
   VkPhysicalDeviceVulkan13Features f13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
+                                       .pNext = memory_priority ? &mp : nullptr,
                                        .synchronization2 = VK_TRUE,
                                        .dynamicRendering = VK_TRUE};
+  if (memory_priority) extensions.push_back(VK_EXT_MEMORY_PRIORITY_EXTENSION_NAME);
   const VkPhysicalDeviceFeatures2 f2{
       .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &f13, .features = features};
   const VkDeviceCreateInfo dci{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
@@ -360,7 +396,7 @@ Context::Context(const ContextOptions& o) {
                      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
       .pfnUserCallback = on_message,
-      .pUserData = counter_.get()};
+      .pUserData = tally_.get()};
   // Chained into the instance create info too, so vkCreateInstance/vkDestroyInstance are covered.
   instance_ = create_instance(o, o.validate ? &mci : nullptr);
   if (o.validate) messenger_ = create_messenger(instance_, mci);
@@ -375,9 +411,14 @@ Context::Context(const ContextOptions& o) {
   VkPhysicalDeviceFeatures supported{};
   vkGetPhysicalDeviceFeatures(physical_, &supported);
   features_.samplerAnisotropy = supported.samplerAnisotropy;  // used when present, not required
-  device_ = create_device(physical_, queue_family_, features_, o.device_extensions);
+  memory_priority_ = supports_memory_priority(physical_);
+  tally_->memory_priority = memory_priority_;
+  device_ = create_device(physical_, queue_family_, features_, o.device_extensions, memory_priority_);
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  allocator_ = std::make_unique<Allocator>(physical_, device_, memory_priority_);
 }
+
+Context::~Context() = default;
 
 VkSampleCountFlagBits Context::clamp_samples(std::uint32_t wanted) const {
   const VkSampleCountFlags ok =
@@ -393,6 +434,14 @@ std::vector<DeviceInfo> list_devices(int device_index) {
   std::string why;
   pick(all, device_index, why);  // listing works when nothing is usable: the reasons are the point
   return infos(all);
+}
+
+void print_allowed(const ValidationTally& tally, std::FILE* out) {
+  std::string list;
+  for (std::size_t i = 0; i < kAllowedMessages.size(); ++i)
+    if (const std::uint32_t n = tally.allowed[i].load())
+      list += (list.empty() ? "" : ", ") + std::string(kAllowedMessages[i].id) + " x" + std::to_string(n);
+  if (!list.empty()) std::fprintf(out, "validation: allowed by the best-practices allow-list: %s\n", list.c_str());
 }
 
 void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {

@@ -7,49 +7,55 @@
 
 namespace qs::gpu {
 
-std::optional<std::uint32_t> find_memory_type(const Context& ctx, std::uint32_t type_bits,
-                                              VkMemoryPropertyFlags wanted) {
-  VkPhysicalDeviceMemoryProperties mp{};
-  vkGetPhysicalDeviceMemoryProperties(ctx.physical(), &mp);
-  for (std::uint32_t i = 0; i < mp.memoryTypeCount; ++i)
-    if ((type_bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
-  return std::nullopt;
-}
-
 namespace {
-UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags props,
-                      VkMemoryPropertyFlags preferred) {
-  std::optional<std::uint32_t> type = find_memory_type(ctx, req.memoryTypeBits, props | preferred);
-  if (!type) type = find_memory_type(ctx, req.memoryTypeBits, props);
-  if (!type) throw Error("no Vulkan memory type with the required properties");
-  const VkMemoryAllocateInfo ai{
-      .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = *type};
-  VkDeviceMemory mem = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device(), &ai, nullptr, &mem));
-  return {ctx.device(), mem};
-}
-
-// New memory for `buffer` / `image`, bound at offset 0.
-UniqueMemory bind_new_memory(const Context& ctx, VkBuffer buffer, VkMemoryPropertyFlags props,
-                             VkMemoryPropertyFlags preferred) {
+// Memory from the context's allocator for `buffer` / `image`, bound at the sub-range's offset.
+Allocation bind_new_memory(const Context& ctx, VkBuffer buffer, VkMemoryPropertyFlags props,
+                           VkMemoryPropertyFlags preferred, Lifetime lifetime) {
   VkMemoryRequirements req{};
   vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
-  UniqueMemory mem = allocate(ctx, req, props, preferred);
-  VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, mem, 0));
+  Allocation mem = ctx.allocator().allocate(
+      {.requirements = req, .required = props, .preferred = preferred, .lifetime = lifetime});
+  VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, mem.memory(), mem.offset()));
   return mem;
 }
 
-UniqueMemory bind_new_memory(const Context& ctx, VkImage image, VkMemoryPropertyFlags props) {
+Allocation bind_new_memory(const Context& ctx, VkImage image, Lifetime lifetime) {
   VkMemoryRequirements req{};
   vkGetImageMemoryRequirements(ctx.device(), image, &req);
-  UniqueMemory mem = allocate(ctx, req, props, 0);
-  VK_CHECK(vkBindImageMemory(ctx.device(), image, mem, 0));
+  Allocation mem = ctx.allocator().allocate({.requirements = req,
+                                             .required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                                             .lifetime = lifetime,
+                                             .kind = ResourceKind::kOptimal});
+  VK_CHECK(vkBindImageMemory(ctx.device(), image, mem.memory(), mem.offset()));
   return mem;
+}
+
+// The stages and accesses that read a buffer of `usage` after its upload.
+void reads_of(VkBufferUsageFlags usage, VkPipelineStageFlags2& stage, VkAccessFlags2& access) {
+  stage = VK_PIPELINE_STAGE_2_NONE;
+  access = VK_ACCESS_2_NONE;
+  if (usage & VK_BUFFER_USAGE_VERTEX_BUFFER_BIT) {
+    stage |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT;
+    access |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+  }
+  if (usage & VK_BUFFER_USAGE_INDEX_BUFFER_BIT) {
+    stage |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+    access |= VK_ACCESS_2_INDEX_READ_BIT;
+  }
+  const VkPipelineStageFlags2 shaders = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  if (usage & VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT) {
+    stage |= shaders;
+    access |= VK_ACCESS_2_UNIFORM_READ_BIT;
+  }
+  if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) {
+    stage |= shaders;
+    access |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+  }
 }
 }  // namespace
 
 Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                     VkMemoryPropertyFlags props, VkMemoryPropertyFlags preferred) {
+                     VkMemoryPropertyFlags props, VkMemoryPropertyFlags preferred, Lifetime lifetime) {
   const VkDevice dev = ctx.device();
   Buffer b;
   b.size = size;
@@ -60,9 +66,8 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
   VkBuffer buffer = VK_NULL_HANDLE;
   VK_CHECK(vkCreateBuffer(dev, &ci, nullptr, &buffer));
   b.buffer = {dev, buffer};
-  b.memory = bind_new_memory(ctx, buffer, props, preferred);
-  if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-    VK_CHECK(vkMapMemory(dev, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // unmapped by vkFreeMemory
+  b.memory = bind_new_memory(ctx, buffer, props, preferred, lifetime);
+  b.mapped = b.memory.mapped();  // the block stays mapped while the allocator holds it
   return b;
 }
 
@@ -88,7 +93,7 @@ Image create_image(const Context& ctx, const ImageDesc& d) {
   VkImage image = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImage(dev, &ci, nullptr, &image));
   img.image = {dev, image};
-  img.memory = bind_new_memory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  img.memory = bind_new_memory(ctx, image, d.lifetime);
   const VkImageViewCreateInfo vi{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                  .image = image,
                                  .viewType = VK_IMAGE_VIEW_TYPE_2D,
@@ -127,7 +132,8 @@ void submit_now(const Context& ctx, const std::function<void(VkCommandBuffer)>& 
 namespace {
 Buffer staging_copy(const Context& ctx, const void* data, VkDeviceSize size) {
   Buffer staging = create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, 0,
+                                 Lifetime::kStaging);
   std::memcpy(staging.mapped, data, size);
   return staging;
 }
@@ -136,15 +142,18 @@ Buffer staging_copy(const Context& ctx, const void* data, VkDeviceSize size) {
 Buffer create_static_buffer(const Context& ctx, const void* data, VkDeviceSize size,
                             VkBufferUsageFlags usage) {
   const Buffer staging = staging_copy(ctx, data, size);
-  Buffer b =
-      create_buffer(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  Buffer b = create_buffer(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, Lifetime::kStatic);
+  VkPipelineStageFlags2 read_stage = VK_PIPELINE_STAGE_2_NONE;
+  VkAccessFlags2 read_access = VK_ACCESS_2_NONE;
+  reads_of(usage, read_stage, read_access);
   submit_now(ctx, [&](VkCommandBuffer cmd) {
     const VkBufferCopy region{0, 0, size};
     vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
-    // Copy write -> every later read (vertex input, index, uniform, storage). The fence wait in
-    // submit_now covers host-side ordering; this covers the device side for later submissions.
-    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+    // Copy write -> the reads its usage allows (vertex input, index, uniform, storage), exactly: the
+    // fence wait in submit_now covers host-side ordering; this covers the device side for later
+    // submissions.
+    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, read_stage, read_access);
   });
   return b;
 }
@@ -172,7 +181,8 @@ Image create_texture(const Context& ctx, std::uint32_t width, std::uint32_t heig
                                  .extent = {width, height},
                                  .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                 .mip_levels = mips});
+                                 .mip_levels = mips,
+                                 .lifetime = Lifetime::kStatic});
   submit_now(ctx, [&](VkCommandBuffer cmd) {
     // Every level becomes a transfer destination: level 0 for the copy, the others for the blits.
     transition_image(

@@ -5,22 +5,22 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 
+#include "gpu/allocator.h"
 #include "gpu/context.h"
 #include "gpu/handle.h"
 
 namespace qs::gpu {
 
 struct Buffer {
-  UniqueMemory memory;
+  Allocation memory;  // a sub-range of one of the allocator's blocks
   UniqueBuffer buffer;
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // persistently mapped when the memory is host visible
 };
 
 struct Image {
-  UniqueMemory memory;
+  Allocation memory;
   UniqueImage image;
   UniqueImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
@@ -37,16 +37,14 @@ struct ImageDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   std::uint32_t mip_levels = 1;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  Lifetime lifetime = Lifetime::kTarget;  // which of the allocator's blocks it goes in
 };
 
-// Memory is chosen by property flags, never by index: the first type allowed by type_bits that has
-// every flag in `wanted`, or nullopt.
-std::optional<std::uint32_t> find_memory_type(const Context& ctx, std::uint32_t type_bits,
-                                              VkMemoryPropertyFlags wanted);
 // A host-visible buffer is mapped for its lifetime. `preferred` flags are added when some memory type
-// has them as well as `props` (e.g. HOST_CACHED for readback).
+// has them as well as `props` (e.g. HOST_CACHED for readback). Memory comes from ctx.allocator().
 Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                     VkMemoryPropertyFlags props, VkMemoryPropertyFlags preferred = 0);
+                     VkMemoryPropertyFlags props, VkMemoryPropertyFlags preferred = 0,
+                     Lifetime lifetime = Lifetime::kFrame);
 Image create_image(const Context& ctx, const ImageDesc& desc);
 
 // Device-local buffer filled from `data` through a staging buffer (also right on one-heap CPU devices).

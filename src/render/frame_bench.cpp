@@ -213,6 +213,7 @@ FrameBenchReport run_frame_bench(const gpu::Context& ctx, const Scene& scene,
     }
   }
   add_ratios(rep.cases, o.static_cache);
+  rep.memory = ctx.allocator().stats();
   return rep;
 }
 

@@ -43,6 +43,7 @@ struct FrameBenchReport {
   int chunk = 0, rounds = 0;
   std::vector<float> times;  // every animation time a round's chunks use, in order
   std::vector<FrameBenchCase> cases;
+  gpu::AllocatorStats memory;  // device memory after the last round, every case's resources alive
 };
 
 // Holds one round's frames (chunk x extent x 4 bytes) in memory for the encode case.

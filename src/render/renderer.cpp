@@ -11,12 +11,25 @@
 
 namespace qs::render {
 
+VkFormat pick_depth_format(const gpu::Context& ctx) {
+  // Attachment, and copy source/destination for the static cache's depth copy.
+  constexpr VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                        VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+  for (const VkFormat f : kDepthFormats) {
+    VkFormatProperties fp{};
+    vkGetPhysicalDeviceFormatProperties(ctx.physical(), f, &fp);
+    if ((fp.optimalTilingFeatures & need) == need) return f;
+  }
+  throw gpu::Error("no depth format of render/config.h's kDepthFormats can be rendered and copied");
+}
+
 Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<assets::Image>& textures,
                    const RendererOptions& o)
     : ctx_(ctx),
       scene_(std::move(scene)),
       extent_(o.extent),
       samples_(ctx.clamp_samples(o.msaa)),
+      depth_format_(pick_depth_format(ctx)),
       static_cache_(o.static_cache),
       shader_dir_(o.shader_dir) {
   if (scene_.items.size() > kMaxObjects) throw gpu::Error("scene has more than kMaxObjects render items");
@@ -61,13 +74,13 @@ void Renderer::create_targets() {
                                            .extent = extent_,
                                            .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | filled,
                                            .samples = samples_});
-  depth_ = gpu::create_image(ctx_, {.format = kDepthFormat,
+  depth_ = gpu::create_image(ctx_, {.format = depth_format_,
                                     .extent = extent_,
                                     .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | filled,
                                     .samples = samples_,
                                     .aspect = VK_IMAGE_ASPECT_DEPTH_BIT});
   static_.reset();
-  if (static_cache_) static_.emplace(ctx_, extent_, samples_);
+  if (static_cache_) static_.emplace(ctx_, extent_, samples_, depth_format_);
 }
 
 void Renderer::create_geometry() {
@@ -213,7 +226,7 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
                   {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
   d.color_format = kColorFormat;
-  d.depth_format = kDepthFormat;
+  d.depth_format = depth_format_;
   d.samples = samples_;
   d.cull = VK_CULL_MODE_BACK_BIT;
   d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h
@@ -329,16 +342,17 @@ void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath pa
   const VkCommandBufferBeginInfo bi{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                     .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
   VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  bind_scene(cmd, f);
   if (path == FramePath::kDirect) {
     begin_images(cmd);
     begin_rendering(cmd, frame_pass(false));
     clear_cells(cmd);
-    draw_items(cmd, f, 0, order_.size(), trilinear);
+    draw_items(cmd, 0, order_.size(), trilinear);
   } else {
-    if (path == FramePath::kRebuilt) draw_static_layer(cmd, f, trilinear);
+    if (path == FramePath::kRebuilt) draw_static_layer(cmd, trilinear);
     load_static_layer(cmd);
     begin_rendering(cmd, frame_pass(true));
-    draw_items(cmd, f, first_animated_, order_.size(), trilinear);
+    draw_items(cmd, first_animated_, order_.size(), trilinear);
   }
   vkCmdEndRendering(cmd);
   target.record_output(cmd, slot, color_);
@@ -360,14 +374,14 @@ void Renderer::begin_images(VkCommandBuffer cmd) {
     gpu::barrier(cmd, {resolve, depth});
 }
 
-void Renderer::draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear) {
+void Renderer::draw_static_layer(VkCommandBuffer cmd, bool trilinear) {
   static_->begin_draw(cmd);
   begin_rendering(cmd, {.color = static_->color().view,
                         .depth = static_->depth().view,
                         .store_color = true,
                         .store_depth = true});
   clear_cells(cmd);
-  draw_items(cmd, f, 0, first_animated_, trilinear);
+  draw_items(cmd, 0, first_animated_, trilinear);
   vkCmdEndRendering(cmd);
   static_->end_draw(cmd);
 }
@@ -434,13 +448,17 @@ void Renderer::begin_rendering(VkCommandBuffer cmd, const PassImages& p) {
   vkCmdBeginRendering(cmd, &ri);
 }
 
-void Renderer::draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last,
-                          bool trilinear) {
+// Once per command buffer: bound state outlives render pass instances, so the static layer's pass and
+// the frame's pass share one bind of the one pipeline (the layer's Pipeline-SortAndBind check).
+void Renderer::bind_scene(VkCommandBuffer cmd, const Frame& f) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   const VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
+}
+
+void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear) {
   const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
   for (const View& v : views_) {

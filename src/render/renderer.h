@@ -46,6 +46,9 @@ struct FrameInput {
   std::span<const glm::mat4> cells{};
 };
 
+// The first format of config.h's kDepthFormats that the device can render depth to and copy.
+VkFormat pick_depth_format(const gpu::Context& ctx);
+
 class Renderer {
  public:
   // `textures` are RGBA8 images in the order of scene.textures.
@@ -126,9 +129,11 @@ class Renderer {
   void begin_images(VkCommandBuffer cmd);
   PassImages frame_pass(bool load) const;
   void begin_rendering(VkCommandBuffer cmd, const PassImages& p);
+  // The pipeline, geometry and frame set, bound once per command buffer.
+  void bind_scene(VkCommandBuffer cmd, const Frame& f);
   // order_[first, last) in every view of the frame: static objects first, then the animated ones.
-  void draw_items(VkCommandBuffer cmd, const Frame& f, std::size_t first, std::size_t last, bool trilinear);
-  void draw_static_layer(VkCommandBuffer cmd, const Frame& f, bool trilinear);
+  void draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear);
+  void draw_static_layer(VkCommandBuffer cmd, bool trilinear);
   void load_static_layer(VkCommandBuffer cmd);
   void submit(Frame& f, std::uint32_t slot, Target& target);
   // Waits for the slot's submission, if any, and hands it to target.completed.
@@ -143,6 +148,7 @@ class Renderer {
   std::size_t first_animated_ = 0;
   VkExtent2D extent_{};
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+  VkFormat depth_format_ = VK_FORMAT_UNDEFINED;  // pick_depth_format
   bool static_cache_ = true;
   FramePath last_path_ = FramePath::kDirect;
   std::vector<View> views_;  // this frame's (choose_views)

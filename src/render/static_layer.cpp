@@ -14,14 +14,15 @@ bool StaticKey::operator==(const StaticKey& o) const {
   return trilinear == o.trilinear && cells == o.cells && std::memcmp(&pass, &o.pass, sizeof pass) == 0;
 }
 
-StaticLayer::StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples) {
+StaticLayer::StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples,
+                         VkFormat depth_format) {
   color_ =
       gpu::create_image(ctx, {.format = kColorFormat,
                               .extent = extent,
                               .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                               .samples = samples});
   depth_ = gpu::create_image(
-      ctx, {.format = kDepthFormat,
+      ctx, {.format = depth_format,
             .extent = extent,
             .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
             .samples = samples,

@@ -35,9 +35,9 @@ struct StaticKey {
 
 class StaticLayer {
  public:
-  // Colour (kColorFormat) and depth (kDepthFormat) images of `extent` with `samples` samples; the
-  // cache starts invalid.
-  StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples);
+  // Colour (kColorFormat) and depth (`depth_format`, the renderer's) images of `extent` with `samples`
+  // samples; the cache starts invalid.
+  StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples, VkFormat depth_format);
 
   // The path for a frame with `key`: kCached when the saved images were drawn with this key; kDirect
   // when the key also differs from the previous frame's (a moving camera would rebuild every frame for

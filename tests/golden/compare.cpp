@@ -32,18 +32,26 @@ Comparison compare(const assets::Image& e, const assets::Image& a, const Toleran
   if (!c.same_size) return c;
   c.pixels = std::uint64_t(e.width) * e.height;
   c.exact = c.expected_hash == c.actual_hash && e.rgba == a.rgba;
+  std::uint64_t sum = 0;
   for (std::size_t p = 0; p < e.rgba.size(); p += 4) {
     int worst = 0;
     for (int ch = 0; ch < 4; ++ch) {
       const int d = std::abs(int(e.rgba[p + ch]) - int(a.rgba[p + ch]));
       c.max_delta[ch] = std::max(c.max_delta[ch], d);
       worst = std::max(worst, d);
+      sum += static_cast<std::uint64_t>(d);
     }
     if (worst > 1) ++c.pixels_over_one;
+    if (worst > 16) ++c.pixels_over_16;
   }
+  c.mean_delta = c.pixels ? double(sum) / double(4 * c.pixels) : 0.0;
   const int max_all = *std::max_element(c.max_delta.begin(), c.max_delta.end());
-  c.pass = c.exact || (max_all <= tol.max_channel_delta &&
-                       double(c.pixels_over_one) <= tol.max_fraction_over_one * double(c.pixels));
+  if (tol.cross_driver)
+    c.pass = c.exact || (double(c.pixels_over_16) <= tol.max_fraction_over_16 * double(c.pixels) &&
+                         c.mean_delta <= tol.max_mean_delta);
+  else
+    c.pass = c.exact || (max_all <= tol.max_channel_delta &&
+                         double(c.pixels_over_one) <= tol.max_fraction_over_one * double(c.pixels));
   return c;
 }
 

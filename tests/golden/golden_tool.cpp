@@ -75,6 +75,8 @@ std::string driver_key(const std::string& exe) {
 struct Paths {
   std::string exe;
   fs::path cases, goldens, out, skull;
+  std::string validate = "sync";  // render --validate=<this>: sync, or best-practices
+  std::string against;            // compare with this driver key's goldens (kCrossDriverTolerance)
 };
 
 // Renders one case with --validate into dir/actual.png; throws if quatskull fails (validation
@@ -92,7 +94,7 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
   }
   const fs::path actual = dir / "actual.png";
   const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
-  const std::string cmd = quote(p.exe) + " render --validate --time " + c.time + " --size " + c.size +
+  const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time + " --size " + c.size +
                           " --msaa " + c.msaa + model_arg + compare_arg + " --out " + quote(actual.string());
   std::printf("$ %s\n", cmd.c_str());
   std::fflush(stdout);
@@ -112,6 +114,7 @@ void write_report(const fs::path& dir, const Case& c, const std::string& key, co
     << ",\n  \"same_size\": " << (r.same_size ? "true" : "false") << ",\n  \"max_delta\": [" << r.max_delta[0]
     << ", " << r.max_delta[1] << ", " << r.max_delta[2] << ", " << r.max_delta[3]
     << "],\n  \"pixels\": " << r.pixels << ",\n  \"pixels_over_1\": " << r.pixels_over_one
+    << ",\n  \"pixels_over_16\": " << r.pixels_over_16 << ",\n  \"mean_delta\": " << r.mean_delta
     << ",\n  \"expected_hash\": \"" << golden::hex(r.expected_hash) << "\",\n  \"actual_hash\": \""
     << golden::hex(r.actual_hash) << "\"\n}\n";
   if (r.pass) return;
@@ -137,7 +140,7 @@ int run_case(const Paths& p, const std::string& name) {
   for (const Case& k : read_cases(p.cases))
     if (k.name == name) c = k, found = true;
   if (!found) throw std::runtime_error(p.cases.string() + ": no case named " + name);
-  const std::string key = driver_key(p.exe);
+  const std::string key = p.against.empty() ? driver_key(p.exe) : p.against;
   const fs::path expected = p.goldens / key / (c.name + ".png");
   if (!fs::exists(expected)) {
     std::fprintf(stderr,
@@ -150,22 +153,24 @@ int run_case(const Paths& p, const std::string& name) {
   const fs::path dir = p.out / key / c.name;
   const fs::path actual_file = render_case(p, c, dir);
   const assets::Image want = assets::load_png(expected), got = assets::load_png(actual_file);
-  const golden::Comparison r = golden::compare(want, got);
+  const golden::Comparison r =
+      golden::compare(want, got, p.against.empty() ? golden::Tolerance{} : golden::kCrossDriverTolerance);
   if (!r.pass) {
     assets::save_png(dir / "expected.png", want);
     if (r.same_size) assets::save_png(dir / "diff.png", golden::diff_image(want, got));
   }
   write_report(dir, c, key, r);
-  std::printf("%s %s: %s (max delta %d/%d/%d/%d, %llu of %llu px off by >1)%s\n", r.pass ? "PASS" : "FAIL",
-              c.name.c_str(),
+  std::printf("%s %s: %s (max delta %d/%d/%d/%d, %llu of %llu px off by >1, %llu by >16, mean %.3f)%s\n",
+              r.pass ? "PASS" : "FAIL", c.name.c_str(),
               r.exact       ? "exact"
               : r.same_size ? "within tolerance"
                             : "size differs",
               r.max_delta[0], r.max_delta[1], r.max_delta[2], r.max_delta[3],
               static_cast<unsigned long long>(r.pixels_over_one), static_cast<unsigned long long>(r.pixels),
-              r.pass ? "" : ("\n  report: " + (dir / "index.html").string()).c_str());
+              static_cast<unsigned long long>(r.pixels_over_16), r.mean_delta, r.pass ? "" : ("\n  report: " + (dir / "index.html").string()).c_str());
   if (!r.pass && !r.exact && r.same_size)
-    std::printf("  (the pass criterion is: all deltas <= 2 and <= 0.1%% of px > 1)\n");
+    std::printf(p.against.empty() ? "  (the pass criterion is: all deltas <= 2 and <= 0.1%% of px > 1)\n"
+                                  : "  (the cross-driver criterion is: <= 2%% of px > 16 and mean <= 2.0)\n");
   return r.pass ? 0 : 1;
 }
 
@@ -224,6 +229,11 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "render one case and compare it with its golden");
   add_paths(run);
   run->add_option("--case", name, "case name")->required();
+  run->add_option("--validate", p.validate, "render --validate=MODE: sync (default) or best-practices")
+      ->check(CLI::IsMember({"sync", "best-practices"}));
+  run->add_option("--against", p.against,
+                  "compare with this driver key's goldens (e.g. lvp-mesa22.3.6-llvm15) within the "
+                  "cross-driver tolerance (compare.h), for a render on another driver");
   CLI::App* reb = app.add_subcommand("rebaseline", "render every case and write goldens for this driver key");
   add_paths(reb);
   CLI::App* mon = app.add_subcommand("montage", "tile same-size PNGs into one");

@@ -12,3 +12,13 @@ target_compile_definitions(gpu_vk_check_tests PRIVATE QS_SOURCE_DIR="${PROJECT_S
                            QS_VULKAN_CORE_H="${QS_VULKAN_CORE_H}")
 gtest_discover_tests(gpu_vk_check_tests PROPERTIES LABELS render
                      ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")
+
+# Sub-range placement is pure logic (label unit); the allocator itself runs on lavapipe (label render).
+add_executable(gpu_suballoc_tests suballoc_test.cpp)
+target_link_libraries(gpu_suballoc_tests PRIVATE qs_defaults qs_gpu GTest::gtest_main)
+gtest_discover_tests(gpu_suballoc_tests PROPERTIES LABELS unit)
+
+add_executable(gpu_allocator_tests allocator_test.cpp)
+target_link_libraries(gpu_allocator_tests PRIVATE qs_defaults qs_gpu GTest::gtest_main)
+gtest_discover_tests(gpu_allocator_tests PROPERTIES LABELS render
+                     ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")

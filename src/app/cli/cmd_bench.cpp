@@ -85,6 +85,12 @@ std::string to_json(const gpu::Context& ctx, const render::FrameBenchReport& r, 
       {"driver", json::str(ctx.chosen().driver)},
       {"times", json::array(r.times, [](float t) { return json::num(double(t)); })},
       {"cases", json::array(r.cases, bench_case)},
+      {"memory", json::object({{"blocks", json::num(std::uint64_t{r.memory.blocks})},
+                               {"dedicated_blocks", json::num(std::uint64_t{r.memory.dedicated_blocks})},
+                               {"block_bytes", json::num(r.memory.block_bytes)},
+                               {"allocations", json::num(std::uint64_t{r.memory.allocations})},
+                               {"allocated_bytes", json::num(r.memory.allocated_bytes)},
+                               {"memory_priority", json::boolean(ctx.memory_priority())}})},
   });
 }
 

@@ -82,9 +82,17 @@ CLI::Validator method_check() {
 }
 
 void add_gpu_options(CLI::App& sub, GpuCliOptions& o) {
-  sub.add_flag("--validate", o.validate,
-               "Enable the Khronos validation layer with synchronization validation; any message makes the "
-               "command exit 1");
+  // A flag that may take a value: --validate alone is --validate=sync, as before.
+  sub.add_flag("--validate{sync}", o.validate_mode,
+         "Enable the Khronos validation layer with synchronization validation; any message makes the "
+         "command exit 1. --validate=best-practices adds the best-practices checks (AMD, NVIDIA and IMG "
+         "vendor checks included); the messages on the allow-list (src/gpu/validation_allow.h) are "
+         "counted, not failed")
+      ->check(CLI::IsMember({"sync", "best-practices"}))
+      ->each([&o](const std::string& mode) {
+        o.validate = true;
+        o.best_practices = mode == "best-practices";
+      });
   sub.add_flag("--list-devices", o.list_devices,
                "List every Vulkan device and why it is or is not used, then exit");
   sub.add_option("--device", o.device, "Use Vulkan device N (numbered as in --list-devices)")

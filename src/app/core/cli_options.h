@@ -36,7 +36,9 @@ CLI::Validator seconds_check();
 CLI::Validator method_check();
 
 struct GpuCliOptions {
-  bool validate = false;
+  bool validate = false;        // --validate or --validate=sync
+  bool best_practices = false;  // --validate=best-practices (validate is then true too)
+  std::string validate_mode;    // the text given: "sync" or "best-practices" (sets the two above)
   bool list_devices = false;
   int device = -1;  // -1: the best suitable device
 };

@@ -13,18 +13,20 @@ int run_with_gpu(const GpuCliOptions& o, const std::function<int(gpu::Context&)>
     gpu::print_devices(gpu::list_devices(o.device), stdout);
     return kExitOk;
   }
-  std::shared_ptr<const std::atomic<std::uint32_t>> counter;
+  std::shared_ptr<const gpu::ValidationTally> tally;
   int rc = kExitOk;
   {
     gpu::Context ctx({.validate = o.validate,
+                      .best_practices = o.best_practices,
                       .device_index = o.device,
                       .instance_extensions = request.instance_extensions,
                       .device_extensions = request.device_extensions});
-    counter = ctx.validation_counter();
+    tally = ctx.validation_tally();
     rc = body(ctx);
   }
   if (o.validate) {
-    const std::uint32_t n = counter->load();
+    gpu::print_allowed(*tally, stderr);
+    const std::uint32_t n = tally->failing.load();
     std::fprintf(stderr, "validation: %u messages\n", n);
     if (n > 0 && rc == kExitOk) rc = kExitBadInput;
   }

@@ -63,6 +63,10 @@ struct WindowReport {
   std::vector<Screenshot> screenshots;  // queued; written, in a complete report (a failed write exits 1)
   std::vector<MsaaChange> msaa_changes;
   std::optional<std::uint32_t> validation_messages;  // with --validate
+  // Device memory at the last snapshot: gpu::Allocator's live blocks and sub-allocations.
+  struct Memory {
+    std::uint64_t blocks = 0, dedicated_blocks = 0, block_bytes = 0, allocations = 0, allocated_bytes = 0;
+  } memory;
   bool static_cache = true;                          // false with --no-static-cache
   bool interactive = true;                           // trilinear filtering while the camera moves, at exit
   FrameTimes frame_time;                             // every frame

@@ -468,6 +468,8 @@ void WindowApp::snapshot() {
   report_.frames_presented = target_ ? target_->presented() : 0;
   report_.animation_time = state_.clock.time();
   if (o_.gpu.validate) report_.validation_messages = ctx_.validation_counter()->load();
+  const gpu::AllocatorStats m = ctx_.allocator().stats();
+  report_.memory = {m.blocks, m.dedicated_blocks, m.block_bytes, m.allocations, m.allocated_bytes};
   write_report(o_.report, report_);
 }
 
