@@ -172,7 +172,7 @@ std::string why_unsuitable(VkPhysicalDevice pd, const DeviceInfo& info, std::uin
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   if ((fp.optimalTilingFeatures & need_color) != need_color)
     return "R8G8B8A8_UNORM cannot be rendered/read back";
-  // No depth check: Vulkan guarantees D16 and one of D32/X8_D24; the renderer picks among them.
+  // No depth check: Vulkan guarantees one of X8_D24/D32 as a depth attachment; the renderer picks.
   return "";
 }
 

@@ -31,13 +31,13 @@ inline constexpr std::array kAllowedMessages = {
     AllowedMessage{"BestPractices-AllocateMemory-SetPriority", AllowWhen::kNoMemoryPriority,
                    "[NVIDIA] the device has no VK_EXT_memory_priority, so a block cannot carry a priority; "
                    "where it has it (NVIDIA) every block does and the message does not occur"},
-    AllowedMessage{"BestPractices-CreateImage-Depth32Format", AllowWhen::kAlways,
-                   "[NVIDIA] the picture needs 32-bit depth: D16 and X8_D24 change golden pixels on "
-                   "lavapipe (measurement in render/config.h, kDepthFormats)"},
     AllowedMessage{"BestPractices-vkCreateImage-non-transient-ms-image", AllowWhen::kAlways,
                    "[Arm] [IMG] with the static-layer cache the multisampled colour and depth are copied "
                    "into each frame (and the cache's own are copied from), so they cannot be transient; "
                    "--no-static-cache makes them transient"},
+    AllowedMessage{"BestPractices-ClearAttachment-FastClearValues", AllowWhen::kAlways,
+                   "[AMD] the compare grid clears each cell to the scene's background (the book's "
+                   "LightSteelBlue), which is the picture, not one of the fast-clear colours"},
     AllowedMessage{"BestPractices-Pipeline-SortAndBind", AllowWhen::kAlways,
                    "[AMD] [NVIDIA] the layer's frame ends only at vkQueuePresentKHR: an offscreen render of "
                    "N frames is one frame to it, so each later frame's one bind (Renderer::bind_scene, once "

@@ -17,13 +17,12 @@ inline constexpr std::uint32_t kFramesInFlight = 3;
 // (no gamma), so the picture has the book's look. Textures are sampled as UNORM too.
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 // Depth formats in order of preference; the first the device can render to and copy is used
-// (pick_depth_format). 32-bit float first because the picture needs it: measured on lavapipe, D16
-// moves 2 pixels of golden t6 (skull close to the camera) by up to 65, and X8_D24 moves pixels of 4 of
-// the 12 golden cases (t2, t5, t6, t7) by 1, where D32 keeps them byte-identical. So NVIDIA's
-// "prefer D24/D16" advice (CreateImage-Depth32Format) is on the allow-list. No stencil is needed (no
-// shadows or mirrors). Vulkan guarantees D16 and one of D32/X8_D24 as depth attachments.
-inline constexpr std::array kDepthFormats = {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32,
-                                             VK_FORMAT_D16_UNORM};
+// (pick_depth_format). 24-bit first: NVIDIA advises against 32-bit depth (best practices'
+// CreateImage-Depth32Format), and on lavapipe X8_D24 gives the same bytes as D32 in all 12 golden
+// cases, where D16 moves 1-2 pixels of t5, t6 and t7 by up to 116 (measured against D32 renders on
+// the same machine). D32 where there is no X8_D24 (AMD): Vulkan guarantees one of the two. No stencil
+// is needed (no shadows or mirrors).
+inline constexpr std::array kDepthFormats = {VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D32_SFLOAT};
 
 // Luna's static sampler for diffuse maps is anisotropic x8 with wrap; clamped to the device limit.
 inline constexpr float kMaxAnisotropy = 8.0f;
