@@ -69,9 +69,10 @@ std::uint32_t Allocator::add_block(std::uint32_t type, Lifetime lifetime, VkDevi
   const std::uint32_t heap = props_.memoryTypes[type].heapIndex;
   const VkDeviceSize heap_size = props_.memoryHeaps[heap].size;
   if (size > heap_size || heap_used_[heap] > heap_size - size)
-    throw Error("out of GPU memory: a " + std::to_string(size) + "-byte block for " + lifetime_name(lifetime) +
-                " resources does not fit in memory heap " + std::to_string(heap) + " (" +
-                std::to_string(heap_used_[heap]) + " of " + std::to_string(heap_size) + " bytes in use)");
+    throw Error("out of GPU memory: a " + std::to_string(size) + "-byte block for " +
+                lifetime_name(lifetime) + " resources does not fit in memory heap " + std::to_string(heap) +
+                " (" + std::to_string(heap_used_[heap]) + " of " + std::to_string(heap_size) +
+                " bytes in use)");
   const VkMemoryPriorityAllocateInfoEXT priority{.sType = VK_STRUCTURE_TYPE_MEMORY_PRIORITY_ALLOCATE_INFO_EXT,
                                                  .priority = kPriority[static_cast<std::size_t>(lifetime)]};
   const VkMemoryAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
@@ -83,7 +84,8 @@ std::uint32_t Allocator::add_block(std::uint32_t type, Lifetime lifetime, VkDevi
   heap_used_[heap] += size;
   Block b{.memory = {device_, mem}, .type = type, .lifetime = lifetime, .dedicated = dedicated};
   b.ranges.capacity = size;
-  const auto empty = std::find_if(blocks_.begin(), blocks_.end(), [](const Block& x) { return x.memory.get() == VK_NULL_HANDLE; });
+  const auto empty = std::find_if(blocks_.begin(), blocks_.end(),
+                                  [](const Block& x) { return x.memory.get() == VK_NULL_HANDLE; });
   if (empty != blocks_.end()) {
     *empty = std::move(b);
     return static_cast<std::uint32_t>(empty - blocks_.begin());
@@ -121,7 +123,8 @@ Allocation Allocator::allocate(const MemoryRequest& r) {
   }
   for (std::uint32_t i = 0; i < blocks_.size(); ++i) {
     const Block& b = blocks_[i];
-    if (b.memory.get() == VK_NULL_HANDLE || b.dedicated || b.type != type || b.lifetime != r.lifetime) continue;
+    if (b.memory.get() == VK_NULL_HANDLE || b.dedicated || b.type != type || b.lifetime != r.lifetime)
+      continue;
     if (const std::optional<VkDeviceSize> at = find_place(b.ranges, pr)) return place(i, *at, r);
   }
   const std::uint32_t block = add_block(type, r.lifetime, block_size, false);

@@ -28,10 +28,10 @@ inline constexpr std::size_t kLifetimeCount = 4;
 // Block size per lifetime, before the heap-size cap below. Resources larger than half a block get
 // a block of their own (a "dedicated" one), which is freed with them.
 inline constexpr std::array<VkDeviceSize, kLifetimeCount> kBlockBytes = {
-    16u << 20,  // static: the skull scene's geometry and textures take about 6 MiB
-    32u << 20,  // targets: 800x600 with 4x MSAA and the static cache takes about 31 MiB
-    8u << 20,   // per-frame: 3 frames of uniforms, objects and an 800x600 readback take about 6 MiB
-    16u << 20,  // staging: the largest texture upload plus geometry
+    16u << 20,  // static: geometry, materials and textures of the skull scene share one
+    32u << 20,  // targets: an 800x600 frame's attachments with 4x MSAA and the static cache
+    8u << 20,   // per-frame: kFramesInFlight frames of uniforms, objects and readback
+    16u << 20,  // staging: kept after start-up for reuse rather than freed and re-allocated
 };
 // A block never takes more than this share of its heap (1/8), so small heaps are not exhausted by
 // the block sizes above.

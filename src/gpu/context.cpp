@@ -441,7 +441,8 @@ void print_allowed(const ValidationTally& tally, std::FILE* out) {
   for (std::size_t i = 0; i < kAllowedMessages.size(); ++i)
     if (const std::uint32_t n = tally.allowed[i].load())
       list += (list.empty() ? "" : ", ") + std::string(kAllowedMessages[i].id) + " x" + std::to_string(n);
-  if (!list.empty()) std::fprintf(out, "validation: allowed by the best-practices allow-list: %s\n", list.c_str());
+  if (!list.empty())
+    std::fprintf(out, "validation: allowed by the best-practices allow-list: %s\n", list.c_str());
 }
 
 void print_devices(const std::vector<DeviceInfo>& devices, std::FILE* out) {

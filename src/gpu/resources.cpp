@@ -42,7 +42,8 @@ void reads_of(VkBufferUsageFlags usage, VkPipelineStageFlags2& stage, VkAccessFl
     stage |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
     access |= VK_ACCESS_2_INDEX_READ_BIT;
   }
-  const VkPipelineStageFlags2 shaders = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  const VkPipelineStageFlags2 shaders =
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   if (usage & VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT) {
     stage |= shaders;
     access |= VK_ACCESS_2_UNIFORM_READ_BIT;
@@ -132,8 +133,8 @@ void submit_now(const Context& ctx, const std::function<void(VkCommandBuffer)>& 
 namespace {
 Buffer staging_copy(const Context& ctx, const void* data, VkDeviceSize size) {
   Buffer staging = create_buffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, 0,
-                                 Lifetime::kStaging);
+                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                                 0, Lifetime::kStaging);
   std::memcpy(staging.mapped, data, size);
   return staging;
 }
@@ -153,7 +154,8 @@ Buffer create_static_buffer(const Context& ctx, const void* data, VkDeviceSize s
     // Copy write -> the reads its usage allows (vertex input, index, uniform, storage), exactly: the
     // fence wait in submit_now covers host-side ordering; this covers the device side for later
     // submissions.
-    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, read_stage, read_access);
+    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, read_stage,
+                   read_access);
   });
   return b;
 }

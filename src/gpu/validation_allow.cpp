@@ -4,8 +4,8 @@ namespace qs::gpu {
 
 const AllowedMessage* find_allowed(std::string_view message_id, bool memory_priority) {
   for (const AllowedMessage& m : kAllowedMessages) {
-    const bool ends = message_id.size() >= m.id.size() &&
-                      message_id.substr(message_id.size() - m.id.size()) == m.id;
+    const bool ends =
+        message_id.size() >= m.id.size() && message_id.substr(message_id.size() - m.id.size()) == m.id;
     if (!ends) continue;
     if (m.when == AllowWhen::kNoMemoryPriority && memory_priority) return nullptr;
     return &m;

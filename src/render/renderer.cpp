@@ -14,7 +14,8 @@ namespace qs::render {
 VkFormat pick_depth_format(const gpu::Context& ctx) {
   // Attachment, and copy source/destination for the static cache's depth copy.
   constexpr VkFormatFeatureFlags need = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT |
-                                        VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+                                        VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
+                                        VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   for (const VkFormat f : kDepthFormats) {
     VkFormatProperties fp{};
     vkGetPhysicalDeviceFormatProperties(ctx.physical(), f, &fp);

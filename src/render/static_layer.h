@@ -37,7 +37,8 @@ class StaticLayer {
  public:
   // Colour (kColorFormat) and depth (`depth_format`, the renderer's) images of `extent` with `samples`
   // samples; the cache starts invalid.
-  StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples, VkFormat depth_format);
+  StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples,
+              VkFormat depth_format);
 
   // The path for a frame with `key`: kCached when the saved images were drawn with this key; kDirect
   // when the key also differs from the previous frame's (a moving camera would rebuild every frame for

@@ -124,10 +124,10 @@ void WindowTarget::semaphores(std::uint32_t slot, std::vector<VkSemaphoreSubmitI
                   .stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT});
   // Presentation waits for the last writes to the swapchain image (blit or overlay draw) and for its
   // transition to PRESENT_SRC, whose barriers end in colour output or the readback copy.
-  signal.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
-                    .semaphore = swapchain_.render_finished(),
-                    .stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT});
+  signal.push_back(
+      {.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+       .semaphore = swapchain_.render_finished(),
+       .stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT});
 }
 
 void WindowTarget::end(std::uint32_t) {

@@ -94,8 +94,9 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
   }
   const fs::path actual = dir / "actual.png";
   const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
-  const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time + " --size " + c.size +
-                          " --msaa " + c.msaa + model_arg + compare_arg + " --out " + quote(actual.string());
+  const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time +
+                          " --size " + c.size + " --msaa " + c.msaa + model_arg + compare_arg + " --out " +
+                          quote(actual.string());
   std::printf("$ %s\n", cmd.c_str());
   std::fflush(stdout);
   const int rc = std::system(cmd.c_str());
@@ -167,7 +168,8 @@ int run_case(const Paths& p, const std::string& name) {
                             : "size differs",
               r.max_delta[0], r.max_delta[1], r.max_delta[2], r.max_delta[3],
               static_cast<unsigned long long>(r.pixels_over_one), static_cast<unsigned long long>(r.pixels),
-              static_cast<unsigned long long>(r.pixels_over_16), r.mean_delta, r.pass ? "" : ("\n  report: " + (dir / "index.html").string()).c_str());
+              static_cast<unsigned long long>(r.pixels_over_16), r.mean_delta,
+              r.pass ? "" : ("\n  report: " + (dir / "index.html").string()).c_str());
   if (!r.pass && !r.exact && r.same_size)
     std::printf(p.against.empty() ? "  (the pass criterion is: all deltas <= 2 and <= 0.1%% of px > 1)\n"
                                   : "  (the cross-driver criterion is: <= 2%% of px > 16 and mean <= 2.0)\n");

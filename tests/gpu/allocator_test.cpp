@@ -14,7 +14,8 @@ namespace {
 
 using namespace qs;
 
-constexpr VkMemoryPropertyFlags kHost = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+constexpr VkMemoryPropertyFlags kHost =
+    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
 
 TEST(Allocator, SmallBuffersShareOneBlockAtAlignedDisjointOffsets) {
   gpu::Context ctx({.validate = true, .best_practices = true});
@@ -34,7 +35,8 @@ TEST(Allocator, SmallBuffersShareOneBlockAtAlignedDisjointOffsets) {
                                                     (a.offset() - buffers[0].memory.offset())));
     for (std::size_t j = 0; j < i; ++j) {
       const gpu::Allocation& b = buffers[j].memory;
-      EXPECT_TRUE(a.offset() >= b.offset() + b.size() || b.offset() >= a.offset() + a.size()) << i << " " << j;
+      EXPECT_TRUE(a.offset() >= b.offset() + b.size() || b.offset() >= a.offset() + a.size())
+          << i << " " << j;
     }
   }
   buffers.clear();
@@ -65,7 +67,8 @@ TEST(Allocator, ImagesAndBuffersInOneBlockKeepTheGranularity) {
   // Static lifetime for both: a buffer (linear) between two textures (optimal) in one block.
   const std::uint8_t texel[4 * 16] = {};
   const gpu::Image t1 = gpu::create_texture(ctx, 4, 4, texel);
-  const gpu::Buffer buf = gpu::create_static_buffer(ctx, texel, sizeof texel, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  const gpu::Buffer buf =
+      gpu::create_static_buffer(ctx, texel, sizeof texel, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   const gpu::Image t2 = gpu::create_texture(ctx, 4, 4, texel);
   ASSERT_EQ(t1.memory.memory(), buf.memory.memory());
   ASSERT_EQ(t2.memory.memory(), buf.memory.memory());

@@ -83,7 +83,8 @@ CLI::Validator method_check() {
 
 void add_gpu_options(CLI::App& sub, GpuCliOptions& o) {
   // A flag that may take a value: --validate alone is --validate=sync, as before.
-  sub.add_flag("--validate{sync}", o.validate_mode,
+  sub.add_flag(
+         "--validate{sync}", o.validate_mode,
          "Enable the Khronos validation layer with synchronization validation; any message makes the "
          "command exit 1. --validate=best-practices adds the best-practices checks (AMD, NVIDIA and IMG "
          "vendor checks included); the messages on the allow-list (src/gpu/validation_allow.h) are "

@@ -67,11 +67,11 @@ struct WindowReport {
   struct Memory {
     std::uint64_t blocks = 0, dedicated_blocks = 0, block_bytes = 0, allocations = 0, allocated_bytes = 0;
   } memory;
-  bool static_cache = true;                          // false with --no-static-cache
-  bool interactive = true;                           // trilinear filtering while the camera moves, at exit
-  FrameTimes frame_time;                             // every frame
-  FrameTimes frame_time_still;                       // frames whose camera did not move
-  FrameTimes frame_time_moving;                      // frames drawn while the camera moved
+  bool static_cache = true;      // false with --no-static-cache
+  bool interactive = true;       // trilinear filtering while the camera moves, at exit
+  FrameTimes frame_time;         // every frame
+  FrameTimes frame_time_still;   // frames whose camera did not move
+  FrameTimes frame_time_moving;  // frames drawn while the camera moved
   SceneFrames scene_frames;
   double animation_time = 0.0;
   Size final_size;
