@@ -49,6 +49,11 @@ qs_render_exit(bad_msaa_exit2 2 "${render_env}" render --msaa 8 --out ${out}/d.p
 qs_render_exit(missing_model_exit1 1 "${render_env}" render --model ${out}/none.glb --out ${out}/e.png)
 qs_render_exit(huge_sequence_exit2 2 "${render_env}" render --frames 0:100000000:1 --out ${out}/huge)
 qs_render_exit(list_devices_exit0 0 "${render_env}" render --list-devices)
+# --validate=best-practices: 0 messages outside src/gpu/validation_allow.h, one frame and a 4x-MSAA
+# sequence (plain --validate keeps its meaning: sync validation); an unknown mode is a usage error.
+qs_render_exit(best_practices_exit0 0 "${render_env}" render --validate=best-practices --time 1 --size 160x120 --out ${out}/bp.png)
+qs_render_exit(best_practices_msaa_sequence_exit0 0 "${render_env}" render --validate=best-practices --frames 0:8:1 --size 96x72 --msaa 4 --out ${out}/bp-seq)
+qs_render_exit(validate_mode_unknown_exit2 2 "${render_env}" render --validate=everything --time 1 --out ${out}/bp2.png)
 qs_render_exit(sequence_validated_exit0 0 "${render_env}" render --validate --frames 0:24:4 --size 96x72 --msaa 4 --clean --out ${out}/seq)
 qs_render_exit(bench_round_too_big_exit2 2 "${render_env}" bench --frames 100000 --size 8192x8192)
 # --compare: an unknown, repeated or missing method and a size too small for the cells are usage errors.
