@@ -56,6 +56,9 @@ run_checks() {
   mkdir -p "$out" && : >"$out/summary.txt"
   local root=/tmp/qs-gpu-root
   rm -rf "$root" && mkdir -p "$root" && xz -dc "$pack_dir/pack.tar.xz" | tar -C "$root" -xf - || exit 1
+  # The C++ runtime: the machine's own where it has one (it is at least as new on any distribution
+  # with a newer glibc, and a vendor driver loaded into the process may need its newer symbols).
+  if /sbin/ldconfig -p 2>/dev/null | grep -q 'libstdc++.so.6 '; then rm -f "$root/lib/libstdc++.so.6" "$root/lib/libgcc_s.so.1"; fi
   export LD_LIBRARY_PATH="$root/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" VK_LAYER_PATH="$root/layer"
   case $driver in
     nvidia) export VK_DRIVER_FILES=${QS_NVIDIA_ICD:-/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json}
@@ -79,16 +82,17 @@ run_checks() {
 
 # Every golden case under best practices, compared with lavapipe's golden; one line of statistics each.
 golden_cases() {
-  local ok=0 against=() names=() key
+  local ok=0 against=() names=() key renders=/tmp/qs-gpu-golden
+  rm -rf "$renders"
   key=$("$root/bin/quatskull" render --print-driver-key 2>/dev/null)
   [ "$key" = "$lvp_key" ] || against=(--against "$lvp_key")
   say "render key $key; goldens of $lvp_key${against:+ (cross-driver tolerance)}"
   for c in $(awk '/^[a-z0-9_]+ / {print $1}' tests/golden/cases.txt); do
     "$root/bin/qs_golden" run --validate best-practices "${against[@]}" --quatskull "$root/bin/quatskull" \
-      --cases tests/golden/cases.txt --goldens tests/golden --out "$out/golden" --skull assets/models/skull.glb \
+      --cases tests/golden/cases.txt --goldens tests/golden --out "$renders" --skull assets/models/skull.glb \
       --case "$c" >>"$out/golden.log" 2>&1 || ok=1
     grep -E "^(PASS|FAIL) $c:|^qs_golden: case $c" "$out/golden.log" | tail -1 | tee -a "$out/summary.txt"
-    names+=("$out/golden/$key/$c/actual.png")
+    names+=("$renders/$key/$c/actual.png")
   done
   grep -h "allow-list" "$out/golden.log" | sort | uniq -c | tee -a "$out/summary.txt"
   [ $ok = 0 ] || say "FAIL: a golden case failed or had a validation message (golden.log)"
@@ -96,7 +100,8 @@ golden_cases() {
   local same=()
   for f in "${names[@]}"; do case $f in *t7_compare*) ;; *) [ -f "$f" ] && same+=("$f") ;; esac; done
   [ ${#same[@]} -gt 0 ] && "$root/bin/qs_golden" montage "${same[@]}" --out "$out/montage.png" --columns 6
-  cp "$out/golden/$key/t7_compare/actual.png" "$out/t7_compare.png" 2>/dev/null
+  cp "$renders/$key/t7_compare/actual.png" "$out/t7_compare.png" 2>/dev/null
+  cat "$renders/$key"/*/results.json >"$out/golden-results.json" 2>/dev/null  # every case's statistics
   return $ok
 }
 
