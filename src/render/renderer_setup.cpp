@@ -127,7 +127,7 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
                   {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
   d.color_format = kColorFormat;
-  d.depth_format = kDepthFormat;
+  d.depth_format = depth_format_;
   d.samples = samples_;
   d.cull = VK_CULL_MODE_BACK_BIT;
   d.front_face = VK_FRONT_FACE_CLOCKWISE;  // see projection_matrix in scene.h

@@ -219,6 +219,7 @@ FrameBenchReport run_frame_bench(const gpu::Context& ctx, const render::Scene& s
     }
   }
   add_ratios(rep.cases, o.static_cache);
+  rep.memory = ctx.allocator().stats();
   return rep;
 }
 
