@@ -37,8 +37,8 @@
 #include "app/window/overlay_panels.h"
 #include "app/window/screenshots.h"
 #include "app/window/window_gpu.h"
-#include "render/compare_grid.h"
 #include "media/png_writer.h"
+#include "render/compare_grid.h"
 
 namespace qs::app {
 
