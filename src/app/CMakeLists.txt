@@ -28,6 +28,7 @@ add_library(qs_app_core STATIC
   core/minimised_tracker.cpp
   core/output_check.cpp
   core/paths.cpp
+  core/quat_display.cpp
   core/scene_assets.cpp
   core/script_runner.cpp
   core/status_log.cpp

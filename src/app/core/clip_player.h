@@ -28,6 +28,8 @@ class ClipPlayer {
   // The skull's world matrix at clip time t (clamped to the clip like Clip::sample): the call the window
   // makes once per frame. Amortized O(1) while t moves forward (see anim::Sampler).
   glm::mat4 world(float t) { return sampler_.sample_world(t); }
+  // The pose world(t) is the matrix of, from the same sampler: what the overlay shows of the frame.
+  anim::Pose pose(float t) { return sampler_.sample(t); }
 
  private:
   anim::Clip clip_;        // declared before sampler_: constructed first, destroyed last

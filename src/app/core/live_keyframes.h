@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ class LiveKeyframes {
   // The skull's world matrix at time t of clip(), through the player's cursor sampler: the window's
   // per-frame call. Every change of clip() (reload or edit) rebuilds the sampler with it.
   glm::mat4 world(float t) { return player_.world(t); }
+  // The pose behind world(t), from the same sampler (the overlay's live rotation read-out).
+  anim::Pose pose(float t) { return player_.pose(t); }
   const std::filesystem::path& path() const { return path_; }
   // The last problem (load or edit), "" when there is none; shown in the overlay.
   const std::string& error() const { return error_; }
@@ -57,6 +60,9 @@ class LiveKeyframes {
 
   // --- The overlay's keyframe table -----------------------------------------------------------------
   const std::vector<KeyRow>& rows() const { return rows_; }
+  // The edited keys, one per row (clip().keys() unless an edit is invalid); empty, like clip().keys(),
+  // for a clip without a keyframe view. The table's quaternion, Euler and arc columns read these.
+  std::span<const anim::Keyframe> keys() const { return keys_; }
   // Edits need the keyframe view (anim::Clip::keys): a glTF clip whose tracks have their own times or
   // cubic segments is refused with error() saying so. Replaces row i and rebuilds the clip from the edited
   // keys. Only the fields that changed are converted back, so untouched keys stay bit-identical. An edit that

@@ -9,6 +9,7 @@
 #include "anim/clip.h"
 #include "anim/compare.h"
 #include "anim/playback.h"
+#include "app/core/quat_display.h"
 
 namespace qs::app {
 
@@ -44,6 +45,8 @@ struct WindowState {
   bool interactive = true;
   std::uint32_t msaa = 1;  // what F2 asked for (the renderer clamps it)
   int selected_key = 0;
+  // How the keyframe table and editor show rotations (a click on the table's rotation header cycles).
+  RotationDisplay rotation_display = RotationDisplay::AxisAngle;
   bool want_screenshot = false;  // F12 or the overlay's button
   bool want_msaa_change = false;
   bool want_quit = false;
