@@ -23,7 +23,8 @@ TEST(GlfwKeys, EveryControlKey) {
                                           {GLFW_KEY_C, Key::kC},
                                           {GLFW_KEY_I, Key::kI},
                                           {GLFW_KEY_M, Key::kM},
-                                          {GLFW_KEY_R, Key::kR}};
+                                          {GLFW_KEY_R, Key::kR},
+                                          {GLFW_KEY_V, Key::kV}};
   for (const auto& [code, key] : expected) EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
 }
 

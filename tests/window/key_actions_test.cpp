@@ -23,8 +23,8 @@ WindowState paused_at(float t) {
 }
 
 TEST(Keys, NamesRoundTripAndUnknownNamesAreRejected) {
-  const char* names[] = {"Escape", "Tab", "Space", "Home", "Left", "Right", "[",
-                         "]",      "F2",  "F12",   "C",    "I",    "M",     "R"};
+  const char* names[] = {"Escape", "Tab", "Space", "Home", "Left", "Right", "[", "]",
+                         "F2",     "F12", "C",     "I",    "M",    "R",     "V"};
   for (const char* n : names) {
     const auto k = qs::app::key_from_name(n);
     ASSERT_TRUE(k.has_value()) << n;
@@ -47,6 +47,19 @@ TEST(KeyActions, RequestsOnlySetTheirFlags) {
   qs::app::apply_key(Key::kEscape, s, cam);
   EXPECT_TRUE(s.want_quit);
   EXPECT_FLOAT_EQ(s.clock.time(), 1.0f);  // none of them touched the clock
+}
+
+TEST(KeyActions, VCyclesTheTablesRotationDisplay) {
+  WindowState s = paused_at(1.0f);
+  qs::app::CameraController cam;
+  using qs::app::RotationDisplay;
+  EXPECT_EQ(s.rotation_display, RotationDisplay::AxisAngle);  // as the table was before issue 21
+  qs::app::apply_key(Key::kV, s, cam);
+  EXPECT_EQ(s.rotation_display, RotationDisplay::Quaternion);
+  qs::app::apply_key(Key::kV, s, cam);
+  EXPECT_EQ(s.rotation_display, RotationDisplay::Euler);
+  qs::app::apply_key(Key::kV, s, cam);
+  EXPECT_EQ(s.rotation_display, RotationDisplay::AxisAngle);
 }
 
 TEST(KeyActions, TogglesFlipAndFlipBack) {

@@ -6,7 +6,7 @@
 namespace qs::app {
 
 namespace {
-constexpr std::array<std::pair<Key, const char*>, 14> kNames = {{{Key::kEscape, "Escape"},
+constexpr std::array<std::pair<Key, const char*>, 15> kNames = {{{Key::kEscape, "Escape"},
                                                                  {Key::kTab, "Tab"},
                                                                  {Key::kSpace, "Space"},
                                                                  {Key::kHome, "Home"},
@@ -19,7 +19,8 @@ constexpr std::array<std::pair<Key, const char*>, 14> kNames = {{{Key::kEscape, 
                                                                  {Key::kC, "C"},
                                                                  {Key::kI, "I"},
                                                                  {Key::kM, "M"},
-                                                                 {Key::kR, "R"}}};
+                                                                 {Key::kR, "R"},
+                                                                 {Key::kV, "V"}}};
 }  // namespace
 
 const char* key_name(Key k) {

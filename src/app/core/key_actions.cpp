@@ -40,6 +40,9 @@ void apply_key(Key k, WindowState& state, CameraController& camera) {
     case Key::kM:
       state.show_path = !state.show_path;
       break;
+    case Key::kV:
+      state.rotation_display = next_display(state.rotation_display);
+      break;
     case Key::kI:
       toggle_interactive(state);
       break;

@@ -7,7 +7,7 @@
 // then treats the window as minimised for MS milliseconds (an X server without a window manager, such as
 // a bare Xvfb, ignores iconify requests, so the hook does not rely on the window actually being
 // unmapped), after which it restores it; `F:restore` restores at once; `F:key=NAME` acts as if the key
-// was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, Tab, Space, Home, Left, Right, [, ],
+// was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, V, Tab, Space, Home, Left, Right, [, ],
 // Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
 // next N frames as if W were held (a moving camera for the frame-time report and interactive mode).
 // ScriptRunner (script_runner.h) plays the steps.

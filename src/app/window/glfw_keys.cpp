@@ -34,6 +34,8 @@ std::optional<Key> key_from_glfw(int glfw_key) {
       return Key::kM;
     case GLFW_KEY_R:
       return Key::kR;
+    case GLFW_KEY_V:
+      return Key::kV;
     default:
       return std::nullopt;
   }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
+#include <span>
+#include <string>
 
 #include <imgui.h>
 
@@ -21,6 +24,7 @@ const char* const kControlsHelp =
     "F12         save a screenshot PNG (scene only)\n"
     "M           show / hide the motion path\n"
     "I           interactive mode: trilinear filtering while the camera moves\n"
+    "V           rotations in the keyframe table: axis + degrees / quaternion / roll-pitch-yaw\n"
     "C           compare interpolation methods side by side (the lab panel)\n"
     "Tab         show / hide the overlay\n"
     "Esc         quit";
@@ -68,12 +72,23 @@ void interactive_toggle(WindowState& s, float wrap) {
 }
 
 // One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
-// scene), and the interactive-mode toggle; wraps before the side panel. The window takes mouse input for
+// scene), the interactive-mode toggle, and the live rotation `live` as q = (x, y, z, w) and as axis and
+// angle; wraps before the side panel. The window takes mouse input for
 // the toggle, so a drag that starts on the stats text does not look around.
 // `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
 // bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
-void stats_line(WindowState& s, const WindowStats& st, ImVec2 at, ImVec2 pivot, float max_width,
-                std::vector<PanelRect>& out) {
+// Text with a dark shadow one pixel down and right, wrapped at `wrap` pixels from the cursor.
+void shadowed_text(const char* text, float wrap) {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(at.x + 1, at.y + 1),
+                                      IM_COL32(0, 0, 0, 200), text, nullptr, wrap);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+}
+
+void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 at, ImVec2 pivot,
+                float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(at, ImGuiCond_Always, pivot);
   const ImGuiWindowFlags flags =
       kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBackground;
@@ -83,13 +98,11 @@ void stats_line(WindowState& s, const WindowStats& st, ImVec2 at, ImVec2 pivot, 
                   st.fps, st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
                   static_cast<unsigned long long>(st.frames));
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(at.x + 1, at.y + 1),
-                                        IM_COL32(0, 0, 0, 200), text, nullptr, wrap);
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
-    ImGui::TextUnformatted(text);
-    ImGui::PopTextWrapPos();
+    shadowed_text(text, wrap);
     interactive_toggle(s, wrap);
+    // The rotation drawn this frame (issue 21): the quaternion slerp produced, then its axis and angle.
+    shadowed_text(quat_text(live).c_str(), wrap);
+    shadowed_text(axis_angle_text(live).c_str(), wrap);
     record_panel(out, "stats");
   }
   ImGui::End();
@@ -169,40 +182,121 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
   return height;
 }
 
-// The keys as a table; a click selects a row.
-void key_list(WindowState& s, const std::vector<KeyRow>& rows) {
-  const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
-  const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
-  if (!ImGui::BeginTable("keys", 5, flags, ImVec2(0, height))) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("t", ImGuiTableColumnFlags_None, 0.5f);
-  ImGui::TableSetupColumn("translate", ImGuiTableColumnFlags_None, 1.9f);
-  ImGui::TableSetupColumn("scale", ImGuiTableColumnFlags_None, 1.0f);
-  ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_None, 1.2f);
-  ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_None, 0.8f);
-  ImGui::TableHeadersRow();
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const KeyRow& r = rows[i];
-    char label[64];
-    std::snprintf(label, sizeof label, "%.3g##row%zu", static_cast<double>(r.time), i);
-    ImGui::TableNextRow();
-    ImGui::TableSetColumnIndex(0);
-    if (ImGui::Selectable(label, s.selected_key == static_cast<int>(i), ImGuiSelectableFlags_SpanAllColumns))
-      s.selected_key = static_cast<int>(i);
-    ImGui::TableSetColumnIndex(1);
+// The columns of each display (name, stretch weight): axis-angle's are the table as it always was (no
+// room for more in the 20 % budget); the quaternion display has q next to the axis and degrees, the
+// roll-pitch-yaw display has them in place of axis and degrees, and both end with the arc to the next key
+// (the panel is wider then).
+struct Column {
+  const char* name;
+  float weight;
+};
+std::vector<Column> key_columns(RotationDisplay d) {
+  switch (d) {
+    case RotationDisplay::AxisAngle:
+      return {{"t", 0.5f}, {"translate", 1.9f}, {"scale", 1.0f}, {"axis", 1.2f}, {"deg", 0.8f}};
+    case RotationDisplay::Quaternion:
+      return {{"t", 0.4f}, {"axis", 1.0f}, {"deg", 0.8f}, {"q (x y z w)", 4.6f}, {"arc", 1.8f}};
+    case RotationDisplay::Euler:
+      break;
+  }
+  return {{"t", 0.4f}, {"translate", 1.7f}, {"scale", 0.9f}, {"roll pitch yaw", 2.6f}, {"arc", 1.6f}};
+}
+
+// The header row; a click on a rotation column's header cycles the display (axis-angle, quaternion,
+// roll-pitch-yaw), so the choice costs no row of its own.
+void key_headers(WindowState& s, const std::vector<Column>& cols) {
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    ImGui::TableSetColumnIndex(static_cast<int>(c));
+    ImGui::TableHeader(cols[c].name);
+    const std::string name = cols[c].name;
+    if (name == "t" || name == "translate" || name == "scale") continue;
+    if (ImGui::IsItemClicked()) s.rotation_display = next_display(s.rotation_display);
+    if (!ImGui::IsItemHovered()) continue;
+    if (name == "arc")
+      ImGui::SetTooltip(
+          "the angle slerp turns from this key to the next, 2 acos |q_i . q_i+1| in degrees;\n"
+          "flip: their dot product is negative, so slerp goes the short way, to -q_i+1");
+    else
+      ImGui::SetTooltip("rotations as %s (click: %s)", display_name(s.rotation_display),
+                        display_name(next_display(s.rotation_display)));
+  }
+}
+
+// One cell of row r (key k, arc to the next key when there is one) under the column `name`.
+void key_cell(const std::string& name, const KeyRow& r, const anim::Keyframe* k, const KeyArc* arc) {
+  if (name == "translate") {
     ImGui::Text("%.3g %.3g %.3g", r.translation.x, r.translation.y, r.translation.z);
-    ImGui::TableSetColumnIndex(2);
+  } else if (name == "scale") {
     if (r.scale.x == r.scale.y && r.scale.y == r.scale.z)
       ImGui::Text("%.3g", r.scale.x);
     else
       ImGui::Text("%.3g %.3g %.3g", r.scale.x, r.scale.y, r.scale.z);
-    ImGui::TableSetColumnIndex(3);
+  } else if (name == "axis") {
     ImGui::Text("%.3g %.3g %.3g", r.axis.x, r.axis.y, r.axis.z);
-    ImGui::TableSetColumnIndex(4);
+  } else if (name == "deg") {
     ImGui::Text("%.4g", r.degrees);
+  } else if (name == "arc") {
+    if (arc) ImGui::TextUnformatted(arc_cell(*arc).c_str());
+  } else if (k) {
+    const bool euler = name == "roll pitch yaw";
+    ImGui::TextUnformatted(
+        rotation_cell(k->rotation, euler ? RotationDisplay::Euler : RotationDisplay::Quaternion).c_str());
+  }
+}
+
+// The keys as a table; a click selects a row. `keys` are the rows' keyframes (empty when the clip has
+// no keyframe view: the quaternion and arc cells stay blank then).
+void key_list(WindowState& s, const std::vector<KeyRow>& rows, std::span<const anim::Keyframe> keys) {
+  const std::vector<Column> cols = key_columns(s.rotation_display);
+  const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
+  const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
+  // The ID names the display: each column set keeps its own widths.
+  const char* id = display_name(s.rotation_display);
+  if (!ImGui::BeginTable(id, static_cast<int>(cols.size()), flags, ImVec2(0, height))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  for (const Column& c : cols) ImGui::TableSetupColumn(c.name, ImGuiTableColumnFlags_None, c.weight);
+  key_headers(s, cols);
+  const bool with_keys = keys.size() == rows.size();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%.3g##row%zu", static_cast<double>(rows[i].time), i);
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    if (ImGui::Selectable(label, s.selected_key == static_cast<int>(i), ImGuiSelectableFlags_SpanAllColumns))
+      s.selected_key = static_cast<int>(i);
+    const anim::Keyframe* k = with_keys ? &keys[i] : nullptr;
+    KeyArc arc;
+    if (with_keys && i + 1 < keys.size()) arc = key_arc(keys[i].rotation, keys[i + 1].rotation);
+    for (std::size_t c = 1; c < cols.size(); ++c) {
+      ImGui::TableSetColumnIndex(static_cast<int>(c));
+      key_cell(cols[c].name, rows[i], k, with_keys && i + 1 < keys.size() ? &arc : nullptr);
+    }
   }
   ImGui::EndTable();
+}
+
+// The selected key's rotation `q` as a quaternion (renormalized after a drag) or as roll-pitch-yaw in
+// degrees; a change is written into row `r` as axis + degrees (math::to_axis_angle's w >= 0 form), the
+// form the table and the file keep.
+bool rotation_editor(RotationDisplay d, math::Quat q, KeyRow& r) {
+  if (d == RotationDisplay::Quaternion) {
+    float v[4] = {q.x, q.y, q.z, q.w};
+    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, "%.4f")) return false;
+    q = {v[0], v[1], v[2], v[3]};
+    if (!(math::norm(q) > 1e-6f)) return false;
+    q = math::normalize(q);
+  } else {
+    const RollPitchYaw e = roll_pitch_yaw(q);
+    float v[3] = {e.roll, e.pitch, e.yaw};
+    if (!ImGui::DragFloat3("roll pitch yaw", v, 0.5f, -180.0f, 180.0f, "%.1f")) return false;
+    q = from_roll_pitch_yaw({v[0], v[1], v[2]});
+  }
+  const math::AxisAngle a = math::to_axis_angle(q);
+  r.axis = a.axis;
+  r.degrees = a.radians * 180.0f / std::numbers::pi_v<float>;
+  return true;
 }
 
 // The selected key's fields; a change goes through LiveKeyframes::edit.
@@ -214,8 +308,12 @@ void key_editor(const WindowState& s, LiveKeyframes& keys) {
   changed |= ImGui::DragFloat("time", &r.time, 0.01f, 0.0f, 0.0f, "%.3f s");
   changed |= ImGui::DragFloat3("translation", &r.translation.x, 0.05f);
   changed |= ImGui::DragFloat3("scale", &r.scale.x, 0.01f, 0.001f, 1000.0f);
-  changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f);
-  changed |= ImGui::DragFloat("degrees", &r.degrees, 0.5f, -720.0f, 720.0f, "%.1f");
+  if (s.rotation_display == RotationDisplay::AxisAngle || keys.keys().size() != keys.rows().size()) {
+    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f);
+    changed |= ImGui::DragFloat("degrees", &r.degrees, 0.5f, -720.0f, 720.0f, "%.1f");
+  } else {
+    changed |= rotation_editor(s.rotation_display, keys.keys()[i].rotation, r);
+  }
   changed |= ImGui::Checkbox("step (hold until the next key)", &r.step);
   ImGui::PopItemWidth();
   if (changed) keys.edit(i, r);
@@ -253,7 +351,10 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
 void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, float bottom,
                     std::vector<PanelRect>& out) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float width = std::clamp(vp->Size.x * 0.3f, 150.0f, 300.0f);
+  // Wider for the quaternion and Euler columns, only while they are shown: the default display keeps the
+  // overlay within its 20 % budget (tests/window), these two cover more of the scene when chosen.
+  const bool wide = s.rotation_display != RotationDisplay::AxisAngle;
+  const float width = std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 150.0f, wide ? 460.0f : 300.0f);
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
@@ -286,7 +387,7 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   const int n = static_cast<int>(keys.rows().size());
   if (s.selected_key >= n) s.selected_key = n - 1;
   if (s.selected_key < 0) s.selected_key = 0;
-  key_list(s, keys.rows());
+  key_list(s, keys.rows(), keys.keys());
   if (n > 0 && ImGui::CollapsingHeader("edit the selected key")) key_editor(s, keys);
   key_actions(s, keys, watcher);
   ImGui::End();
@@ -305,12 +406,14 @@ std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, File
   // The side panel ends above the lab panel when that shares the right edge.
   keyframe_panel(state, keys, watcher, with_lab && lab_at_right ? lab_rect.y : vp->Size.y - strip, out);
   state.compare_changed = false;
+  // From the sampler that gives the renderer its world matrix for this time (LiveKeyframes::pose).
+  const math::Quat live = keys.pose(state.clock.time()).rotation;
   const float panel_left = out.back().x;
   if (!with_lab)
-    stats_line(state, stats, ImVec2(kMargin, kMargin), ImVec2(0, 0),
+    stats_line(state, stats, live, ImVec2(kMargin, kMargin), ImVec2(0, 0),
                std::max(120.0f, panel_left - 3 * kMargin), out);
   else
-    stats_line(state, stats, ImVec2(lab_rect.x, lab_rect.y - kMargin), ImVec2(0, 1),
+    stats_line(state, stats, live, ImVec2(lab_rect.x, lab_rect.y - kMargin), ImVec2(0, 1),
                std::max(120.0f, lab_at_right ? lab_rect.width : panel_left - lab_rect.x - 2 * kMargin), out);
   return out;
 }
