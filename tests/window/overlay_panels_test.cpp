@@ -120,4 +120,26 @@ TEST(OverlayPanels, TextOfTheStatsLineIsNotAToggle) {
   EXPECT_EQ(o.state.status, "");
 }
 
+PanelRect keyframes_panel(const std::vector<PanelRect>& panels) {
+  for (const PanelRect& p : panels)
+    if (std::string(p.name) == "keyframes") return p;
+  ADD_FAILURE() << "no keyframes panel";
+  return {};
+}
+
+TEST(OverlayPanels, OnlyTheQuaternionAndEulerTablesWidenTheKeyframesPanel) {
+  HeadlessOverlay o;
+  o.frame(-1000, -1000, false);
+  const PanelRect axis_angle = keyframes_panel(o.frame(-1000, -1000, false));
+  EXPECT_FLOAT_EQ(axis_angle.width, 240.0f);  // 30 % of 800, as before the other displays existed
+  for (auto d : {qs::app::RotationDisplay::Quaternion, qs::app::RotationDisplay::Euler}) {
+    o.state.rotation_display = d;
+    o.frame(-1000, -1000, false);
+    const PanelRect wide = keyframes_panel(o.frame(-1000, -1000, false));
+    EXPECT_GT(wide.width, axis_angle.width + 100.0f);  // room for "0.156 0.156 0.312 0.924" and the arc
+    EXPECT_LE(wide.x + wide.width, 800.0f);
+    EXPECT_GE(wide.x, 400.0f);  // the left half of the scene stays clear
+  }
+}
+
 }  // namespace
