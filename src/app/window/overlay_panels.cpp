@@ -71,12 +71,6 @@ void interactive_toggle(WindowState& s, float wrap) {
         "the frame after it stops is the exact picture again");
 }
 
-// One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
-// scene), the interactive-mode toggle, and the live rotation `live` as q = (x, y, z, w) and as axis and
-// angle; wraps before the side panel. The window takes mouse input for
-// the toggle, so a drag that starts on the stats text does not look around.
-// `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
-// bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
 // Text with a dark shadow one pixel down and right, wrapped at `wrap` pixels from the cursor.
 void shadowed_text(const char* text, float wrap) {
   const ImVec2 at = ImGui::GetCursorScreenPos();
@@ -87,6 +81,12 @@ void shadowed_text(const char* text, float wrap) {
   ImGui::PopTextWrapPos();
 }
 
+// One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
+// scene), the interactive-mode toggle, and the live rotation `live` as q = (x, y, z, w) and as axis and
+// angle; wraps before the side panel. The window takes mouse input for the toggle, so a drag that starts
+// on the stats text does not look around.
+// `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
+// bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
 void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 at, ImVec2 pivot,
                 float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(at, ImGuiCond_Always, pivot);

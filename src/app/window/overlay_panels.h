@@ -26,11 +26,12 @@ struct PanelRect {
 };
 
 // A compact layout re-anchored every frame from the window size: one line of stats at the top left with
-// the interactive-mode checkbox (I) after it, the collapsible Keyframes panel at the right edge, the slim
-// timeline strip (with the Controls popup behind `?`) along the bottom; in compare mode with `lab` given,
-// the interpolation lab's panel at the bottom left above the strip (bottom right with `lab_at_right`: the
-// grid's empty cell is there; overlay_lab.h), and the stats line above it instead of at the top. Returns
-// the rectangles of the panels drawn.
+// the interactive-mode checkbox (I) after it and the rotation drawn this frame (q and axis + angle) under
+// it, the collapsible Keyframes panel at the right edge (wider while V shows its rotations as quaternions
+// or roll-pitch-yaw, with the arc between keys), the slim timeline strip (with the Controls popup behind
+// `?`) along the bottom; in compare mode with `lab` given, the interpolation lab's panel at the bottom
+// left above the strip (bottom right with `lab_at_right`: the grid's empty cell is there; overlay_lab.h),
+// and the stats line above it instead of at the top. Returns the rectangles of the panels drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
                                    const WindowStats& stats, const LabCurves* lab = nullptr,
                                    bool lab_at_right = false);
