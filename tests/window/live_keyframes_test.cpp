@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "app/core/live_keyframes.h"
+#include "app/core/quat_display.h"
 #include "io/keyframes_json.h"
 #include "support/files.h"
 #include "support/keyframe_texts.h"
@@ -169,6 +170,27 @@ TEST_F(LiveKeyframesTest, EditingAxisAngleSetsTheQuaternion) {
   EXPECT_NEAR(q.y, 0.0f, 1e-6f);
   EXPECT_NEAR(std::fabs(q.z), 1.0f, 1e-6f);
   EXPECT_NEAR(q.w, 0.0f, 1e-6f);
+}
+
+TEST_F(LiveKeyframesTest, KeysAndPoseForTheOverlaysRotationReadOut) {
+  LiveKeyframes k(file_, log_);
+  ASSERT_EQ(k.keys().size(), k.rows().size());
+  // Key 1 is 90° about y: (0, sin 45°, 0, cos 45°); at t = 2 the pose is that key.
+  const float s = std::sqrt(0.5f);
+  EXPECT_NEAR(k.keys()[1].rotation.y, s, 1e-6f);
+  const qs::math::Quat q = k.pose(2.0f).rotation;
+  EXPECT_NEAR(q.y, s, 1e-6f);
+  EXPECT_NEAR(q.w, s, 1e-6f);
+  // An edit as a quaternion reaches the keys as the row's axis + degrees: (½, ½, ½, ½) is 120° about
+  // (1, 1, 1)/√3.
+  KeyRow r = k.rows()[2];
+  const qs::app::AxisDegrees a = qs::app::axis_degrees({0.5f, 0.5f, 0.5f, 0.5f});
+  r.axis = a.axis;
+  r.degrees = a.degrees;
+  EXPECT_TRUE(k.edit(2, r));
+  for (float c :
+       {k.keys()[2].rotation.x, k.keys()[2].rotation.y, k.keys()[2].rotation.z, k.keys()[2].rotation.w})
+    EXPECT_NEAR(c, 0.5f, 1e-5f);
 }
 
 TEST_F(LiveKeyframesTest, InvalidEditKeepsTheClipAndBlocksSave) {

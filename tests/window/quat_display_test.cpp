@@ -77,6 +77,20 @@ TEST(RollPitchYaw, GimbalLockPutsEverythingInYaw) {
   expect_rpy(qs::app::roll_pitch_yaw(Quat{0.5f, 0.5f, -0.5f, 0.5f}), 0, 90, 90);
 }
 
+TEST(AxisDegrees, OfTheEditorsQuaternion) {
+  // (½, ½, ½, ½): cos(θ/2) = ½, θ = 120°; sin 60° = √3/2, so the axis is (½, ½, ½)/(√3/2) = (1, 1, 1)/√3.
+  const qs::app::AxisDegrees a = qs::app::axis_degrees(Quat{0.5f, 0.5f, 0.5f, 0.5f});
+  const float third = 1.0f / std::sqrt(3.0f);
+  EXPECT_NEAR(a.degrees, 120.0f, 1e-3f);
+  EXPECT_NEAR(a.axis.x, third, 1e-5f);
+  EXPECT_NEAR(a.axis.y, third, 1e-5f);
+  EXPECT_NEAR(a.axis.z, third, 1e-5f);
+  // −q: the same rotation, written with w ≥ 0: the same row.
+  const qs::app::AxisDegrees b = qs::app::axis_degrees(Quat{-0.5f, -0.5f, -0.5f, -0.5f});
+  EXPECT_NEAR(b.degrees, 120.0f, 1e-3f);
+  EXPECT_NEAR(b.axis.x, third, 1e-5f);
+}
+
 TEST(QuatText, FourDecimalsAndNoNegativeZero) {
   EXPECT_EQ(qs::app::quat_text(Quat{0, s, 0, s}), "q = (0.0000, 0.7071, 0.0000, 0.7071)");
   EXPECT_EQ(qs::app::quat_text(Quat{-0.0f, -0.00001f, -0.5f, 0.5f}), "q = (0.0000, 0.0000, -0.5000, 0.5000)");

@@ -92,6 +92,11 @@ math::Quat from_roll_pitch_yaw(RollPitchYaw e) {
   return math::compose(math::compose(roll, pitch), yaw);
 }
 
+AxisDegrees axis_degrees(math::Quat unit_q) {
+  const math::AxisAngle a = math::to_axis_angle(unit_q);
+  return {a.axis, a.radians * kDeg};
+}
+
 std::string quat_text(math::Quat q) {
   return text("q = (%.4f, %.4f, %.4f, %.4f)", tidy(q.x), tidy(q.y), tidy(q.z), tidy(q.w));
 }

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <glm/vec3.hpp>
+
 #include "math/quat.h"
 
 namespace qs::app {
@@ -31,6 +33,15 @@ struct RollPitchYaw {
 };
 RollPitchYaw roll_pitch_yaw(math::Quat unit_q);
 math::Quat from_roll_pitch_yaw(RollPitchYaw degrees);
+
+// What the editor writes into a key's row after an edit as a quaternion or roll-pitch-yaw: the rotation
+// as axis + degrees (the table's and the file's form), of the w ≥ 0 representative (math::to_axis_angle:
+// degrees in [0, 180]; the identity's axis is (1, 0, 0)).
+struct AxisDegrees {
+  glm::vec3 axis{1.0f, 0.0f, 0.0f};
+  float degrees = 0.0f;
+};
+AxisDegrees axis_degrees(math::Quat unit_q);
 
 // "q = (x, y, z, w)" with 4 decimals.
 std::string quat_text(math::Quat q);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <numbers>
 #include <span>
 #include <string>
 
@@ -293,9 +292,9 @@ bool rotation_editor(RotationDisplay d, math::Quat q, KeyRow& r) {
     if (!ImGui::DragFloat3("roll pitch yaw", v, 0.5f, -180.0f, 180.0f, "%.1f")) return false;
     q = from_roll_pitch_yaw({v[0], v[1], v[2]});
   }
-  const math::AxisAngle a = math::to_axis_angle(q);
+  const AxisDegrees a = axis_degrees(q);
   r.axis = a.axis;
-  r.degrees = a.radians * 180.0f / std::numbers::pi_v<float>;
+  r.degrees = a.degrees;
   return true;
 }
 
