@@ -20,6 +20,7 @@ add_library(qs_app_core STATIC
   core/frame_stats.cpp
   core/frame_times.cpp
   core/gpu_run.cpp
+  core/idle_gate.cpp
   core/key.cpp
   core/key_actions.cpp
   core/keyframes_source.cpp

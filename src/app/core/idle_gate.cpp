@@ -1,0 +1,21 @@
+#include "app/core/idle_gate.h"
+
+namespace qs::app {
+
+bool IdleGate::should_draw(const IdleFacts& f) {
+  if (!enabled_) return true;
+  const bool change = f.clock_running || f.camera_moving || f.input || f.content_changed ||
+                      f.capture_pending || f.script_pending || f.quitting;
+  if (change) {
+    left_ = grace_;
+    return true;
+  }
+  if (left_ > 0) {
+    --left_;
+    return true;
+  }
+  ++skipped_;
+  return false;
+}
+
+}  // namespace qs::app
