@@ -120,6 +120,16 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
   EXPECT_EQ(field(scene, "trilinear").number(), 19.0);
 }
 
+TEST(WindowReport, CarriesTheIdleFigures) {
+  WindowReport r;
+  r.idle = {37, 0.25, 10.5};
+  const Parsed report = parse_report(r);
+  const json::Value idle = field(report.root(), "idle");
+  EXPECT_EQ(field(idle, "frames_skipped").number(), 37.0);
+  EXPECT_EQ(field(idle, "cpu_seconds").number(), 0.25);
+  EXPECT_EQ(field(idle, "wall_seconds").number(), 10.5);
+}
+
 TEST(WindowReport, CarriesTheOverlayPanels) {
   WindowReport r;
   r.overlay_viewport = {640, 400};

@@ -72,8 +72,16 @@ std::function<int()> add_window_options(CLI::App& app) {
                  "reloads, rejections, screenshots, validation messages, median frame times with the "
                  "camera still and moving); rewritten at events while running, complete at exit")
       ->group(g);
+  app.add_flag("--no-idle", o->no_idle,
+               "Draw every frame even when nothing changes (by default a paused window with a still camera "
+               "and no input stops drawing and waits for events; runs with --quit-after never idle)")
+      ->group(g);
   // Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
   app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
+  app.add_option("--quit-after-seconds", o->quit_after_seconds,
+                 "test/bench hook: exit 0 after S seconds, idle or drawing")
+      ->check(seconds_check())
+      ->group("");
   app.add_option("--screenshot-with-overlay", o->screenshot_with_overlay,
                  "test/docs hook: save the last frame as shown, overlay included")
       ->group("");

@@ -48,6 +48,11 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
   glfwSetMouseButtonCallback(window_, on_mouse_button);
   glfwSetCursorPosCallback(window_, on_cursor);
   glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { on_other_event(w); });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { on_other_event(w); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { on_other_event(w); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { on_other_event(w); });
+  glfwSetWindowRefreshCallback(window_, on_other_event);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -130,8 +135,19 @@ bool GlfwWindow::take_resized() {
   return r;
 }
 
+bool GlfwWindow::take_any_event() {
+  const bool e = event_;
+  event_ = false;
+  return e;
+}
+
+void GlfwWindow::on_other_event(GLFWwindow* w) {
+  self(w)->event_ = true;
+}
+
 void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
   GlfwWindow* s = self(w);
+  s->event_ = true;
   // Tab and Esc always reach the window (hide the overlay / quit even while a text field is active).
   const bool always = key == GLFW_KEY_TAB || key == GLFW_KEY_ESCAPE;
   const std::optional<Key> k = key_from_glfw(key);
@@ -150,6 +166,7 @@ void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
 
 void GlfwWindow::on_mouse_button(GLFWwindow* w, int button, int action, int) {
   GlfwWindow* s = self(w);
+  s->event_ = true;
   if (button != GLFW_MOUSE_BUTTON_LEFT) return;
   if (action == GLFW_PRESS && !s->ui_mouse_) {
     s->dragging_ = true;
@@ -161,6 +178,7 @@ void GlfwWindow::on_mouse_button(GLFWwindow* w, int button, int action, int) {
 
 void GlfwWindow::on_cursor(GLFWwindow* w, double x, double y) {
   GlfwWindow* s = self(w);
+  s->event_ = true;
   if (s->dragging_) {
     s->drag_dx_ += static_cast<float>(x - s->last_x_);
     s->drag_dy_ += static_cast<float>(y - s->last_y_);
@@ -171,6 +189,7 @@ void GlfwWindow::on_cursor(GLFWwindow* w, double x, double y) {
 
 void GlfwWindow::on_framebuffer_size(GLFWwindow* w, int, int) {
   self(w)->resized_ = true;
+  self(w)->event_ = true;
 }
 
 }  // namespace qs::app

@@ -59,6 +59,13 @@ class GlfwWindow final : public ScriptTarget {
   HeldSeconds take_held_movement();
   // The framebuffer size changed (GLFW's callback) since the last call.
   bool take_resized();
+  // Any input or window event (key, text, mouse button or motion, scroll, focus, expose, resize, a
+  // script's key press) since the last call: the idle gate's "input" (core/idle_gate.h).
+  bool take_any_event();
+  // A movement key (W/S/A/D) is down: the camera keeps moving without new events.
+  bool holding_movement() const {
+    return hold_w_.down() || hold_s_.down() || hold_a_.down() || hold_d_.down();
+  }
   // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the window ignores them.
   void set_ui_capture(bool mouse, bool keyboard) {
     ui_mouse_ = mouse;
@@ -70,13 +77,17 @@ class GlfwWindow final : public ScriptTarget {
   void resize(int width, int height) override;
   void iconify() override;
   void restore() override;
-  void press(Key k) override { presses_.push_back(k); }
+  void press(Key k) override {
+    presses_.push_back(k);
+    event_ = true;
+  }
 
  private:
   static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
   static void on_mouse_button(GLFWwindow* w, int button, int action, int mods);
   static void on_cursor(GLFWwindow* w, double x, double y);
   static void on_framebuffer_size(GLFWwindow* w, int width, int height);
+  static void on_other_event(GLFWwindow* w);  // scroll, text, focus, expose: only "something happened"
 
   GLFWwindow* window_ = nullptr;
   std::vector<Key> presses_;
@@ -84,6 +95,7 @@ class GlfwWindow final : public ScriptTarget {
   double last_x_ = 0.0, last_y_ = 0.0;
   float drag_dx_ = 0.0f, drag_dy_ = 0.0f;
   bool resized_ = false;
+  bool event_ = false;
   bool ui_mouse_ = false, ui_keyboard_ = false;
   KeyHold hold_w_, hold_s_, hold_a_, hold_d_;
 };

@@ -1,9 +1,11 @@
 // The window's loop: one WindowApp per run ties the pieces together, each with one job: the script hook
 // (ScriptRunner), the keys (apply_key), the keyframes file and its edits (EditorSession), frame numbers
 // (FrameStats), captures (CaptureController, screenshots.h), minimised episodes (MinimisedTracker), the
-// status log (StatusLog) and everything on the GPU (WindowGpu). What is left here is the order of a
-// frame and the run report's snapshots.
+// status log (StatusLog), whether to draw at all (IdleGate) and everything on the GPU (WindowGpu). What is
+// left here is the order of a frame and the run report's snapshots.
 #include "app/window/window_app.h"
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <csignal>
@@ -20,6 +22,7 @@
 #include "app/core/exit_codes.h"
 #include "app/core/frame_stats.h"
 #include "app/core/gpu_run.h"
+#include "app/core/idle_gate.h"
 #include "app/core/key_actions.h"
 #include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
@@ -69,6 +72,9 @@ class WindowApp {
   bool wait_while_minimised();  // true: minimised this iteration (nothing rendered)
   void recreate_swapchain();
   bool frame(double dt);  // true: that was the last frame
+  bool poll_keyframes();  // the watcher and Reload: true when the clip, the conflict or the status changed
+  bool idle(bool content_changed);  // true: nothing changes; waited for events instead of drawing
+  void fill_idle();
   void handle_keys();
   void apply_msaa_request();
   render::Camera update_camera(double dt);
@@ -99,6 +105,10 @@ class WindowApp {
   LabCurvesCache lab_;
   std::vector<glm::mat4> cell_worlds_;  // this frame's compare cells
   bool up_reported_ = false;            // the report says the first frame was presented
+  IdleGate idle_;
+  bool camera_moved_ = false;  // the last drawn frame's camera differed from the one before
+  std::uint64_t drawn_generation_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
   WindowGpu gpu_;
@@ -114,6 +124,9 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       script_(parse_script(o.script)),
       captures_(o.frames, o.screenshot, o.screenshot_with_overlay),
       base_camera_(assets.scene.camera),
+      // --quit-after counts presented frames: a paused run would never reach its count idling.
+      idle_(!o.no_idle && o.frames == 0),
+      drawn_generation_(keys.generation()),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
   follow_clip(state_, keys.clip());
@@ -240,6 +253,17 @@ void WindowApp::report_stats() {
   report_.frame_time_still = frame_stats_.times().still();
   report_.frame_time_moving = frame_stats_.times().moving();
   report_.scene_frames = frame_stats_.scene_frames();
+  fill_idle();
+}
+
+void WindowApp::fill_idle() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);  // every thread: lavapipe's too
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+  report_.idle.frames_skipped = idle_.skipped();
+  report_.idle.cpu_seconds = seconds(u.ru_utime) + seconds(u.ru_stime);
+  report_.idle.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void WindowApp::snapshot() {
@@ -286,7 +310,6 @@ WindowApp::SurfaceState WindowApp::prepare_surface() {
 bool WindowApp::frame(double dt) {
   handle_keys();
   apply_msaa_request();
-  if (editor_.poll(state_, gpu_.target().presented(), report_)) snapshot();
   editor_.follow_clip(state_);
   const render::Camera cam = update_camera(dt);
   state_.clock.advance(dt);
@@ -299,6 +322,8 @@ bool WindowApp::frame(double dt) {
     capture(*request);
   const float t = state_.clock.time();
   const bool moving = frame_stats_.track_camera(cam, dt);
+  camera_moved_ = moving;
+  drawn_generation_ = editor_.keys().generation();
   const bool trilinear = state_.interactive && moving;
   stats_.trilinear = trilinear;
   compare_cells(t);
@@ -340,17 +365,51 @@ void WindowApp::finish() {
                static_cast<unsigned long long>(keys.rejected()), r.extent().width, r.extent().height);
 }
 
+bool WindowApp::poll_keyframes() {
+  const bool conflict = state_.disk_conflict;
+  const std::string status = state_.status;
+  const bool attempt = editor_.poll(state_, gpu_.target().presented(), report_);
+  if (attempt) snapshot();
+  return attempt || conflict != state_.disk_conflict || status != state_.status ||
+         editor_.keys().generation() != drawn_generation_;
+}
+
+bool WindowApp::idle(bool content_changed) {
+  const std::uint64_t presented = gpu_.target().presented();
+  const IdleFacts f{.clock_running = !state_.clock.paused(),
+                    .camera_moving = camera_moved_ || win_.holding_movement() || script_.moving(presented),
+                    .input = win_.take_any_event(),
+                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload ||
+                                       state_.compare_changed,
+                    .capture_pending = state_.want_screenshot,
+                    .script_pending = !script_.finished(),
+                    .quitting = state_.want_quit};
+  if (idle_.should_draw(f)) return false;
+  // Blocks until an event (answered by the next iteration's frame) or the bound, for the watcher,
+  // a signal and --quit-after-seconds.
+  GlfwWindow::wait_events(kMaxEventWait);
+  return true;
+}
+
 int WindowApp::run() {
   double last = GlfwWindow::time();
   while (true) {
     GlfwWindow::poll_events();
     if (win_.should_close() || g_stop) state_.want_quit = true;
+    if (o_.quit_after_seconds > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >=
+            o_.quit_after_seconds)
+      state_.want_quit = true;
     script_.run_due(gpu_.target().presented(), std::chrono::steady_clock::now(), win_);
     const SurfaceState s = prepare_surface();
     if (s == SurfaceState::kQuit) break;  // closed or signalled with no frame to show
     if (s == SurfaceState::kMinimised)
       last = GlfwWindow::time();  // the animation does not jump by the time minimised
     if (s != SurfaceState::kDraw) continue;
+    if (idle(poll_keyframes())) {
+      last = GlfwWindow::time();  // the first frame after idling is not an interval of the wait
+      continue;
+    }
     const double now = GlfwWindow::time();
     const double dt = now - last;
     last = now;

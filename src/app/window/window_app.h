@@ -22,8 +22,10 @@ struct WindowOptions {
   bool no_interactive = false;  // --no-interactive: anisotropic filtering even while the camera moves
   std::string compare;          // --compare METHOD,...: start in compare mode with these methods
   std::string report;           // --report FILE.json: what the run did (core/window_report.h)
+  bool no_idle = false;         // --no-idle: draw every iteration even with nothing changing
   // Hidden test hooks (not in --help; documented in docs and tests/window):
-  std::string script;  // --script-window "F:WxH,F:iconify=MS,..." (see core/window_script.h)
+  std::string script;               // --script-window "F:WxH,F:iconify=MS,..." (see core/window_script.h)
+  double quit_after_seconds = 0.0;  // --quit-after-seconds S: exit 0 after S s of wall time (0: never)
   std::string
       screenshot_with_overlay;  // --screenshot-with-overlay FILE: last frame as shown, overlay included
 };
