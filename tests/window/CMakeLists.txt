@@ -50,6 +50,7 @@ if(TARGET quatskull)
     add_test(NAME window.hot_reload COMMAND ${xvfb} ${window_test} HotReloadTest)
     add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
     add_test(NAME window.static_cache COMMAND ${xvfb} ${window_test} StaticCacheTest)
+    add_test(NAME window.idle COMMAND ${xvfb} ${window_test} IdleTest)
     add_test(NAME window.screenshot_folder COMMAND ${xvfb} ${window_test} ScreenshotFolderTest)
     # The overlay layout: a screen large enough for the 1600x900 window.
     add_test(NAME window.overlay_layout
@@ -60,7 +61,7 @@ if(TARGET quatskull)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} CompareModeTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
                          window.static_cache window.screenshot_folder window.overlay_layout
-                         window.gltf_hot_reload window.compare_mode
+                         window.gltf_hot_reload window.compare_mode window.idle
                          PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()

@@ -7,6 +7,7 @@ Usage: window_test.py QUATSKULL COMPARE WORKDIR COVERAGE [unittest arguments, e.
 COMPARE is qs_window_compare (the golden suite's tolerance), COVERAGE qs_overlay_coverage. The window's stderr goes to a log file in
 WORKDIR that a failing test prints.
 """
+import ctypes
 import json
 import os
 import shutil
@@ -475,6 +476,58 @@ class CompareModeTest(unittest.TestCase):
             w.assert_complete(rc, r)
             OverlayLayoutTest.check_inside(self, w, r, width, height,
                                            ("keyframes", "lab", "stats", "timeline"))
+
+
+def fake_key_press(keysym):
+    """Presses and releases a key through the X server's XTEST extension (libXtst, as xdotool does),
+    after moving the pointer onto the window at (0, 0): a bare Xvfb gives the focus to the window under
+    the pointer."""
+    x11 = ctypes.CDLL("libX11.so.6")
+    xtst = ctypes.CDLL("libXtst.so.6")
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    dpy = ctypes.c_void_p(x11.XOpenDisplay(None))
+    if not dpy:
+        raise RuntimeError("cannot open the X display")
+    code = x11.XKeysymToKeycode(dpy, ctypes.c_ulong(keysym))
+    xtst.XTestFakeMotionEvent(dpy, 0, 20, 20, 0)
+    xtst.XTestFakeKeyEvent(dpy, code, True, 0)
+    xtst.XTestFakeKeyEvent(dpy, code, False, 0)
+    x11.XFlush(dpy)
+    x11.XCloseDisplay(dpy)
+
+
+class IdleTest(unittest.TestCase):
+    """A paused window with a still camera and no input stops drawing (idle.frames_skipped), still
+    reloads a changed keyframes file, and wakes for input; --no-idle draws every iteration."""
+
+    def test_paused_run_skips_frames(self):
+        w = Window(self, "idle")
+        rc, r = w.run("--size", "160x120", "--paused", "--no-vsync", "--quit-after-seconds", "2")
+        w.assert_complete(rc, r)
+        self.assertGreater(r["idle"]["frames_skipped"], 0, r["idle"])
+        self.assertGreater(r["idle"]["wall_seconds"], 0)
+        self.assertGreater(r["idle"]["cpu_seconds"], 0)
+        w = Window(self, "no_idle")
+        rc, r = w.run("--size", "160x120", "--paused", "--no-vsync", "--quit-after-seconds", "1", "--no-idle")
+        w.assert_complete(rc, r)
+        self.assertEqual(r["idle"]["frames_skipped"], 0)
+
+    def test_reload_and_key_while_idle(self):
+        w = Window(self, "idle_reload")
+        keys = os.path.join(w.dir, "keys.json")
+        put(keys, clip(2))
+        w.start("--size", "160x120", "--paused", "--no-vsync", "--keyframes", keys)
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+        time.sleep(1.5)  # idle by now: a handful of grace frames take well under a second
+        put(keys, clip(3))
+        r, _ = w.wait_for("the reload", lambda r: len(r["reloads"]) >= 1, 30)
+        self.assertGreater(r["idle"]["frames_skipped"], 0, "the reload did not come while idle")
+        time.sleep(1.0)  # idle again after the reload's grace frames
+        fake_key_press(0x20)  # XK_space: the clock starts, so frames are drawn again
+        time.sleep(1.0)
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
+        self.assertGreater(r["animation_time"], 0.0, "the key pressed while idle was not answered")
 
 
 if __name__ == "__main__":
