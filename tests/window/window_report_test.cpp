@@ -122,12 +122,14 @@ TEST(WindowReport, CarriesTheValuesPutIn) {
 
 TEST(WindowReport, CarriesTheIdleFigures) {
   WindowReport r;
-  r.idle = {37, 0.25, 10.5};
+  r.idle = {37, 0.25, 10.5, 0.125, 0.75};
   const Parsed report = parse_report(r);
   const json::Value idle = field(report.root(), "idle");
   EXPECT_EQ(field(idle, "frames_skipped").number(), 37.0);
   EXPECT_EQ(field(idle, "cpu_seconds").number(), 0.25);
   EXPECT_EQ(field(idle, "wall_seconds").number(), 10.5);
+  EXPECT_EQ(field(idle, "first_frame_cpu_seconds").number(), 0.125);
+  EXPECT_EQ(field(idle, "first_frame_wall_seconds").number(), 0.75);
 }
 
 TEST(WindowReport, CarriesTheOverlayPanels) {

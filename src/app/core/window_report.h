@@ -74,10 +74,12 @@ struct WindowReport {
   FrameTimes frame_time_moving;  // frames drawn while the camera moved
   SceneFrames scene_frames;
   // Idling (core/idle_gate.h): loop iterations that waited for events instead of drawing, and the
-  // process's CPU time (getrusage: user + system, every thread) and wall time over the run so far.
+  // process's CPU time (getrusage: user + system, every thread) and wall time over the run so far, and
+  // both as they were when the first frame was presented (the steady state's CPU leaves start-up out).
   struct Idle {
     std::uint64_t frames_skipped = 0;
     double cpu_seconds = 0.0, wall_seconds = 0.0;
+    double first_frame_cpu_seconds = 0.0, first_frame_wall_seconds = 0.0;
   } idle;
   double animation_time = 0.0;
   Size final_size;

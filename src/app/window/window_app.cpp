@@ -243,6 +243,9 @@ void WindowApp::report_frame(bool drawn, bool trilinear) {
   report_.compare_cells = gpu_.renderer().last_cells();
   if (!up_reported_ && gpu_.target().presented() > 0) {
     up_reported_ = true;
+    fill_idle();
+    report_.idle.first_frame_cpu_seconds = report_.idle.cpu_seconds;
+    report_.idle.first_frame_wall_seconds = report_.idle.wall_seconds;
     snapshot();  // the window is up
   }
 }
