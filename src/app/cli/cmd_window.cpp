@@ -36,6 +36,18 @@ int run_window_checked(const WindowOptions& o) {
   }
   return run_window(o);
 }
+
+// Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
+void add_test_hooks(CLI::App& app, WindowOptions& o) {
+  app.add_option("--script-window", o.script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
+  app.add_option("--quit-after-seconds", o.quit_after_seconds,
+                 "test/bench hook: exit 0 after S seconds, idle or drawing")
+      ->check(seconds_check())
+      ->group("");
+  app.add_option("--screenshot-with-overlay", o.screenshot_with_overlay,
+                 "test/docs hook: save the last frame as shown, overlay included")
+      ->group("");
+}
 }  // namespace
 
 std::function<int()> add_window_options(CLI::App& app) {
@@ -76,15 +88,7 @@ std::function<int()> add_window_options(CLI::App& app) {
                "Draw every frame even when nothing changes (by default a paused window with a still camera "
                "and no input stops drawing and waits for events; runs with --quit-after never idle)")
       ->group(g);
-  // Hidden test hooks (empty group): see src/app/core/window_script.h and tests/window/.
-  app.add_option("--script-window", o->script, "test hook: F:WxH,F:iconify=MS,F:restore")->group("");
-  app.add_option("--quit-after-seconds", o->quit_after_seconds,
-                 "test/bench hook: exit 0 after S seconds, idle or drawing")
-      ->check(seconds_check())
-      ->group("");
-  app.add_option("--screenshot-with-overlay", o->screenshot_with_overlay,
-                 "test/docs hook: save the last frame as shown, overlay included")
-      ->group("");
+  add_test_hooks(app, *o);
   add_scene_options(app, o->scene);
   add_gpu_options(app, o->gpu);
   for (CLI::Option* opt :
