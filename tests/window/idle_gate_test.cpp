@@ -21,9 +21,9 @@ TEST(IdleGate, NothingChangingSkipsAfterTheGraceFrames) {
 }
 
 TEST(IdleGate, EachFactIsAChangeThatDrawsAtOnce) {
-  const IdleFacts changes[] = {{.clock_running = true},   {.camera_moving = true},   {.input = true},
-                               {.content_changed = true}, {.capture_pending = true}, {.script_pending = true},
-                               {.quitting = true}};
+  const IdleFacts changes[] = {{.clock_running = true},  {.camera_moving = true},   {.input = true},
+                               {.ui_animating = true},   {.content_changed = true}, {.capture_pending = true},
+                               {.script_pending = true}, {.quitting = true}};
   for (const IdleFacts& f : changes) {
     IdleGate g = settled();
     ASSERT_FALSE(g.should_draw({}));

@@ -4,7 +4,7 @@ namespace qs::app {
 
 bool IdleGate::should_draw(const IdleFacts& f) {
   if (!enabled_) return true;
-  const bool change = f.clock_running || f.camera_moving || f.input || f.content_changed ||
+  const bool change = f.clock_running || f.camera_moving || f.input || f.ui_animating || f.content_changed ||
                       f.capture_pending || f.script_pending || f.quitting;
   if (change) {
     left_ = grace_;

@@ -16,7 +16,8 @@ struct IdleFacts {
   bool clock_running = false;    // not paused: the skull moves
   bool camera_moving = false;    // the last frame's camera moved, a movement key is held, or a move= step
   bool input = false;            // a key, mouse, scroll, focus, expose or resize event since the last check
-  bool content_changed = false;  // a reload attempt, an edited clip, an MSAA or compare change
+  bool ui_animating = false;     // the overlay animates without input (a text field's blinking caret)
+  bool content_changed = false;  // a reload attempt or Reload chosen, an edited clip, an MSAA change
   bool capture_pending = false;  // F12 / the overlay's button: the capture is taken of a drawn frame
   bool script_pending = false;   // --script-window steps left: their frames come only from drawing
   bool quitting = false;         // the last frame is drawn (and the final screenshot taken) once

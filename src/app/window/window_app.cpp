@@ -382,8 +382,8 @@ bool WindowApp::idle(bool content_changed) {
   const IdleFacts f{.clock_running = !state_.clock.paused(),
                     .camera_moving = camera_moved_ || win_.holding_movement() || script_.moving(presented),
                     .input = win_.take_any_event(),
-                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload ||
-                                       state_.compare_changed,
+                    .ui_animating = ImGui::GetIO().WantTextInput,
+                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload,
                     .capture_pending = state_.want_screenshot,
                     .script_pending = !script_.finished(),
                     .quitting = state_.want_quit};
