@@ -8,11 +8,12 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libspng-dev libdeflate-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libimgui-dev libmeshoptimizer-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
-  xvfb xauth python3 clang-format clang-tidy-14
+  xvfb xauth libxtst6 python3 clang-format clang-tidy-14
   clang-14 libclang-rt-14-dev llvm-14
 )
 # libav*-dev: `render --out loop.mp4/.webm/.gif` (bookworm's libavcodec59 links libx264 and libvpx);
 # ffmpeg: ffprobe and decoding in the video tests.
+# libxtst6: the window idle test presses a key through X's test extension while the window waits.
 # clang-14 + libclang-rt-14-dev: the fuzz preset (-fsanitize=fuzzer takes libFuzzer from clang's runtime
 # library package; the separate libfuzzer-14-dev is not needed); llvm-14: llvm-symbolizer for
 # readable sanitizer stacks.

@@ -4,8 +4,9 @@
 # Xvfb (not label unit: they need X and Vulkan).
 add_executable(window_unit_tests camera_test.cpp capture_controller_test.cpp cli_options_test.cpp
   clip_player_test.cpp compare_mode_test.cpp editor_session_test.cpp frame_stats_test.cpp frame_times_test.cpp
-  file_watcher_test.cpp key_actions_test.cpp live_keyframes_test.cpp live_keyframes_gltf_test.cpp
-  quat_display_test.cpp script_runner_test.cpp window_controls_test.cpp window_events_test.cpp window_report_test.cpp)
+  file_watcher_test.cpp idle_gate_test.cpp key_actions_test.cpp live_keyframes_test.cpp
+  live_keyframes_gltf_test.cpp quat_display_test.cpp script_runner_test.cpp window_controls_test.cpp
+  window_events_test.cpp window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
@@ -49,6 +50,7 @@ if(TARGET quatskull)
     add_test(NAME window.hot_reload COMMAND ${xvfb} ${window_test} HotReloadTest)
     add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
     add_test(NAME window.static_cache COMMAND ${xvfb} ${window_test} StaticCacheTest)
+    add_test(NAME window.idle COMMAND ${xvfb} ${window_test} IdleTest)
     add_test(NAME window.screenshot_folder COMMAND ${xvfb} ${window_test} ScreenshotFolderTest)
     # The overlay layout: a screen large enough for the 1600x900 window.
     add_test(NAME window.overlay_layout
@@ -59,7 +61,7 @@ if(TARGET quatskull)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} CompareModeTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
                          window.static_cache window.screenshot_folder window.overlay_layout
-                         window.gltf_hot_reload window.compare_mode
+                         window.gltf_hot_reload window.compare_mode window.idle
                          PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   endif()
