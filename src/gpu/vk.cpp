@@ -3,8 +3,6 @@
 #include "gpu/vk.h"
 
 #include <cctype>
-#include <map>
-#include <mutex>
 #include <string_view>
 
 #define VULKAN_HPP_NO_EXCEPTIONS
@@ -39,15 +37,8 @@ std::string device_type_name(VkPhysicalDeviceType t) {
   return vk::to_string(static_cast<vk::PhysicalDeviceType>(t));
 }
 
-const char* present_mode_name(VkPresentModeKHR m) {
-  // Each name made once and kept for the process, so the pointer stays valid (the window's stats hold
-  // it); there are only a handful of present modes.
-  static std::mutex mutex;
-  static std::map<VkPresentModeKHR, std::string> names;
-  const std::lock_guard lock(mutex);
-  auto it = names.find(m);
-  if (it == names.end()) it = names.emplace(m, vk::to_string(static_cast<vk::PresentModeKHR>(m))).first;
-  return it->second.c_str();
+std::string present_mode_name(VkPresentModeKHR m) {
+  return vk::to_string(static_cast<vk::PresentModeKHR>(m));
 }
 
 namespace {

@@ -43,7 +43,7 @@ std::string result_name(VkResult r);
 // mode's name lives as long as the process.
 std::string format_name(VkFormat f);
 std::string device_type_name(VkPhysicalDeviceType t);
-const char* present_mode_name(VkPresentModeKHR m);
+std::string present_mode_name(VkPresentModeKHR m);
 
 // Where a call is written. This is std::source_location's idea from the builtins behind it: clang 14
 // (clang-tidy in CI) cannot compile libstdc++ 12's <source_location>. Used as a default argument,

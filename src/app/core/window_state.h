@@ -24,7 +24,7 @@ struct WindowStats {
   double cpu_ms = 0.0;    // renderer update + record + submit for the last frame
   std::uint32_t width = 0, height = 0;
   std::uint32_t msaa = 1;
-  const char* present_mode = "";
+  std::string present_mode;
   std::uint64_t frames = 0;
   std::uint64_t recreations = 0;
   const char* scene_path = "";  // how the renderer drew the last frame (static layer cached or not)

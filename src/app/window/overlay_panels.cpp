@@ -94,7 +94,7 @@ void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 a
   if (ImGui::Begin("stats", nullptr, flags)) {
     char text[160];
     std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames",
-                  st.fps, st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode, st.msaa,
+                  st.fps, st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode.c_str(), st.msaa,
                   static_cast<unsigned long long>(st.frames));
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
     shadowed_text(text, wrap);

@@ -44,7 +44,7 @@ WindowGpu::WindowGpu(gpu::Context& ctx, GlfwWindow& win, SceneAssets& assets, re
       gpu::SwapchainOptions{.vsync = vsync, .frames_in_flight = render::kFramesInFlight});
   std::fprintf(stderr, "window: swapchain %ux%u %s %s, %u images\n", swapchain_->extent().width,
                swapchain_->extent().height, gpu::format_name(swapchain_->format()).c_str(),
-               gpu::present_mode_name(swapchain_->present_mode()), swapchain_->image_count());
+               gpu::present_mode_name(swapchain_->present_mode()).c_str(), swapchain_->image_count());
   if (swapchain_->valid()) ro.extent = swapchain_->extent();
   renderer_ = std::make_unique<render::Renderer>(ctx, assets.scene, assets.textures, ro);
   target_ = std::make_unique<render::WindowTarget>(ctx, *swapchain_);
