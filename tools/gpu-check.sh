@@ -34,7 +34,6 @@ pack() {
   sed 's|"library_path": *"[^"]*"|"library_path": "./libVkLayer_khronos_validation.so"|' \
     /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json >"$stage/layer/VkLayer_khronos_validation.json"
   mkdir -p "$pack_dir"
-  grep -qx "/$pack_dir/" .git/info/exclude 2>/dev/null || echo "/$pack_dir/" >>"$(git rev-parse --git-path info/exclude)"
   tar -C "$stage" -cf - . | xz -T2 -6 >"$pack_dir/pack.tar.xz"
   rm -rf "$stage"
   du -h "$pack_dir/pack.tar.xz"
