@@ -17,7 +17,7 @@ endfunction()
 qs_layer(base SOURCES atomic_file.cpp format_number.cpp json_write.cpp read_file.cpp)
 qs_layer(math SOURCES affine.cpp dual_quat.cpp quat.cpp DEPS qs_glm)
 qs_layer(anim
-  SOURCES clip.cpp clip_build.cpp compare.cpp default_clip.cpp handedness.cpp playback.cpp
+  SOURCES clip.cpp clip_build.cpp compare.cpp default_clip.cpp handedness.cpp playback.cpp skeleton.cpp skinning.cpp
   DEPS qs_math
   PRIVATE_DEPS qs_base)
 qs_layer(io

@@ -5,6 +5,7 @@
 // glm matrices; no Vulkan, no file formats here.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -50,9 +51,12 @@ class Skeleton {
   bool empty() const { return joints_.empty(); }
   // The first joint called `name`, or -1.
   int find(std::string_view name) const;
+  // joints()[i].parent for every i, contiguous (what compose_world walks).
+  std::span<const int> parents() const { return parents_; }
 
  private:
   std::vector<Joint> joints_;
+  std::vector<int> parents_;
 };
 
 // One animation of a whole skeleton: a Clip per joint, as Luna's AnimationClip holds a BoneAnimation
@@ -81,16 +85,25 @@ class Skin {
   std::span<const std::uint32_t> joints() const { return joints_; }
   std::span<const glm::mat4> inverse_bind() const { return inverse_bind_; }  // one per joint
   std::size_t size() const { return joints_.size(); }
+  // Every inverse bind matrix has the bottom row (0, 0, 0, 1) exactly: skin_palette then multiplies
+  // 3 columns of 3 instead of 4 of 4 (same result).
+  bool affine() const { return affine_; }
 
  private:
   std::vector<std::uint32_t> joints_;
-  std::vector<glm::mat4> inverse_bind_;
+  std::vector<glm::mat4> inverse_bind_;  // identities filled in when built from an empty list
+  bool affine_ = true;
 };
 
 // The jobs. Every span is sized as stated; they throw nothing and allocate nothing.
-// locals[i] = animation.joints[i] sampled at t, or joints[i].rest for an empty clip. locals: size().
+// locals[i] = animation.joints[i] sampled at t (Clip::sample: clamped outside the joint's keys), or
+// joints[i].rest for an empty clip or a joint past animation.joints.size(). locals: size().
 void sample_locals(const Skeleton& skeleton, const SkeletalAnimation& animation, float t,
                    std::span<Pose> locals);
+// The same with a cursor per joint (anim::Sampler's): amortized O(1) per track for forward playback.
+// cursors: size(), zero-initialised before the first call, kept by the caller between calls.
+void sample_locals(const Skeleton& skeleton, const SkeletalAnimation& animation, float t,
+                   std::span<Pose> locals, std::span<std::array<std::size_t, 3>> cursors);
 // world[i] = world[parent(i)] · world_matrix(locals[i]); a root's is `root` · world_matrix(locals[i]).
 // locals, world: size().
 void compose_world(const Skeleton& skeleton, std::span<const Pose> locals, std::span<glm::mat4> world,
