@@ -3,7 +3,7 @@
 # every other build they are replay programs that run once over their committed corpus, so each seed
 # and each crash found so far is a regression test (label unit: also under ASan + UBSan).
 option(QS_FUZZ "Build the fuzz targets for libFuzzer (needs clang and the fuzz preset's flags)" OFF)
-set(qs_fuzz_targets json keyframes obj gltf glb gltf_anim skull_txt png png_encode)
+set(qs_fuzz_targets json keyframes obj gltf glb gltf_anim skull_txt m3d png png_encode)
 set(qs_fuzz_libs_json qs_io)
 set(qs_fuzz_libs_keyframes qs_io)
 set(qs_fuzz_libs_obj qs_assets)
@@ -11,6 +11,7 @@ set(qs_fuzz_libs_gltf qs_assets)
 set(qs_fuzz_libs_glb qs_assets)
 set(qs_fuzz_libs_gltf_anim qs_assets qs_io)
 set(qs_fuzz_libs_skull_txt qs_assets)
+set(qs_fuzz_libs_m3d qs_assets)
 set(qs_fuzz_libs_png qs_assets)
 set(qs_fuzz_libs_png_encode qs_media qs_assets PkgConfig::DEFLATE)
 

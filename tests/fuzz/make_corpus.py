@@ -167,6 +167,19 @@ def skull_txt_seeds():
           "0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n}\nTriangleList\n{\n0 1 2\n0 2 3\n}\n")
 
 
+def m3d_seeds():
+    # The project's own hand-made .m3d files (tests/data/m3d; nothing from Luna's book) and two cut-downs.
+    data = os.path.join(ROOT, "tests/data/m3d")
+    for name in ("three_bone.m3d", "three_bone_crlf.m3d", "static_quad.m3d"):
+        with open(os.path.join(data, name), "rb") as f:
+            write("m3d", name, f.read())
+    with open(os.path.join(data, "three_bone.m3d")) as f:
+        three = f.read()
+    write("m3d", "one_clip.m3d", three[:three.index("AnimationClip Still")].replace("#AnimationClips 2",
+                                                                                  "#AnimationClips 1"))
+    write("m3d", "billion_bones.m3d", three.replace("#Bones 3", "#Bones 1000000000"))
+
+
 def png(width, height, depth, color, rows, interlace=0, extra=b""):
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
@@ -218,6 +231,16 @@ DICTS = {
                  '"usemtl "', '"vw "', '"t "', '"/"', '"//"', '"-1"', '"1e308"', '"nan"', '"\\x0d\\x0a"'],
     "skull_txt.dict": ['"VertexCount:"', '"TriangleCount:"', '"VertexList"', '"(pos, normal)"',
                        '"TriangleList"', '"{"', '"}"', '"e-005"', '"nan"', '"inf"', '"4294967295"'],
+    "m3d.dict": ['"***************m3d-File-Header***************"', '"#Materials"', '"#Vertices"',
+                 '"#Triangles"', '"#Bones"', '"#AnimationClips"', '"***Materials***"', '"***SubsetTable***"',
+                 '"***Vertices***"', '"***Triangles***"', '"***BoneOffsets***"', '"***BoneHierarchy***"',
+                 '"***AnimationClips***"', '"Name:"', '"Diffuse:"', '"Fresnel0:"', '"Roughness:"',
+                 '"AlphaClip:"', '"MaterialTypeName:"', '"DiffuseMap:"', '"NormalMap:"', '"SubsetID:"',
+                 '"VertexStart:"', '"VertexCount:"', '"FaceStart:"', '"FaceCount:"', '"Position:"',
+                 '"Tangent:"', '"Normal:"', '"Tex-Coords:"', '"BlendWeights:"', '"BlendIndices:"',
+                 '"BoneOffset0"', '"BoneOffset1"', '"ParentIndexOfBone1:"', '"AnimationClip"', '"Bone0"',
+                 '"Bone1"', '"#Keyframes:"', '"Time:"', '"Pos:"', '"Scale:"', '"Quat:"', '"{"', '"}"', '"-1"',
+                 '"nan"', '"1e38"', '"\\x0d\\x0a"'],
     "png.dict": ['"\\x89PNG\\x0d\\x0a\\x1a\\x0a"', '"IHDR"', '"IDAT"', '"IEND"', '"PLTE"', '"tRNS"',
                  '"gAMA"', '"iCCP"', '"zTXt"', '"\\x00\\x00\\x40\\x00"'],
 }
@@ -392,6 +415,7 @@ if __name__ == "__main__":
     obj_seeds()
     gltf_seeds()
     skull_txt_seeds()
+    m3d_seeds()
     png_seeds()
     gltf_anim_seeds()
     issue11_inputs()

@@ -1,0 +1,53 @@
+#include "assets/skinned_load.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "assets/m3d_loader.h"
+
+namespace qs::assets {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+bool is_skinned_model_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".m3d" || ext == ".gltf" || ext == ".glb";
+}
+
+SkinnedModel load_skinned_model(const std::filesystem::path& path, const AnimationSelection& selection) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".m3d") return load_m3d(path).model;
+  if (ext == ".gltf" || ext == ".glb") {
+    // TODO(gltfskin): branch `gltfskin` writes the glTF skins/hierarchy importer; the integrator
+    // replaces this refusal with its call at merge.
+    static_cast<void>(selection);
+    throw LoadError(path.string() + ": glTF skins are read by the glTF skin importer (branch gltfskin)");
+  }
+  throw LoadError(path.string() + ": unknown skinned model format (expected .m3d, .gltf or .glb)");
+}
+
+std::size_t find_animation(const SkinnedModel& model, const std::string& name, const std::string& file) {
+  const auto& a = model.animations;
+  if (a.empty()) throw LoadError(file + ": the file has no animations");
+  if (name.empty()) return 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].name == name) return i;
+  if (std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+      name.size() < 10) {
+    const std::size_t i = std::stoul(name);
+    if (i < a.size()) return i;
+  }
+  std::string names;
+  for (const anim::SkeletalAnimation& s : a) names += (names.empty() ? "" : ", ") + s.name;
+  throw LoadError(file + ": animation '" + name + "': not in the file (it has: " + names + ")");
+}
+
+}  // namespace qs::assets
