@@ -59,6 +59,7 @@ add_executable(quatskull
   cli/cmd_check.cpp
   cli/cmd_export.cpp
   cli/cmd_pose.cpp
+  cli/pose_skinned.cpp
   cli/cmd_render.cpp
   cli/cmd_window.cpp
   cli/main.cpp

@@ -1,6 +1,6 @@
 # CLI tests: run the real quatskull executable (so NOT label "unit"; they need no GPU or display).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(group PoseTest CheckTest GeneralTest MethodTest CubicTest)
+foreach(group PoseTest CheckTest GeneralTest MethodTest CubicTest M3dTest)
   add_test(NAME cli.${group}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:quatskull>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/assets/animations/skull.json ${group})

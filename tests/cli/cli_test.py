@@ -326,6 +326,155 @@ class CubicTest(Helpers):
                 self.assertClose(b["rotation"], a["rotation"], 1e-6)
 
 
+# Luna's GetFinalTransforms, in the book's own row-vector form (p' = p M), as an oracle for
+# `pose --model X.m3d`: parsed here from the file, sampled (clamp, lerp, shortest slerp), composed
+# toRoot[i] = toParent[i] toRoot[parent], final[i] = offset[i] toRoot[i]. A row-vector matrix M printed
+# row by row is the column-major array of the column-vector matrix M^T that pose prints.
+def m3d_parse(path):
+    with open(path) as f:
+        tok = f.read().split()
+    i = tok.index("#Bones")
+    bones = int(tok[i + 1])
+    i = tok.index("BoneOffset0")
+    offsets = []
+    for b in range(bones):
+        vals = [float(x) for x in tok[i + 1:i + 17]]
+        offsets.append([vals[r * 4:r * 4 + 4] for r in range(4)])
+        i += 17
+    parents = [int(tok[tok.index("ParentIndexOfBone%d:" % b) + 1]) for b in range(bones)]
+    clips, i = {}, tok.index("AnimationClip")
+    while i < len(tok) and tok[i] == "AnimationClip":
+        name, i, keys = tok[i + 1], i + 3, []
+        for b in range(bones):
+            n, i, ks = int(tok[i + 2]), i + 4, []
+            for _ in range(n):
+                f = [float(x) for x in (tok[i + 1], tok[i + 3], tok[i + 4], tok[i + 5], tok[i + 7], tok[i + 8],
+                                        tok[i + 9], tok[i + 11], tok[i + 12], tok[i + 13], tok[i + 14])]
+                ks.append((f[0], f[1:4], f[4:7], f[7:11]))
+                i += 15
+            keys.append(ks)
+            i += 1  # }
+        clips[name] = keys
+        i += 1  # }
+    verts, i = [], tok.index("Position:")
+    while i < len(tok) and tok[i] == "Position:":
+        p = [float(x) for x in tok[i + 1:i + 4]]
+        w = [float(x) for x in tok[tok.index("BlendWeights:", i) + 1:tok.index("BlendWeights:", i) + 4]]
+        j = [int(x) for x in tok[tok.index("BlendIndices:", i) + 1:tok.index("BlendIndices:", i) + 5]]
+        verts.append((p, w + [1 - sum(w)], j))
+        i = tok.index("BlendIndices:", i) + 5
+    return offsets, parents, clips, verts
+
+
+def row_mul(a, b):
+    return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
+
+
+def m3d_interpolate(keys, t):
+    if t <= keys[0][0]:
+        return keys[0][1:]
+    if t >= keys[-1][0]:
+        return keys[-1][1:]
+    for k0, k1 in zip(keys, keys[1:]):
+        if k0[0] <= t <= k1[0]:
+            u = (t - k0[0]) / (k1[0] - k0[0])
+            lerp = [a + u * (b - a) for a, b in zip(k0[1], k1[1])]
+            sc = [a + u * (b - a) for a, b in zip(k0[2], k1[2])]
+            q = k0[3] if u == 0 else slerp(k0[3], k1[3], u) if k0[3] != k1[3] else k0[3]
+            return lerp, sc, q
+
+
+def affine_rows(t, s, q):
+    """XMMatrixAffineTransformation(S, 0, Q, T) in row-vector form: S, then the rotation, then T."""
+    r = rotation_matrix(q)  # column-vector R; the row-vector matrix is its transpose
+    m = [[r[c][row] * s[row] for c in range(3)] + [0] for row in range(3)]
+    return m + [list(t) + [1]]
+
+
+def m3d_final(model, clip, t):
+    offsets, parents, clips, _ = model
+    to_root = []
+    for b, keys in enumerate(clips[clip]):
+        to_parent = affine_rows(*m3d_interpolate(keys, t))
+        to_root.append(to_parent if b == 0 else row_mul(to_parent, to_root[parents[b]]))
+    return to_root, [row_mul(offsets[b], to_root[b]) for b in range(len(offsets))]
+
+
+def flat(m):
+    return [v for row in m for v in row]
+
+
+class M3dTest(Helpers):
+    """pose --model / check on the project's own three-bone .m3d (tests/data/m3d), against Luna's
+    formulas evaluated above."""
+    FILE = None
+
+    def setUp(self):
+        self.FILE = os.path.join(DATA, "..", "..", "data", "m3d", "three_bone.m3d")
+        self.model = m3d_parse(self.FILE)
+
+    def test_joints_match_get_final_transforms(self):
+        times = [-1, 0, 1e-3, 0.25, 0.5, 0.999, 1, 1.001, 1.5, 2, 2.5]
+        args = ["--model", self.FILE, "--keyframes", self.FILE, "--animation", "Take1", "--joints"]
+        for t, p in zip(times, poses(*args, *sum((["--time", str(t)] for t in times), []))):
+            to_root, final = m3d_final(self.model, "Take1", t)
+            self.assertEqual(len(p["joints"]), 3)
+            for b, j in enumerate(p["joints"]):
+                self.assertEqual(j["name"], "Bone%d" % b)
+                self.assertEqual(j["parent"], self.model[1][b])
+                self.assertClose(j["world"], flat(to_root[b]), 2e-6)
+                self.assertClose(j["skin"], flat(final[b]), 2e-6)
+            self.assertClose(p["world"], flat(to_root[0]), 2e-6)  # the line leads with joint 0
+
+    def test_lbs_vertices(self):
+        for t in (0.3, 1.7):
+            (p,) = poses("--model", self.FILE, "--animation", "Take1", "--vertices", "--time", str(t))
+            _, final = m3d_final(self.model, "Take1", t)
+            for got, (pos, w, j) in zip(p["vertices"], self.model[3]):
+                want = [sum(w[i] * sum((pos + [1])[r] * final[j[i]][r][c] for r in range(4)) for i in range(4))
+                        for c in range(3)]
+                self.assertClose(got, want, 2e-6)
+
+    def test_dqs_equals_lbs_on_one_rigid_joint_and_differs_on_a_blend(self):
+        args = ["--model", self.FILE, "--vertices", "--time", "0.5"]
+        (lbs,) = poses(*args, "--skin", "lbs")
+        (dqs,) = poses(*args, "--skin", "dqs")
+        self.assertClose(dqs["vertices"][3], lbs["vertices"][3], 1e-6)  # bone 1 only, rigid
+        # Vertex 1 = half bone 0 (a shift), half bone 1 (a 45 degree turn): LBS cuts the arc, DQS does not.
+        self.assertGreater(math.dist(dqs["vertices"][1], lbs["vertices"][1]), 1e-3)
+
+    def test_node_picks_the_leading_joint(self):
+        (p,) = poses("--model", self.FILE, "--node", "Bone2", "--time", "0.5")
+        to_root, _ = m3d_final(self.model, "Take1", 0.5)
+        self.assertClose(p["world"], flat(to_root[2]), 2e-6)
+        self.assertClose(p["scale"], [1.25, 1.25, 1.25])
+        self.assertNotIn("joints", p)
+
+    def test_check_lists_bones_clips_and_influences(self):
+        code, out, err = run("check", self.FILE)
+        self.assertEqual(code, 0, err)
+        self.assertIn("ok: skinned .m3d, 4 vertices, 2 triangles, 1 material, 3 bones, 2 clips", out)
+        self.assertIn("bone 2 'Bone2': parent 1", out)
+        self.assertIn("clip 'Take1': 0.00\u20132.00 s, 6 keys", out)
+        self.assertIn("influences: 4 vertices, 2 with 1 influence, 2 with 2 influences", out)
+
+    def test_bad_files_and_usage(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.m3d")
+            with open(self.FILE) as f:
+                text = f.read().replace("ParentIndexOfBone2: 1", "ParentIndexOfBone2: 2")
+            with open(bad, "w") as f:
+                f.write(text)
+            for cmd in (["check", bad], ["pose", "--model", bad, "--time", "0"]):
+                code, _, err = run(*cmd)
+                self.assertEqual(code, 1, cmd)
+                self.assertIn("bad.m3d: line 62: ParentIndexOfBone2: 2: expected a parent index in 0..1", err)
+        for args in (["--joints", "--time", "0"], ["--model", self.FILE, "--skin", "cubic", "--time", "0"],
+                     ["--model", self.FILE, "--keyframes", os.path.join(DATA, "two_keys.json"), "--time", "0"]):
+            self.assertEqual(run("pose", *args)[0], 2, args)
+        self.assertEqual(run("pose", "--model", self.FILE, "--animation", "Run", "--time", "0")[0], 1)
+
+
 class CheckTest(Helpers):
     def test_skull_ok(self):
         code, out, err = run("check", SKULL)

@@ -10,9 +10,11 @@
 
 #include "anim/keyframe.h"
 #include "app/cli/commands.h"
+#include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
 #include "assets/gltf_animation.h"
+#include "assets/m3d_loader.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {
@@ -91,6 +93,51 @@ bool check_gltf(const std::string& file, const CheckOptions& o) {
   }
 }
 
+std::string vertex_count(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " vertex" : " vertices");
+}
+
+// How many vertices have 1, 2, 3 and 4 weighted influences: "4 vertices: 2 with 1 influence, 2 with 2".
+std::string influence_counts(const assets::Influences& inf) {
+  std::array<std::size_t, 5> by{};
+  for (const glm::vec4& w : inf.weights) ++by[(w.x > 0) + (w.y > 0) + (w.z > 0) + (w.w > 0)];
+  std::string out = vertex_count(inf.weights.size());
+  for (std::size_t k = 1; k <= 4; ++k)
+    if (by[k]) out += ", " + std::to_string(by[k]) + " with " + plural(k, "influence");
+  return out;
+}
+
+// An .m3d (Luna's format): the summary line, then every bone with its parent, every clip and the
+// influences per vertex.
+bool check_m3d(const std::string& file) {
+  try {
+    const assets::M3dFile f = assets::load_m3d(file);
+    const assets::SkinnedModel& m = f.model;
+    for (const std::string& w : m.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    std::printf("%s: ok: %s .m3d, %s, %s, %s, %s, %s\n", file.c_str(), f.skinned() ? "skinned" : "static",
+                vertex_count(m.mesh.positions.size()).c_str(),
+                plural(m.mesh.indices.size() / 3, "triangle").c_str(),
+                plural(f.materials.size(), "material").c_str(), plural(m.skeleton.size(), "bone").c_str(),
+                plural(m.animations.size(), "clip").c_str());
+    for (std::size_t b = 0; b < m.skeleton.size(); ++b) {
+      const anim::Joint& j = m.skeleton.joints()[b];
+      std::printf("  %s: %s\n", named("bone", b, j.name).c_str(),
+                  j.parent < 0 ? "root" : ("parent " + std::to_string(j.parent)).c_str());
+    }
+    for (const anim::SkeletalAnimation& a : m.animations) {
+      std::size_t keys = 0;
+      for (const anim::Clip& c : a.joints) keys += c.size();
+      std::printf("  clip '%s': %.2f\u2013%.2f s, %s\n", a.name.c_str(), static_cast<double>(a.start_time()),
+                  static_cast<double>(a.end_time()), plural(keys, "key").c_str());
+    }
+    if (f.skinned()) std::printf("  influences: %s\n", influence_counts(m.influences).c_str());
+    return true;
+  } catch (const assets::LoadError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return false;
+  }
+}
+
 // Checks one file ("-": standard input, labelled <stdin>); true when it is valid.
 bool check_json(const std::string& file) {
   io::LoadResult r;
@@ -138,7 +185,8 @@ Command add_check_command(CLI::App& app) {
                              "interpolation unless all are linear: '4 keyframes (1 linear, 3 cubic)') and\n"
                              "warnings on stderr, or every error on stderr. For a .gltf/.glb file it first\n"
                              "lists the animations, nodes and channels, then checks the animation and node\n"
-                             "that --animation and --node select.\n"
+                             "that --animation and --node select. For an .m3d (Luna's skinned format) it\n"
+                             "lists the bones, clips and influences per vertex.\n"
                              "Exit codes: 0 all valid, 1 any invalid or unreadable, 2 usage error.");
   c.sub->add_option("FILE", opt->files, "Keyframes JSON or .gltf/.glb files ('-' for JSON on standard input)")
       ->required();
@@ -159,7 +207,10 @@ Command add_check_command(CLI::App& app) {
   c.run = [opt] {
     bool all_ok = true;
     for (const std::string& f : opt->files)
-      all_ok = (is_gltf_path(f) ? check_gltf(f, *opt) : check_json(f)) && all_ok;
+      all_ok = (is_gltf_path(f)  ? check_gltf(f, *opt)
+                : is_m3d_path(f) ? check_m3d(f)
+                                 : check_json(f)) &&
+               all_ok;
     std::fflush(stdout);
     return static_cast<int>(all_ok ? kExitOk : kExitBadInput);
   };

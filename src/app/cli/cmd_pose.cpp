@@ -1,6 +1,7 @@
 // `quatskull pose`: samples the animation at given times and prints one JSON object per time, so the
 // animation can be checked (and scripted) without any GPU.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 #include "anim/clip.h"
 #include "anim/compare.h"
 #include "app/cli/commands.h"
+#include "app/cli/pose_skinned.h"
 #include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
@@ -25,7 +27,32 @@ struct PoseOptions {
   std::string keyframes;
   std::string animation, node;
   std::string method;  // empty: the clip's own interpolation, no angular_speed
+  std::string model;   // a skinned model (.m3d, .gltf/.glb): pose its skeleton (pose_skinned.h)
+  std::string skin = "lbs";
+  bool joints = false, vertices = false;
 };
+
+// A skinned pose: --model, or an .m3d --keyframes (its clips live in the model). Usage errors for the
+// skinned options without a model, and for a keyframes file other than the .m3d model itself.
+bool skinned_pose(PoseOptions& o) {
+  if (o.model.empty() && is_m3d_path(o.keyframes)) o.model = o.keyframes;
+  if (o.model.empty()) {
+    if (o.joints || o.vertices)
+      throw CLI::ValidationError(o.joints ? "--joints" : "--vertices", "needs --model");
+    return false;
+  }
+  if (!o.method.empty())
+    throw CLI::ValidationError("--method", "is for a keyframes clip, not a skinned --model");
+  if (is_m3d_path(o.model) && !o.keyframes.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::equivalent(o.keyframes, o.model, ec))
+      throw CLI::ValidationError("--keyframes",
+                                 "an .m3d model plays its own clips: name the model itself or "
+                                 "leave --keyframes out (got '" +
+                                     o.keyframes + "')");
+  }
+  return true;
+}
 
 // One pose as a JSON line; `angular_speed` (rad/s) is added when given (pose --method). Numbers are
 // %.9g: enough digits for every float to read back bit-identical.
@@ -55,6 +82,20 @@ std::string method_line(const anim::Clip& clip, anim::Method m, float t) {
   return pose_line(t, p, anim::world_matrix_with(clip, m, t), &speed);
 }
 
+void add_skinned_options(CLI::App& sub, PoseOptions& o) {
+  sub.add_option("--model", o.model,
+                 "A skinned model (.m3d; .gltf/.glb skins): pose its skeleton with its own animation "
+                 "(--animation: a clip; --node: the joint that leads each line, default joint 0)");
+  sub.add_flag("--joints", o.joints,
+               "With --model: add \"joints\": [{\"name\", \"parent\", \"world\": [16], \"skin\": [16]}] "
+               "(skin = world x inverse bind; for .m3d Luna's final transform)");
+  sub.add_flag("--vertices", o.vertices,
+               "With --model: add \"vertices\": [[x,y,z], ...], the skinned positions");
+  sub.add_option("--skin", o.skin,
+                 "Skinning for --vertices: lbs (linear blend, default) or dqs (dual quaternion)")
+      ->check(CLI::IsMember({"lbs", "dqs"}));
+}
+
 }  // namespace
 
 Command add_pose_command(CLI::App& app) {
@@ -73,7 +114,10 @@ Command add_pose_command(CLI::App& app) {
       "\"world\" is then M's own matrix (it scales for lerp, shears for matrix) and \"rotation\" its "
       "nearest\n"
       "rotation. See docs/interpolation.md.\n"
-      "Exit codes: 0 ok, 1 bad keyframes file, 2 usage error.");
+      "With --model M (a skinned .m3d; its clips by --animation) the fields are joint --node's (default\n"
+      "joint 0) local pose and world matrix, with --joints and --vertices adding every joint's matrices\n"
+      "and the skinned positions (--skin lbs|dqs). See docs/skinning.md.\n"
+      "Exit codes: 0 ok, 1 bad keyframes file or model, 2 usage error.");
   c.sub->add_option("-t,--time", opt->times, "Clip time in seconds (repeat for several poses)")
       ->required()
       ->check(seconds_check());
@@ -85,8 +129,13 @@ Command add_pose_command(CLI::App& app) {
                    "Interpolate the rotation by METHOD (slerp, nlerp, lerp, euler, matrix, squad) and add "
                    "\"angular_speed\" (rad/s)")
       ->check(method_check());
-  add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes);
+  add_skinned_options(*c.sub, *opt);
+  add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes, &opt->model);
+  c.sub->parse_complete_callback([opt] { skinned_pose(*opt); });
   c.run = [opt] {
+    if (!opt->model.empty())
+      return run_skinned_pose(
+          {opt->model, opt->animation, opt->node, opt->skin, opt->joints, opt->vertices, opt->times});
     const io::LoadResult r = load_any_keyframes(keyframes_path(opt->keyframes), {opt->animation, opt->node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) return static_cast<int>(kExitBadInput);

@@ -6,10 +6,12 @@
 #include "io/suggest.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 namespace qs::app {
 
@@ -144,8 +146,14 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   add_animation_options(sub, o.animation, o.node, o.keyframes);
 }
 
+bool is_m3d_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".m3d";
+}
+
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
-                           const std::string& keyframes) {
+                           const std::string& keyframes, const std::string* model) {
   CLI::Option* a = sub.add_option("--animation", animation,
                                   "With a .gltf/.glb keyframes file: the animation to play, by name or index "
                                   "(default: the first)");
@@ -154,8 +162,10 @@ void add_animation_options(CLI::App& sub, std::string& animation, std::string& n
                                   "index (default: the first node the animation animates)");
   a->type_name("NAME|INDEX");
   n->type_name("NAME|INDEX");
-  sub.parse_complete_callback([a, n, &keyframes] {
-    if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes))
+  sub.parse_complete_callback([a, n, &keyframes, model] {
+    const bool skinned = model && (is_m3d_path(keyframes) ||
+                                   (keyframes.empty() && (is_m3d_path(*model) || is_gltf_path(*model))));
+    if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes) && !skinned)
       throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
                                  "needs a .gltf or .glb keyframes file (got " +
                                      (keyframes.empty() ? std::string("none") : "'" + keyframes + "'") + ")");
