@@ -3,6 +3,9 @@ foreach(name anim_bench)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE qs_defaults qs_anim benchmark::benchmark)
 endforeach()
+# skeleton_bench: a 58-joint skeleton per frame (sample, compose, palette) against the book's way.
+add_executable(skeleton_bench skeleton_bench.cpp)
+target_link_libraries(skeleton_bench PRIVATE qs_defaults qs_anim benchmark::benchmark)
 # io_bench: the keyframes reader on the inputs whose speed the tests no longer time.
 add_executable(io_bench io_bench.cpp)
 target_link_libraries(io_bench PRIVATE qs_defaults qs_io benchmark::benchmark)

@@ -58,6 +58,22 @@ bool affine_row(const glm::mat4& m) {
   return r;
 }
 
+// a · world_matrix(p) without the local matrix in memory: its columns (math::affine_transformation's
+// expressions, so the same floats) are weighted into a's columns at once. a may be any matrix.
+[[gnu::always_inline]] inline glm::mat4 mul_pose(const glm::mat4& a, const Pose& p) {
+  const float x = p.rotation.x, y = p.rotation.y, z = p.rotation.z, w = p.rotation.w;
+  const float sx = p.scale.x, sy = p.scale.y, sz = p.scale.z;
+  const glm::vec3 c0((1 - 2 * y * y - 2 * z * z) * sx, (2 * x * y + 2 * z * w) * sx,
+                     (2 * x * z - 2 * y * w) * sx);
+  const glm::vec3 c1((2 * x * y - 2 * z * w) * sy, (1 - 2 * x * x - 2 * z * z) * sy,
+                     (2 * y * z + 2 * x * w) * sy);
+  const glm::vec3 c2((2 * x * z + 2 * y * w) * sz, (2 * y * z - 2 * x * w) * sz,
+                     (1 - 2 * x * x - 2 * y * y) * sz);
+  const glm::vec3& t = p.translation;
+  return glm::mat4(a[0] * c0.x + a[1] * c0.y + a[2] * c0.z, a[0] * c1.x + a[1] * c1.y + a[2] * c1.z,
+                   a[0] * c2.x + a[1] * c2.y + a[2] * c2.z, a[0] * t.x + a[1] * t.y + a[2] * t.z + a[3]);
+}
+
 }  // namespace
 
 Skeleton Skeleton::build(std::vector<Joint> joints) {
@@ -151,9 +167,8 @@ void compose_world(const Skeleton& skeleton, std::span<const Pose> locals, std::
                    const glm::mat4& root) {
   const std::span<const int> parents = skeleton.parents();
   for (std::size_t i = 0; i < parents.size(); ++i) {
-    const glm::mat4 local = world_matrix(locals[i]);
     const int p = parents[i];
-    world[i] = mul_affine(p < 0 ? root : world[static_cast<std::size_t>(p)], local);
+    world[i] = mul_pose(p < 0 ? root : world[static_cast<std::size_t>(p)], locals[i]);
   }
 }
 
