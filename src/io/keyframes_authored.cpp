@@ -117,7 +117,8 @@ struct Reader {
       } else if (m.key.text_equals("rotation")) {
         rotation(m.value, k);
       } else if (m.key.text_equals("interpolation")) {
-        k.fields.step = m.value.text_equals("step");
+        const std::string word = m.value.text();
+        k.fields.interpolation = anim::interpolation_from_word(word).value_or(anim::Interpolation::Linear);
         k.interpolation = span(m.value);
       }
     }
@@ -185,7 +186,8 @@ std::string new_key(const KeyFields& k, const std::string& indent) {
                     ", \"scale\": " + scale_text(k.scale, true) + ",\n" + indent +
                     " \"rotation\": {\"axis\": " + vec(k.axis) + ", \"degrees\": " + shortest(k.degrees) +
                     "}";
-  if (k.step) out += ", \"interpolation\": \"step\"";
+  if (k.interpolation != anim::Interpolation::Linear)
+    out += ", \"interpolation\": \"" + std::string(anim::interpolation_word(k.interpolation)) + "\"";
   return out + "}";
 }
 
@@ -208,11 +210,12 @@ std::string edited_key(const std::string& t, const AuthoredKey& a, const KeyFiel
   } else if (k.axis != o.axis || k.degrees != o.degrees) {
     edits.emplace_back(a.rotation, quaternion_text(k));
   }
-  if (k.step != o.step) {
+  if (k.interpolation != o.interpolation) {
+    const std::string word = "\"" + std::string(anim::interpolation_word(k.interpolation)) + "\"";
     if (!a.interpolation.empty())
-      edits.emplace_back(a.interpolation, k.step ? "\"step\"" : "\"linear\"");
+      edits.emplace_back(a.interpolation, word);
     else
-      appended += ", \"interpolation\": \"step\"";
+      appended += ", \"interpolation\": " + word;
   }
   std::sort(edits.begin(), edits.end(),
             [](const auto& x, const auto& y) { return x.first.begin > y.first.begin; });

@@ -12,6 +12,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "anim/keyframe.h"
+
 namespace qs::io {
 
 // One key as an editor shows it: rotation as axis + degrees.
@@ -21,7 +23,8 @@ struct KeyFields {
   glm::vec3 scale{1.0f};
   glm::vec3 axis{0.0f, 1.0f, 0.0f};
   float degrees = 0.0f;
-  bool step = false;  // Interpolation::Step
+  // How the segment from this key on is interpolated: linear, step or cubic (the file's words).
+  anim::Interpolation interpolation = anim::Interpolation::Linear;
 };
 
 struct Span {  // byte offsets into AuthoredFile::text, [begin, end); empty when the value is absent

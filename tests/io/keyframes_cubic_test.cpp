@@ -85,14 +85,15 @@ TEST(KeyframesCubic, ToJsonWritesCubicAndReadsBackBitIdentical) {
 }
 
 // The author-form writer keeps "cubic": unchanged files byte for byte, edited keys keep their field;
-// its KeyFields know only step or not, so turning step on writes "step" and off again "linear".
+// the editor's interpolation choice writes its word ("step", "linear", "cubic") in place.
 TEST(KeyframesCubic, AuthoredWriterKeepsCubic) {
   const std::string text = doc({key("0", "0", "cubic"), key("1", "1", "cubic"), key("2", "0", "")});
   const auto f = qs::io::read_authored(text);
   ASSERT_TRUE(f.has_value());
   std::vector<qs::io::KeyFields> keys;
   for (const auto& k : f->keys) keys.push_back(k.fields);
-  EXPECT_FALSE(keys[0].step);
+  EXPECT_EQ(keys[0].interpolation, qs::anim::Interpolation::Cubic);
+  EXPECT_EQ(keys[2].interpolation, qs::anim::Interpolation::Linear);
   const std::vector<int> origin = {0, 1, 2};
   EXPECT_EQ(qs::io::write_authored(*f, keys, origin, true), text);
   keys[1].translation.x = 2.5f;
@@ -100,18 +101,25 @@ TEST(KeyframesCubic, AuthoredWriterKeepsCubic) {
   EXPECT_NE(moved.find(R"({"time": 1, "interpolation": "cubic", "translation": [2.5, 0, 0])"),
             std::string::npos)
       << moved;
-  keys[1].step = true;
+  keys[1].interpolation = qs::anim::Interpolation::Step;
   const std::string stepped = qs::io::write_authored(*f, keys, origin, true);
   EXPECT_NE(stepped.find(R"({"time": 1, "interpolation": "step", )"), std::string::npos) << stepped;
   const auto again = qs::io::read_authored(stepped);
   ASSERT_TRUE(again.has_value());
   std::vector<qs::io::KeyFields> now;
   for (const auto& k : again->keys) now.push_back(k.fields);
-  EXPECT_TRUE(now[1].step);
-  now[1].step = false;
+  EXPECT_EQ(now[1].interpolation, qs::anim::Interpolation::Step);
+  now[1].interpolation = qs::anim::Interpolation::Linear;
   const std::string unstepped = qs::io::write_authored(*again, now, origin, true);
   EXPECT_NE(unstepped.find(R"({"time": 1, "interpolation": "linear", )"), std::string::npos) << unstepped;
   EXPECT_TRUE(parse_keyframes(unstepped, "t.json").ok());
+  // A key without the field (linear by default) made cubic gets it appended.
+  now[2].interpolation = qs::anim::Interpolation::Cubic;
+  const std::string cubic = qs::io::write_authored(*again, now, origin, true);
+  EXPECT_NE(cubic.find(R"("interpolation": "cubic"})"), std::string::npos) << cubic;
+  const auto parsed = parse_keyframes(cubic, "t.json");
+  ASSERT_TRUE(parsed.ok());
+  EXPECT_EQ(parsed.clip->keys()[2].interpolation, qs::anim::Interpolation::Cubic);
 }
 
 }  // namespace

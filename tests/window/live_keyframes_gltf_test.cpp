@@ -92,7 +92,7 @@ TEST(LiveKeyframesGltf, TheExportsKeyframesTextGivesTheAuthorsForms) {
     EXPECT_EQ(x->rows()[0].axis, glm::vec3(1, 1, 2));  // as written, not normalized
     EXPECT_EQ(x->rows()[0].degrees, 45.0f);
     EXPECT_EQ(x->rows()[1].degrees, -30.0f);
-    EXPECT_TRUE(x->rows()[1].step);
+    EXPECT_EQ(x->rows()[1].interpolation, qs::anim::Interpolation::Step);
   }
   k.set_save_path(dir.path() / "copy.json");
   ASSERT_TRUE(k.save()) << k.error();

@@ -338,7 +338,7 @@ TEST_F(LiveKeyframesTest, AnEditedKeyKeepsItsFormAndTheRestItsBytes) {
   r0.translation.x = 0.0f;
   ASSERT_TRUE(k.edit(0, r0)) << k.error();
   KeyRow r2 = k.rows()[2];
-  r2.step = true;  // no "interpolation" written before: added at the end of the key
+  r2.interpolation = qs::anim::Interpolation::Step;  // no "interpolation" written before: added at the end
   ASSERT_TRUE(k.edit(2, r2)) << k.error();
   k.set_loop(false);
   ASSERT_TRUE(k.save()) << k.error();

@@ -1,6 +1,8 @@
 #include "app/core/live_keyframes.h"
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -29,8 +31,34 @@ KeyRow to_row(const anim::Keyframe& k) {
           .scale = k.scale,
           .axis = aa.axis,
           .degrees = glm::degrees(aa.radians),
-          .step = k.interpolation == anim::Interpolation::Step};
+          .interpolation = k.interpolation};
 }
+
+namespace {
+// `v` rounded to `decimals` places (in double, so 0.48 becomes the float nearest 0.48).
+float rounded(float v, int decimals) {
+  const double f = std::pow(10.0, decimals);
+  const double r = std::round(double(v) * f) / f;
+  return r == 0.0 ? 0.0f : float(r);  // never -0
+}
+glm::vec3 rounded(glm::vec3 v, int decimals) {
+  return {rounded(v.x, decimals), rounded(v.y, decimals), rounded(v.z, decimals)};
+}
+// A new key's row as a person would write it (see add_after); its time stays strictly between `prev`
+// and `next` (more decimals when 1 ms is too coarse for them).
+KeyRow tidy(KeyRow r, float prev, float next) {
+  int d = 3;
+  while (d < 9 && !(rounded(r.time, d) > prev && rounded(r.time, d) < next)) ++d;
+  r.time = d < 9 ? rounded(r.time, d) : r.time;
+  r.translation = rounded(r.translation, 4);
+  const glm::vec3 s = rounded(r.scale, 4);
+  if (s.x != 0.0f && s.y != 0.0f && s.z != 0.0f) r.scale = s;
+  const glm::vec3 axis = rounded(r.axis, 4);
+  if (axis != glm::vec3(0.0f)) r.axis = axis;
+  r.degrees = rounded(r.degrees, 2);
+  return r;
+}
+}  // namespace
 
 LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets::AnimationSelection selection)
     : path_(std::move(path)), log_(log), selection_(std::move(selection)) {
@@ -44,6 +72,7 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets:
   const bool gltf = is_gltf_path(path_);
   const std::string text = gltf ? authored_json(path_, *r.clip, selection_) : read_keyframes_text(path_);
   adopt(std::move(*r.clip), author_forms(gltf, text));
+  history_ = UndoHistory<Snapshot>(snapshot());
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
@@ -53,13 +82,15 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std
   const bool gltf = is_gltf_path(path_);
   const std::string text = gltf ? authored_json(path_, initial, selection_) : read_keyframes_text(path_);
   adopt(std::move(initial), author_forms(gltf, text));
+  history_ = UndoHistory<Snapshot>(snapshot());
 }
 
 void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
   player_.replace(std::move(c));
   keys_.assign(clip().keys().begin(), clip().keys().end());
-  authored_ = text ? io::read_authored(*text) : std::nullopt;
-  if (authored_ && authored_->keys.size() != keys_.size()) authored_.reset();  // the file changed since
+  std::optional<io::AuthoredFile> a = text ? io::read_authored(*text) : std::nullopt;
+  if (a && a->keys.size() != keys_.size()) a.reset();  // the file changed since
+  authored_ = a ? std::make_shared<const io::AuthoredFile>(std::move(*a)) : nullptr;
   rows_.clear();
   origin_.clear();
   for (std::size_t i = 0; i < keys_.size(); ++i) {
@@ -67,10 +98,46 @@ void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
     origin_.push_back(authored_ ? static_cast<int>(i) : -1);
   }
   loop_ = clip().loop();
-  dirty_ = false;
-  edit_invalid_ = false;
+  invalid_.clear();
   error_.clear();
   ++generation_;
+}
+
+LiveKeyframes::Snapshot LiveKeyframes::snapshot() const {
+  return {authored_, origin_, keys_, rows_, loop_, invalid_, std::make_shared<const anim::Clip>(clip())};
+}
+
+void LiveKeyframes::record(std::uint64_t gesture) {
+  if (gesture != 0 && gesture == gesture_)
+    history_.replace(snapshot());
+  else
+    history_.record(snapshot());
+  gesture_ = gesture;
+}
+
+void LiveKeyframes::restore(const Snapshot& s) {
+  authored_ = s.authored;
+  origin_ = s.origin;
+  keys_ = s.keys;
+  rows_ = s.rows;
+  loop_ = s.loop;
+  invalid_ = s.invalid;
+  error_ = invalid_.empty() ? "" : "edit: " + invalid_ + " (keeping the last good animation)";
+  player_.replace(*s.clip);
+  gesture_ = 0;
+  ++generation_;
+}
+
+bool LiveKeyframes::undo() {
+  const Snapshot* s = history_.undo();
+  if (s) restore(*s);
+  return s != nullptr;
+}
+
+bool LiveKeyframes::redo() {
+  const Snapshot* s = history_.redo();
+  if (s) restore(*s);
+  return s != nullptr;
 }
 
 bool LiveKeyframes::reload() {
@@ -83,6 +150,8 @@ bool LiveKeyframes::reload() {
       if (log_) std::fprintf(log_, "keyframes: %s\n", d.to_string().c_str());
     if (gltf) text = authored_json(path_, *r.clip, selection_);
     adopt(std::move(*r.clip), author_forms(gltf, text));
+    record(0);  // undo brings back what the reload replaced
+    history_.mark_clean();
     ++reloads_;
     if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
@@ -106,19 +175,20 @@ bool LiveKeyframes::reload() {
   return false;
 }
 
-bool LiveKeyframes::rebuild() {
-  dirty_ = true;
+bool LiveKeyframes::rebuild(std::uint64_t gesture) {
+  bool ok = true;
   try {
     player_.replace(anim::Clip::build(keys_, loop_));
-    edit_invalid_ = false;
+    invalid_.clear();
     error_.clear();
     ++generation_;
-    return true;
   } catch (const std::exception& e) {
-    edit_invalid_ = true;
-    error_ = std::string("edit: ") + e.what() + " (keeping the last good animation)";
-    return false;
+    invalid_ = e.what();
+    error_ = "edit: " + invalid_ + " (keeping the last good animation)";
+    ok = false;
   }
+  record(gesture);
+  return ok;
 }
 
 bool LiveKeyframes::editable() {
@@ -129,27 +199,27 @@ bool LiveKeyframes::editable() {
   return false;
 }
 
-bool LiveKeyframes::edit(std::size_t i, const KeyRow& row) {
+bool LiveKeyframes::edit(std::size_t i, const KeyRow& row, std::uint64_t gesture) {
   if (i >= rows_.size() || !editable()) return false;
   KeyRow& old = rows_[i];
   anim::Keyframe& k = keys_[i];
   if (row.time != old.time) k.time = row.time;
   if (row.translation != old.translation) k.translation = row.translation;
   if (row.scale != old.scale) k.scale = row.scale;
-  if (row.step != old.step)
-    k.interpolation = row.step ? anim::Interpolation::Step : anim::Interpolation::Linear;
+  if (row.interpolation != old.interpolation) k.interpolation = row.interpolation;
   if (row.axis != old.axis || row.degrees != old.degrees) {
     try {
       k.rotation = math::from_axis_angle(row.axis, glm::radians(row.degrees));
     } catch (const std::exception&) {
       old = row;
-      dirty_ = edit_invalid_ = true;
-      error_ = "edit: keyframes[" + std::to_string(i) + "].rotation: the axis must be a non-zero vector";
+      invalid_ = "keyframes[" + std::to_string(i) + "].rotation: the axis must be a non-zero vector";
+      error_ = "edit: " + invalid_;
+      record(gesture);
       return false;
     }
   }
   old = row;
-  return rebuild();
+  return rebuild(gesture);
 }
 
 bool LiveKeyframes::add_after(std::size_t i) {
@@ -170,8 +240,15 @@ bool LiveKeyframes::add_after(std::size_t i) {
       k.time = keys_[i].time + 1.0f;
     }
   }
+  const float prev = at > 0 ? keys_[at - 1].time : -INFINITY;
+  const float next = at < keys_.size() ? keys_[at].time : INFINITY;
+  const KeyRow row = tidy(to_row(k), prev, next);
+  k.time = row.time;
+  k.translation = row.translation;
+  k.scale = row.scale;
+  k.rotation = math::from_axis_angle(row.axis, glm::radians(row.degrees));
   keys_.insert(keys_.begin() + static_cast<std::ptrdiff_t>(at), k);
-  rows_.insert(rows_.begin() + static_cast<std::ptrdiff_t>(at), to_row(k));
+  rows_.insert(rows_.begin() + static_cast<std::ptrdiff_t>(at), row);
   origin_.insert(origin_.begin() + static_cast<std::ptrdiff_t>(at), -1);
   return rebuild();
 }
@@ -197,8 +274,9 @@ bool LiveKeyframes::save() {
              "JSON, and `quatskull export` makes a GLB from that)";
     return false;
   }
-  if (edit_invalid_) {
-    error_ = "save: the edited keys are not a valid clip; fix them first (nothing written)";
+  if (!invalid_.empty()) {
+    error_ = "save: " + invalid_ + " (nothing written)";
+    if (log_) std::fprintf(log_, "keyframes: %s\n", error_.c_str());
     return false;
   }
   const std::filesystem::path target = save_path();
@@ -227,6 +305,9 @@ bool LiveKeyframes::save() {
   path_ = target;
   save_path_.clear();
   adopt(std::move(*back.clip), &text);  // play exactly what the file now says
+  history_.replace(snapshot());         // the same step, now as the file holds it
+  history_.mark_clean();
+  gesture_ = 0;
   if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;
 }

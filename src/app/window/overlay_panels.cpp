@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <span>
 #include <string>
 
@@ -298,6 +299,18 @@ bool rotation_editor(RotationDisplay d, math::Quat q, KeyRow& r) {
   return true;
 }
 
+// How the segment from the key on is interpolated, among the keyframe file's three words.
+bool interpolation_combo(anim::Interpolation& mode) {
+  int index = 0;
+  for (std::size_t i = 0; i < anim::kInterpolationWords.size(); ++i)
+    if (anim::kInterpolationWords[i].first == mode) index = static_cast<int>(i);
+  const char* const items[] = {"linear", "step (hold until the next key)", "cubic (smooth through the keys)"};
+  static_assert(std::size(items) == anim::kInterpolationWords.size());
+  if (!ImGui::Combo("interpolation", &index, items, static_cast<int>(std::size(items)))) return false;
+  mode = anim::kInterpolationWords[static_cast<std::size_t>(index)].first;
+  return true;
+}
+
 // The selected key's fields; a change goes through LiveKeyframes::edit.
 void key_editor(const WindowState& s, LiveKeyframes& keys) {
   const std::size_t i = static_cast<std::size_t>(s.selected_key);
@@ -313,7 +326,7 @@ void key_editor(const WindowState& s, LiveKeyframes& keys) {
   } else {
     changed |= rotation_editor(s.rotation_display, keys.keys()[i].rotation, r);
   }
-  changed |= ImGui::Checkbox("step (hold until the next key)", &r.step);
+  changed |= interpolation_combo(r.interpolation);
   ImGui::PopItemWidth();
   if (changed) keys.edit(i, r);
 }
