@@ -4,7 +4,7 @@
 #                  run_with_gpu, the bench's cases (frame_bench), output checks; and the window's pieces
 #                  that need no window (unit-tested in tests/window): camera, keys and their actions,
 #                  playback state, script hook and its runner, live keyframes and the clip player, file
-#                  watcher and editor session, frame stats, capture decisions, minimised episodes, status
+#                  watcher and editor session (undo history, key fields, quit prompt), frame stats, capture decisions, minimised episodes, status
 #                  log, the run report. No GLFW.
 #   qs_app_window  the GLFW window and its key mapping, the GPU side, screenshots, the loop and the ImGui
 #                  overlay
@@ -23,12 +23,14 @@ add_library(qs_app_core STATIC
   core/idle_gate.cpp
   core/key.cpp
   core/key_actions.cpp
+  core/key_field.cpp
   core/keyframes_source.cpp
   core/lab_curves.cpp
   core/live_keyframes.cpp
   core/minimised_tracker.cpp
   core/output_check.cpp
   core/paths.cpp
+  core/quit_prompt.cpp
   core/quat_display.cpp
   core/scene_assets.cpp
   core/script_runner.cpp
@@ -46,10 +48,13 @@ add_library(qs_app_window STATIC
   window/glfw_keys.cpp
   window/glfw_window.cpp
   window/overlay.cpp
+  window/overlay_editor.cpp
   window/overlay_lab.cpp
   window/overlay_panels.cpp
   window/overlay_path.cpp
+  window/overlay_prompt.cpp
   window/screenshots.cpp
+  window/script_target.cpp
   window/window_app.cpp
   window/window_gpu.cpp)
 target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_defaults qs_imgui glfw)

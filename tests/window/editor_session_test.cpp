@@ -162,4 +162,52 @@ TEST_F(EditorSessionTest, TheWatcherFollowsASaveToTheUserCopy) {
   EXPECT_EQ(report_.reloads[0].keys, 2u);
 }
 
+// The editor's requests (keys, buttons, prompt, script): scripted edits as one undo step each, undo and
+// redo with the status line, Ctrl+S; a refused save replaces a stale "saved ..." with the rule; the
+// prompt's Save quits only once written; a quaternion field renormalizes.
+TEST_F(EditorSessionTest, ActOnTheEditorsRequests) {
+  LiveKeyframes keys(file_, log_);
+  EditorSession s = session(keys);
+  WindowState state = state_at(keys, 0.0f);
+  using qs::app::KeyField;
+  state.field_edits.push_back({1, KeyField::kTime, 2.5f});
+  state.field_edits.push_back({1, KeyField::kScale, 0.5f});
+  s.act(state);
+  EXPECT_TRUE(state.unsaved_edits);
+  EXPECT_EQ(keys.rows()[1].time, 2.5f);
+  EXPECT_EQ(keys.rows()[1].scale, glm::vec3(0.5f));
+  EXPECT_EQ(keys.undo_depth(), 2u);
+  state.want_undo = true;
+  s.act(state);
+  EXPECT_EQ(state.status, "undo (1 more)");
+  EXPECT_EQ(keys.rows()[1].scale, glm::vec3(2.0f));
+  state.want_save = true;
+  s.act(state);
+  EXPECT_EQ(state.status, "saved " + file_.string());
+  EXPECT_FALSE(state.unsaved_edits);
+  state.field_edits.push_back({2, KeyField::kTime, 2.5f});  // == key 1's time: not a valid clip
+  state.want_save = true;
+  s.act(state);
+  EXPECT_EQ(state.status,
+            "save: keyframes[2].time: must be greater than keyframes[1].time (2.5 <= 2.5) (nothing written)");
+  EXPECT_TRUE(state.unsaved_edits);
+  // The prompt's Save with the keys still invalid: refused, the window stays; after undo it quits.
+  qs::app::request_quit(state, qs::app::ExitReason::kQuit);
+  qs::app::answer_prompt(state, qs::app::PromptAnswer::kSave);
+  s.act(state);
+  EXPECT_FALSE(state.want_quit);
+  state.want_undo = true;
+  s.act(state);
+  qs::app::request_quit(state, qs::app::ExitReason::kQuit);
+  EXPECT_FALSE(state.quit.prompt);  // undone back to the saved state: nothing to ask
+  EXPECT_TRUE(state.want_quit);
+  state.field_edits.push_back({0, KeyField::kQuaternionW, 0.0f});  // (0, 0, 0, 1) -> length 0: refused
+  state.field_edits.push_back({0, KeyField::kQuaternionX, 1.0f});  // (1, 0, 0, 1) -> 90 degrees about x
+  state.field_edits.push_back({7, KeyField::kTime, 1.0f});         // no such key
+  s.act(state);
+  EXPECT_EQ(keys.rows()[0].axis, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_NEAR(keys.rows()[0].degrees, 90.0f, 1e-4f);
+  EXPECT_EQ(state.status, "edit: there is no key 7");
+}
+
 }  // namespace

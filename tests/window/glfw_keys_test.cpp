@@ -25,7 +25,27 @@ TEST(GlfwKeys, EveryControlKey) {
                                           {GLFW_KEY_M, Key::kM},
                                           {GLFW_KEY_R, Key::kR},
                                           {GLFW_KEY_V, Key::kV}};
-  for (const auto& [code, key] : expected) EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
+  for (const auto& [code, key] : expected) {
+    EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
+    EXPECT_EQ(qs::app::key_from_glfw(code, GLFW_MOD_CONTROL), key) << code;  // modifiers ignored
+    EXPECT_EQ(qs::app::glfw_chord(key).key, code);
+    EXPECT_EQ(qs::app::glfw_chord(key).mods, 0);
+  }
+}
+
+TEST(GlfwKeys, ChordsNeedCtrlAndRoundTrip) {
+  const int ctrl = GLFW_MOD_CONTROL, shift = GLFW_MOD_SHIFT;
+  EXPECT_EQ(qs::app::key_from_glfw(GLFW_KEY_Z, ctrl), Key::kCtrlZ);
+  EXPECT_EQ(qs::app::key_from_glfw(GLFW_KEY_Z, ctrl | shift), Key::kCtrlShiftZ);
+  EXPECT_EQ(qs::app::key_from_glfw(GLFW_KEY_Y, ctrl), Key::kCtrlY);
+  EXPECT_EQ(qs::app::key_from_glfw(GLFW_KEY_S, ctrl), Key::kCtrlS);
+  EXPECT_EQ(qs::app::key_from_glfw(GLFW_KEY_S, ctrl | GLFW_MOD_ALT), Key::kCtrlS);
+  for (int code : {GLFW_KEY_Z, GLFW_KEY_Y, GLFW_KEY_S})
+    for (int mods : {0, shift, GLFW_MOD_ALT}) EXPECT_FALSE(qs::app::key_from_glfw(code, mods)) << code;
+  for (Key k : {Key::kCtrlZ, Key::kCtrlShiftZ, Key::kCtrlY, Key::kCtrlS}) {
+    const qs::app::GlfwChord c = qs::app::glfw_chord(k);
+    EXPECT_EQ(qs::app::key_from_glfw(c.key, c.mods), k) << qs::app::key_name(k);
+  }
 }
 
 TEST(GlfwKeys, OtherKeysDoNothing) {

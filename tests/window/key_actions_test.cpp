@@ -23,8 +23,9 @@ WindowState paused_at(float t) {
 }
 
 TEST(Keys, NamesRoundTripAndUnknownNamesAreRejected) {
-  const char* names[] = {"Escape", "Tab", "Space", "Home", "Left", "Right", "[", "]",
-                         "F2",     "F12", "C",     "I",    "M",    "R",     "V"};
+  const char* names[] = {"Escape", "Tab",    "Space",        "Home",   "Left",  "Right", "[",
+                         "]",      "F2",     "F12",          "C",      "I",     "M",     "R",
+                         "V",      "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+S"};
   for (const char* n : names) {
     const auto k = qs::app::key_from_name(n);
     ASSERT_TRUE(k.has_value()) << n;
@@ -32,7 +33,9 @@ TEST(Keys, NamesRoundTripAndUnknownNamesAreRejected) {
   }
   EXPECT_EQ(qs::app::key_from_name("["), Key::kLeftBracket);
   EXPECT_EQ(qs::app::key_from_name("F12"), Key::kF12);
-  for (const char* bad : {"", "Q", "esc", "f2", "W", "F1"}) EXPECT_FALSE(qs::app::key_from_name(bad)) << bad;
+  for (const char* bad :
+       {"", "Q", "esc", "f2", "W", "F1", "Ctrl+", "Ctrl+Q", "ctrl+z", "Shift+Ctrl+Z", "Ctrl+Z+"})
+    EXPECT_FALSE(qs::app::key_from_name(bad)) << bad;
 }
 
 TEST(KeyActions, RequestsOnlySetTheirFlags) {

@@ -24,6 +24,17 @@ struct Recorder final : qs::app::ScriptTarget {
   void iconify() override { calls.push_back("iconify"); }
   void restore() override { calls.push_back("restore"); }
   void press(Key k) override { calls.push_back(std::string("key ") + qs::app::key_name(k)); }
+  void focus(const qs::app::FieldRequest& f) override {
+    calls.push_back("focus " + std::to_string(f.key) + " " + qs::app::key_field_name(f.field));
+  }
+  void edit(const qs::app::FieldRequest& f) override {
+    calls.push_back("edit " + std::to_string(f.key) + " " + qs::app::key_field_name(f.field) + " " +
+                    std::to_string(f.value));
+  }
+  void answer(qs::app::PromptAnswer a) override {
+    calls.push_back(a == qs::app::PromptAnswer::kSave ? "answer save" : "answer other");
+  }
+  void close() override { calls.push_back("close"); }
 };
 
 using Calls = std::vector<std::string>;
@@ -42,6 +53,17 @@ TEST(ScriptRunner, RunsDueStepsOnceInTheGivenOrder) {
   EXPECT_FALSE(r.finished());
   r.run_due(50, t0, rec);  // a frame past several steps runs them all, still in order
   EXPECT_EQ(rec.calls, (Calls{"key C", "resize 640x480", "key F2", "restore", "key Escape"}));
+  EXPECT_TRUE(r.finished());
+}
+
+TEST(ScriptRunner, RunsTheEditorsStepsInOrder) {
+  ScriptRunner r(qs::app::parse_script("2:focus=1.translation.y,2:key=Escape,3:edit=0.time=0.5,4:key=Ctrl+Z,"
+                                       "5:answer=save,6:close"),
+                 nullptr);
+  Recorder rec;
+  for (std::uint64_t f = 0; f <= 6; ++f) r.run_due(f, t0, rec);
+  EXPECT_EQ(rec.calls, (Calls{"focus 1 translation.y", "key Escape", "edit 0 time 0.500000", "key Ctrl+Z",
+                              "answer save", "close"}));
   EXPECT_TRUE(r.finished());
 }
 

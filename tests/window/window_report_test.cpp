@@ -132,6 +132,26 @@ TEST(WindowReport, CarriesTheIdleFigures) {
   EXPECT_EQ(field(idle, "first_frame_wall_seconds").number(), 0.75);
 }
 
+TEST(WindowReport, CarriesTheEditorsExitFields) {
+  const Parsed running = parse_report(WindowReport{});
+  EXPECT_TRUE(field(running.root(), "exit_reason").is(json::Type::Null));  // not ended yet
+  EXPECT_FALSE(field(running.root(), "unsaved_edits").boolean());
+  WindowReport r;
+  r.exit_reason = "quit-after";
+  r.unsaved_edits = true;
+  r.prompts = 2;
+  r.undo = {104, 7, 3};
+  const Parsed report = parse_report(r);
+  const json::Value v = report.root();
+  EXPECT_EQ(field(v, "exit_reason").text(), "quit-after");
+  EXPECT_TRUE(field(v, "unsaved_edits").boolean());
+  EXPECT_EQ(field(v, "prompts").number(), 2.0);
+  const json::Value undo = field(v, "undo");
+  EXPECT_EQ(field(undo, "depth").number(), 104.0);
+  EXPECT_EQ(field(undo, "undone").number(), 7.0);
+  EXPECT_EQ(field(undo, "redone").number(), 3.0);
+}
+
 TEST(WindowReport, CarriesTheOverlayPanels) {
   WindowReport r;
   r.overlay_viewport = {640, 400};

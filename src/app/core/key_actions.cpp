@@ -5,7 +5,17 @@ namespace qs::app {
 void apply_key(Key k, WindowState& state, CameraController& camera) {
   switch (k) {
     case Key::kEscape:
-      state.want_quit = true;
+      escape(state);
+      break;
+    case Key::kCtrlZ:
+      state.want_undo = true;
+      break;
+    case Key::kCtrlShiftZ:
+    case Key::kCtrlY:
+      state.want_redo = true;
+      break;
+    case Key::kCtrlS:
+      state.want_save = true;
       break;
     case Key::kSpace:
       toggle_pause(state);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "base/format_number.h"
+
 namespace qs::app {
 
 ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps, std::FILE* log)
@@ -34,10 +36,38 @@ void ScriptRunner::run(const ScriptStep& s, std::uint64_t presented, Clock::time
       if (log_) std::fprintf(log_, "window: script: key %s\n", key_name(s.key));
       target.press(s.key);
       break;
+    case ScriptStep::Kind::kFocus:
+    case ScriptStep::Kind::kEdit:
+    case ScriptStep::Kind::kAnswer:
+    case ScriptStep::Kind::kClose:
+      run_editor_step(s, target);
+      break;
     case ScriptStep::Kind::kMove:
       if (log_) std::fprintf(log_, "window: script: move forward for %d frames\n", s.frames);
       move_until_ = presented + std::uint64_t(s.frames);
       break;
+  }
+}
+
+void ScriptRunner::run_editor_step(const ScriptStep& s, ScriptTarget& target) {
+  const char* field = key_field_name(s.field.field);
+  if (s.kind == ScriptStep::Kind::kFocus) {
+    if (log_) std::fprintf(log_, "window: script: focus key %d %s\n", s.field.key, field);
+    target.focus(s.field);
+  } else if (s.kind == ScriptStep::Kind::kEdit) {
+    if (log_)
+      std::fprintf(log_, "window: script: edit key %d %s = %s\n", s.field.key, field,
+                   base::shortest(s.field.value).c_str());
+    target.edit(s.field);
+  } else if (s.kind == ScriptStep::Kind::kAnswer) {
+    const char* word = s.answer == PromptAnswer::kSave      ? "save"
+                       : s.answer == PromptAnswer::kDiscard ? "discard"
+                                                            : "cancel";
+    if (log_) std::fprintf(log_, "window: script: answer %s\n", word);
+    target.answer(s.answer);
+  } else {
+    if (log_) std::fprintf(log_, "window: script: close\n");
+    target.close();
   }
 }
 

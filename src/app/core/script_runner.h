@@ -15,7 +15,8 @@
 
 namespace qs::app {
 
-// What the steps act on: the GLFW window in the program (GlfwWindow), a recorder in the tests.
+// What the steps act on: the window and its state in the program (window/script_target.h), a recorder in
+// the tests.
 class ScriptTarget {
  public:
   virtual ~ScriptTarget() = default;
@@ -23,6 +24,11 @@ class ScriptTarget {
   virtual void iconify() = 0;
   virtual void restore() = 0;
   virtual void press(Key k) = 0;  // handled exactly like a real key press
+  // The editor's steps (window_script.h): focus=, edit=, answer=, close.
+  virtual void focus(const FieldRequest& f) = 0;
+  virtual void edit(const FieldRequest& f) = 0;
+  virtual void answer(PromptAnswer a) = 0;
+  virtual void close() = 0;
 };
 
 class ScriptRunner {
@@ -46,6 +52,7 @@ class ScriptRunner {
 
  private:
   void run(const ScriptStep& s, std::uint64_t presented, Clock::time_point now, ScriptTarget& target);
+  void run_editor_step(const ScriptStep& s, ScriptTarget& target);
 
   std::vector<ScriptStep> steps_;
   std::FILE* log_;

@@ -51,6 +51,12 @@ std::string to_json(const WindowReport& r) {
   const std::vector<Field> fields = {
       {"complete", boolean(r.complete)},
       {"exit_code", r.exit_code ? std::to_string(*r.exit_code) : "null"},
+      {"exit_reason", r.exit_reason.empty() ? "null" : str(r.exit_reason)},
+      {"unsaved_edits", boolean(r.unsaved_edits)},
+      {"prompts", num(r.prompts)},
+      {"undo",
+       object(
+           {{"depth", num(r.undo.depth)}, {"undone", num(r.undo.undone)}, {"redone", num(r.undo.redone)}})},
       {"frames_presented", num(r.frames_presented)},
       {"swapchain_recreations", array(r.swapchain_recreations, size)},
       {"minimised", boolean(r.minimised)},

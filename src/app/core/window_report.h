@@ -87,6 +87,16 @@ struct WindowReport {
   // off), and the grid cells the renderer drew (0: off, or a window too small for the grid).
   std::vector<std::string> compare_methods;
   std::uint64_t compare_cells = 0;
+  // The editor (issue 21): why the run ended ("quit": Esc or its prompt answered, "quit-after",
+  // "closed": the close button, "signal"; "" while it runs), whether the keyframe table had unsaved
+  // edits then (or at the snapshot), how many unsaved-edits prompts were shown, and the undo history:
+  // steps that undo can go back now, undo and redo steps taken over the run.
+  std::string exit_reason;
+  bool unsaved_edits = false;
+  std::uint64_t prompts = 0;
+  struct Undo {
+    std::uint64_t depth = 0, undone = 0, redone = 0;
+  } undo;
   Size overlay_viewport;      // the window size the panels below were laid out in
   std::vector<Panel> panels;  // empty until a frame drew the panels
 };

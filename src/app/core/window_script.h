@@ -10,6 +10,11 @@
 // was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, V, Tab, Space, Home, Left, Right, [, ],
 // Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
 // next N frames as if W were held (a moving camera for the frame-time report and interactive mode).
+// The editor's steps (issue 21): `F:focus=K.FIELD` puts the keyboard focus into that field's text entry
+// of key K, as a Ctrl+click does (FIELD: a key_field_name of key_field.h: time, translation.x|y|z,
+// scale, scale.x|y|z, axis.x|y|z, degrees, quaternion.x|y|z|w); `F:edit=K.FIELD=VALUE` sets it as if
+// typed and confirmed; `F:answer=save|discard|cancel` answers the unsaved-edits prompt; `F:close` acts
+// as the window's close button. Key names with modifiers use '+': `F:key=Ctrl+Shift+Z`.
 // ScriptRunner (script_runner.h) plays the steps.
 #pragma once
 
@@ -17,17 +22,21 @@
 #include <vector>
 
 #include "app/core/key.h"
+#include "app/core/key_field.h"
+#include "app/core/quit_prompt.h"
 
 namespace qs::app {
 
 struct ScriptStep {
-  enum class Kind { kResize, kIconify, kRestore, kKey, kMove };
+  enum class Kind { kResize, kIconify, kRestore, kKey, kMove, kFocus, kEdit, kAnswer, kClose };
   long long frame = 0;
   Kind kind = Kind::kResize;
-  int width = 0, height = 0;  // kResize
-  int milliseconds = 0;       // kIconify
-  Key key = Key::kEscape;     // kKey
-  int frames = 0;             // kMove
+  int width = 0, height = 0;                    // kResize
+  int milliseconds = 0;                         // kIconify
+  Key key = Key::kEscape;                       // kKey
+  int frames = 0;                               // kMove
+  FieldRequest field;                           // kFocus, kEdit (with its value)
+  PromptAnswer answer = PromptAnswer::kCancel;  // kAnswer
 };
 
 // Throws std::invalid_argument("--script-window: ...") for a malformed script.

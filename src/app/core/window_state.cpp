@@ -51,6 +51,11 @@ void set_compare_method(WindowState& s, anim::Method m, bool on) {
   v.erase(it);
 }
 
+bool editor_requests_pending(const WindowState& s) {
+  return s.want_undo || s.want_redo || s.want_save || s.want_close_popups || s.quit.save_then_quit ||
+         s.focus_request.has_value() || !s.field_edits.empty();
+}
+
 void follow_clip(WindowState& s, const anim::Clip& clip) {
   anim::PlaybackClock c(clip.start_time(), clip.end_time(), clip.loop());
   c.set_speed(s.clock.speed());

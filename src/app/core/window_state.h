@@ -3,13 +3,16 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "anim/compare.h"
 #include "anim/playback.h"
+#include "app/core/key_field.h"
 #include "app/core/quat_display.h"
+#include "app/core/quit_prompt.h"
 
 namespace qs::app {
 
@@ -54,8 +57,25 @@ struct WindowState {
   // The keyframes file changed on disk while the table had unsaved edits: the overlay asks
   // "Reload / Keep mine" (want_reload: Reload was chosen).
   bool disk_conflict = false;
-  bool want_reload = false;
+  bool want_reload = false;  // also Revert: back to the file on disk (an undo step)
+
+  // --- Not losing work (issue 21): the quit prompt, undo / redo, Esc's order ------------------------
+  QuitState quit;              // quit_prompt.h
+  bool unsaved_edits = false;  // the keyframe table differs from the file (EditorSession::act keeps it)
+  bool want_undo = false, want_redo = false, want_save = false;  // Ctrl+Z, Ctrl+Shift+Z / Ctrl+Y, Ctrl+S
+  bool popup_open = false;         // an ImGui popup was open in the last frame (Esc closes it)
+  bool want_close_popups = false;  // Esc asked to close it
+  bool scale_locked = true;        // the editor's uniform-scale lock (reset for each selected key)
+  int scale_lock_key = -1;         // the key scale_locked was set for
+  // The overlay's edits of one drag or one typed entry share a gesture number (one undo step).
+  std::uint64_t edit_gesture = 0;
+  std::uint32_t edit_active_id = 0;  // the ImGui item active when the gesture number was last looked at
+  std::optional<FieldRequest> focus_request;  // the script's focus=: keyboard focus into that field
+  std::vector<FieldRequest> field_edits;      // the script's edit=: as if typed and confirmed
 };
+
+// Requests that the editor or the overlay acts on in the next frame (the idle gate draws for them).
+bool editor_requests_pending(const WindowState& s);
 
 // The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.
 void toggle_pause(WindowState& s);

@@ -85,6 +85,9 @@ bool GlfwWindow::should_close() const {
 void GlfwWindow::request_close() {
   glfwSetWindowShouldClose(window_, GLFW_TRUE);
 }
+void GlfwWindow::cancel_close() {
+  glfwSetWindowShouldClose(window_, GLFW_FALSE);
+}
 bool GlfwWindow::iconified() const {
   return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE;
 }
@@ -110,6 +113,12 @@ void GlfwWindow::iconify() {
 }
 void GlfwWindow::restore() {
   glfwRestoreWindow(window_);
+}
+
+void GlfwWindow::send_key(int glfw_key, int mods, int action) {
+  const GLFWkeyfun installed = glfwSetKeyCallback(window_, nullptr);  // GLFW has no getter
+  glfwSetKeyCallback(window_, installed);
+  if (installed) installed(window_, glfw_key, 0, action, mods);
 }
 
 std::vector<Key> GlfwWindow::take_key_presses() {
@@ -145,12 +154,13 @@ void GlfwWindow::on_other_event(GLFWwindow* w) {
   self(w)->event_ = true;
 }
 
-void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
+void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int mods) {
   GlfwWindow* s = self(w);
   s->event_ = true;
-  // Tab and Esc always reach the window (hide the overlay / quit even while a text field is active).
-  const bool always = key == GLFW_KEY_TAB || key == GLFW_KEY_ESCAPE;
-  const std::optional<Key> k = key_from_glfw(key);
+  // Tab always reaches the window (hide the overlay even while a field is active); Esc unless a text
+  // entry is active, where it is ImGui's cancel (then it closes popups, then quits: quit_prompt.h).
+  const bool always = key == GLFW_KEY_TAB || (key == GLFW_KEY_ESCAPE && !s->ui_text_);
+  const std::optional<Key> k = key_from_glfw(key, mods);
   if (k &&
       (action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))) &&
       (always || !s->ui_keyboard_))
@@ -160,7 +170,9 @@ void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
                   : key == GLFW_KEY_A ? &s->hold_a_
                   : key == GLFW_KEY_D ? &s->hold_d_
                                       : nullptr;
-  if (hold && action == GLFW_PRESS && !s->ui_keyboard_) hold->press(glfwGetTime());
+  // Ctrl+S saves; it does not walk the camera back.
+  if (hold && action == GLFW_PRESS && !s->ui_keyboard_ && !(mods & GLFW_MOD_CONTROL))
+    hold->press(glfwGetTime());
   if (hold && action == GLFW_RELEASE) hold->release(glfwGetTime());
 }
 

@@ -12,7 +12,6 @@
 
 #include "app/core/camera.h"
 #include "app/core/key.h"
-#include "app/core/script_runner.h"
 
 struct GLFWwindow;
 
@@ -26,13 +25,13 @@ struct NoDisplayError : std::runtime_error {
 // "" when DISPLAY or WAYLAND_DISPLAY is set, else the sentence to print.
 std::string display_problem();
 
-// Also the script hook's target (ScriptTarget): its steps resize, iconify, restore and press keys here.
-class GlfwWindow final : public ScriptTarget {
+// The script hook's steps resize, iconify, restore and press keys here (window/script_target.h).
+class GlfwWindow final {
  public:
   // glfwInit + a resizable window without a GL context. Throws NoDisplayError when GLFW cannot
   // initialise or has no Vulkan surface support.
   GlfwWindow(int width, int height, const std::string& title);
-  ~GlfwWindow() override;
+  ~GlfwWindow();
   GlfwWindow(const GlfwWindow&) = delete;
   GlfwWindow& operator=(const GlfwWindow&) = delete;
 
@@ -43,6 +42,7 @@ class GlfwWindow final : public ScriptTarget {
   VkExtent2D framebuffer_size() const;
   bool should_close() const;
   void request_close();
+  void cancel_close();  // the close button asked, but the unsaved-edits prompt answers it
   bool iconified() const;
   void set_title(const std::string& title);
   // glfwPollEvents; glfwWaitEventsTimeout (blocks until an event or `seconds` passed); glfwGetTime.
@@ -66,21 +66,21 @@ class GlfwWindow final : public ScriptTarget {
   bool holding_movement() const {
     return hold_w_.down() || hold_s_.down() || hold_a_.down() || hold_d_.down();
   }
-  // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the window ignores them.
-  void set_ui_capture(bool mouse, bool keyboard) {
+  // Set by the overlay each frame: while ImGui uses the mouse / keyboard, the window ignores them; while
+  // a text entry is active (`text`) even Esc is ImGui's (it cancels the entry).
+  void set_ui_capture(bool mouse, bool keyboard, bool text) {
     ui_mouse_ = mouse;
     ui_keyboard_ = keyboard;
+    ui_text_ = text;
   }
 
-  // ScriptTarget: glfwSetWindowSize, glfwIconifyWindow, glfwRestoreWindow, and a key press from the test
-  // script, handled exactly like a real one.
-  void resize(int width, int height) override;
-  void iconify() override;
-  void restore() override;
-  void press(Key k) override {
-    presses_.push_back(k);
-    event_ = true;
-  }
+  // glfwSetWindowSize, glfwIconifyWindow, glfwRestoreWindow.
+  void resize(int width, int height);
+  void iconify();
+  void restore();
+  // A key event as GLFW would deliver it (GLFW_PRESS / GLFW_RELEASE), through the installed key
+  // callback: ImGui's backend first, which chains to this window's. The script hook's key presses.
+  void send_key(int glfw_key, int mods, int action);
 
  private:
   static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
@@ -96,7 +96,7 @@ class GlfwWindow final : public ScriptTarget {
   float drag_dx_ = 0.0f, drag_dy_ = 0.0f;
   bool resized_ = false;
   bool event_ = false;
-  bool ui_mouse_ = false, ui_keyboard_ = false;
+  bool ui_mouse_ = false, ui_keyboard_ = false, ui_text_ = false;
   KeyHold hold_w_, hold_s_, hold_a_, hold_d_;
 };
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
 #include <span>
 #include <string>
 
 #include <imgui.h>
 
+#include "app/window/overlay_editor.h"
 #include "app/window/overlay_lab.h"
 
 namespace qs::app {
@@ -27,7 +27,13 @@ const char* const kControlsHelp =
     "V           rotations in the keyframe table: axis + degrees / quaternion / roll-pitch-yaw\n"
     "C           compare interpolation methods side by side (the lab panel)\n"
     "Tab         show / hide the overlay\n"
-    "Esc         quit";
+    "Ctrl+Z      undo a keyframe edit (add, delete, reload and Revert too)\n"
+    "Ctrl+Shift+Z, Ctrl+Y  redo\n"
+    "Ctrl+S      save the keyframes\n"
+    "Ctrl+click  type a value into a field (Enter confirms, Esc cancels)\n"
+    "Esc         cancel the text entry, else close this help or the prompt, else quit;\n"
+    "            with unsaved edits Esc and the close button ask Save / Discard / Cancel\n"
+    "            (--quit-after and SIGINT/SIGTERM quit without asking)";
 
 namespace {
 
@@ -42,16 +48,6 @@ constexpr ImGuiWindowFlags kAnchored = ImGuiWindowFlags_NoMove | ImGuiWindowFlag
 void record_panel(std::vector<PanelRect>& out, const char* name) {
   const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
   out.push_back({name, p.x, p.y, sz.x, sz.y});
-}
-
-// SameLine() when an item `width` pixels wide still fits on the current row, so rows wrap at any size.
-void flow(float width) {
-  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-  if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
-}
-
-float button_width(const char* label) {
-  return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
 // Interactive mode (the I key) as a small checkbox after the stats, on their line when it fits within
@@ -158,7 +154,8 @@ void strip_controls(WindowState& s, const anim::Clip& clip) {
   }
 }
 
-// The slim timeline strip along the bottom edge, full width; its status and error lines wrap.
+// The slim timeline strip along the bottom edge, full width, with one status line of fixed height: the
+// last action's message, or the keyframes' problem when there is none (seen with the panel collapsed).
 float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<PanelRect>& out) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y), ImGuiCond_Always, ImVec2(0, 1));
@@ -168,13 +165,8 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
   const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoTitleBar;
   if (ImGui::Begin("timeline", nullptr, flags)) {
     strip_controls(s, keys.clip());
-    if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
-    if (!keys.error().empty()) {
-      // Also here, so the problem is seen even with the keyframes panel collapsed.
-      ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-      ImGui::TextWrapped("%s", keys.error().c_str());
-      ImGui::PopStyleColor();
-    }
+    const bool problem = s.status.empty() || s.status == keys.error();
+    one_line(problem ? keys.error() : s.status, problem ? &kErrorColor : nullptr);
     height = ImGui::GetWindowSize().y;
     record_panel(out, "timeline");
   }
@@ -277,88 +269,6 @@ void key_list(WindowState& s, const std::vector<KeyRow>& rows, std::span<const a
   ImGui::EndTable();
 }
 
-// The selected key's rotation `q` as a quaternion (renormalized after a drag) or as roll-pitch-yaw in
-// degrees; a change is written into row `r` as axis + degrees (math::to_axis_angle's w >= 0 form), the
-// form the table and the file keep.
-bool rotation_editor(RotationDisplay d, math::Quat q, KeyRow& r) {
-  if (d == RotationDisplay::Quaternion) {
-    float v[4] = {q.x, q.y, q.z, q.w};
-    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, "%.4f")) return false;
-    q = {v[0], v[1], v[2], v[3]};
-    if (!(math::norm(q) > 1e-6f)) return false;
-    q = math::normalize(q);
-  } else {
-    const RollPitchYaw e = roll_pitch_yaw(q);
-    float v[3] = {e.roll, e.pitch, e.yaw};
-    if (!ImGui::DragFloat3("roll pitch yaw", v, 0.5f, -180.0f, 180.0f, "%.1f")) return false;
-    q = from_roll_pitch_yaw({v[0], v[1], v[2]});
-  }
-  const AxisDegrees a = axis_degrees(q);
-  r.axis = a.axis;
-  r.degrees = a.degrees;
-  return true;
-}
-
-// How the segment from the key on is interpolated, among the keyframe file's three words.
-bool interpolation_combo(anim::Interpolation& mode) {
-  int index = 0;
-  for (std::size_t i = 0; i < anim::kInterpolationWords.size(); ++i)
-    if (anim::kInterpolationWords[i].first == mode) index = static_cast<int>(i);
-  const char* const items[] = {"linear", "step (hold until the next key)", "cubic (smooth through the keys)"};
-  static_assert(std::size(items) == anim::kInterpolationWords.size());
-  if (!ImGui::Combo("interpolation", &index, items, static_cast<int>(std::size(items)))) return false;
-  mode = anim::kInterpolationWords[static_cast<std::size_t>(index)].first;
-  return true;
-}
-
-// The selected key's fields; a change goes through LiveKeyframes::edit.
-void key_editor(const WindowState& s, LiveKeyframes& keys) {
-  const std::size_t i = static_cast<std::size_t>(s.selected_key);
-  KeyRow r = keys.rows()[i];
-  bool changed = false;
-  ImGui::PushItemWidth(-80);
-  changed |= ImGui::DragFloat("time", &r.time, 0.01f, 0.0f, 0.0f, "%.3f s");
-  changed |= ImGui::DragFloat3("translation", &r.translation.x, 0.05f);
-  changed |= ImGui::DragFloat3("scale", &r.scale.x, 0.01f, 0.001f, 1000.0f);
-  if (s.rotation_display == RotationDisplay::AxisAngle || keys.keys().size() != keys.rows().size()) {
-    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f);
-    changed |= ImGui::DragFloat("degrees", &r.degrees, 0.5f, -720.0f, 720.0f, "%.1f");
-  } else {
-    changed |= rotation_editor(s.rotation_display, keys.keys()[i].rotation, r);
-  }
-  changed |= interpolation_combo(r.interpolation);
-  ImGui::PopItemWidth();
-  if (changed) keys.edit(i, r);
-}
-
-// Add after / Delete / Save (disabled while nothing changed); the row wraps.
-void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
-  if (ImGui::Button("Add after")) {
-    keys.add_after(static_cast<std::size_t>(s.selected_key));
-    if (keys.rows().size() > 1) ++s.selected_key;
-  }
-  flow(button_width("Delete"));
-  if (ImGui::Button("Delete") && !keys.rows().empty()) keys.remove(static_cast<std::size_t>(s.selected_key));
-  flow(button_width("Save*"));
-  ImGui::BeginDisabled(!keys.dirty());
-  if (ImGui::Button(keys.dirty() ? "Save*" : "Save")) {
-    const bool copy = keys.save_path() != keys.path();
-    if (keys.save()) {
-      if (watcher.path() == keys.path()) watcher.rebaseline();  // our own write is not a reload
-      s.status = "saved " + keys.path().string();
-      if (copy)
-        s.status +=
-            " (a copy: the bundled file is never rewritten; it is watched from now on, and "
-            "--keyframes " +
-            keys.path().string() + " opens it next time)";
-    }
-  }
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("writes %s%s", keys.save_path().c_str(),
-                      keys.save_path() != keys.path() ? " (a copy of the bundled file)" : "");
-  ImGui::EndDisabled();
-}
-
 // The collapsible side panel, anchored to the top-right corner above the timeline strip.
 void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, float bottom,
                     std::vector<PanelRect>& out) {
@@ -372,6 +282,7 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
   // Compare mode folds the table away (it would hide a cell) and unfolds it again when it ends.
   if (s.compare_changed) ImGui::SetNextWindowCollapsed(s.compare, ImGuiCond_Always);
+  prepare_field_focus(s, keys);  // the script's focus=: unfolded for it
   ImGui::SetNextWindowBgAlpha(0.6f);
   const bool open = ImGui::Begin("Keyframes", nullptr, kAnchored);
   record_panel(out, "keyframes");
@@ -379,29 +290,14 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
     ImGui::End();
     return;
   }
-  ImGui::PushTextWrapPos(0.0f);
-  bool loop = keys.loop();
-  if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
-  ImGui::SameLine();
-  ImGui::Text("%s%s", keys.path().filename().c_str(), keys.dirty() ? "  (edited, not saved)" : "");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", keys.path().c_str());
-  if (!keys.error().empty()) ImGui::TextColored(kErrorColor, "%s", keys.error().c_str());
-  if (s.disk_conflict) {
-    ImGui::TextColored(kErrorColor, "file changed on disk");
-    if (ImGui::Button("Reload")) s.want_reload = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Keep mine")) {
-      s.disk_conflict = false;
-      s.status = "kept your edits; Save writes them over the file on disk";
-    }
-  }
-  ImGui::PopTextWrapPos();
+  editor_header(s, keys, watcher);  // two lines of fixed height: nothing below moves
   const int n = static_cast<int>(keys.rows().size());
   if (s.selected_key >= n) s.selected_key = n - 1;
   if (s.selected_key < 0) s.selected_key = 0;
   key_list(s, keys.rows(), keys.keys());
+  if (s.focus_request) ImGui::SetNextItemOpen(true);
   if (n > 0 && ImGui::CollapsingHeader("edit the selected key")) key_editor(s, keys);
-  key_actions(s, keys, watcher);
+  key_actions(s, keys);
   ImGui::End();
 }
 

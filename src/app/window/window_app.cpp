@@ -38,7 +38,9 @@
 #include "app/window/overlay.h"
 #include "app/window/overlay_lab.h"
 #include "app/window/overlay_panels.h"
+#include "app/window/overlay_prompt.h"
 #include "app/window/screenshots.h"
+#include "app/window/script_target.h"
 #include "app/window/window_gpu.h"
 #include "media/png_writer.h"
 #include "render/compare_grid.h"
@@ -98,6 +100,7 @@ class WindowApp {
   render::Camera base_camera_;
   CameraController camera_;
   WindowState state_;
+  WindowScriptTarget script_target_{win_, state_};  // what the script's steps act on
   WindowStats stats_;
   FrameStats frame_stats_;
   MinimisedTracker minimised_;
@@ -199,6 +202,7 @@ void WindowApp::update_title() {
 void WindowApp::build_overlay(const render::Camera& cam) {
   Overlay& overlay = gpu_.overlay();
   overlay.begin_frame();
+  close_popups_if_asked(state_);
   const VkExtent2D e = gpu_.renderer().extent();
   LiveKeyframes& keys = editor_.keys();
   if (state_.compare) {
@@ -222,9 +226,10 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     for (const PanelRect& p : draw_panels(state_, keys, editor_.watcher(), stats_, lab, lab_right))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
   }
+  draw_quit_prompt(state_);  // with the panels hidden too
   overlay.end_frame();
   status_log_.update(state_.status, keys.error());
-  win_.set_ui_capture(overlay.wants_mouse(), overlay.wants_keyboard());
+  win_.set_ui_capture(overlay.wants_mouse(), overlay.wants_keyboard(), ImGui::GetIO().WantTextInput);
 }
 
 void WindowApp::compare_cells(float t) {
@@ -257,6 +262,7 @@ void WindowApp::report_stats() {
   report_.frame_time_moving = frame_stats_.times().moving();
   report_.scene_frames = frame_stats_.scene_frames();
   fill_idle();
+  editor_.report(state_, report_);
 }
 
 void WindowApp::fill_idle() {
@@ -287,7 +293,7 @@ bool WindowApp::wait_while_minimised() {
   if (!minimised) return false;
   minimised_.count_wait(report_);
   // Blocks: no frames, almost no CPU while minimised (0: the script's iconify= just ended).
-  const double wait = script_.minimised_wait(std::chrono::steady_clock::now(), kMaxEventWait, win_);
+  const double wait = script_.minimised_wait(std::chrono::steady_clock::now(), kMaxEventWait, script_target_);
   if (wait > 0.0) GlfwWindow::wait_events(wait);
   return true;
 }
@@ -312,6 +318,7 @@ WindowApp::SurfaceState WindowApp::prepare_surface() {
 
 bool WindowApp::frame(double dt) {
   handle_keys();
+  editor_.act(state_);  // undo, redo, save, the prompt's Save, the script's edits
   apply_msaa_request();
   editor_.follow_clip(state_);
   const render::Camera cam = update_camera(dt);
@@ -352,7 +359,8 @@ void WindowApp::finish() {
   render::Renderer& r = gpu_.renderer();
   r.finish(gpu_.target());
   png_.finish();
-  minimised_.finish(report_);  // quit while minimised
+  minimised_.finish(report_);                    // quit while minimised
+  request_quit(state_, ExitReason::kQuitAfter);  // no effect unless --quit-after's count ended the run
   report_stats();
   report_.frames_presented = gpu_.target().presented();
   report_.animation_time = state_.clock.time();
@@ -383,9 +391,10 @@ bool WindowApp::idle(bool content_changed) {
                     .camera_moving = camera_moved_ || win_.holding_movement() || script_.moving(presented),
                     .input = win_.take_any_event(),
                     .ui_animating = ImGui::GetIO().WantTextInput,
-                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload,
+                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload ||
+                                       editor_requests_pending(state_),
                     .capture_pending = state_.want_screenshot,
-                    .script_pending = !script_.finished(),
+                    .script_pending = !script_.finished() || script_target_.keys_down(),
                     .quitting = state_.want_quit};
   if (idle_.should_draw(f)) return false;
   // Blocks until an event (answered by the next iteration's frame) or the bound, for the watcher,
@@ -398,12 +407,13 @@ int WindowApp::run() {
   double last = GlfwWindow::time();
   while (true) {
     GlfwWindow::poll_events();
-    if (win_.should_close() || g_stop) state_.want_quit = true;
-    if (o_.quit_after_seconds > 0.0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >=
-            o_.quit_after_seconds)
-      state_.want_quit = true;
-    script_.run_due(gpu_.target().presented(), std::chrono::steady_clock::now(), win_);
+    const bool closed = win_.should_close();
+    if (closed) win_.cancel_close();  // the unsaved-edits prompt may keep the window open
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    request_quits(state_, closed, g_stop != 0,
+                  o_.quit_after_seconds > 0.0 && elapsed >= o_.quit_after_seconds);
+    script_target_.release_due(gpu_.target().presented());
+    script_.run_due(gpu_.target().presented(), std::chrono::steady_clock::now(), script_target_);
     const SurfaceState s = prepare_surface();
     if (s == SurfaceState::kQuit) break;  // closed or signalled with no frame to show
     if (s == SurfaceState::kMinimised)
