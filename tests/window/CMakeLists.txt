@@ -51,6 +51,7 @@ if(TARGET quatskull)
     add_test(NAME window.quit_while_minimised COMMAND ${xvfb} ${window_test} QuitWhileMinimisedTest)
     add_test(NAME window.static_cache COMMAND ${xvfb} ${window_test} StaticCacheTest)
     add_test(NAME window.idle COMMAND ${xvfb} ${window_test} IdleTest)
+    add_test(NAME window.editor COMMAND ${xvfb} ${window_test} EditorTest)
     add_test(NAME window.screenshot_folder COMMAND ${xvfb} ${window_test} ScreenshotFolderTest)
     # The overlay layout: a screen large enough for the 1600x900 window.
     add_test(NAME window.overlay_layout
@@ -61,9 +62,13 @@ if(TARGET quatskull)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" ${window_test} CompareModeTest)
     set_tests_properties(window.resize_minimise_msaa_screenshot window.hot_reload window.quit_while_minimised
                          window.static_cache window.screenshot_folder window.overlay_layout
-                         window.gltf_hot_reload window.compare_mode window.idle
+                         window.gltf_hot_reload window.compare_mode window.idle window.editor
                          PROPERTIES
                          LABELS window ENVIRONMENT "${window_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
+  endif()
+  if(XVFB_RUN)
+    # Eleven short runs, each a window start-up: slow on a loaded machine.
+    set_tests_properties(window.editor PROPERTIES TIMEOUT 400)
   endif()
   add_test(NAME window.no_display COMMAND ${window_test} NoDisplayTest)
   set_tests_properties(window.no_display PROPERTIES LABELS window ENVIRONMENT "${window_env}" TIMEOUT 60)

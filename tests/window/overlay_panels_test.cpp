@@ -61,6 +61,7 @@ class HeadlessOverlay {
   }
 
   qs::app::WindowState state;
+  qs::app::LiveKeyframes& keys() { return keys_; }
 
  private:
   static std::FILE* log() {
@@ -140,6 +141,63 @@ TEST(OverlayPanels, OnlyTheQuaternionAndEulerTablesWidenTheKeyframesPanel) {
     EXPECT_LE(wide.x + wide.width, 800.0f);
     EXPECT_GE(wide.x, 400.0f);  // the left half of the scene stays clear
   }
+}
+
+PanelRect panel(const std::vector<PanelRect>& panels, const char* name) {
+  for (const PanelRect& p : panels)
+    if (std::string(p.name) == name) return p;
+  ADD_FAILURE() << "no panel " << name;
+  return {};
+}
+
+// Issue 21: the first edit's "(edited, not saved)", a long status, an edit's error and the disk
+// conflict's buttons each take a line that is always there, so no control moves (the panels are
+// anchored at a corner: a line more or less would change their height).
+TEST(OverlayPanels, MessagesComeAndGoWithoutMovingAnyControl) {
+  HeadlessOverlay o;
+  o.frame(-1000, -1000, false);
+  const auto heights = [&] {
+    o.frame(-1000, -1000, false);
+    const std::vector<PanelRect> p = o.frame(-1000, -1000, false);
+    return std::pair{panel(p, "keyframes").height, panel(p, "timeline").height};
+  };
+  const auto clean = heights();
+  qs::app::KeyRow r = o.keys().rows()[1];
+  r.translation.x = 5.0f;
+  ASSERT_TRUE(o.keys().edit(1, r));
+  ASSERT_TRUE(o.keys().dirty());
+  EXPECT_EQ(heights(), clean) << "(edited, not saved) moved the controls";
+  o.state.status = std::string(400, 'x') + " saved somewhere with a very long name";
+  EXPECT_EQ(heights(), clean) << "a long status moved the controls";
+  r.time = 0.0f;  // == key 0's time: an error line
+  EXPECT_FALSE(o.keys().edit(1, r));
+  ASSERT_FALSE(o.keys().error().empty());
+  EXPECT_EQ(heights(), clean) << "the edit's error moved the controls";
+  o.state.disk_conflict = true;
+  EXPECT_EQ(heights(), clean) << "Reload / Keep mine moved the controls";
+  o.state.status.clear();
+  o.state.disk_conflict = false;
+  ASSERT_TRUE(o.keys().undo());
+  ASSERT_TRUE(o.keys().undo());
+  EXPECT_FALSE(o.keys().dirty());
+  EXPECT_EQ(heights(), clean);
+}
+
+// The script's focus= opens the editor on that key and its field becomes a text entry (as Ctrl+click).
+TEST(OverlayPanels, FocusRequestOpensTheFieldsTextEntry) {
+  HeadlessOverlay o;
+  o.frame(-1000, -1000, false);
+  o.state.focus_request = qs::app::FieldRequest{1, qs::app::KeyField::kDegrees, 0.0f};
+  o.frame(-1000, -1000, false);
+  EXPECT_FALSE(o.state.focus_request.has_value());  // taken by the degrees field
+  EXPECT_EQ(o.state.selected_key, 1);
+  EXPECT_FALSE(ImGui::GetIO().WantTextInput);
+  for (int i = 0; i < 3; ++i) o.frame(-1000, -1000, false);  // focused, then the entry starts
+  EXPECT_TRUE(ImGui::GetIO().WantTextInput);
+  o.state.focus_request = qs::app::FieldRequest{9, qs::app::KeyField::kTime, 0.0f};  // no such key
+  o.frame(-1000, -1000, false);
+  EXPECT_FALSE(o.state.focus_request.has_value());
+  EXPECT_EQ(o.state.status, "focus: there is no key 9");
 }
 
 }  // namespace

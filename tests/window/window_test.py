@@ -530,6 +530,93 @@ class IdleTest(unittest.TestCase):
         self.assertGreater(r["animation_time"], 0.0, "the key pressed while idle was not answered")
 
 
+class EditorTest(unittest.TestCase):
+    """The keyframe editor never loses work (issue 21), through the hook: focus= puts the keyboard in a
+    field's text entry as a Ctrl+click does, edit= types and confirms a value, key= sends real GLFW key
+    events (Escape, Ctrl+Z, ...), answer= answers the unsaved-edits prompt, close is the close button.
+    Each run ends on its own (Esc, the prompt) or by --quit-after, which never asks."""
+
+    FRAMES = 40
+
+    def run_editor(self, name, script, frames=FRAMES, keys_text=None):
+        w = Window(self, name)
+        keys = os.path.join(w.dir, "keys.json")
+        put(keys, keys_text or clip(4))
+        rc, r = w.run("--size", "320x240", "--no-vsync", "--keyframes", keys, "--quit-after", str(frames),
+                      "--script-window", script)
+        w.assert_complete(rc, r)
+        with open(keys) as f:
+            return w, r, f.read()
+
+    def test_esc_in_a_focused_field_cancels_the_entry_and_keeps_running(self):
+        w, r, text = self.run_editor("esc_focused", "3:focus=1.translation.x,10:key=Escape")
+        self.assertEqual(r["exit_reason"], "quit-after", w.log())
+        self.assertEqual(r["frames_presented"], self.FRAMES)
+        self.assertEqual(text, clip(4))
+        # The same Escape without the focus quits at once: the Escape above did arrive.
+        w, r, _ = self.run_editor("esc_plain", "10:key=Escape")
+        self.assertEqual(r["exit_reason"], "quit", w.log())
+        self.assertLess(r["frames_presented"], self.FRAMES)
+        self.assertEqual(r["prompts"], 0)
+
+    def test_esc_with_unsaved_edits_prompts_and_cancel_keeps_running(self):
+        w, r, text = self.run_editor("esc_cancel", "3:edit=1.time=1.5,6:key=Escape,12:answer=cancel")
+        self.assertEqual(r["exit_reason"], "quit-after", w.log())
+        self.assertEqual(r["prompts"], 1)
+        self.assertTrue(r["unsaved_edits"])  # --quit-after quit without asking and without writing
+        self.assertEqual(text, clip(4))
+
+    def test_discard_quits_without_writing(self):
+        w, r, text = self.run_editor("discard", "3:edit=1.time=1.5,6:key=Escape,12:answer=discard")
+        self.assertEqual(r["exit_reason"], "quit", w.log())
+        self.assertLess(r["frames_presented"], self.FRAMES)
+        self.assertEqual(r["prompts"], 1)
+        self.assertTrue(r["unsaved_edits"])
+        self.assertEqual(text, clip(4))  # byte for byte
+
+    def test_close_button_and_save_write_then_quit(self):
+        w, r, text = self.run_editor("close_save", "3:edit=1.time=1.5,6:close,12:answer=save")
+        self.assertEqual(r["exit_reason"], "closed", w.log())
+        self.assertLess(r["frames_presented"], self.FRAMES)
+        self.assertEqual(r["prompts"], 1)
+        self.assertFalse(r["unsaved_edits"])
+        self.assertEqual(text, clip(4).replace('"time": 1,', '"time": 1.5,'))
+
+    def test_refused_save_keeps_the_window_open_and_names_the_rule(self):
+        w, r, text = self.run_editor("refused", "3:edit=2.time=1,6:key=Escape,12:answer=save")
+        self.assertEqual(r["exit_reason"], "quit-after", w.log())
+        self.assertTrue(r["unsaved_edits"])
+        self.assertEqual(text, clip(4))
+        self.assertIn("save: keyframes[2].time: must be greater than keyframes[1].time (1 <= 1) "
+                      "(nothing written)", w.log())
+
+    def test_undo_redo_round_trips_give_the_same_bytes(self):
+        edits = "3:edit=1.time=1.5,4:edit=2.scale=0.75,5:edit=3.quaternion.w=0.5"
+        w, r, edited = self.run_editor("edited", edits + ",8:key=Ctrl+S")
+        self.assertNotEqual(edited, clip(4))
+        self.assertEqual(r["undo"]["depth"], 3, w.log())
+        w, r, undone = self.run_editor("undone", edits + ",8:key=Ctrl+Z,10:key=Ctrl+Z,12:key=Ctrl+Z,14:key=Ctrl+S")
+        self.assertEqual(undone, clip(4), w.log())
+        self.assertEqual(r["undo"], {"depth": 0, "undone": 3, "redone": 0})
+        self.assertFalse(r["unsaved_edits"])
+        w, r, redone = self.run_editor(
+            "redone", edits + ",8:key=Ctrl+Z,10:key=Ctrl+Z,12:key=Ctrl+Z,14:key=Ctrl+Y,16:key=Ctrl+Shift+Z,"
+            "18:key=Ctrl+Y,20:key=Ctrl+S")
+        self.assertEqual(redone, edited, w.log())
+        self.assertEqual(r["undo"], {"depth": 3, "undone": 3, "redone": 3})
+
+    def test_more_than_a_hundred_undo_steps(self):
+        n = 105
+        steps = [f"{2 + i}:edit=3.time={4 + i * 0.5}" for i in range(n)]
+        steps += [f"{2 + n + i}:key=Ctrl+Z" for i in range(n + 1)]  # one more than there are
+        w, r, _ = self.run_editor("hundred", ",".join(steps) + f",{2 * n + 5}:key=Ctrl+S", frames=2 * n + 20)
+        self.assertEqual(r["undo"]["depth"], 0, w.log())
+        self.assertEqual(r["undo"]["undone"], n)
+        self.assertFalse(r["unsaved_edits"])
+        with open(os.path.join(w.dir, "keys.json")) as f:
+            self.assertEqual(f.read(), clip(4))
+
+
 if __name__ == "__main__":
     QS, COMPARE, WORKDIR, COVERAGE = (os.path.abspath(a) for a in sys.argv[1:5])
     os.makedirs(WORKDIR, exist_ok=True)

@@ -28,14 +28,19 @@ std::string reload(const WindowReport::Reload& r) {
                  {"errors", array(r.errors, error)}});
 }
 
+std::string times(const WindowReport::FrameTimes& t) {
+  return object({{"frames", num(t.frames)}, {"median_ms", num(t.median_ms)}});
+}
+
+std::string undo(const WindowReport::Undo& u) {
+  return object({{"depth", num(u.depth)}, {"undone", num(u.undone)}, {"redone", num(u.redone)}});
+}
+
 }  // namespace
 
 std::string to_json(const WindowReport& r) {
   const auto screenshot = [](const WindowReport::Screenshot& s) {
     return object({{"path", str(s.path)}, {"size", size(s.size)}, {"overlay", boolean(s.overlay)}});
-  };
-  const auto times = [](const WindowReport::FrameTimes& t) {
-    return object({{"frames", num(t.frames)}, {"median_ms", num(t.median_ms)}});
   };
   const auto msaa = [](const WindowReport::MsaaChange& m) {
     return object(
@@ -54,9 +59,7 @@ std::string to_json(const WindowReport& r) {
       {"exit_reason", r.exit_reason.empty() ? "null" : str(r.exit_reason)},
       {"unsaved_edits", boolean(r.unsaved_edits)},
       {"prompts", num(r.prompts)},
-      {"undo",
-       object(
-           {{"depth", num(r.undo.depth)}, {"undone", num(r.undo.undone)}, {"redone", num(r.undo.redone)}})},
+      {"undo", undo(r.undo)},
       {"frames_presented", num(r.frames_presented)},
       {"swapchain_recreations", array(r.swapchain_recreations, size)},
       {"minimised", boolean(r.minimised)},
