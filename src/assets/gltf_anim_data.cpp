@@ -272,4 +272,102 @@ std::vector<math::Quat> Accessors::quats(int index, const std::string& what) con
   return out;
 }
 
+std::size_t Accessors::checked_count(int index, const std::string& what, int type) const {
+  return view(index, what, type).count;
+}
+
+namespace {
+
+std::uint16_t read_u16(const unsigned char* p) {
+  std::uint16_t v;
+  std::memcpy(&v, p, 2);
+  return v;
+}
+
+[[noreturn]] void wrong_component(const std::string& what, int index, int component, const char* expected) {
+  throw LoadError(what + ": accessor " + std::to_string(index) + " has " + component_name(component) +
+                  ", expected " + expected);
+}
+
+}  // namespace
+
+std::vector<glm::mat4> Accessors::mat4s(int index, const std::string& what) const {
+  const View v = view(index, what, TINYGLTF_TYPE_MAT4);
+  if (v.component != TINYGLTF_COMPONENT_TYPE_FLOAT) wrong_component(what, index, v.component, "FLOAT (5126)");
+  std::vector<glm::mat4> out(v.count);
+  for (std::size_t i = 0; i < v.count; ++i)
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        out[i][c][r] = read_float(v.data + i * v.stride + 4 * std::size_t(c * 4 + r));
+  return out;
+}
+
+std::vector<glm::vec2> Accessors::vec2s(int index, const std::string& what) const {
+  const View v = view(index, what, TINYGLTF_TYPE_VEC2);
+  const bool is_float = v.component == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool is_unsigned = v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                           v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  if (!is_float && !(is_unsigned && v.normalized))
+    wrong_component(what, index, v.component, "FLOAT (5126) or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
+  const std::size_t csize = component_size(v.component);
+  std::vector<glm::vec2> out(v.count);
+  for (std::size_t i = 0; i < v.count; ++i)
+    for (std::size_t k = 0; k < 2; ++k) {
+      const unsigned char* p = v.data + i * v.stride + k * csize;
+      out[i][int(k)] = is_float ? read_float(p) : read_normalized(p, v.component);
+    }
+  return out;
+}
+
+std::vector<std::array<std::uint16_t, 4>> Accessors::joints(int index, const std::string& what) const {
+  const View v = view(index, what, TINYGLTF_TYPE_VEC4);
+  const bool u8 = v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  if ((!u8 && v.component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) || v.normalized)
+    wrong_component(what, index, v.component,
+                    "UNSIGNED_BYTE (5121) or UNSIGNED_SHORT (5123), not normalized (joint indices)");
+  std::vector<std::array<std::uint16_t, 4>> out(v.count);
+  for (std::size_t i = 0; i < v.count; ++i)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const unsigned char* p = v.data + i * v.stride + k * (u8 ? 1 : 2);
+      out[i][k] = u8 ? std::uint16_t(*p) : read_u16(p);
+    }
+  return out;
+}
+
+std::vector<glm::vec4> Accessors::weights(int index, const std::string& what) const {
+  const View v = view(index, what, TINYGLTF_TYPE_VEC4);
+  const bool is_float = v.component == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool is_unsigned = v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                           v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  if (!is_float && !(is_unsigned && v.normalized))
+    wrong_component(what, index, v.component, "FLOAT (5126) or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
+  const std::size_t csize = component_size(v.component);
+  std::vector<glm::vec4> out(v.count);
+  for (std::size_t i = 0; i < v.count; ++i)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const unsigned char* p = v.data + i * v.stride + k * csize;
+      out[i][int(k)] = is_float ? read_float(p) : read_normalized(p, v.component);
+    }
+  return out;
+}
+
+std::vector<std::uint32_t> Accessors::indices(int index, const std::string& what) const {
+  const View v = view(index, what, TINYGLTF_TYPE_SCALAR);
+  if (v.component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+      v.component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      v.component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    wrong_component(what, index, v.component, "UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT indices");
+  std::vector<std::uint32_t> out(v.count);
+  for (std::size_t i = 0; i < v.count; ++i) {
+    const unsigned char* p = v.data + i * v.stride;
+    if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
+      out[i] = *p;
+    else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+      out[i] = read_u16(p);
+    else
+      std::memcpy(&out[i], p, 4);
+  }
+  return out;
+}
+
 }  // namespace qs::assets::gltf_anim

@@ -5,9 +5,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include "anim/clip.h"
 #include "assets/gltf_model.h"
@@ -53,12 +59,38 @@ class Accessors {
   std::vector<math::Quat> quats(int index, const std::string& what) const;
   // Element count, checked against the data (0 when the index does not exist).
   std::size_t count(int index) const;
+  // The same count, throwing (as the reads below would) when the accessor is not usable as `type`
+  // (TINYGLTF_TYPE_*): for sizing before anything is read.
+  std::size_t checked_count(int index, const std::string& what, int type) const;
+
+  // Mesh and skin data (gltf_skin.h). MAT4 float (column-major, as glm).
+  std::vector<glm::mat4> mat4s(int index, const std::string& what) const;
+  // VEC2 float or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (TEXCOORD_n).
+  std::vector<glm::vec2> vec2s(int index, const std::string& what) const;
+  // VEC4 UNSIGNED_BYTE or UNSIGNED_SHORT, not normalized (JOINTS_n).
+  std::vector<std::array<std::uint16_t, 4>> joints(int index, const std::string& what) const;
+  // VEC4 float or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (WEIGHTS_n), as read (not checked).
+  std::vector<glm::vec4> weights(int index, const std::string& what) const;
+  // SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (primitive indices).
+  std::vector<std::uint32_t> indices(int index, const std::string& what) const;
 
  private:
   struct View;
   View view(int index, const std::string& what, int type) const;
   const tinygltf::Model& m_;
 };
+
+// For the hierarchy importer (gltf_skin.h), with load_gltf_animation's checks and messages:
+// the animation a selection names (index or name; "" the first); every channel of one animation checked
+// (sampler and node exist, no KHR_animation_pointer; channels without a node add a warning); and one
+// node's channels of one animation as a clip in the book's axes (paths without a channel keep the
+// node's own value). Each throws LoadError("FILE: animation ...: what is wrong").
+std::size_t pick_animation(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                           const std::string& file, const std::string& selection);
+void check_animation(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                     const std::string& file, std::size_t animation, std::vector<std::string>& warnings);
+anim::Clip node_clip(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                     const std::string& file, std::size_t animation, std::size_t node);
 
 }  // namespace qs::assets::gltf_anim
 

@@ -60,10 +60,15 @@ std::string listing(std::size_t n, const Name& name_of) {
 
 class Importer {
  public:
-  Importer(const tinygltf::Model& m, std::vector<RawAnimation> anims, const std::string& file)
-      : m_(m), anims_(std::move(anims)), file_(file), acc_(m) {}
+  Importer(const tinygltf::Model& m, const std::vector<RawAnimation>& anims, const std::string& file)
+      : m_(m), anims_(anims), file_(file), acc_(m) {}
 
   ImportedAnimation run(const AnimationSelection& sel);
+  // For the hierarchy importer (gltf_anim_data.h's node_clip and pick_animation).
+  void set_animation(std::size_t a) { ai_ = a; }
+  anim::Clip node_clip(std::size_t node) const;
+  std::size_t pick(const std::string& sel) const { return pick_animation(sel); }
+  void check(std::vector<std::string>& warnings) const { check_channels(warnings); }
 
  private:
   [[noreturn]] void fail(const std::string& what) const { throw LoadError(file_ + ": " + what); }
@@ -87,7 +92,7 @@ class Importer {
   anim::Tracks read_tracks(std::size_t node, const std::array<int, 3>& channels) const;
 
   const tinygltf::Model& m_;
-  std::vector<RawAnimation> anims_;
+  const std::vector<RawAnimation>& anims_;
   const std::string& file_;
   gltf_anim::Accessors acc_;
   std::size_t ai_ = 0;
@@ -307,7 +312,38 @@ anim::Tracks Importer::read_tracks(std::size_t node, const std::array<int, 3>& c
   return t;
 }
 
+// The node's channels of the current animation as a clip in the book's axes (see run()).
+anim::Clip Importer::node_clip(std::size_t node) const {
+  const std::array<int, 3> ch = node_channels(node);
+  anim::Tracks tracks = anim::switch_handedness(read_tracks(node, ch));
+  try {
+    return anim::Clip::from_tracks(std::move(tracks), true);
+  } catch (const anim::ClipError& e) {
+    fail(anim_label() + ": " + node_label(node) + " (in the book's axes): " + e.what());
+  }
+}
+
 }  // namespace
+
+std::size_t gltf_anim::pick_animation(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                                      const std::string& file, const std::string& selection) {
+  return Importer(m, anims, file).pick(selection);
+}
+
+void gltf_anim::check_animation(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                                const std::string& file, std::size_t animation,
+                                std::vector<std::string>& warnings) {
+  Importer imp(m, anims, file);
+  imp.set_animation(animation);
+  imp.check(warnings);
+}
+
+anim::Clip gltf_anim::node_clip(const tinygltf::Model& m, const std::vector<RawAnimation>& anims,
+                                const std::string& file, std::size_t animation, std::size_t node) {
+  Importer imp(m, anims, file);
+  imp.set_animation(animation);
+  return imp.node_clip(node);
+}
 
 ImportedAnimation Importer::run(const AnimationSelection& sel) {
   ImportedAnimation out;
@@ -334,7 +370,8 @@ ImportedAnimation parse_gltf_animation(std::string_view bytes, const std::string
                                        const std::filesystem::path& base_dir,
                                        const AnimationSelection& selection) {
   const tinygltf::Model model = read_gltf_model(bytes, name, base_dir);
-  Importer imp(model, gltf_anim::read_animations(bytes, name), name);
+  const std::vector<RawAnimation> anims = gltf_anim::read_animations(bytes, name);
+  Importer imp(model, anims, name);
   return imp.run(selection);
 }
 

@@ -75,3 +75,24 @@ if(XVFB_RUN)
   set_tests_properties(gltf.window PROPERTIES LABELS "gltf;window" RESOURCE_LOCK xvfb TIMEOUT 300
     ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")
 endif()
+
+# Skeletons and skins (issue 22) against three.js (GLTFLoader + AnimationMixer + SkinnedMesh): Blender
+# 3.4 exports made by tools/make-test-rigs.py (data/), their joint world matrices and linear-blend
+# skinned vertices from skin_dump (quatskull's loader and skeleton jobs) at times across and beyond
+# the clip, compared by three_skin.mjs within 1e-5 relative after negating z.
+add_executable(skin_dump skin_dump.cpp)
+target_link_libraries(skin_dump PRIVATE qs_defaults qs_assets qs_anim qs_base qs_skeleton_local)
+configure_file(three_skin.mjs ${npm_dir}/three_skin.mjs COPYONLY)
+set(skin_times -0.1 0 0.05 0.2 0.37 0.5 0.71 0.99 1 1.013 1.25 1.5 1.62 1.9 2 2.4)
+foreach(rig twist_linear:0 twist_bezier:twist hier:all hier:0 hier:child_action)
+  string(REPLACE ":" ";" parts ${rig})
+  list(GET parts 0 file)
+  list(GET parts 1 animation)
+  add_test(NAME gltf.threejs_skin.${file}.${animation}
+           COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:skin_dump> -DNODE=${QS_NODE}
+                   -DSCRIPT=${npm_dir}/three_skin.mjs -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/${file}.glb
+                   -DANIMATION=${animation} "-DTIMES=${skin_times}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/skin
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/three_skin.cmake)
+  set_tests_properties(gltf.threejs_skin.${file}.${animation} PROPERTIES
+    FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
+endforeach()

@@ -1,0 +1,213 @@
+// The glTF rig importer's skin (joints, inverse binds in the book's axes) and skinned mesh (positions,
+// normals, UVs, JOINTS_0 / WEIGHTS_0 renormalised), and the entry points of gltf_skin.h.
+#include "assets/gltf_skin.h"
+
+#include <cmath>
+
+#include "assets/gltf_rig_parts.h"
+#include "assets/mesh_utils.h"
+#include "base/format_number.h"
+
+namespace qs::assets {
+namespace gltf_rig {
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  throw LoadError(file + ": " + what);
+}
+
+// S·M·S with S = diag(1, 1, −1, 1): a glTF-axes matrix in the book's axes (see anim/handedness.h).
+glm::mat4 mirror_z(glm::mat4 m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if ((c == 2) != (r == 2)) m[c][r] = -m[c][r];
+  return m;
+}
+
+std::vector<glm::mat4> inverse_binds(const tinygltf::Model& m, const tinygltf::Skin& s,
+                                     const std::string& what, const std::string& file, Budget& budget) {
+  const std::size_t n = s.joints.size();
+  if (s.inverseBindMatrices < 0) return std::vector<glm::mat4>(n, glm::mat4(1.0f));
+  const gltf_anim::Accessors acc(m);
+  const std::string field = what + ".inverseBindMatrices";
+  const std::size_t count = acc.checked_count(s.inverseBindMatrices, file + ": " + field, TINYGLTF_TYPE_MAT4);
+  if (count != n)
+    fail(file, field + ": accessor " + std::to_string(s.inverseBindMatrices) + " has " +
+                   std::to_string(count) + " matrices, expected " + std::to_string(n) + " (one per joint)");
+  budget.take(n, sizeof(glm::mat4), field);
+  std::vector<glm::mat4> ib = acc.mat4s(s.inverseBindMatrices, file + ": " + field);
+  for (std::size_t k = 0; k < n; ++k) {
+    bool finite = true;
+    for (int i = 0; i < 16; ++i) finite = finite && std::isfinite(ib[k][i / 4][i % 4]);
+    const float det = finite ? glm::determinant(ib[k]) : 0.0f;
+    if (!finite || !(std::fabs(double(det)) > 1e-12))
+      fail(file,
+           field + "[" + std::to_string(k) + "]: " +
+               (finite ? "is not invertible (determinant " + base::shortest(det) + ")" : "is not finite") +
+               "; expected the inverse of the joint's bind matrix");
+    ib[k] = mirror_z(ib[k]);
+  }
+  return ib;
+}
+
+// One vertex's influences checked and renormalised: weights finite and >= 0, summing to more than 0, and
+// each joint with a weight above 0 inside the skin; unused slots get joint 0.
+void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_size, const std::string& what,
+               const std::string& file) {
+  float sum = 0.0f;
+  for (int k = 0; k < 4; ++k) {
+    const std::string slot = "[" + std::to_string(k) + "]";
+    if (!std::isfinite(w[k])) fail(file, what + " WEIGHTS_0" + slot + ": is not finite");
+    if (w[k] < 0.0f) fail(file, what + " WEIGHTS_0" + slot + ": " + base::shortest(w[k]) + " is negative");
+    if (w[k] == 0.0f) j[std::size_t(k)] = 0;
+    if (j[std::size_t(k)] >= skin_size)
+      fail(file, what + " JOINTS_0" + slot + ": joint " + std::to_string(j[std::size_t(k)]) + " (weight " +
+                     base::shortest(w[k]) + ") is not in the skin (" + std::to_string(skin_size) +
+                     " joints)");
+    sum += w[k];
+  }
+  if (!(sum > 0.0f) || !std::isfinite(sum))
+    fail(file,
+         what + " WEIGHTS_0: the weights sum to " + base::shortest(sum) + "; expected weights summing to 1");
+  w /= sum;
+}
+
+int attribute(const tinygltf::Primitive& p, const char* name) {
+  const auto it = p.attributes.find(name);
+  return it == p.attributes.end() ? -1 : it->second;
+}
+
+// One primitive appended to rig.mesh and rig.influences, in the book's axes.
+void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                    const std::string& file, GltfRig& rig, Budget& budget) {
+  if (p.mode != TINYGLTF_MODE_TRIANGLES)
+    fail(file, what + ".mode: " + std::to_string(p.mode) + " is not supported, only TRIANGLES (4)");
+  const int pos = attribute(p, "POSITION"), nrm = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0");
+  const int joints = attribute(p, "JOINTS_0"), weights = attribute(p, "WEIGHTS_0");
+  if (pos < 0) fail(file, what + ": has no POSITION attribute");
+  if (joints < 0 || weights < 0)
+    fail(file, what + ": has no " + (joints < 0 ? "JOINTS_0" : "WEIGHTS_0") +
+                   " attribute (a skinned mesh needs JOINTS_0 and WEIGHTS_0)");
+  if (attribute(p, "JOINTS_1") >= 0 || attribute(p, "WEIGHTS_1") >= 0)
+    rig.warnings.push_back(
+        file + ": " + what +
+        ": JOINTS_1/WEIGHTS_1 dropped (at most 4 influences per vertex: JOINTS_0/WEIGHTS_0, "
+        "renormalised)");
+  const gltf_anim::Accessors acc(m);
+  const std::string at = file + ": " + what;
+  const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
+  const std::size_t ni =
+      p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
+  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
+  budget.take(n, 2 * (12 + 12 + 8 + 8 + 16), what + " vertices");
+  budget.take(ni, 8, what + " indices");
+  Mesh prim;
+  prim.positions = acc.vec3s(pos, at + " POSITION");
+  const auto same_count = [&](std::size_t count, const char* attr) {
+    if (count != n)
+      fail(file, what + " " + attr + ": has " + std::to_string(count) + " elements, expected " +
+                     std::to_string(n) + " (one per POSITION)");
+  };
+  if (nrm >= 0) prim.normals = acc.vec3s(nrm, at + " NORMAL");
+  if (nrm >= 0) same_count(prim.normals.size(), "NORMAL");
+  if (uv >= 0) prim.uvs = acc.vec2s(uv, at + " TEXCOORD_0");
+  if (uv >= 0) same_count(prim.uvs.size(), "TEXCOORD_0");
+  std::vector<std::array<std::uint16_t, 4>> js = acc.joints(joints, at + " JOINTS_0");
+  std::vector<glm::vec4> ws = acc.weights(weights, at + " WEIGHTS_0");
+  same_count(js.size(), "JOINTS_0");
+  same_count(ws.size(), "WEIGHTS_0");
+  for (std::size_t v = 0; v < n; ++v)
+    influence(js[v], ws[v], rig.skin_joints.size(), what + " vertex " + std::to_string(v), file);
+  if (p.indices >= 0) {
+    prim.indices = acc.indices(p.indices, at + " indices");
+  } else {
+    for (std::size_t i = 0; i < n; ++i) prim.indices.push_back(std::uint32_t(i));
+  }
+  if (prim.indices.size() % 3 != 0)
+    fail(file, what + " indices: the count is not a multiple of 3 (triangles)");
+  const std::size_t base = rig.mesh.positions.size();
+  if (base + n > 0xFFFFFFFFull) fail(file, what + ": more vertices than 32-bit indices can address");
+  for (std::size_t t = 0; t < prim.indices.size(); ++t) {
+    if (prim.indices[t] >= n)
+      fail(file, what + " indices[" + std::to_string(t) + "]: vertex " + std::to_string(prim.indices[t]) +
+                     " does not exist (" + std::to_string(n) + " vertices)");
+    // The mirror turns counter-clockwise into clockwise: swap each triangle's last two corners.
+    const std::size_t src = t % 3 == 0 ? t : t % 3 == 1 ? t + 1 : t - 1;
+    rig.mesh.indices.push_back(std::uint32_t(base + prim.indices[src]));
+  }
+  for (glm::vec3 v : prim.positions) rig.mesh.positions.emplace_back(v.x, v.y, -v.z);
+  for (glm::vec3 v : prim.normals) rig.mesh.normals.emplace_back(v.x, v.y, -v.z);
+  rig.mesh.uvs.insert(rig.mesh.uvs.end(), prim.uvs.begin(), prim.uvs.end());
+  rig.influences.joints.insert(rig.influences.joints.end(), js.begin(), js.end());
+  rig.influences.weights.insert(rig.influences.weights.end(), ws.begin(), ws.end());
+}
+
+}  // namespace
+
+void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, Budget& budget) {
+  for (std::size_t j = 0; j < rig.joints.size() && rig.skinned_node < 0; ++j) {
+    const tinygltf::Node& n = m.nodes[rig.node_of_joint[j]];
+    if (n.mesh >= 0 && n.skin >= 0) rig.skinned_node = int(rig.node_of_joint[j]);
+  }
+  if (rig.skinned_node < 0) return;
+  const tinygltf::Node& node = m.nodes[std::size_t(rig.skinned_node)];
+  const std::string where = "nodes[" + std::to_string(rig.skinned_node) + "]";
+  if (std::size_t(node.skin) >= m.skins.size())
+    fail(file, where + ".skin: skin " + std::to_string(node.skin) + " does not exist (the file has " +
+                   std::to_string(m.skins.size()) + ")");
+  if (std::size_t(node.mesh) >= m.meshes.size())
+    fail(file, where + ".mesh: mesh " + std::to_string(node.mesh) + " does not exist (the file has " +
+                   std::to_string(m.meshes.size()) + ")");
+  rig.skin_index = node.skin;
+  const tinygltf::Skin& s = m.skins[std::size_t(node.skin)];
+  const std::string what = "skins[" + std::to_string(node.skin) + "]";
+  if (s.joints.empty() || s.joints.size() > anim::kMaxJoints)
+    fail(file, what + ".joints: has " + std::to_string(s.joints.size()) + " joints, expected 1 to " +
+                   std::to_string(anim::kMaxJoints));
+  for (std::size_t k = 0; k < s.joints.size(); ++k) {
+    const int jn = s.joints[k];
+    if (jn < 0 || std::size_t(jn) >= m.nodes.size() || rig.joint_of_node[std::size_t(jn)] < 0)
+      fail(file,
+           what + ".joints[" + std::to_string(k) + "]: node " + std::to_string(jn) +
+               (jn >= 0 && std::size_t(jn) < m.nodes.size() ? " is not in the scene" : " does not exist") +
+               " (expected a node of the scene's tree)");
+    rig.skin_joints.push_back(std::uint32_t(rig.joint_of_node[std::size_t(jn)]));
+  }
+  rig.inverse_bind = inverse_binds(m, s, what, file, budget);
+  const tinygltf::Mesh& mesh = m.meshes[std::size_t(node.mesh)];
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+    read_primitive(m, mesh.primitives[p],
+                   "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", file,
+                   rig, budget);
+  // A primitive without normals or UVs leaves the lists short: computed for the whole mesh instead.
+  if (rig.mesh.normals.size() != rig.mesh.positions.size()) rig.mesh.normals.clear();
+  if (rig.mesh.uvs.size() != rig.mesh.positions.size()) rig.mesh.uvs.clear();
+  finalize_mesh(file, rig.mesh);
+}
+
+}  // namespace gltf_rig
+
+GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
+                      const AnimationSelection& selection) {
+  const tinygltf::Model m = read_gltf_model(bytes, name, base_dir);
+  const std::vector<gltf_anim::RawAnimation> anims = gltf_anim::read_animations(bytes, name);
+  // The file's bytes and its external buffers; the parsed file already holds about twice that, so the
+  // data read from it may take 4 times more for memory within 8 times the file, plus 1 MiB for the
+  // per-joint and per-clip overheads that do not grow with the data.
+  std::size_t file_bytes = bytes.size();
+  for (const tinygltf::Buffer& b : m.buffers) file_bytes += b.data.size();
+  gltf_rig::Budget budget(4 * file_bytes + (std::size_t(1) << 20), name);
+  GltfRig rig;
+  gltf_rig::read_tree(m, name, rig);
+  gltf_rig::read_animation(m, anims, name, selection, rig, budget);
+  gltf_rig::read_skin(m, name, rig, budget);
+  return rig;
+}
+
+GltfRig load_gltf_rig(const std::filesystem::path& path, const AnimationSelection& selection) {
+  const std::string name = path.string();
+  const std::string bytes = read_gltf_file(path, name);
+  return read_gltf_rig(bytes, name, path.parent_path(), selection);
+}
+
+}  // namespace qs::assets
