@@ -55,6 +55,7 @@ add_library(qs_app_window STATIC
 target_link_libraries(qs_app_window PUBLIC qs_app_core PRIVATE qs_defaults qs_imgui glfw)
 
 add_executable(quatskull
+  cli/check_rig.cpp
   cli/cmd_bench.cpp
   cli/cmd_check.cpp
   cli/cmd_export.cpp
@@ -62,6 +63,7 @@ add_executable(quatskull
   cli/cmd_render.cpp
   cli/cmd_window.cpp
   cli/main.cpp
+  cli/pose_tree.cpp
   cli/render_media.cpp
   cli/usage_hint.cpp)
 target_link_libraries(quatskull PRIVATE qs_defaults qs_app_core qs_app_window)

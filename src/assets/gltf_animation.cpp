@@ -389,6 +389,12 @@ GltfAnimationSummary summarize_gltf_animations(const std::filesystem::path& path
   const gltf_anim::Accessors acc(model);
   GltfAnimationSummary s;
   for (const tinygltf::Node& n : model.nodes) s.nodes.push_back(n.name);
+  s.parents.assign(model.nodes.size(), -1);
+  for (std::size_t p = 0; p < model.nodes.size(); ++p)
+    for (int c : model.nodes[p].children)
+      if (c >= 0 && std::size_t(c) < s.parents.size() && s.parents[std::size_t(c)] < 0)
+        s.parents[std::size_t(c)] = int(p);
+  s.skins = model.skins.size();
   for (const RawAnimation& a : gltf_anim::read_animations(bytes, name)) {
     GltfAnimationSummary::Animation out{a.name, {}};
     for (const RawChannel& c : a.channels) {

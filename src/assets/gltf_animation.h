@@ -65,6 +65,8 @@ struct GltfAnimationSummary {
   };
   std::vector<Animation> animations;
   std::vector<std::string> nodes;
+  std::vector<int> parents;  // per node: the node listing it as a child (the first one), -1 for none
+  std::size_t skins = 0;
 };
 GltfAnimationSummary summarize_gltf_animations(const std::filesystem::path& path);
 

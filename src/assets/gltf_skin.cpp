@@ -77,9 +77,25 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
   return it == p.attributes.end() ? -1 : it->second;
 }
 
+// What one primitive will allocate, taken from the budget before any primitive is read (primitives
+// may share accessors, so a small file can name many times its size in vertices).
+void reserve(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+             const std::string& file, Budget& budget) {
+  const gltf_anim::Accessors acc(m);
+  const int pos = attribute(p, "POSITION");
+  if (pos < 0) fail(file, what + ": has no POSITION attribute");
+  const std::string at = file + ": " + what;
+  const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
+  const std::size_t ni =
+      p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
+  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
+  budget.take(n, 2 * (12 + 12 + 8 + 8 + 16), what + " vertices");
+  budget.take(ni, 8, what + " indices");
+}
+
 // One primitive appended to rig.mesh and rig.influences, in the book's axes.
 void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
-                    const std::string& file, GltfRig& rig, Budget& budget) {
+                    const std::string& file, GltfRig& rig) {
   if (p.mode != TINYGLTF_MODE_TRIANGLES)
     fail(file, what + ".mode: " + std::to_string(p.mode) + " is not supported, only TRIANGLES (4)");
   const int pos = attribute(p, "POSITION"), nrm = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0");
@@ -96,11 +112,6 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   const gltf_anim::Accessors acc(m);
   const std::string at = file + ": " + what;
   const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
-  const std::size_t ni =
-      p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
-  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
-  budget.take(n, 2 * (12 + 12 + 8 + 8 + 16), what + " vertices");
-  budget.take(ni, 8, what + " indices");
   Mesh prim;
   prim.positions = acc.vec3s(pos, at + " POSITION");
   const auto same_count = [&](std::size_t count, const char* attr) {
@@ -175,10 +186,13 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
   }
   rig.inverse_bind = inverse_binds(m, s, what, file, budget);
   const tinygltf::Mesh& mesh = m.meshes[std::size_t(node.mesh)];
+  const auto label = [&](std::size_t p) {
+    return "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
+  };
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-    read_primitive(m, mesh.primitives[p],
-                   "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", file,
-                   rig, budget);
+    reserve(m, mesh.primitives[p], label(p), file, budget);
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+    read_primitive(m, mesh.primitives[p], label(p), file, rig);
   // A primitive without normals or UVs leaves the lists short: computed for the whole mesh instead.
   if (rig.mesh.normals.size() != rig.mesh.positions.size()) rig.mesh.normals.clear();
   if (rig.mesh.uvs.size() != rig.mesh.positions.size()) rig.mesh.uvs.clear();

@@ -96,3 +96,23 @@ foreach(rig twist_linear:0 twist_bezier:twist hier:all hier:0 hier:child_action)
   set_tests_properties(gltf.threejs_skin.${file}.${animation} PROPERTIES
     FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
 endforeach()
+# `quatskull pose --node` on the two-object scene: each node's world matrix (the child's down from its
+# parent) against three.js, one animation and all at once.
+foreach(case all:0 all:1 1:0 0:1)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 animation)
+  list(GET parts 1 node)
+  add_test(NAME gltf.threejs_pose.hier.${animation}.node${node}
+           COMMAND ${CMAKE_COMMAND} -DQUATSKULL=$<TARGET_FILE:quatskull> -DPOSE_NODE=${node} -DNODE=${QS_NODE}
+                   -DSCRIPT=${npm_dir}/three_skin.mjs -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/hier.glb
+                   -DANIMATION=${animation} "-DTIMES=${skin_times}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/skin
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/three_skin.cmake)
+  set_tests_properties(gltf.threejs_pose.hier.${animation}.node${node} PROPERTIES
+    FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
+endforeach()
+# The command line with node trees and skins: the bad-rig corpus (tests/gltf/bad), pose down the tree,
+# check's tree and skin lines (cli_skin_test.py).
+add_test(NAME gltf.cli_skin
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_skin_test.py $<TARGET_FILE:quatskull>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set_tests_properties(gltf.cli_skin PROPERTIES LABELS "gltf;cli" TIMEOUT 300)

@@ -6,16 +6,22 @@
 // Exits 1 when any number differs by more than 1e-5 relative (|a − b| <= 1e-5·max(1, |b|)), 2 on
 // usage errors.
 //   node three_skin.mjs FILE.glb ANIMATION DUMP.jsonl     (ANIMATION: a name, an index or "all")
+// With NODE (an index), DUMP is `quatskull pose --node NODE` output instead: its "world" is compared
+// with that node's matrixWorld.
+//   node three_skin.mjs FILE.glb ANIMATION POSES.jsonl NODE
 import fs from 'node:fs';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
-const [file, animation, dumpFile] = process.argv.slice(2);
+const [file, animation, dumpFile, poseNode] = process.argv.slice(2);
 if (!file || !animation || !dumpFile) {
   console.error('usage: node three_skin.mjs FILE.glb ANIMATION DUMP.jsonl');
   process.exit(2);
 }
-const dump = fs.readFileSync(dumpFile, 'utf8').split('\n').filter((l) => l.trim()).map((l) => JSON.parse(l));
+const lines = fs.readFileSync(dumpFile, 'utf8').split('\n').filter((l) => l.trim()).map((l) => JSON.parse(l));
+// pose lines as a dump of one joint
+const dump = poseNode === undefined ? lines
+  : lines.map((p) => ({ time: p.time, joints: [{ node: Number(poseNode), world: p.world }] }));
 const bytes = fs.readFileSync(file);
 const gltf = await new Promise((resolve, reject) =>
   new GLTFLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));

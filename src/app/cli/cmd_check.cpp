@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "anim/keyframe.h"
+#include "app/cli/check_rig.h"
 #include "app/cli/commands.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
@@ -74,8 +75,23 @@ void list_gltf(const std::string& file, const assets::GltfAnimationSummary& s) {
 
 bool check_gltf(const std::string& file, const CheckOptions& o) {
   try {
-    list_gltf(file, assets::summarize_gltf_animations(file));
+    const assets::GltfAnimationSummary summary = assets::summarize_gltf_animations(file);
+    list_gltf(file, summary);
+    // The node tree and skin: listed before the "ok" line, but a refusal of the animation says first.
+    std::string rig, rig_error;
+    try {
+      rig = rig_listing(file, summary);
+    } catch (const assets::LoadError& e) {
+      rig_error = e.what();
+    }
+    if (plays_all(summary, o.animation)) {
+      if (!rig_error.empty()) throw assets::LoadError(rig_error);
+      std::fputs((rig + all_animations_ok(file)).c_str(), stdout);
+      return true;
+    }
     const assets::ImportedAnimation a = assets::load_gltf_animation(file, {o.animation, o.node});
+    if (!rig_error.empty()) throw assets::LoadError(rig_error);
+    std::fputs(rig.c_str(), stdout);
     for (const std::string& w : a.warnings) std::fprintf(stderr, "%s\n", w.c_str());
     std::printf("%s: ok: %s, %s: %s, %s%s, %.2f\u2013%.2f s, %s%s\n", file.c_str(),
                 named("animation", a.animation_index, a.animation_name).c_str(),

@@ -9,6 +9,7 @@
 #include "anim/clip.h"
 #include "anim/compare.h"
 #include "app/cli/commands.h"
+#include "app/cli/pose_tree.h"
 #include "app/core/cli_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/keyframes_source.h"
@@ -73,6 +74,9 @@ Command add_pose_command(CLI::App& app) {
       "\"world\" is then M's own matrix (it scales for lerp, shears for matrix) and \"rotation\" its "
       "nearest\n"
       "rotation. See docs/interpolation.md.\n"
+      "For a glTF node with parents, \"world\" is its world matrix (the parents' × its own, each parent\n"
+      "moved by the animation; the other fields stay the node's own pose); --animation all plays every\n"
+      "animation of the file at once (Blender writes one per object), and --node may then name any node.\n"
       "Exit codes: 0 ok, 1 bad keyframes file, 2 usage error.");
   c.sub->add_option("-t,--time", opt->times, "Clip time in seconds (repeat for several poses)")
       ->required()
@@ -87,11 +91,15 @@ Command add_pose_command(CLI::App& app) {
       ->check(method_check());
   add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes);
   c.run = [opt] {
+    const std::optional<anim::Method> method = anim::parse_method(opt->method);  // checked when given
+    if (is_gltf_path(opt->keyframes))
+      if (const std::optional<int> rc =
+              pose_in_tree({opt->keyframes, opt->animation, opt->node, method, opt->times}, pose_line))
+        return *rc;
     const io::LoadResult r = load_any_keyframes(keyframes_path(opt->keyframes), {opt->animation, opt->node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) return static_cast<int>(kExitBadInput);
     anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path
-    const std::optional<anim::Method> method = anim::parse_method(opt->method);  // checked when given
     std::string out;
     for (double t : opt->times) {
       const float tf = static_cast<float>(t);

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""gltf.cli_skin: the command line with node trees and skins (issue 22).
+
+  - every file of the bad-rig corpus (tests/gltf/bad, expected.txt) is refused by `check --animation all`
+    and by `pose --animation all` with exit 1 and its message, nothing on stdout;
+  - `pose` on the two-object Blender scene: a root node prints what the single-node path prints, with one
+    animation or all; a child's "world" is its parent's world × its own matrix; the old refusals stay;
+  - `check` lists the node tree, the skin and the influences.
+
+  cli_skin_test.py QUATSKULL DATA_DIR BAD_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+import unittest
+
+
+def run(*args):
+    r = subprocess.run([QS, *map(str, args)], capture_output=True, text=True, timeout=60)
+    return r.returncode, r.stdout, r.stderr
+
+
+def poses(*args):
+    code, out, err = run("pose", *args)
+    if code != 0:
+        raise AssertionError(f"pose {args} exited {code}: {err}")
+    return [json.loads(line) for line in out.splitlines()]
+
+
+def matrix(world):  # column-major 16 numbers -> rows
+    return [[world[c * 4 + r] for c in range(4)] for r in range(4)]
+
+
+def trs(p):  # the local matrix of a pose's translation, rotation (x, y, z, w) and scale, as rows
+    x, y, z, w = p["rotation"]
+    r = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    s = p["scale"]
+    return [[r[i][j] * s[j] for j in range(3)] + [p["translation"][i]] for i in range(3)] + [[0, 0, 0, 1]]
+
+
+def product(a, b):
+    return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
+
+
+class BadRigTest(unittest.TestCase):
+    def test_each_bad_file_is_refused_with_its_message(self):
+        with open(os.path.join(BAD, "expected.txt")) as f:
+            cases = [line.rstrip("\n").split("\t") for line in f if line.strip()]
+        self.assertGreaterEqual(len(cases), 20)
+        for name, words in cases:
+            path = os.path.join(BAD, name)
+            for args in (["check", "--animation", "all", path], ["pose", "-k", path, "--animation", "all", "-t", "0"]):
+                with self.subTest(name=name, command=args[0]):
+                    code, out, err = run(*args)
+                    self.assertEqual(code, 1, err)
+                    self.assertNotIn(": ok:", out)
+                    self.assertIn(f"{path}: ", err)
+                    self.assertIn(words, err)
+
+
+class HierarchyPoseTest(unittest.TestCase):
+    def setUp(self):
+        self.hier = os.path.join(DATA, "hier.glb")
+
+    def test_a_root_prints_what_the_single_node_path_prints(self):
+        times = ["-t", "0", "-t", "0.7", "-t", "3"]
+        plain = run("pose", "-k", self.hier, *times)
+        self.assertEqual(plain[0], 0, plain[2])
+        self.assertEqual(run("pose", "-k", self.hier, "--node", "parent", *times), plain)
+        self.assertEqual(run("pose", "-k", self.hier, "--animation", "all", *times), plain)
+        self.assertEqual(run("pose", "-k", self.hier, "--animation", "all", "--node", "1", *times), plain)
+
+    def test_a_childs_world_is_its_parents_times_its_own(self):
+        for t in ("0.3", "1.1", "2.5"):
+            (parent,) = poses("-k", self.hier, "--node", "parent", "-t", t)
+            (child,) = poses("-k", self.hier, "--animation", "all", "--node", "child", "-t", t)
+            (alone,) = poses("-k", self.hier, "--animation", "child_action", "-t", t)
+            # Its own pose is child_action's either way; with that animation alone the parent stays at
+            # rest, with all it moves: the world is the moving parent's world × the child's own matrix.
+            self.assertEqual(child["translation"], alone["translation"])
+            self.assertEqual(child["rotation"], alone["rotation"])
+            want = product(matrix(parent["world"]), trs(child))
+            got = matrix(child["world"])
+            for r in range(4):
+                for c in range(4):
+                    self.assertAlmostEqual(got[r][c], want[r][c], delta=1e-6)
+
+    def test_a_child_with_one_animation_has_its_parent_at_rest(self):
+        (rest,) = poses("-k", self.hier, "--node", "parent", "-t", "0")  # the parent's first key
+        (child,) = poses("-k", self.hier, "--animation", "1", "--node", "child", "-t", "1.2")
+        # parent_action's first key is the node's own pose in the file: Blender keyed it there.
+        want = product(matrix(rest["world"]), trs(child))
+        got = matrix(child["world"])
+        for r in range(4):
+            for c in range(4):
+                self.assertAlmostEqual(got[r][c], want[r][c], delta=1e-6)
+
+    def test_refusals(self):
+        code, out, err = run("pose", "-k", self.hier, "--node", "child", "-t", "0")
+        self.assertEqual((code, out), (1, ""))
+        self.assertIn("animation 0 'parent_action' does not animate node 0 'child'", err)
+        code, out, err = run("pose", "-k", self.hier, "--animation", "all", "--node", "nobody", "-t", "0")
+        self.assertEqual((code, out), (1, ""))
+        self.assertIn(f"{self.hier}: the scene has no node named 'nobody'", err)
+
+
+class CheckListingTest(unittest.TestCase):
+    def test_tree_skin_and_influences(self):
+        f = os.path.join(DATA, "twist_bezier.glb")
+        code, out, err = run("check", f)
+        self.assertEqual(code, 0, err)
+        self.assertIn("\n  scene: 5 nodes\n    node 4 'chain'\n      node 3 'tube' (skinned mesh)\n      node 2 'root'\n"
+                      "        node 1 'mid' (moved by animation 0)\n          node 0 'tip' (moved by animation 0)\n"
+                      "  skin 0: 3 joints (node 2 'root', node 1 'mid', node 0 'tip')\n"
+                      "  skinned mesh: 156 vertices, 288 triangles; influences per vertex: ", out)
+        self.assertTrue(out.splitlines()[-1].startswith(f"{f}: ok: animation 0 'twist', node 1 'mid'"))
+
+    def test_all_animations(self):
+        f = os.path.join(DATA, "hier.glb")
+        code, out, err = run("check", f, "--animation", "all")
+        self.assertEqual(code, 0, err)
+        self.assertIn("  scene: 2 nodes\n    node 1 'parent' (moved by animation 0)\n"
+                      "      node 0 'child' (moved by animation 1)\n", out)
+        self.assertEqual(out.splitlines()[-1], f"{f}: ok: all 2 animations at once, 2 nodes moved, 0.04\u20132.04 s")
+
+
+if __name__ == "__main__":
+    QS, DATA, BAD = sys.argv[1:4]
+    unittest.main(argv=sys.argv[:1] + sys.argv[4:], verbosity=2)
