@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the project's input parsers with libFuzzer (tests/fuzz/; docs/testing.md "Fuzzing").
 #   tools/fuzz.sh TARGET SECONDS [libFuzzer options...]
-# TARGET is json, keyframes, obj, gltf, glb, gltf_anim, skull_txt, png or png_encode, or "all" for each
+# TARGET is json, keyframes, obj, gltf, glb, gltf_anim, gltf_skin, skull_txt, png or png_encode, or "all" for each
 # in turn (SECONDS each). Builds the `fuzz` preset (clang-14, build-fuzz/) and runs one fuzzing process per target.
 # New inputs go to build-fuzz/corpus/TARGET (the committed seeds in tests/fuzz/corpus/TARGET are read,
 # never written); a crash, leak, timeout or absurd allocation is saved in build-fuzz/crashes/TARGET/
@@ -9,7 +9,7 @@
 # (the replay test then runs it in every build) and add a regression test next to the code it hit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(json keyframes obj gltf glb gltf_anim skull_txt png png_encode)
+targets=(json keyframes obj gltf glb gltf_anim gltf_skin skull_txt png png_encode)
 usage() {
   echo "usage: tools/fuzz.sh {${targets[*]}|all} SECONDS [libFuzzer options...]" >&2
   exit 2
@@ -29,7 +29,7 @@ fi
 dict_for() {
   case $1 in
     json | keyframes) echo json ;;
-    gltf | glb) echo gltf ;;
+    gltf | glb | gltf_skin) echo gltf ;;
     *) echo "$1" ;;
   esac
 }

@@ -3,13 +3,15 @@
 # every other build they are replay programs that run once over their committed corpus, so each seed
 # and each crash found so far is a regression test (label unit: also under ASan + UBSan).
 option(QS_FUZZ "Build the fuzz targets for libFuzzer (needs clang and the fuzz preset's flags)" OFF)
-set(qs_fuzz_targets json keyframes obj gltf glb gltf_anim skull_txt png png_encode)
+set(qs_fuzz_targets json keyframes obj gltf glb gltf_anim gltf_skin skull_txt png png_encode)
 set(qs_fuzz_libs_json qs_io)
 set(qs_fuzz_libs_keyframes qs_io)
 set(qs_fuzz_libs_obj qs_assets)
 set(qs_fuzz_libs_gltf qs_assets)
 set(qs_fuzz_libs_glb qs_assets)
 set(qs_fuzz_libs_gltf_anim qs_assets qs_io)
+# The skeleton jobs: qs_anim's, or tests/support's stand-in until the skeleton branch lands.
+set(qs_fuzz_libs_gltf_skin qs_assets qs_anim qs_skeleton_local)
 set(qs_fuzz_libs_skull_txt qs_assets)
 set(qs_fuzz_libs_png qs_assets)
 set(qs_fuzz_libs_png_encode qs_media qs_assets PkgConfig::DEFLATE)
