@@ -210,7 +210,8 @@ void read_animation(const tinygltf::Model& m, const std::vector<gltf_anim::RawAn
       const std::size_t node = std::size_t(ch.node);
       const std::string where = label + ": channel " + std::to_string(c) + " (" + node_label(m, node) + ")";
       if (rig.joint_of_node[node] < 0) {
-        rig.warnings.push_back(file + ": " + where + ": the node is not in the scene; ignored");
+        rig.warnings.push_back(
+            std::string(file).append(": ").append(where).append(": the node is not in the scene; ignored"));
         continue;
       }
       if (by[node] >= 0 && std::size_t(by[node]) != a)
@@ -220,8 +221,8 @@ void read_animation(const tinygltf::Model& m, const std::vector<gltf_anim::RawAn
       by[node] = int(a);
       const gltf_anim::RawSampler& s = anims[a].samplers[std::size_t(ch.sampler)];
       // Times, values (3 per key for CUBICSPLINE), the constant paths' copies and the clip's tables.
-      budget.take(acc.checked_count(s.input, file + ": " + where + ": input", TINYGLTF_TYPE_SCALAR), 192,
-                  where);
+      const std::string input = std::string(file).append(": ").append(where).append(": input");
+      budget.take(acc.checked_count(s.input, input, TINYGLTF_TYPE_SCALAR), 192, where);
     }
   }
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {

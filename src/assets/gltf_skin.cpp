@@ -52,23 +52,28 @@ std::vector<glm::mat4> inverse_binds(const tinygltf::Model& m, const tinygltf::S
 
 // One vertex's influences checked and renormalised: weights finite and >= 0, summing to more than 0, and
 // each joint with a weight above 0 inside the skin; unused slots get joint 0.
-void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_size, const std::string& what,
-               const std::string& file) {
+void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_size, std::size_t vertex,
+               const std::string& what, const std::string& file) {
+  // Messages are made only for a refusal: this runs once per vertex.
+  const auto bad = [&](const char* attr, int k, const std::string& why) {
+    std::string at = what + " vertex " + std::to_string(vertex) + " " + attr;
+    if (k >= 0) at.append("[").append(std::to_string(k)).append("]");
+    fail(file, at.append(": ").append(why));
+  };
   float sum = 0.0f;
   for (int k = 0; k < 4; ++k) {
-    const std::string slot = "[" + std::to_string(k) + "]";
-    if (!std::isfinite(w[k])) fail(file, what + " WEIGHTS_0" + slot + ": is not finite");
-    if (w[k] < 0.0f) fail(file, what + " WEIGHTS_0" + slot + ": " + base::shortest(w[k]) + " is negative");
-    if (w[k] == 0.0f) j[std::size_t(k)] = 0;
-    if (j[std::size_t(k)] >= skin_size)
-      fail(file, what + " JOINTS_0" + slot + ": joint " + std::to_string(j[std::size_t(k)]) + " (weight " +
-                     base::shortest(w[k]) + ") is not in the skin (" + std::to_string(skin_size) +
-                     " joints)");
+    const std::size_t ks = std::size_t(k);
+    if (!std::isfinite(w[k])) bad("WEIGHTS_0", k, "is not finite");
+    if (w[k] < 0.0f) bad("WEIGHTS_0", k, base::shortest(w[k]) + " is negative");
+    if (w[k] == 0.0f) j[ks] = 0;
+    if (j[ks] >= skin_size)
+      bad("JOINTS_0", k,
+          "joint " + std::to_string(j[ks]) + " (weight " + base::shortest(w[k]) + ") is not in the skin (" +
+              std::to_string(skin_size) + " joints)");
     sum += w[k];
   }
   if (!(sum > 0.0f) || !std::isfinite(sum))
-    fail(file,
-         what + " WEIGHTS_0: the weights sum to " + base::shortest(sum) + "; expected weights summing to 1");
+    bad("WEIGHTS_0", -1, "the weights sum to " + base::shortest(sum) + "; expected weights summing to 1");
   w /= sum;
 }
 
@@ -89,7 +94,7 @@ void reserve(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::
   const std::size_t ni =
       p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
   // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
-  budget.take(n, 2 * (12 + 12 + 8 + 8 + 16), what + " vertices");
+  budget.take(n, std::size_t{2} * (12 + 12 + 8 + 8 + 16), what + " vertices");
   budget.take(ni, 8, what + " indices");
 }
 
@@ -127,8 +132,7 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   std::vector<glm::vec4> ws = acc.weights(weights, at + " WEIGHTS_0");
   same_count(js.size(), "JOINTS_0");
   same_count(ws.size(), "WEIGHTS_0");
-  for (std::size_t v = 0; v < n; ++v)
-    influence(js[v], ws[v], rig.skin_joints.size(), what + " vertex " + std::to_string(v), file);
+  for (std::size_t v = 0; v < n; ++v) influence(js[v], ws[v], rig.skin_joints.size(), v, what, file);
   if (p.indices >= 0) {
     prim.indices = acc.indices(p.indices, at + " indices");
   } else {
