@@ -4,6 +4,7 @@
 #include <cctype>
 #include <string>
 
+#include "assets/gltf_skin.h"
 #include "assets/m3d_loader.h"
 
 namespace qs::assets {
@@ -25,12 +26,7 @@ bool is_skinned_model_path(const std::filesystem::path& path) {
 SkinnedModel load_skinned_model(const std::filesystem::path& path, const AnimationSelection& selection) {
   const std::string ext = lower_extension(path);
   if (ext == ".m3d") return load_m3d(path).model;
-  if (ext == ".gltf" || ext == ".glb") {
-    // TODO(gltfskin): branch `gltfskin` writes the glTF skins/hierarchy importer; the integrator
-    // replaces this refusal with its call at merge.
-    static_cast<void>(selection);
-    throw LoadError(path.string() + ": glTF skins are read by the glTF skin importer (branch gltfskin)");
-  }
+  if (ext == ".gltf" || ext == ".glb") return load_gltf_skinned(path, selection);
   throw LoadError(path.string() + ": unknown skinned model format (expected .m3d, .gltf or .glb)");
 }
 
