@@ -10,9 +10,12 @@
 #                  overlay
 #   quatskull      main.cpp (the one exception -> exit code mapping) and the sub-commands
 add_library(qs_app_core STATIC
+  core/bundled_clips.cpp
   core/camera.cpp
   core/capture_controller.cpp
+  core/clip_menu.cpp
   core/cli_options.cpp
+  core/compare_layout.cpp
   core/compare_options.cpp
   core/editor_session.cpp
   core/file_watcher.cpp

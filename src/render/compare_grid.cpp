@@ -44,6 +44,15 @@ GridLayout grid_layout(std::uint32_t width, std::uint32_t height, std::size_t co
   return best;
 }
 
+GridLayout grid_layout(const CellRect& area, std::size_t count) {
+  GridLayout g = grid_layout(area.width, area.height, count);
+  for (CellRect& c : g.cells) {
+    c.x += area.x;
+    c.y += area.y;
+  }
+  return g;
+}
+
 LabelPlacement label_placement(const CellRect& cell, std::string_view text) {
   LabelPlacement p;
   const int line = media::text_height(1);

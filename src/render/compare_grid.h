@@ -45,6 +45,10 @@ struct GridLayout {
 // (one above the other), 3-4 methods 2x2, 5-6 methods 2 columns x 3 rows. Deterministic; cells smaller
 // than kMinCellSide on a side give an empty layout.
 GridLayout grid_layout(std::uint32_t width, std::uint32_t height, std::size_t count);
+// The same grid in the rectangle `area` of a larger image (the window's compare mode leaves a column for
+// its panels): grid_layout(area.width, area.height, count) moved by (area.x, area.y), so those cells
+// hold exactly the pixels of a `render --compare` image of the area's size.
+GridLayout grid_layout(const CellRect& area, std::size_t count);
 
 // Where a cell's label goes: an opaque box at the cell's top-left corner holding a colour swatch (the
 // method's colour) and the text, in image pixels. Shared by the CPU stamp below and the window overlay,

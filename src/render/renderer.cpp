@@ -119,11 +119,14 @@ std::uint64_t Renderer::triangles_per_frame() const {
   return n;
 }
 
-void Renderer::choose_views(std::size_t cells) {
+void Renderer::choose_views(std::size_t cells, const CellRect& area) {
   views_.clear();
   if (cells > kMaxCells || scene_.items.size() + cells * (order_.size() - first_animated_) > kMaxObjects)
     throw gpu::Error("compare mode: more cells than kMaxCells, or than the object buffer has slots for");
-  const GridLayout grid = cells > 0 ? grid_layout(extent_.width, extent_.height, cells) : GridLayout{};
+  const CellRect whole{0, 0, extent_.width, extent_.height};
+  const bool inside =
+      area.width > 0 && area.x + area.width <= extent_.width && area.y + area.height <= extent_.height;
+  const GridLayout grid = cells > 0 ? grid_layout(inside ? area : whole, cells) : GridLayout{};
   if (grid.cells.empty()) {
     views_.push_back({{{0, 0}, extent_}, kWholeImage});
     return;
@@ -154,7 +157,9 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   for (std::size_t i = 0; i < 3; ++i)
     p.lights[i] = {glm::vec4(scene_.lights[i].strength, 0.0f), glm::vec4(scene_.lights[i].direction, 0.0f)};
   const bool grid = views_.front().cell != kWholeImage;
-  const StaticKey key{p, in.trilinear, grid ? static_cast<std::uint32_t>(views_.size()) : 0u};
+  const CellRect a = grid ? in.grid_area : CellRect{};
+  const StaticKey key{
+      p, in.trilinear, grid ? static_cast<std::uint32_t>(views_.size()) : 0u, {a.x, a.y, a.width, a.height}};
   p.time = glm::vec4(in.time, 0.0f, 0.0f, 0.0f);
   std::memcpy(f.pass.mapped, &p, sizeof p);
 
@@ -342,7 +347,7 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   complete(f, slot, target);
   if (!target.begin(slot)) return false;  // a window target acquires here, which can block
   const auto t0 = std::chrono::steady_clock::now();
-  choose_views(in.cells.size());
+  choose_views(in.cells.size(), in.grid_area);
   const StaticKey key = update(f, in);
   const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
   record(f, slot, target, path, in.trilinear);

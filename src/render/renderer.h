@@ -15,6 +15,7 @@
 
 #include "assets/image.h"
 #include "gpu/resources.h"
+#include "render/compare_grid.h"
 #include "render/config.h"
 #include "render/scene.h"
 #include "render/static_layer.h"
@@ -44,6 +45,9 @@ struct FrameInput {
   // whole scene from the same camera with the animated items placed by that matrix (skull_world is
   // unused). At most kMaxCells. Empty, or an image too small for the grid: one view of the whole image.
   std::span<const glm::mat4> cells{};
+  // Where in the image the grid goes (grid_layout(area, n)); width 0: the whole image. The rest of the
+  // image is the gap colour (the window's panels sit there).
+  CellRect grid_area{};
 };
 
 // The first format of config.h's kDepthFormats that the device can render depth to and copy.
@@ -112,7 +116,7 @@ class Renderer {
     std::uint32_t cell = kWholeImage;
   };
   // The views of the frame being recorded, from FrameInput::cells and the image size.
-  void choose_views(std::size_t cells);
+  void choose_views(std::size_t cells, const CellRect& area);
   std::uint32_t cell_slot(std::uint32_t cell, std::size_t animated_index) const;
   // Inside a pass that clears to kGapColour: each cell's background to the scene's clear colour.
   void clear_cells(VkCommandBuffer cmd) const;

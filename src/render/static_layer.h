@@ -8,6 +8,7 @@
 // new Renderer.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -29,7 +30,8 @@ enum class FramePath {
 struct StaticKey {
   GpuPass pass{};
   bool trilinear = false;
-  std::uint32_t cells = 0;  // compare grid cells (0: one view of the whole image)
+  std::uint32_t cells = 0;                   // compare grid cells (0: one view of the whole image)
+  std::array<std::uint32_t, 4> grid_area{};  // FrameInput::grid_area (x, y, width, height) with cells
   bool operator==(const StaticKey& o) const;
 };
 

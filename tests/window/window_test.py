@@ -419,12 +419,15 @@ class CompareModeTest(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         return out
 
-    def assert_same_bytes(self, expected, actual):
-        c = subprocess.run([COMPARE, expected, actual], capture_output=True, text=True)
+    def assert_same_bytes(self, expected, actual, crop=None):
+        c = subprocess.run([COMPARE, expected, actual, *([",".join(map(str, crop))] if crop else [])],
+                           capture_output=True, text=True)
         self.assertEqual(c.returncode, 0, c.stdout + c.stderr)
         self.assertIn("exact yes", c.stdout, f"{actual}: {c.stdout}")
 
     def test_key_c_shows_six_cells_equal_to_render_compare(self):
+        # With the panels shown the grid leaves the lab a column at the right (640 - 280 pixels wide):
+        # that area of the screenshot has exactly the bytes of `render --compare` at the area's size.
         w = Window(self, "compare_key")
         shot = os.path.join(w.dir, "window.png")
         rc, r = w.run("--size", "640x480", "--time", "5", "--paused", "--frames", "12", "--validate",
@@ -434,9 +437,45 @@ class CompareModeTest(unittest.TestCase):
         self.assertEqual(r["compare"], {"methods": ALL_METHODS.split(","), "cells": 6})
         # Frames 0-2 are the single view (the static layer drawn for it); C changes the cache's key.
         self.assertEqual(r["scene_frames"]["static_redrawn"], 2, r["scene_frames"])
-        expected = self.headless(w, "headless.png", "--compare", ALL_METHODS, "--time", "5", "--size", "640x480")
+        grid = r["layout"]["grid"]
+        self.assertEqual(grid, [0, 0, 360, 480])
+        self.assertEqual(len(r["layout"]["cells"]), 6)
+        expected = self.headless(w, "headless.png", "--compare", ALL_METHODS, "--time", "5", "--size", "360x480")
         self.assertEqual(r["screenshots"][0]["size"], {"width": 640, "height": 480})
+        self.assert_same_bytes(expected, shot, grid)
+        # With the overlay hidden (--no-overlay, or Tab) the grid takes the whole window again.
+        w = Window(self, "compare_key_no_overlay")
+        shot = os.path.join(w.dir, "window.png")
+        rc, r = w.run("--size", "640x480", "--time", "5", "--paused", "--frames", "6", "--no-overlay",
+                      "--script-window", "2:key=C", "--screenshot", shot)
+        w.assert_complete(rc, r)
+        self.assertEqual(r["layout"]["grid"], [0, 0, 640, 480])
+        self.assertEqual(r["layout"]["panels"], {})
+        expected = self.headless(w, "headless.png", "--compare", ALL_METHODS, "--time", "5", "--size", "640x480")
         self.assert_same_bytes(expected, shot)
+
+    def test_no_panel_but_the_strip_covers_a_cell(self):
+        """Issue 21: at 640x480, 800x600 and 1280x720 with 2, 3, 4 and 6 methods, no overlay panel but the
+        timeline strip along the bottom covers more than 2 % of any compare cell (the report's layout)."""
+        for width, height in ((640, 480), (800, 600), (1280, 720)):
+            for methods in ("slerp,nlerp", "slerp,nlerp,euler", "slerp,nlerp,lerp,euler", ALL_METHODS):
+                w = Window(self, f"cover_{width}x{height}_{methods.count(',') + 1}")
+                rc, r = w.run("--size", f"{width}x{height}", "--time", "1", "--paused", "--quit-after", "4",
+                              "--compare", methods)
+                w.assert_complete(rc, r)
+                cells, panels = r["layout"]["cells"], r["layout"]["panels"]
+                self.assertEqual(len(cells), methods.count(",") + 1, r["layout"])
+                self.assertEqual(sorted(panels), ["keyframes", "lab", "stats", "timeline"], r["layout"])
+                for name, (px, py, pw, ph) in panels.items():
+                    if name == "timeline":
+                        continue
+                    for cx, cy, cw, ch in cells:
+                        ix = max(0, min(px + pw, cx + cw) - max(px, cx))
+                        iy = max(0, min(py + ph, cy + ch) - max(py, cy))
+                        self.assertLessEqual(ix * iy, 0.02 * cw * ch,
+                                             f"{width}x{height} {methods}: {name} {panels[name]} over cell "
+                                             f"{[cx, cy, cw, ch]}")
+                OverlayLayoutTest.check_inside(self, w, r, width, height, ("keyframes", "lab", "stats", "timeline"))
 
     def test_compare_option_chooses_the_cells_and_c_turns_it_off(self):
         w = Window(self, "compare_option")

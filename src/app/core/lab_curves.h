@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -34,6 +35,14 @@ struct LabCurves {
 
 // `samples` >= 2; an empty or zero-length clip gives `samples` copies of its one time.
 LabCurves compute_lab_curves(const anim::Clip& clip, std::size_t samples = kLabSamples);
+
+// The speed plot's vertical range: up to the fastest of `methods`, but at most 3x slerp's peak (matrix
+// lerp's spike where its matrix nearly collapses would flatten every other curve), plus 10 %; 1 when all
+// are still.
+float speed_plot_top(const LabCurves& curves, std::span<const anim::Method> methods);
+// The step of the plot's ticks over [0, range]: 1, 2 or 5 times a power of ten, the smallest that gives
+// at most `max_ticks` steps (range <= 0: 1).
+float tick_step(float range, int max_ticks);
 
 // The curves of the clip that plays, recomputed only when its generation (LiveKeyframes::generation:
 // a reload or an edit) differs from the one they were computed for.

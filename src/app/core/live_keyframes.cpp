@@ -106,6 +106,27 @@ bool LiveKeyframes::reload() {
   return false;
 }
 
+bool LiveKeyframes::open(std::filesystem::path path) {
+  io::LoadResult r = load_any_keyframes(path);
+  if (!r.clip) {
+    error_ = path.string() + ": cannot load keyframes";
+    for (const io::Diagnostic& d : r.diagnostics)
+      if (!d.warning) {
+        error_ = d.to_string();
+        break;
+      }
+    return false;
+  }
+  path_ = std::move(path);
+  save_path_.clear();
+  selection_ = {};
+  const bool gltf = is_gltf_path(path_);
+  const std::string text = gltf ? authored_json(path_, *r.clip) : read_keyframes_text(path_);
+  adopt(std::move(*r.clip), author_forms(gltf, text));
+  if (log_) std::fprintf(log_, "keyframes: opened %s (%zu keys)\n", path_.c_str(), clip().size());
+  return true;
+}
+
 bool LiveKeyframes::rebuild() {
   dirty_ = true;
   try {

@@ -41,6 +41,11 @@ class LiveKeyframes {
   // is logged as "keyframes: FILE:L:C: ... (keeping the last good animation)", the first is kept in
   // error() and all of them in rejection().
   bool reload();
+  // Plays another keyframes file from now on (the window's Clips menu): loads `path` like the
+  // constructor and, when it is valid, makes it path() (watched and reloaded from then on, save_path()
+  // back to path()) and logs "keyframes: opened FILE (N keys)". Invalid: nothing changes but error(),
+  // which says why; returns false. Unsaved edits are dropped: the caller asks first (dirty()).
+  bool open(std::filesystem::path path);
 
   const anim::Clip& clip() const { return player_.clip(); }
   // The skull's world matrix at time t of clip(), through the player's cursor sampler: the window's

@@ -1,8 +1,10 @@
 #include "app/core/paths.h"
 
 #include <cstdlib>
-
+#include <optional>
 #include <system_error>
+
+#include "app/core/bundled_clips.h"
 
 namespace qs::app {
 
@@ -24,7 +26,13 @@ std::filesystem::path default_keyframes_path() {
   return asset_path("animations/skull.json");
 }
 std::filesystem::path keyframes_path(const std::string& option) {
-  return option.empty() ? default_keyframes_path() : std::filesystem::path(option);
+  if (option.empty()) return default_keyframes_path();
+  const std::filesystem::path p(option);
+  std::error_code ec;
+  // A bare name that is no file here but a bundled clip's ("turns", "pitch.json") is that clip.
+  if (!p.has_parent_path() && !std::filesystem::exists(p, ec))
+    if (const std::optional<BundledClip> c = find_bundled_clip(option)) return bundled_clip_path(c->name);
+  return p;
 }
 std::filesystem::path user_keyframes_copy() {
   const char* xdg = std::getenv("XDG_DATA_HOME");

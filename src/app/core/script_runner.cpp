@@ -38,7 +38,15 @@ void ScriptRunner::run(const ScriptStep& s, std::uint64_t presented, Clock::time
       if (log_) std::fprintf(log_, "window: script: move forward for %d frames\n", s.frames);
       move_until_ = presented + std::uint64_t(s.frames);
       break;
+    case ScriptStep::Kind::kClip:
+      if (log_) std::fprintf(log_, "window: script: clip %s\n", s.clip.c_str());
+      clip_ = s.clip;
+      break;
   }
+}
+
+std::optional<std::string> ScriptRunner::take_clip() {
+  return std::exchange(clip_, std::nullopt);
 }
 
 double ScriptRunner::minimised_wait(Clock::time_point now, double max_wait, ScriptTarget& target) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "app/core/key.h"
@@ -43,6 +44,8 @@ class ScriptRunner {
   // A move= step walks the camera forward in the frame drawn after `presented` frames.
   bool moving(std::uint64_t presented) const { return presented < move_until_; }
   bool finished() const { return next_ == steps_.size(); }
+  // The bundled clip a clip= step asked for since the last call (the window opens it), if any.
+  std::optional<std::string> take_clip();
 
  private:
   void run(const ScriptStep& s, std::uint64_t presented, Clock::time_point now, ScriptTarget& target);
@@ -51,6 +54,7 @@ class ScriptRunner {
   std::FILE* log_;
   std::size_t next_ = 0;                              // the first step not yet run
   std::optional<Clock::time_point> minimised_until_;  // iconify=MS: minimised until then
+  std::optional<std::string> clip_;                   // clip=NAME, until taken
   std::uint64_t move_until_ = 0;                      // move=N: forward until this many frames were presented
 };
 

@@ -28,7 +28,32 @@ std::string reload(const WindowReport::Reload& r) {
                  {"errors", array(r.errors, error)}});
 }
 
+// "layout": {"cells": [[x, y, w, h], ...], "grid": [x, y, w, h], "panels": {"name": [x, y, w, h], ...}}
+// (panels shown only).
+std::string layout(const WindowReport& r) {
+  const auto cell = [](const std::array<std::uint32_t, 4>& c) {
+    return array(c, [](std::uint32_t v) { return num(std::uint64_t{v}); });
+  };
+  std::vector<Field> panels;
+  if (r.panels_shown)
+    for (const WindowReport::Panel& p : r.panels)
+      panels.emplace_back(p.name.c_str(),
+                          array(std::array{p.x, p.y, p.width, p.height}, [](double v) { return num(v); }));
+  return object(
+      {{"cells", array(r.layout_cells, cell)}, {"grid", cell(r.layout_grid)}, {"panels", object(panels)}});
+}
+
 }  // namespace
+
+void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size_t count, bool panels_shown) {
+  r.layout_cells.clear();
+  r.layout_grid = {};
+  r.panels_shown = panels_shown;
+  if (grid_area.width == 0) return;
+  r.layout_grid = {grid_area.x, grid_area.y, grid_area.width, grid_area.height};
+  for (const render::CellRect& c : render::grid_layout(grid_area, count).cells)
+    r.layout_cells.push_back({c.x, c.y, c.width, c.height});
+}
 
 std::string to_json(const WindowReport& r) {
   const auto screenshot = [](const WindowReport::Screenshot& s) {
@@ -85,6 +110,7 @@ std::string to_json(const WindowReport& r) {
       {"compare", object({{"methods", array(r.compare_methods, [](const std::string& m) { return str(m); })},
                           {"cells", num(r.compare_cells)}})},
       {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
+      {"layout", layout(r)},
   };
   return document(fields);
 }

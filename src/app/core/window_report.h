@@ -4,6 +4,7 @@
 // "complete": false, and once more at exit with "complete": true and the exit code.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "io/diagnostic.h"
+#include "render/compare_grid.h"
 
 namespace qs::app {
 
@@ -89,7 +91,17 @@ struct WindowReport {
   std::uint64_t compare_cells = 0;
   Size overlay_viewport;      // the window size the panels below were laid out in
   std::vector<Panel> panels;  // empty until a frame drew the panels
+  // "layout" (issue 21), at the last frame: each compare cell as x, y, width, height in window pixels
+  // (empty outside compare mode), the grid's area, and whether the panels above were shown in it (Tab hides
+  // them).
+  std::vector<std::array<std::uint32_t, 4>> layout_cells;
+  std::array<std::uint32_t, 4> layout_grid{};  // the area the cells were laid out in (FrameInput::grid_area)
+  bool panels_shown = false;
 };
+
+// The last frame's layout: the cells of `count` methods in `grid_area` (render::grid_layout; width 0:
+// none), and whether the panels were shown.
+void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size_t count, bool panels_shown);
 
 // The report as a JSON object (keys in a fixed order, two-space indented, a newline at the end).
 std::string to_json(const WindowReport& r);

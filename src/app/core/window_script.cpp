@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/core/bundled_clips.h"
+
 namespace qs::app {
 
 namespace {
@@ -14,6 +16,14 @@ long long number(const std::string& s, const std::string& step) {
   if (s.empty() || *end != '\0' || v < 0 || v > 100000000)
     throw std::invalid_argument("--script-window: bad number '" + s + "' in '" + step + "'");
   return v;
+}
+// F:clip=NAME: NAME must be a bundled clip's (the error lists them).
+std::string clip_name(const std::string& name, const std::string& step) {
+  if (const std::optional<BundledClip> c = find_bundled_clip(name)) return c->name;
+  std::string names;
+  for (const BundledClip& c : bundled_clips()) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  throw std::invalid_argument("--script-window: unknown clip '" + name + "' in '" + step +
+                              "' (bundled: " + names + ")");
 }
 Key key_code(const std::string& name, const std::string& step) {
   if (const std::optional<Key> k = key_from_name(name)) return *k;
@@ -38,6 +48,9 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
     } else if (action.rfind("key=", 0) == 0) {
       s.kind = ScriptStep::Kind::kKey;
       s.key = key_code(action.substr(4), step);
+    } else if (action.rfind("clip=", 0) == 0) {
+      s.kind = ScriptStep::Kind::kClip;
+      s.clip = clip_name(action.substr(5), step);
     } else if (action.rfind("move=", 0) == 0) {
       s.kind = ScriptStep::Kind::kMove;
       s.frames = static_cast<int>(number(action.substr(5), step));

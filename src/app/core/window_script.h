@@ -9,7 +9,9 @@
 // unmapped), after which it restores it; `F:restore` restores at once; `F:key=NAME` acts as if the key
 // was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, V, Tab, Space, Home, Left, Right, [, ],
 // Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
-// next N frames as if W were held (a moving camera for the frame-time report and interactive mode).
+// next N frames as if W were held (a moving camera for the frame-time report and interactive mode);
+// `F:clip=NAME` opens a bundled demonstration clip (bundled_clips.h: skull, turns, pitch) as the Clips
+// menu does.
 // ScriptRunner (script_runner.h) plays the steps.
 #pragma once
 
@@ -21,13 +23,14 @@
 namespace qs::app {
 
 struct ScriptStep {
-  enum class Kind { kResize, kIconify, kRestore, kKey, kMove };
+  enum class Kind { kResize, kIconify, kRestore, kKey, kMove, kClip };
   long long frame = 0;
   Kind kind = Kind::kResize;
   int width = 0, height = 0;  // kResize
   int milliseconds = 0;       // kIconify
   Key key = Key::kEscape;     // kKey
   int frames = 0;             // kMove
+  std::string clip;           // kClip: a bundled clip's name
 };
 
 // Throws std::invalid_argument("--script-window: ...") for a malformed script.

@@ -55,6 +55,7 @@ struct WindowState {
   // "Reload / Keep mine" (want_reload: Reload was chosen).
   bool disk_conflict = false;
   bool want_reload = false;
+  std::string want_clip;  // the Clips menu or F:clip=NAME chose this bundled clip (clip_menu.h opens it)
 };
 
 // The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.

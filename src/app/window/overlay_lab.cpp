@@ -2,28 +2,37 @@
 #include "app/window/overlay_lab.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <imgui.h>
+
+#include "app/core/bundled_clips.h"
 
 namespace qs::app {
 
 namespace {
 
-constexpr float kMargin = 6.0f;  // as the other anchored panels (overlay_panels.cpp)
 constexpr ImGuiWindowFlags kAnchored = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
                                        ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoTitleBar;
-// The |ω(t)| plot is 30 % of the window's width within these bounds, 0.4 times as high; the
-// forward-axis inset is a square as high as the plot.
-constexpr float kMinPlotWidth = 236.0f, kMaxPlotWidth = 520.0f, kPlotAspect = 0.4f;
+// The |ω(t)| plot fills the panel's width, kPlotAspect times as high; the forward-axis inset is a square
+// of half the width within these bounds (126 px at 800x600), the current |ω| numbers beside it; both
+// times the panel's height scale (draw_lab_panel).
+constexpr float kPlotAspect = 0.36f, kMinSphere = 80.0f, kMaxSphere = 170.0f;
+constexpr float kAxisGutter = 30.0f;  // left of the plot: the |ω| tick labels
+constexpr float kDotSpacing = 0.5f;   // seconds between the equal-time dots on each sphere path
 // The inset's fixed view of the sphere: yawed and pitched so that paths near the poles and the
 // equator both stay visible (a view straight down +z would fold the front and back halves together).
 constexpr float kSphereYaw = 0.6f, kSpherePitch = 0.45f;  // radians
 const ImU32 kPlotBackground = IM_COL32(10, 10, 14, 200);
 const ImU32 kGrid = IM_COL32(255, 255, 255, 40);
 const ImU32 kTimeMarker = IM_COL32(255, 255, 255, 220);
+const ImU32 kHoverMarker = IM_COL32(255, 230, 120, 160);
+const ImU32 kKeyLine = IM_COL32(255, 255, 255, 70);
+const ImU32 kTickText = IM_COL32(255, 255, 255, 170);
 
 ImU32 colour(anim::Method m, int alpha = 255) {
   const render::Rgba c = render::method_colour(m);
@@ -43,36 +52,89 @@ void method_checkboxes(WindowState& s) {
   }
 }
 
-// |ω(t)| of every selected method over the clip; a vertical line at the current time, ticks at keys.
-void speed_plot(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time,
-                ImVec2 size) {
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 p1(p0.x + size.x, p0.y + size.y);
-  ImGui::Dummy(ImVec2(size.x, size.y));
+// The Clips menu: the bundled demonstration clips (core/bundled_clips.h), opened by clip_menu.h.
+void clip_combo(WindowState& s, const std::string& current) {
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::BeginCombo("clip", current.empty() ? "(own file)" : current.c_str())) {
+    for (const BundledClip& c : bundled_clips()) {
+      if (ImGui::Selectable(c.name, current == c.name)) s.want_clip = c.name;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.what);
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("bundled demonstration clips (assets/animations)");
+}
+
+// Where the speed plot is on screen: time along x, |ω| up, both from zero.
+struct PlotFrame {
+  ImVec2 p0, p1;  // the plotting area
+  float t0 = 0, span = 1, top = 1;
+  float x_of(float t) const { return p0.x + (t - t0) / span * (p1.x - p0.x); }
+  float y_of(float w) const { return p1.y - std::clamp(w / top, 0.0f, 1.0f) * (p1.y - p0.y); }
+  float t_at(float x) const { return t0 + std::clamp((x - p0.x) / (p1.x - p0.x), 0.0f, 1.0f) * span; }
+};
+
+// Tick labels: |ω| on the left of the plot, seconds under it, with faint grid lines.
+void plot_axes(ImDrawList* dl, const PlotFrame& f) {
+  char text[16];
+  const float dy = tick_step(f.top, 4);
+  for (float w = 0.0f; w <= f.top * 1.0001f; w += dy) {
+    const float y = f.y_of(w);
+    dl->AddLine(ImVec2(f.p0.x, y), ImVec2(f.p1.x, y), kGrid);
+    std::snprintf(text, sizeof text, "%.3g", static_cast<double>(w));
+    const ImVec2 sz = ImGui::CalcTextSize(text);
+    dl->AddText(ImVec2(f.p0.x - sz.x - 3, y - sz.y / 2), kTickText, text);
+  }
+  const float dt = tick_step(f.span, std::max(2, static_cast<int>((f.p1.x - f.p0.x) / 40.0f)));
+  for (float t = std::ceil(f.t0 / dt) * dt; t <= f.t0 + f.span * 1.0001f; t += dt) {
+    const float x = f.x_of(t);
+    dl->AddLine(ImVec2(x, f.p1.y), ImVec2(x, f.p1.y + 3), kTickText);
+    std::snprintf(text, sizeof text, "%.3g", static_cast<double>(t));
+    const ImVec2 sz = ImGui::CalcTextSize(text);
+    dl->AddText(ImVec2(std::min(x - sz.x / 2, f.p1.x - sz.x), f.p1.y + 3), kTickText, text);
+  }
+}
+
+// Under the pointer: a line at its time and each method's |ω| there; a click seeks the clock to it.
+void plot_hover(WindowState& s, const anim::Clip& clip, const PlotFrame& f, ImDrawList* dl) {
+  if (!ImGui::IsItemHovered()) return;
+  const float t = f.t_at(ImGui::GetIO().MousePos.x);
+  dl->AddLine(ImVec2(f.x_of(t), f.p0.y), ImVec2(f.x_of(t), f.p1.y), kHoverMarker);
+  if (ImGui::IsItemClicked()) s.clock.seek(t);
+  ImGui::BeginTooltip();
+  ImGui::Text("t = %.2f s (click: go there)", static_cast<double>(t));
+  for (anim::Method m : s.compare_methods)
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colour(m)), "%-6s %6.3f rad/s", anim::method_name(m),
+                       static_cast<double>(anim::angular_speed(clip, m, t)));
+  ImGui::EndTooltip();
+}
+
+// |ω(t)| of every selected method over the clip, with tick values; the current time as a white line,
+// the key times as grey ones; a caption under it says what it shows.
+void speed_plot(WindowState& s, const LabCurves& curves, const anim::Clip& clip, float width, float scale) {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float height = std::round(width * kPlotAspect * scale), line = ImGui::GetTextLineHeight();
+  ImGui::InvisibleButton("##speed", ImVec2(width, height + line + 4));
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, p1, kPlotBackground);
-  // Up to the fastest selected method, but at most 3x slerp's peak: matrix lerp's spike where its
-  // matrix nearly collapses would otherwise flatten every other curve (clipped curves run along the top).
-  float top = 0.0f;
-  for (anim::Method m : s.compare_methods) top = std::max(top, curves.of(m).max_speed);
-  const float slerp_peak = curves.of(anim::Method::Slerp).max_speed;
-  if (slerp_peak > 0.0f) top = std::min(top, 3.0f * slerp_peak);
-  top = top > 0.0f ? top * 1.1f : 1.0f;
-  const float t0 = curves.times.front(), t1 = curves.times.back();
-  const float span = t1 > t0 ? t1 - t0 : 1.0f;
-  const auto x_of = [&](float t) { return p0.x + (t - t0) / span * size.x; };
-  const auto y_of = [&](float w) { return p1.y - std::clamp(w / top, 0.0f, 1.0f) * (size.y - 14.0f); };
-  for (float k : clip.times()) dl->AddLine(ImVec2(x_of(k), p0.y + 14.0f), ImVec2(x_of(k), p1.y), kGrid);
+  PlotFrame f{ImVec2(at.x + kAxisGutter, at.y + line / 2), ImVec2(at.x + width - 4, at.y + height)};
+  f.t0 = curves.times.front();
+  f.span = curves.times.back() > f.t0 ? curves.times.back() - f.t0 : 1.0f;
+  f.top = speed_plot_top(curves, s.compare_methods);
+  dl->AddRectFilled(f.p0, f.p1, kPlotBackground);
+  plot_axes(dl, f);
+  for (float k : clip.times()) dl->AddLine(ImVec2(f.x_of(k), f.p0.y), ImVec2(f.x_of(k), f.p1.y), kKeyLine);
   std::vector<ImVec2> pts(curves.times.size());
   for (anim::Method m : s.compare_methods) {
     const LabCurve& c = curves.of(m);
-    for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = ImVec2(x_of(curves.times[i]), y_of(c.speed[i]));
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = ImVec2(f.x_of(curves.times[i]), f.y_of(c.speed[i]));
     dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour(m), 0, 2.0f);
   }
-  dl->AddLine(ImVec2(x_of(time), p0.y + 14.0f), ImVec2(x_of(time), p1.y), kTimeMarker, 1.0f);
-  char text[64];
-  std::snprintf(text, sizeof text, "|w(t)| rad/s, top %.2f", static_cast<double>(top));
-  dl->AddText(ImVec2(p0.x + 3, p0.y + 1), IM_COL32(255, 255, 255, 200), text);
+  const float now = s.clock.time();
+  dl->AddLine(ImVec2(f.x_of(now), f.p0.y), ImVec2(f.x_of(now), f.p1.y), kTimeMarker, 1.0f);
+  plot_hover(s, clip, f, dl);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextDisabled("angular speed |w| of each method (rad/s) against time (s)");
+  ImGui::PopTextWrapPos();
 }
 
 // The forward axis on the unit sphere, orthographic; the far hemisphere's part of a path is faint.
@@ -90,8 +152,26 @@ struct SphereView {
   }
 };
 
-void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float time,
-                  float side) {
+// One method's path with a dot every kDotSpacing seconds: equal time apart, so where two methods share
+// a path (slerp and nlerp) their dots still show their different pace. Dots are drawn larger for
+// methods later in the selection, so that coinciding dots stay visible as rings.
+void sphere_path(ImDrawList* dl, const SphereView& view, const LabCurves& curves, anim::Method m,
+                 float ring) {
+  const LabCurve& c = curves.of(m);
+  const float dt = curves.times.size() > 1 ? curves.times[1] - curves.times[0] : 1.0f;
+  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kDotSpacing / dt)));
+  for (std::size_t i = 0; i < c.forward.size(); ++i) {
+    bool fa = false, fb = false;
+    const ImVec2 b = view.project(c.forward[i], fb);
+    if (i > 0) {
+      const ImVec2 a = view.project(c.forward[i - 1], fa);
+      dl->AddLine(a, b, colour(m, fa && fb ? 230 : 60), 1.2f);
+    }
+    if (i % every == 0) dl->AddCircle(b, ring, colour(m, fb ? 255 : 90), 8, 1.2f);
+  }
+}
+
+void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Clip& clip, float side) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(side, side));
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -106,36 +186,43 @@ void sphere_inset(const WindowState& s, const LabCurves& curves, const anim::Cli
     if (i > 0) dl->AddLine(prev, q, front ? kGrid : IM_COL32(255, 255, 255, 15));
     prev = q;
   }
+  for (std::size_t i = 0; i < s.compare_methods.size(); ++i)
+    sphere_path(dl, view, curves, s.compare_methods[i], 1.5f + 0.5f * static_cast<float>(i));
   for (anim::Method m : s.compare_methods) {
-    const LabCurve& c = curves.of(m);
-    for (std::size_t i = 1; i < c.forward.size(); ++i) {
-      bool fa = false, fb = false;
-      const ImVec2 a = view.project(c.forward[i - 1], fa), b = view.project(c.forward[i], fb);
-      dl->AddLine(a, b, colour(m, fa && fb ? 255 : 70), 1.5f);
-    }
-    const ImVec2 now = view.project(anim::forward_axis(clip, m, time), front);
-    dl->AddCircleFilled(now, 3.0f, colour(m, front ? 255 : 110));
+    const ImVec2 now = view.project(anim::forward_axis(clip, m, s.clock.time()), front);
+    dl->AddCircleFilled(now, 3.5f, colour(m, front ? 255 : 110));
   }
-  dl->AddText(ImVec2(p0.x + 3, p0.y + 1), IM_COL32(255, 255, 255, 200), "forward axis");
+  dl->AddText(ImVec2(p0.x + 3, p0.y + 1), IM_COL32(255, 255, 255, 200),
+              side < 100 ? "forward" : "forward axis");
+}
+
+// Each selected method's |ω| at the current time, in its colour, beside the sphere.
+void speed_now(const WindowState& s, const anim::Clip& clip) {
+  ImGui::BeginGroup();
+  ImGui::TextUnformatted("|w| now, rad/s");
+  for (anim::Method m : s.compare_methods)
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colour(m)), "%-6s %6.3f", anim::method_name(m),
+                       static_cast<double>(anim::angular_speed(clip, m, s.clock.time())));
+  ImGui::TextDisabled("dots: every %.2g s", static_cast<double>(kDotSpacing));
+  ImGui::EndGroup();
 }
 
 }  // namespace
 
-PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip, float bottom,
-                         bool right) {
-  const float x = right ? ImGui::GetMainViewport()->Size.x - kMargin : kMargin;
-  ImGui::SetNextWindowPos(ImVec2(x, bottom - kMargin), ImGuiCond_Always, ImVec2(right ? 1.0f : 0.0f, 1.0f));
+PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip,
+                         const std::string& clip_name, ImVec2 bottom_left, float width, float scale) {
+  ImGui::SetNextWindowPos(bottom_left, ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, FLT_MAX));
   ImGui::SetNextWindowBgAlpha(0.6f);
   PanelRect r{"lab"};
   if (ImGui::Begin("Interpolation lab", nullptr, kAnchored)) {
-    const float time = state.clock.time();
-    const float plot_width =
-        std::clamp(ImGui::GetMainViewport()->Size.x * 0.3f, kMinPlotWidth, kMaxPlotWidth);
-    const ImVec2 plot(plot_width, std::round(plot_width * kPlotAspect));
+    const float inner = width - 2 * ImGui::GetStyle().WindowPadding.x;
+    clip_combo(state, clip_name);
     method_checkboxes(state);
-    speed_plot(state, curves, clip, time, plot);
+    speed_plot(state, curves, clip, inner, scale);
+    sphere_inset(state, curves, clip, std::clamp(std::round(inner * 0.5f * scale), kMinSphere, kMaxSphere));
     ImGui::SameLine();
-    sphere_inset(state, curves, clip, time, plot.y);
+    speed_now(state, clip);
     const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
     r = {"lab", p.x, p.y, sz.x, sz.y};
   }

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "app/core/clip_menu.h"
 #include "app/window/overlay_lab.h"
 
 namespace qs::app {
@@ -86,7 +87,7 @@ void shadowed_text(const char* text, float wrap) {
 // on the stats text does not look around.
 // `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
 // bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
-void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 at, ImVec2 pivot,
+void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, ImVec2 at, ImVec2 pivot,
                 float max_width, std::vector<PanelRect>& out) {
   ImGui::SetNextWindowPos(at, ImGuiCond_Always, pivot);
   const ImGuiWindowFlags flags =
@@ -100,8 +101,20 @@ void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 a
     shadowed_text(text, wrap);
     interactive_toggle(s, wrap);
     // The rotation drawn this frame (issue 21): the quaternion slerp produced, then its axis and angle.
-    shadowed_text(quat_text(live).c_str(), wrap);
-    shadowed_text(axis_angle_text(live).c_str(), wrap);
+    if (live) {
+      shadowed_text(quat_text(*live).c_str(), wrap);
+      // "axis (x, y, z)" and "angle A deg" on one line when both fit, else one under the other: a line
+      // never breaks inside a number.
+      const std::string aa = axis_angle_text(*live);
+      const std::size_t cut = aa.find("  angle");
+      shadowed_text(aa.substr(0, cut).c_str(), wrap);
+      if (cut != std::string::npos) {
+        const std::string angle = aa.substr(cut + 2);
+        if (ImGui::GetItemRectSize().x + ImGui::CalcTextSize(angle.c_str()).x + 14 <= wrap)
+          ImGui::SameLine(0, 14);
+        shadowed_text(angle.c_str(), wrap);
+      }
+    }
     record_panel(out, "stats");
   }
   ImGui::End();
@@ -181,19 +194,22 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
   return height;
 }
 
-// The columns of each display (name, stretch weight): axis-angle's are the table as it always was (no
-// room for more in the 20 % budget); the quaternion display has q next to the axis and degrees, the
-// roll-pitch-yaw display has them in place of axis and degrees, and both end with the arc to the next key
-// (the panel is wider then).
+// The columns of each display (name, stretch weight): every display ends with the arc slerp walks to the
+// next key (Ω, with "flip" when it took the short way); the quaternion display has q next to the axis and
+// degrees, or in their place when the panel is narrower than kWideQuaternionTable (so no column is cut
+// off at 640x480); the roll-pitch-yaw display has them in place of axis and degrees.
 struct Column {
   const char* name;
   float weight;
 };
-std::vector<Column> key_columns(RotationDisplay d) {
+constexpr float kWideQuaternionTable = 400.0f;  // pixels: room for axis, degrees and q side by side
+std::vector<Column> key_columns(RotationDisplay d, float width) {
   switch (d) {
     case RotationDisplay::AxisAngle:
-      return {{"t", 0.5f}, {"translate", 1.9f}, {"scale", 1.0f}, {"axis", 1.2f}, {"deg", 0.8f}};
+      return {{"t", 0.45f},   {"translate", 1.7f}, {"scale", 0.8f},
+              {"axis", 1.2f}, {"deg", 0.6f},       {"arc", 1.0f}};
     case RotationDisplay::Quaternion:
+      if (width < kWideQuaternionTable) return {{"t", 0.4f}, {"q (x y z w)", 4.4f}, {"arc", 1.6f}};
       return {{"t", 0.4f}, {"axis", 1.0f}, {"deg", 0.8f}, {"q (x y z w)", 4.6f}, {"arc", 1.8f}};
     case RotationDisplay::Euler:
       break;
@@ -247,7 +263,7 @@ void key_cell(const std::string& name, const KeyRow& r, const anim::Keyframe* k,
 // The keys as a table; a click selects a row. `keys` are the rows' keyframes (empty when the clip has
 // no keyframe view: the quaternion and arc cells stay blank then).
 void key_list(WindowState& s, const std::vector<KeyRow>& rows, std::span<const anim::Keyframe> keys) {
-  const std::vector<Column> cols = key_columns(s.rotation_display);
+  const std::vector<Column> cols = key_columns(s.rotation_display, ImGui::GetContentRegionAvail().x);
   const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
   const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
@@ -348,13 +364,16 @@ void key_actions(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher) {
 
 // The collapsible side panel, anchored to the top-right corner above the timeline strip.
 void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, float bottom,
-                    std::vector<PanelRect>& out) {
+                    const PanelRect* column, std::vector<PanelRect>& out) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   // Wider for the quaternion and Euler columns, only while they are shown: the default display keeps the
-  // overlay within its 20 % budget (tests/window), these two cover more of the scene when chosen.
+  // overlay within its 20 % budget (tests/window), these two cover more of the scene when chosen. In
+  // compare mode's column, the column's width.
   const bool wide = s.rotation_display != RotationDisplay::AxisAngle;
-  const float width = std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 150.0f, wide ? 460.0f : 300.0f);
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
+  const float width = column ? column->width - 2 * kMargin
+                             : std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 150.0f, wide ? 460.0f : 300.0f);
+  const float right = column ? column->x + column->width : vp->Size.x;
+  ImGui::SetNextWindowPos(ImVec2(right - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_FirstUseEver);
   // Compare mode folds the table away (it would hide a cell) and unfolds it again when it ends.
@@ -395,25 +414,34 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
 }  // namespace
 
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats, const LabCurves* lab, bool lab_at_right) {
+                                   const WindowStats& stats, const LabCurves* lab, PanelRect column) {
   std::vector<PanelRect> out;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float strip = timeline_strip(state, keys, out);
-  const bool with_lab = state.compare && lab;
-  if (with_lab) out.push_back(draw_lab_panel(state, *lab, keys.clip(), vp->Size.y - strip, lab_at_right));
-  const PanelRect lab_rect = with_lab ? out.back() : PanelRect{};
-  // The side panel ends above the lab panel when that shares the right edge.
-  keyframe_panel(state, keys, watcher, with_lab && lab_at_right ? lab_rect.y : vp->Size.y - strip, out);
-  state.compare_changed = false;
+  const float strip_top = vp->Size.y - timeline_strip(state, keys, out);
   // From the sampler that gives the renderer its world matrix for this time (LiveKeyframes::pose).
   const math::Quat live = keys.pose(state.clock.time()).rotation;
-  const float panel_left = out.back().x;
-  if (!with_lab)
-    stats_line(state, stats, live, ImVec2(kMargin, kMargin), ImVec2(0, 0),
-               std::max(120.0f, panel_left - 3 * kMargin), out);
-  else
-    stats_line(state, stats, live, ImVec2(lab_rect.x, lab_rect.y - kMargin), ImVec2(0, 1),
-               std::max(120.0f, lab_at_right ? lab_rect.width : panel_left - lab_rect.x - 2 * kMargin), out);
+  const bool with_lab = state.compare && lab;
+  if (!with_lab) {
+    keyframe_panel(state, keys, watcher, strip_top, nullptr, out);
+    state.compare_changed = false;
+    stats_line(state, stats, &live, ImVec2(kMargin, kMargin), ImVec2(0, 0),
+               std::max(120.0f, out.back().x - 3 * kMargin), out);
+    return out;
+  }
+  // Compare mode: the lab at the bottom of the panels' column (compare_layout.h), the stats above it and
+  // the folded Keyframes panel at its top; without a column (a small window), at the left over the grid.
+  const bool col = column.width > 0;
+  const float x = col ? column.x + kMargin : kMargin;
+  const float width = col ? column.width - 2 * kMargin : std::min(vp->Size.x - 2 * kMargin, 300.0f);
+  // Smaller plots in a low window, so that the column holds the lab, the stats and the Keyframes title.
+  const float scale = std::clamp((vp->Size.y - 336.0f) / 264.0f, 0.5f, 1.2f);  // 1 at 600 px
+  out.push_back(draw_lab_panel(state, *lab, keys.clip(), current_clip_name(keys),
+                               ImVec2(x, strip_top - kMargin), width, scale));
+  const PanelRect lab_rect = out.back();
+  // The live quaternion is slerp's: the lab's numbers stand for all the methods here.
+  stats_line(state, stats, nullptr, ImVec2(x, lab_rect.y - kMargin), ImVec2(0, 1), width, out);
+  keyframe_panel(state, keys, watcher, out.back().y, col ? &column : nullptr, out);
+  state.compare_changed = false;
   return out;
 }
 

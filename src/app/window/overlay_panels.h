@@ -28,13 +28,14 @@ struct PanelRect {
 // A compact layout re-anchored every frame from the window size: one line of stats at the top left with
 // the interactive-mode checkbox (I) after it and the rotation drawn this frame (q and axis + angle) under
 // it, the collapsible Keyframes panel at the right edge (wider while V shows its rotations as quaternions
-// or roll-pitch-yaw, with the arc between keys), the slim timeline strip (with the Controls popup behind
-// `?`) along the bottom; in compare mode with `lab` given, the interpolation lab's panel at the bottom
-// left above the strip (bottom right with `lab_at_right`: the grid's empty cell is there; overlay_lab.h),
-// and the stats line above it instead of at the top. Returns the rectangles of the panels drawn.
+// or roll-pitch-yaw), the slim timeline strip (with the Controls popup behind `?`) along the bottom. In
+// compare mode with `lab` given, the panels go into `column` (compare_layout.h's, beside the grid: the
+// interpolation lab's panel at its bottom above the strip, overlay_lab.h, the stats above it, the folded
+// Keyframes panel at its top); without one (width 0: a small window) the lab sits at the bottom left.
+// Returns the rectangles of the panels drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
                                    const WindowStats& stats, const LabCurves* lab = nullptr,
-                                   bool lab_at_right = false);
+                                   PanelRect column = {});
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

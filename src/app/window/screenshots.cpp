@@ -23,13 +23,17 @@ void write_png(media::PngWriter& writer, const std::string& path, const std::uin
 }  // namespace
 
 render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
-                                                 std::vector<anim::Method> labels, media::PngWriter& png,
+                                                 std::vector<anim::Method> labels,
+                                                 const render::CellRect& grid_area, media::PngWriter& png,
                                                  WindowReport& report, std::string* status) {
   if (request.overlay) labels.clear();
-  return [&png, &report, status, path = request.path, overlay = request.overlay, labels = std::move(labels)](
-             const std::uint8_t* rgba, VkExtent2D e) {
+  return [&png, &report, status, path = request.path, overlay = request.overlay, labels = std::move(labels),
+          area = grid_area](const std::uint8_t* rgba, VkExtent2D e) {
+    // The renderer's grid: in the area when it lies inside the image, else the whole image (renderer.cpp).
+    const bool inside = area.width > 0 && area.x + area.width <= e.width && area.y + area.height <= e.height;
+    const render::CellRect where = inside ? area : render::CellRect{0, 0, e.width, e.height};
     const render::GridLayout grid =
-        labels.empty() ? render::GridLayout{} : render::grid_layout(e.width, e.height, labels.size());
+        labels.empty() ? render::GridLayout{} : render::grid_layout(where, labels.size());
     if (grid.cells.empty()) {
       write_png(png, path, rgba, e, status);
     } else {

@@ -11,15 +11,17 @@
 #include "app/core/capture_controller.h"
 #include "app/core/window_report.h"
 #include "media/png_writer.h"
+#include "render/compare_grid.h"
 #include "render/window_target.h"
 
 namespace qs::app {
 
 // `labels`: the compare grid's methods, in cell order (empty: one view, nothing stamped; ignored for an
-// overlay screenshot). `status`, when given, receives "saved PATH". `png`, `report` and `status` must
-// outlive the capture.
+// overlay screenshot), their grid in `grid_area` (FrameInput::grid_area). `status`, when given, receives
+// "saved PATH". `png`, `report` and `status` must outlive the capture.
 render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
-                                                 std::vector<anim::Method> labels, media::PngWriter& png,
+                                                 std::vector<anim::Method> labels,
+                                                 const render::CellRect& grid_area, media::PngWriter& png,
                                                  WindowReport& report, std::string* status);
 
 }  // namespace qs::app

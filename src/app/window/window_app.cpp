@@ -15,8 +15,11 @@
 #include <imgui.h>
 
 #include "anim/compare.h"
+#include "app/core/bundled_clips.h"
 #include "app/core/camera.h"
 #include "app/core/capture_controller.h"
+#include "app/core/clip_menu.h"
+#include "app/core/compare_layout.h"
 #include "app/core/compare_options.h"
 #include "app/core/editor_session.h"
 #include "app/core/exit_codes.h"
@@ -103,6 +106,7 @@ class WindowApp {
   MinimisedTracker minimised_;
   StatusLog status_log_;
   LabCurvesCache lab_;
+  CompareLayout layout_;                // compare mode's grid and panel column in this frame
   std::vector<glm::mat4> cell_worlds_;  // this frame's compare cells
   bool up_reported_ = false;            // the report says the first frame was presented
   IdleGate idle_;
@@ -144,6 +148,7 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
 
 void WindowApp::handle_keys() {
   for (Key k : win_.take_key_presses()) apply_key(k, state_, camera_);
+  open_requested_clip(editor_.keys(), state_);  // the Clips menu's choice, or the script's clip=
 }
 
 void WindowApp::apply_msaa_request() {
@@ -175,9 +180,9 @@ render::Camera WindowApp::update_camera(double dt) {
 void WindowApp::capture(const CaptureRequest& request) {
   std::vector<anim::Method> labels;
   if (state_.compare) labels = state_.compare_methods;
-  gpu_.target().capture_next(
-      screenshot_capture(request, std::move(labels), png_, report_, request.user ? &state_.status : nullptr),
-      request.overlay);
+  gpu_.target().capture_next(screenshot_capture(request, std::move(labels), layout_.grid, png_, report_,
+                                                request.user ? &state_.status : nullptr),
+                             request.overlay);
 }
 
 void WindowApp::update_stats(double dt) {
@@ -201,9 +206,10 @@ void WindowApp::build_overlay(const render::Camera& cam) {
   overlay.begin_frame();
   const VkExtent2D e = gpu_.renderer().extent();
   LiveKeyframes& keys = editor_.keys();
+  layout_ = compare_layout(e.width, e.height, state_.show_panels);
   if (state_.compare) {
     // Where the renderer puts the cells (the motion path is not drawn: it belongs to one full view).
-    draw_cell_labels(render::grid_layout(e.width, e.height, state_.compare_methods.size()),
+    draw_cell_labels(render::grid_layout(layout_.grid, state_.compare_methods.size()),
                      state_.compare_methods);
   } else if (state_.show_path) {
     const glm::mat4 vp =
@@ -215,11 +221,10 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
     report_.panels.clear();
-    // The lab panel goes into the grid's empty cell (bottom right) when there is one.
-    const render::GridLayout grid = render::grid_layout(e.width, e.height, state_.compare_methods.size());
-    const bool lab_right = !grid.cells.empty() && grid.cells.size() < std::size_t{grid.columns} * grid.rows;
     const LabCurves* lab = state_.compare ? &lab_.get(keys.clip(), keys.generation()) : nullptr;
-    for (const PanelRect& p : draw_panels(state_, keys, editor_.watcher(), stats_, lab, lab_right))
+    const render::CellRect& c = layout_.column;
+    const PanelRect column{"column", float(c.x), float(c.y), float(c.width), float(c.height)};
+    for (const PanelRect& p : draw_panels(state_, keys, editor_.watcher(), stats_, lab, column))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
   }
   overlay.end_frame();
@@ -241,6 +246,8 @@ void WindowApp::report_frame(bool drawn, bool trilinear) {
   if (state_.compare)
     for (anim::Method m : state_.compare_methods) report_.compare_methods.emplace_back(anim::method_name(m));
   report_.compare_cells = gpu_.renderer().last_cells();
+  report_layout(report_, report_.compare_cells > 0 ? layout_.grid : render::CellRect{},
+                state_.compare_methods.size(), state_.show_panels);
   if (!up_reported_ && gpu_.target().presented() > 0) {
     up_reported_ = true;
     fill_idle();
@@ -335,7 +342,8 @@ bool WindowApp::frame(double dt) {
                               .tag = target.presented(),
                               .camera = &cam,
                               .trilinear = trilinear,
-                              .cells = cell_worlds_};
+                              .cells = cell_worlds_,
+                              .grid_area = layout_.grid};
   report_frame(gpu_.renderer().render_frame(target, fi), trilinear);
 
   const bool done = captures_.run_over(target.presented(), quitting);
@@ -383,7 +391,8 @@ bool WindowApp::idle(bool content_changed) {
                     .camera_moving = camera_moved_ || win_.holding_movement() || script_.moving(presented),
                     .input = win_.take_any_event(),
                     .ui_animating = ImGui::GetIO().WantTextInput,
-                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload,
+                    .content_changed = content_changed || state_.want_msaa_change || state_.want_reload ||
+                                       !state_.want_clip.empty(),
                     .capture_pending = state_.want_screenshot,
                     .script_pending = !script_.finished(),
                     .quitting = state_.want_quit};
@@ -404,6 +413,7 @@ int WindowApp::run() {
             o_.quit_after_seconds)
       state_.want_quit = true;
     script_.run_due(gpu_.target().presented(), std::chrono::steady_clock::now(), win_);
+    if (std::optional<std::string> clip = script_.take_clip()) state_.want_clip = *clip;
     const SurfaceState s = prepare_surface();
     if (s == SurfaceState::kQuit) break;  // closed or signalled with no frame to show
     if (s == SurfaceState::kMinimised)
@@ -433,7 +443,8 @@ int run_window(const WindowOptions& o) {
   SceneAssets assets = load_scene_assets(o.scene);
   LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
                      {o.scene.animation, o.scene.node});
-  if (o.scene.keyframes.empty()) keys.set_save_path(user_keyframes_copy());  // never the bundled file
+  // Never the bundled file: edits of a bundled clip are saved to the user's copy of it.
+  if (const std::optional<BundledClip> b = bundled_clip_of(keys.path())) keys.set_save_path(user_copy_of(*b));
   const VkExtent2D size = parse_size(o.scene.size);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
