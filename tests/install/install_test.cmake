@@ -59,3 +59,35 @@ endforeach()
 if(NOT EXISTS ${WORK}/f.png)
   message(FATAL_ERROR "installed quatskull render wrote no f.png")
 endif()
+
+# The bundled demonstration clips (src/app/core/bundled_clips.h) are installed, valid, and found by name
+# (--keyframes NAME) from another directory: by `pose` and, under Xvfb when there is one, by the window.
+foreach(clip skull turns pitch)
+  set(file ${PREFIX}/share/quatskull/assets/animations/${clip}.json)
+  execute_process(COMMAND ${PREFIX}/bin/quatskull check ${file} WORKING_DIRECTORY ${WORK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "installed quatskull check ${file} exited ${rc}:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${PREFIX}/bin/quatskull pose --keyframes ${clip} --time 1 WORKING_DIRECTORY ${WORK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE by_name ERROR_VARIABLE err)
+  execute_process(COMMAND ${PREFIX}/bin/quatskull pose --keyframes ${file} --time 1 WORKING_DIRECTORY ${WORK}
+                  OUTPUT_VARIABLE by_path)
+  if(NOT rc EQUAL 0 OR NOT by_name STREQUAL by_path)
+    message(FATAL_ERROR "installed quatskull pose --keyframes ${clip} exited ${rc} or differs from the file's "
+                        "pose:\n${by_name}\n${by_path}\n${err}")
+  endif()
+endforeach()
+if(XVFB_RUN)
+  execute_process(COMMAND ${XVFB_RUN} -a ${PREFIX}/bin/quatskull --keyframes pitch --paused --quit-after 3
+                          --report ${WORK}/window.json
+                  WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(READ ${WORK}/window.json report)
+  string(JSON path GET "${report}" clip path)
+  string(JSON keys GET "${report}" clip keys)
+  if(NOT rc EQUAL 0 OR NOT path STREQUAL "${PREFIX}/share/quatskull/assets/animations/pitch.json" OR
+     NOT keys EQUAL 7)
+    message(FATAL_ERROR "installed quatskull --keyframes pitch exited ${rc}, played '${path}' (${keys} keys):\n"
+                        "${out}\n${err}")
+  endif()
+endif()

@@ -4,10 +4,12 @@
 # Xvfb (not label unit: they need X and Vulkan).
 add_executable(window_unit_tests camera_test.cpp capture_controller_test.cpp cli_options_test.cpp
   clip_player_test.cpp compare_mode_test.cpp editor_session_test.cpp frame_stats_test.cpp frame_times_test.cpp
-  file_watcher_test.cpp idle_gate_test.cpp key_actions_test.cpp live_keyframes_test.cpp
+  file_watcher_test.cpp idle_gate_test.cpp key_actions_test.cpp lab_test.cpp live_keyframes_test.cpp
   live_keyframes_gltf_test.cpp quat_display_test.cpp script_runner_test.cpp window_controls_test.cpp
   window_events_test.cpp window_report_test.cpp)
 target_link_libraries(window_unit_tests PRIVATE qs_defaults qs_app_core qs_test_support GTest::gtest_main)
+# lab_test.cpp reads the bundled clips from the source tree (the test binary has no data_dir()).
+target_compile_definitions(window_unit_tests PRIVATE QS_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(window_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
 # The window layer without a window: the overlay's widgets in a headless ImGui context (no GPU) and

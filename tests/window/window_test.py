@@ -496,6 +496,35 @@ class CompareModeTest(unittest.TestCase):
         self.assertEqual(r["compare"], {"methods": [], "cells": 0})
         self.assert_same_bytes(self.headless(w, "plain.png", "--time", "7", "--size", "480x360"), shot)
 
+    def test_clip_hook_plays_a_bundled_clip(self):
+        """F:clip=NAME (the lab's clip menu) plays a bundled demonstration clip from its start, and Save would
+        write the user's copy of it, never the installed file; a name that is no bundled clip is refused."""
+        w = Window(self, "clip_pitch")
+        shot = os.path.join(w.dir, "window.png")
+        env_home = os.path.join(w.dir, "xdg")
+        os.environ["XDG_DATA_HOME"] = env_home
+        try:
+            rc, r = w.run("--size", "320x240", "--time", "3", "--paused", "--frames", "8", "--script-window",
+                          "2:clip=pitch", "--screenshot", shot)
+        finally:
+            del os.environ["XDG_DATA_HOME"]
+        w.assert_complete(rc, r)
+        clip = r["clip"]
+        self.assertEqual(os.path.basename(clip["path"]), "pitch.json", clip)
+        self.assertEqual(os.path.realpath(os.path.dirname(clip["path"])),
+                         os.path.realpath(os.path.join(os.path.dirname(QS), "..", "share", "quatskull", "assets",
+                                                       "animations")), clip)
+        self.assertEqual(clip["save_path"], os.path.join(env_home, "quatskull", "pitch.json"), clip)
+        self.assertEqual((clip["keys"], clip["start"], clip["end"]), (7, 0, 12), clip)
+        self.assertEqual(r["animation_time"], 0, r)  # the new clip starts at its start (paused)
+        self.assert_same_bytes(self.headless(w, "pitch_t0.png", "--keyframes", "pitch", "--time", "0", "--size",
+                                             "320x240"), shot)
+        p = subprocess.run([QS, "--script-window", "2:clip=nosuch", "--quit-after", "1"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 1, p.stderr)  # as every malformed --script-window
+        self.assertIn("unknown clip 'nosuch'", p.stderr)
+        self.assertIn("skull, turns, pitch", p.stderr)
+
     def test_r_resets_the_moved_camera(self):
         w = Window(self, "camera_reset")
         shot = os.path.join(w.dir, "window.png")

@@ -33,4 +33,9 @@ bool open_requested_clip(LiveKeyframes& keys, WindowState& state) {
   return true;
 }
 
+void report_clip(WindowReport& report, const LiveKeyframes& keys) {
+  report.clip = {keys.path().string(), keys.save_path().string(), keys.clip().size(),
+                 keys.clip().start_time(), keys.clip().end_time()};
+}
+
 }  // namespace qs::app

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/core/live_keyframes.h"
+#include "app/core/window_report.h"
 #include "app/core/window_state.h"
 
 namespace qs::app {
@@ -19,5 +20,8 @@ std::string current_clip_name(const LiveKeyframes& keys);
 // them first) or when the file cannot be loaded (the status line says why); the old clip keeps playing.
 // Returns true when it opened the clip.
 bool open_requested_clip(LiveKeyframes& keys, WindowState& state);
+
+// The report's "clip": keys.path(), keys.save_path(), the clip's key count and time range.
+void report_clip(WindowReport& report, const LiveKeyframes& keys);
 
 }  // namespace qs::app

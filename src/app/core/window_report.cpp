@@ -111,6 +111,11 @@ std::string to_json(const WindowReport& r) {
                           {"cells", num(r.compare_cells)}})},
       {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
       {"layout", layout(r)},
+      {"clip", object({{"path", str(r.clip.path)},
+                       {"save_path", str(r.clip.save_path)},
+                       {"keys", num(r.clip.keys)},
+                       {"start", num(r.clip.start)},
+                       {"end", num(r.clip.end)}})},
   };
   return document(fields);
 }

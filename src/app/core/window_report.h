@@ -97,6 +97,12 @@ struct WindowReport {
   std::vector<std::array<std::uint32_t, 4>> layout_cells;
   std::array<std::uint32_t, 4> layout_grid{};  // the area the cells were laid out in (FrameInput::grid_area)
   bool panels_shown = false;
+  // The clip playing (the file, where Save writes, its keys and length), as of the last snapshot.
+  struct Clip {
+    std::string path, save_path;
+    std::uint64_t keys = 0;
+    double start = 0.0, end = 0.0;
+  } clip;
 };
 
 // The last frame's layout: the cells of `count` methods in `grid_area` (render::grid_layout; width 0:

@@ -371,7 +371,7 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   // compare mode's column, the column's width.
   const bool wide = s.rotation_display != RotationDisplay::AxisAngle;
   const float width = column ? column->width - 2 * kMargin
-                             : std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 150.0f, wide ? 460.0f : 300.0f);
+                             : std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 220.0f, wide ? 460.0f : 300.0f);
   const float right = column ? column->x + column->width : vp->Size.x;
   ImGui::SetNextWindowPos(ImVec2(right - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));

@@ -263,6 +263,7 @@ void WindowApp::report_stats() {
   report_.frame_time_still = frame_stats_.times().still();
   report_.frame_time_moving = frame_stats_.times().moving();
   report_.scene_frames = frame_stats_.scene_frames();
+  report_clip(report_, editor_.keys());
   fill_idle();
 }
 
