@@ -9,7 +9,9 @@
 // unmapped), after which it restores it; `F:restore` restores at once; `F:key=NAME` acts as if the key
 // was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, V, Tab, Space, Home, Left, Right, [, ],
 // Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
-// next N frames as if W were held (a moving camera for the frame-time report and interactive mode).
+// next N frames as if W were held (a moving camera for the frame-time report and interactive mode);
+// `F:clip=NAME` opens a bundled demonstration clip (bundled_clips.h: skull, turns, pitch) as the Clips
+// menu does.
 // The editor's steps (issue 21): `F:focus=K.FIELD` puts the keyboard focus into that field's text entry
 // of key K, as a Ctrl+click does (FIELD: a key_field_name of key_field.h: time, translation.x|y|z,
 // scale, scale.x|y|z, axis.x|y|z, degrees, quaternion.x|y|z|w); `F:edit=K.FIELD=VALUE` sets it as if
@@ -28,7 +30,7 @@
 namespace qs::app {
 
 struct ScriptStep {
-  enum class Kind { kResize, kIconify, kRestore, kKey, kMove, kFocus, kEdit, kAnswer, kClose };
+  enum class Kind { kResize, kIconify, kRestore, kKey, kMove, kFocus, kEdit, kAnswer, kClose, kClip };
   long long frame = 0;
   Kind kind = Kind::kResize;
   int width = 0, height = 0;                    // kResize
@@ -37,6 +39,7 @@ struct ScriptStep {
   int frames = 0;                               // kMove
   FieldRequest field;                           // kFocus, kEdit (with its value)
   PromptAnswer answer = PromptAnswer::kCancel;  // kAnswer
+  std::string clip;                             // kClip: a bundled clip's name
 };
 
 // Throws std::invalid_argument("--script-window: ...") for a malformed script.

@@ -72,6 +72,7 @@ struct WindowState {
   std::uint32_t edit_active_id = 0;  // the ImGui item active when the gesture number was last looked at
   std::optional<FieldRequest> focus_request;  // the script's focus=: keyboard focus into that field
   std::vector<FieldRequest> field_edits;      // the script's edit=: as if typed and confirmed
+  std::string want_clip;  // the Clips menu or F:clip=NAME chose this bundled clip (clip_menu.h opens it)
 };
 
 // Requests that the editor or the overlay acts on in the next frame (the idle gate draws for them).
