@@ -1,7 +1,7 @@
 # GLSL -> SPIR-V with glslangValidator at build time; outputs go to build/share/quatskull/shaders.
 # glslangValidator writes a depfile listing the files each shader #includes (scene_common.glsl), so
 # editing an include rebuilds every shader that uses it.
-set(shader_srcs scene.vert scene.frag)
+set(shader_srcs scene.vert scene.frag scene_skinned.vert)
 set(spv_dir ${QS_BUILD_DATA_DIR}/shaders)
 set(spv_files)
 foreach(name ${shader_srcs})

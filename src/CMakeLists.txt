@@ -39,8 +39,8 @@ qs_layer(media
   DEPS qs_assets Threads::Threads
   PRIVATE_DEPS qs_base PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)
 qs_layer(render
-  SOURCES capture.cpp compare_grid.cpp offscreen_target.cpp renderer.cpp renderer_setup.cpp scene.cpp static_layer.cpp
-          window_target.cpp
+  SOURCES capture.cpp compare_grid.cpp offscreen_target.cpp renderer.cpp renderer_setup.cpp scene.cpp skinning_resources.cpp
+          static_layer.cpp window_target.cpp
   DEPS qs_gpu qs_media qs_assets qs_anim qs_glm)
 
 # The app: a core library, the CLI front end (the quatskull executable) and the window front end.

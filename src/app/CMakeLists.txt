@@ -32,6 +32,7 @@ add_library(qs_app_core STATIC
   core/quat_display.cpp
   core/scene_assets.cpp
   core/script_runner.cpp
+  core/skin_player.cpp
   core/status_log.cpp
   core/window_report.cpp
   core/window_script.cpp

@@ -15,6 +15,7 @@ UniqueShaderModule load_shader(VkDevice device, const std::filesystem::path& spv
 // Handles here are borrowed: the caller keeps them alive until create_graphics_pipeline returns.
 struct PipelineDesc {
   VkShaderModule vertex = VK_NULL_HANDLE;
+  const VkSpecializationInfo* vertex_constants = nullptr;  // the vertex shader's constant_ids, if any
   VkShaderModule fragment = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::vector<VkVertexInputBindingDescription> bindings;

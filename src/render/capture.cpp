@@ -45,6 +45,8 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
     for (std::size_t c = 0; c < cells.size(); ++c)
       cells[c] = anim::world_matrix_with(clip, options.compare[c], times[i]);
     in.cells = cells;
+    if (options.palette) in.palette = options.palette(times[i]);
+    in.skin = options.skin;
     renderer.render_frame(target, in);
     cpu.push_back(renderer.last_cpu_seconds());
     stats.cpu_seconds += cpu.back();

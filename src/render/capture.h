@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "anim/clip.h"
@@ -30,6 +31,10 @@ struct CaptureOptions {
   // cell i showing the skull placed by anim::world_matrix_with(clip, compare[i], time), labelled with
   // the method's name.
   std::vector<anim::Method> compare;
+  // With a skinned mesh (Scene::skin): its joint palette at an animation time (FrameInput::palette;
+  // valid until the next call), and the skinning the vertex shader does. Unset: the bind pose.
+  std::function<std::span<const glm::mat4>(float time)> palette;
+  SkinMode skin = SkinMode::kLbs;
 };
 // times[i] (animation times, already wrapped into the clip) is frame i, pushed to `sink` as index i;
 // sink.finish() is called after the last frame. Throws what the renderer or the sink throws.

@@ -30,4 +30,7 @@ inline constexpr float kMaxAnisotropy = 8.0f;
 // Upper bound on objects in the per-frame object buffer (the scene has 23).
 inline constexpr std::uint32_t kMaxObjects = 64;
 
+// Most joints one skin's palette may have: anim::kMaxJoints, the loaders' cap (112 KiB a frame).
+inline constexpr std::uint32_t kMaxSkinJoints = 1024;
+
 }  // namespace qs::render

@@ -1,6 +1,9 @@
 // C++ mirrors of the shader interface in shaders/scene_common.glsl (std140 UBO, std430 SSBOs).
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -44,5 +47,22 @@ struct GpuMaterial {
   glm::mat4 transform;
 };
 static_assert(sizeof(GpuMaterial) == 96);
+
+// A skinned mesh's second vertex stream (binding 1; shaders/scene_skinned.vert).
+struct SkinVertex {
+  std::array<std::uint16_t, 4> joints;  // R16G16B16A16_UINT: palette indices
+  glm::vec4 weights;                    // ≥ 0, summing to 1
+};
+static_assert(sizeof(SkinVertex) == 24);
+
+// One joint of the palette (set 2, std430): LBS reads the matrix, DQS the dual quaternion (x, y, z, w
+// order, both parts), or the matrix when the joint is not rigid (anim/skinning.h's fallback).
+struct GpuJoint {
+  glm::mat4 matrix;  // world x inverse bind, in the mesh's space
+  glm::vec4 real;    // the matrix's unit dual quaternion r + εd (DQS frames only)
+  glm::vec4 dual;
+  glm::uvec4 flags;  // x: 1 when the matrix is rigid (math::is_rigid) (DQS frames only)
+};
+static_assert(sizeof(GpuJoint) == 112);
 
 }  // namespace qs::render

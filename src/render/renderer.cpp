@@ -49,6 +49,7 @@ Renderer::Renderer(const gpu::Context& ctx, Scene scene, const std::vector<asset
   create_targets();
   create_geometry();
   create_textures(textures);
+  if (scene_.skin) skin_.emplace(ctx_, *scene_.skin, scene_.meshes.at(scene_.skin->mesh).positions.size());
   create_descriptors();
   create_pipeline(o.shader_dir);
   create_frames();
@@ -162,7 +163,7 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   for (std::size_t i = 0; i < scene_.items.size(); ++i) {
     const RenderItem& it = scene_.items[i];
     if (!it.animated && dirty_[i] <= 0) continue;  // this frame's copy is already up to date
-    objects[i] = {it.animated ? in.skull_world : it.world, it.tex_transform,
+    objects[i] = {it.animated ? in.skull_world * it.world : it.world, it.tex_transform,
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
@@ -170,7 +171,7 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
   for (const View& v : views_)
     for (std::size_t k = first_animated_; k < order_.size(); ++k) {
       const RenderItem& it = scene_.items[order_[k]];
-      objects[cell_slot(v.cell, k - first_animated_)] = {in.cells[v.cell], it.tex_transform,
+      objects[cell_slot(v.cell, k - first_animated_)] = {in.cells[v.cell] * it.world, it.tex_transform,
                                                          glm::uvec4(it.material, 0, 0, 0)};
     }
   return key;
@@ -296,6 +297,24 @@ void Renderer::bind_scene(VkCommandBuffer cmd, const Frame& f) {
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
+  skinned_bound_ = false;
+}
+
+std::int32_t Renderer::bind_for(VkCommandBuffer cmd, const RenderItem& it) {
+  const MeshRange& r = ranges_[it.mesh];
+  const bool skinned = skin_ && it.mesh == skin_->mesh();
+  if (skinned != skinned_bound_) {
+    skinned_bound_ = skinned;
+    if (skinned) {
+      skin_->bind(cmd, vertices_.buffer, VkDeviceSize(r.vertex_offset) * sizeof(Vertex));
+    } else {
+      // Back to the scene's pipeline: its layout is compatible for sets 0 and 1, which stay bound.
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+      const VkDeviceSize zero = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
+    }
+  }
+  return skinned ? 0 : r.vertex_offset;
 }
 
 void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear) {
@@ -323,8 +342,9 @@ void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t la
           it.animated && v.cell != kWholeImage ? cell_slot(v.cell, k - first_animated_) : order_[k];
       vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof(std::uint32_t), &slot);
+      const std::int32_t vertex_offset = bind_for(cmd, it);
       const MeshRange& r = ranges_[it.mesh];
-      vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
+      vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, vertex_offset, 0);
     }
   }
 }
@@ -344,6 +364,7 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   const auto t0 = std::chrono::steady_clock::now();
   choose_views(in.cells.size());
   const StaticKey key = update(f, in);
+  if (skin_) skin_->update(slot, in.palette, in.skin);
   const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
   record(f, slot, target, path, in.trilinear);
   submit(f, slot, target);

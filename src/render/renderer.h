@@ -17,6 +17,7 @@
 #include "gpu/resources.h"
 #include "render/config.h"
 #include "render/scene.h"
+#include "render/skinning_resources.h"
 #include "render/static_layer.h"
 #include "render/target.h"
 
@@ -44,6 +45,11 @@ struct FrameInput {
   // whole scene from the same camera with the animated items placed by that matrix (skull_world is
   // unused). At most kMaxCells. Empty, or an image too small for the grid: one view of the whole image.
   std::span<const glm::mat4> cells{};
+  // With a skinned mesh (Scene::skin): its joint palette this frame, Scene::skin->joints matrices (world
+  // x inverse bind, the mesh's space; empty: the bind pose), and how the vertex shader blends it. Every
+  // compare cell shows the same pose.
+  std::span<const glm::mat4> palette{};
+  SkinMode skin = SkinMode::kLbs;
 };
 
 // The first format of config.h's kDepthFormats that the device can render depth to and copy.
@@ -133,6 +139,9 @@ class Renderer {
   void bind_scene(VkCommandBuffer cmd, const Frame& f);
   // order_[first, last) in every view of the frame: static objects first, then the animated ones.
   void draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear);
+  // Before item `it`'s draw: the skinned or the scene pipeline and vertex buffers when it needs the
+  // other one (skinned_bound_ says which is bound). Returns the draw's vertexOffset.
+  std::int32_t bind_for(VkCommandBuffer cmd, const RenderItem& it);
   void draw_static_layer(VkCommandBuffer cmd, bool trilinear);
   void load_static_layer(VkCommandBuffer cmd);
   void submit(Frame& f, std::uint32_t slot, Target& target);
@@ -171,8 +180,10 @@ class Renderer {
   gpu::UniquePipelineLayout pipeline_layout_;
   gpu::UniquePipeline pipeline_;
   std::array<Frame, kFramesInFlight> frames_{};
-  std::filesystem::path shader_dir_;  // kept for reconfigure()
-  std::uint64_t frame_number_ = 0;    // frames submitted so far; slot = frame_number_ % kFramesInFlight
+  std::optional<SkinningResources> skin_;  // with Scene::skin
+  bool skinned_bound_ = false;             // the skinned pipeline is bound (bind_for)
+  std::filesystem::path shader_dir_;       // kept for reconfigure()
+  std::uint64_t frame_number_ = 0;         // frames submitted so far; slot = frame_number_ % kFramesInFlight
   double last_cpu_seconds_ = 0.0;
 };
 

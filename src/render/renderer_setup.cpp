@@ -135,6 +135,7 @@ void Renderer::create_pipeline(const std::filesystem::path& shader_dir) {
   if (scene_.clear_color.a == 1.0f)
     d.color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT;
   pipeline_ = gpu::create_graphics_pipeline(dev, d);
+  if (skin_) skin_->create_pipelines(d, shader_dir, std::span<const VkDescriptorSetLayout, 2>(layouts), push);
 }
 
 void Renderer::create_frames() {

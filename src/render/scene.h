@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include <glm/vec4.hpp>
 
 #include "assets/mesh.h"
+#include "assets/skinned_model.h"
 
 namespace qs::render {
 
@@ -28,6 +30,8 @@ struct Material {
 struct RenderItem {
   std::uint32_t mesh = 0;
   std::uint32_t material = 0;
+  // An animated item's placement in its own model space, under the animation's matrix (identity for
+  // the skull; a skinned stand-in's fit into the skull's box): world = FrameInput's matrix x world.
   glm::mat4 world{1.0f};
   glm::mat4 tex_transform{1.0f};
   bool animated = false;  // the skull: world comes from the animation every frame
@@ -46,6 +50,18 @@ struct Camera {
   float near_z = 1.0f, far_z = 1000.0f;
 };
 
+// How the vertex shader skins a skinned mesh (issue 22, docs/skinning.md): linear blend of the palette
+// matrices, or dual quaternions (Kavan et al. 2007) with anim/skinning.h's LBS fallback for scaled joints.
+enum class SkinMode { kLbs, kDqs };
+
+// A skinned mesh: meshes[mesh] is the bind pose, deformed each frame by FrameInput::palette (the skin's
+// joint matrices, world x inverse bind, in the mesh's own space) before the item's world matrix places it.
+struct SceneSkin {
+  std::uint32_t mesh = 0;
+  assets::Influences influences;  // one per vertex of meshes[mesh]; joints index the palette
+  std::uint32_t joints = 0;       // the palette's size: every influence's joint is below it
+};
+
 struct Scene {
   std::vector<assets::Mesh> meshes;
   std::vector<std::string> textures;
@@ -55,6 +71,7 @@ struct Scene {
   std::array<DirectionalLight, 3> lights{};
   Camera camera;
   glm::vec4 clear_color{0.0f};
+  std::optional<SceneSkin> skin;  // none: every mesh is rigid
 };
 
 // The QuatDemo scene: grid, box, 10 columns with spheres, and `skull` (its world matrix comes from the

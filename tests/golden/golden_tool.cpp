@@ -23,8 +23,9 @@ using namespace qs;
 namespace {
 
 struct Case {
-  std::string name, time, size, msaa, model;  // model: "default" or "skull.txt"
+  std::string name, time, size, msaa, model;  // model: "default", "skull.txt" or a file in assets/models
   std::string compare;                        // optional column "compare=LIST": render --compare LIST
+  std::string skin;                           // optional column "skin=lbs|dqs": render --skin
 };
 
 std::vector<Case> read_cases(const fs::path& file) {
@@ -40,13 +41,16 @@ std::vector<Case> read_cases(const fs::path& file) {
     Case c;
     if (!(ls >> c.name >> c.time >> c.size >> c.msaa >> c.model))
       throw std::runtime_error(file.string() + ":" + std::to_string(n) +
-                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...]");
+                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...] [skin=lbs|dqs]");
     std::string extra;
-    if (ls >> extra && extra[0] != '#') {
-      if (extra.rfind("compare=", 0) != 0)
+    while (ls >> extra && extra[0] != '#') {
+      if (extra.rfind("compare=", 0) == 0)
+        c.compare = extra.substr(8);
+      else if (extra.rfind("skin=", 0) == 0)
+        c.skin = extra.substr(5);
+      else
         throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": unknown column '" + extra +
-                                 "' (expected compare=METHOD,... or a # comment)");
-      c.compare = extra.substr(8);
+                                 "' (expected compare=METHOD,..., skin=lbs|dqs or a # comment)");
     }
     out.push_back(c);
   }
@@ -90,8 +94,14 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
     assets::write_skull_txt(txt, assets::load_mesh(p.skull));
     model_arg = " --model " + quote(txt.string());
   } else if (c.model != "default") {
-    throw std::runtime_error("case " + c.name + ": model must be 'default' or 'skull.txt'");
+    // Another bundled model, next to the skull (e.g. the skinning demonstration rig twist_rig.glb).
+    const fs::path model = p.skull.parent_path() / c.model;
+    if (c.model.find('/') != std::string::npos || !fs::exists(model))
+      throw std::runtime_error("case " + c.name + ": model must be 'default', 'skull.txt' or a file in " +
+                               p.skull.parent_path().string());
+    model_arg = " --model " + quote(model.string());
   }
+  if (!c.skin.empty()) model_arg += " --skin " + quote(c.skin);
   const fs::path actual = dir / "actual.png";
   const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
   const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time +

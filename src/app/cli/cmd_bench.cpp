@@ -4,7 +4,8 @@
 //   cached    the static layer copied in, only the skull drawn;
 //   readback  cached plus each frame copied into host memory and read on the CPU;
 //   capture   the `render --frames` path: readback + PNG files on the worker thread;
-//   encode    PNG encoding + file writes of the same frames on one thread, no rendering.
+//   encode    PNG encoding + file writes of the same frames on one thread, no rendering;
+// and with a skinned --model (issue 22) the pair unskinned / skinned (frame_bench.h).
 // Printed: median ms/frame over the rounds with the range, and the median (min-max) of each round's
 // ratio to the case's named baseline; `--json` prints the same, every round included, as JSON.
 #include <unistd.h>
@@ -146,7 +147,9 @@ int run_bench(const BenchCliOptions& o) {
                                                 .rounds = o.rounds,
                                                 .warmup = o.warmup,
                                                 .static_cache = !o.scene.no_static_cache,
-                                                .dir = dir.path});
+                                                .dir = dir.path,
+                                                .palette = palette_source(a),
+                                                .skin = a.skin_mode});
     if (o.json)
       std::fputs(to_json(ctx, r, o).c_str(), stdout);
     else

@@ -284,9 +284,12 @@ int run_render(const RenderCliOptions& o) {
     media::PngFilesSink sink(std::move(frames.files), sequence ? media::PngEncoding::kPaethRuns
                                                                : media::PngEncoding::kBestFilterLevel6);
     const bool tty = isatty(STDERR_FILENO);
-    const render::CaptureStats stats = render::capture(
-        ctx, renderer, clip, frames.times, sink,
-        {.on_frame = sequence ? (tty ? progress_bar() : progress_lines()) : nullptr, .compare = methods});
+    const render::CaptureStats stats =
+        render::capture(ctx, renderer, clip, frames.times, sink,
+                        {.on_frame = sequence ? (tty ? progress_bar() : progress_lines()) : nullptr,
+                         .compare = methods,
+                         .palette = palette_source(a),
+                         .skin = a.skin_mode});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);

@@ -120,7 +120,10 @@ int render_shots(const MediaRequest& r, Prepared& p, media::FrameSink& sink,
                    static_cast<int>(renderer.samples()));
     const render::CaptureStats stats =
         render::capture(ctx, renderer, p.assets.clip, p.times, sink,
-                        {.on_frame = r.progress_bar ? progress_bar() : r.on_frame, .compare = r.compare});
+                        {.on_frame = r.progress_bar ? progress_bar() : r.on_frame,
+                         .compare = r.compare,
+                         .palette = palette_source(p.assets),
+                         .skin = p.assets.skin_mode});
     summary(stats.seconds);
     return static_cast<int>(kExitOk);
   });

@@ -141,11 +141,16 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   sub.add_flag("--no-static-cache", o.no_static_cache,
                "Draw every object every frame instead of drawing the static scene once per camera "
                "(the same pixels, slower; for comparison)");
-  add_animation_options(sub, o.animation, o.node, o.keyframes);
+  sub.add_option("--skin", o.skin,
+                 "How a skinned --model (a glTF skin, an .m3d) is skinned in the vertex shader: lbs (linear "
+                 "blend) or dqs (dual quaternions, Kavan et al. 2007)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lbs", "dqs"}));
+  add_animation_options(sub, o.animation, o.node, o.keyframes, &o.model);
 }
 
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
-                           const std::string& keyframes) {
+                           const std::string& keyframes, const std::string* model) {
   CLI::Option* a = sub.add_option("--animation", animation,
                                   "With a .gltf/.glb keyframes file: the animation to play, by name or index "
                                   "(default: the first)");
@@ -154,7 +159,10 @@ void add_animation_options(CLI::App& sub, std::string& animation, std::string& n
                                   "index (default: the first node the animation animates)");
   a->type_name("NAME|INDEX");
   n->type_name("NAME|INDEX");
-  sub.parse_complete_callback([a, n, &keyframes] {
+  sub.parse_complete_callback([a, n, &keyframes, model] {
+    const bool model_animated =
+        model && (is_gltf_path(*model) || std::filesystem::path(*model).extension() == ".m3d");
+    if (n->count() == 0 && model_animated) return;  // --animation chooses the model's skeletal animation
     if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes))
       throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
                                  "needs a .gltf or .glb keyframes file (got " +

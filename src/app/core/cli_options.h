@@ -49,15 +49,17 @@ struct SceneCliOptions {
   std::uint32_t msaa = 1;
   std::string model;             // empty: assets/models/skull.glb
   std::string keyframes;         // empty: assets/animations/skull.json; .gltf/.glb: an animation in it
-  std::string animation;         // --animation NAME|INDEX in a glTF keyframes file (empty: the first)
+  std::string animation;         // --animation NAME|INDEX|all in a glTF keyframes file or skinned --model
+  std::string skin = "lbs";      // --skin lbs|dqs: how a skinned --model is skinned
   std::string node;              // --node NAME|INDEX (empty: the first node the animation animates)
   bool no_static_cache = false;  // draw every object every frame (render::RendererOptions::static_cache)
 };
 void add_scene_options(CLI::App& sub, SceneCliOptions& o);
 // --animation and --node, which choose inside the glTF file `keyframes` names: given with a keyframes
-// file that is not .gltf/.glb (or with none) they are a usage error (exit 2).
+// file that is not .gltf/.glb (or with none) they are a usage error (exit 2). With `model` (the scene's
+// --model), --animation may instead choose a .gltf/.glb/.m3d model's skeletal animation.
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
-                           const std::string& keyframes);
+                           const std::string& keyframes, const std::string* model = nullptr);
 // "WxH" -> extent; the CLI check has already accepted the text.
 VkExtent2D parse_size(const std::string& s);
 

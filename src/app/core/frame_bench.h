@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,11 +26,18 @@ struct FrameBenchOptions {
   int warmup = 10;            // unmeasured frames per case before the first round (caches built etc.)
   bool static_cache = true;   // for the readback and capture cases (full and cached are fixed)
   std::filesystem::path dir;  // an empty directory for the capture and encode cases' PNG files
+  // With a skinned mesh in the scene (Scene::skin, a skinned --model): its palette at an animation time
+  // and the skinning, as render passes them; every case draws it skinned, and two cases are added:
+  // unskinned (the loop renderer of a copy of the scene without the skin: the same mesh drawn rigid in
+  // its bind pose, no palette computed) and skinned (the loop renderer, the palette computed and
+  // skinned in the vertex shader), its ratio to unskinned.
+  std::function<std::span<const glm::mat4>(float)> palette;
+  render::SkinMode skin = render::SkinMode::kLbs;
 };
 
 // One case's figures, one entry per measured round.
 struct FrameBenchCase {
-  std::string name;      // full, cached, readback, capture, encode
+  std::string name;      // full, cached, readback, capture, encode[, unskinned, skinned]
   std::string what;      // one line: what a frame of this case does
   std::string baseline;  // what `ratio` divides by ("" for the reference case itself)
   std::vector<double> ms_per_frame;

@@ -1,9 +1,11 @@
 #include "app/core/scene_assets.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
+#include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "assets/textures.h"
@@ -11,38 +13,67 @@
 
 namespace qs::app {
 
+namespace {
+
+// The bundled skull, or a stand-in about its size (the clip scales it by 0.25) when it is missing.
+assets::Mesh default_skull(bool quiet) {
+  const std::filesystem::path def = asset_path("models/skull.glb");
+  std::error_code ec;
+  if (std::filesystem::exists(def, ec)) return assets::load_mesh(def);
+  if (!quiet)
+    std::fprintf(stderr, "note: %s not found: drawing a sphere in place of the skull\n",
+                 def.string().c_str());
+  return assets::make_sphere(4.0f, 32, 16);
+}
+
+// A .gltf/.glb --model whose scene has a skinned mesh (else nothing: it is read as a plain mesh).
+std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
+  if (o.model.empty() || !is_gltf_path(o.model)) return std::nullopt;
+  const assets::AnimationSelection sel{o.animation, ""};
+  if (assets::load_gltf_rig(o.model, sel).skinned_node < 0) return std::nullopt;
+  assets::SkinnedModel m = assets::load_gltf_skinned(o.model, sel);
+  for (const std::string& w : m.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return m;
+}
+
+}  // namespace
+
+std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAssets& a) {
+  if (!a.skin) return nullptr;
+  return [p = a.skin](float t) { return p->palette(t); };
+}
+
 SceneAssets load_scene_assets(const SceneCliOptions& o) {
   SceneAssets a;
-  assets::Mesh skull;
-  if (!o.model.empty()) {
-    skull = assets::load_mesh(o.model);
-  } else {
-    const std::filesystem::path def = asset_path("models/skull.glb");
-    std::error_code ec;
-    if (std::filesystem::exists(def, ec)) {
-      skull = assets::load_mesh(def);
-    } else {
-      // A stand-in about the skull's size (the clip scales it by 0.25).
-      std::fprintf(stderr, "note: %s not found: drawing a sphere in place of the skull\n",
-                   def.string().c_str());
-      skull = assets::make_sphere(4.0f, 32, 16);
-    }
-  }
-  if (skull.indices.empty())
+  a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
+  std::optional<assets::SkinnedModel> skinned = load_skinned(o);
+  assets::Mesh skull = skinned           ? assets::Mesh{}
+                       : o.model.empty() ? default_skull(false)
+                                         : assets::load_mesh(o.model);
+  if (!skinned && skull.indices.empty())
     throw assets::LoadError((o.model.empty() ? std::string("skull") : o.model) + ": mesh has no triangles");
+  if (!skinned && o.skin != "lbs")
+    std::fprintf(stderr, "note: --skin %s: the model has no skin; nothing is skinned\n", o.skin.c_str());
 
   const std::filesystem::path kf = keyframes_path(o.keyframes);
   std::error_code ec;
   if (o.keyframes.empty() && !std::filesystem::exists(kf, ec)) {
     a.clip = anim::default_clip();
   } else {
-    io::LoadResult r = load_any_keyframes(kf, {o.animation, o.node});
+    // --animation chose the skinned model's animation unless the keyframes are glTF too.
+    const bool for_keyframes = !skinned || is_gltf_path(kf);
+    io::LoadResult r = load_any_keyframes(kf, {for_keyframes ? o.animation : "", o.node});
     for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
     if (!r.clip) throw std::runtime_error(kf.string() + ": keyframes file has errors (see above)");
     a.clip = std::move(*r.clip);
   }
 
-  a.scene = render::make_quat_demo_scene(std::move(skull));
+  if (skinned) {
+    a.scene = make_skinned_scene(*skinned, default_skull(true).bounds);
+    a.skin = std::make_shared<SkinPlayer>(*skinned);
+  } else {
+    a.scene = render::make_quat_demo_scene(std::move(skull));
+  }
   std::vector<std::string> notes;
   a.textures = assets::load_textures(a.scene.textures, asset_path("textures"), notes);
   for (const std::string& n : notes) std::fprintf(stderr, "note: %s\n", n.c_str());

@@ -1,0 +1,66 @@
+// The GPU side of a Scene's skinned mesh (issue 22): its joints + weights vertex buffer (binding 1 beside
+// the scene's Vertex buffer at binding 0), the joint palette (one host-visible buffer with one region per
+// frame in flight, bound as a dynamic storage buffer at set 2) and the two skinning pipelines, LBS and
+// DQS (shaders/scene_skinned.vert, one specialization constant). The Renderer owns one when its scene
+// has a skin; the palette itself comes from the app (anim's jobs), matrices only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "gpu/pipeline.h"
+#include "gpu/resources.h"
+#include "render/config.h"
+#include "render/gpu_types.h"
+#include "render/scene.h"
+
+namespace qs::render {
+
+class SkinningResources {
+ public:
+  // Uploads skin.influences (one per vertex of the mesh, joints below skin.joints: the loaders' contract;
+  // checked again here) and makes kFramesInFlight palette regions of skin.joints joints each.
+  // Throws gpu::Error when the counts disagree or skin.joints is 0 or above kMaxSkinJoints.
+  SkinningResources(const gpu::Context& ctx, const SceneSkin& skin, std::size_t mesh_vertices);
+
+  std::uint32_t mesh() const { return mesh_; }
+
+  // Both pipelines from the scene pipeline's description `scene` (its formats, samples, culling and
+  // write mask), with set 2 (the palette) added to `sets` (the renderer's set 0 and 1 layouts) and
+  // `push` the renderer's push constant range, so sets 0 and 1 stay bound across the switch.
+  void create_pipelines(const gpu::PipelineDesc& scene, const std::filesystem::path& shader_dir,
+                        std::span<const VkDescriptorSetLayout, 2> sets, const VkPushConstantRange& push);
+
+  // Writes frame slot `slot`'s palette region: `palette` (skin.joints matrices; empty: the bind pose,
+  // every joint the identity) and, for DQS, each joint's unit dual quaternion and rigid flag
+  // (anim::dqs_joints). The slot's previous frame must be complete (the renderer waits for its fence).
+  // Throws gpu::Error when palette has another size.
+  void update(std::uint32_t slot, std::span<const glm::mat4> palette, SkinMode mode);
+
+  // Binds `mode`'s pipeline (the last update's), the vertex buffers (binding 0: `vertices` from the
+  // mesh's first vertex, so the draw's vertexOffset is 0; binding 1: the influences) and set 2 at the
+  // last updated slot's region.
+  void bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte) const;
+
+ private:
+  VkDevice dev_ = VK_NULL_HANDLE;
+  std::uint32_t mesh_ = 0, joints_ = 0;
+  VkDeviceSize region_ = 0;  // bytes per frame slot, aligned for dynamic offsets
+  std::uint32_t slot_ = 0;
+  SkinMode mode_ = SkinMode::kLbs;
+  gpu::Buffer influences_;  // SkinVertex per mesh vertex
+  gpu::Buffer palette_;     // kFramesInFlight regions of joints_ GpuJoint
+  gpu::UniqueDescriptorSetLayout layout_;
+  gpu::UniqueDescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
+  gpu::UniquePipelineLayout pipeline_layout_;
+  std::array<gpu::UniquePipeline, 2> pipelines_;  // by SkinMode
+  std::vector<glm::mat4> identity_;               // the bind pose's palette
+};
+
+}  // namespace qs::render
