@@ -16,6 +16,13 @@ target_compile_definitions(render_frames_tests PRIVATE QS_TEST_SHADER_DIR="${QS_
                                                       QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_frames_tests qs_shaders)
 gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
+# GPU skinning (issue 22): LBS and DQS of the twist rig differ only where the twist is.
+add_executable(render_skinning_tests skinning_test.cpp)
+target_link_libraries(render_skinning_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
+target_compile_definitions(render_skinning_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
+                                                        QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(render_skinning_tests qs_shaders)
+gtest_discover_tests(render_skinning_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
 # Exit codes of `quatskull render` (the lavapipe ICD pinned unless the test is about a missing one).
 function(qs_render_exit name code env)

@@ -1,0 +1,109 @@
+// GPU skinning on lavapipe with validation (issue 22): the twist rig in the skull's place, its tip twisted
+// ~170°, drawn by the vertex shader with LBS and with DQS in one renderer. The two images must differ
+// where the two skinnings move vertices apart (CPU anim::skin_lbs vs anim::skin_dqs, projected with the
+// renderer's camera) and be identical everywhere else; switching back to LBS gives the first frame's
+// bytes again.
+#include <gtest/gtest.h>
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <vector>
+
+#include "anim/skinning.h"
+#include "app/core/skin_player.h"
+#include "assets/gltf_skin.h"
+#include "assets/load_mesh.h"
+#include "assets/textures.h"
+#include "gpu/context.h"
+#include "render/offscreen_target.h"
+#include "render/renderer.h"
+
+namespace {
+
+using namespace qs;
+
+constexpr VkExtent2D kExtent{320, 240};
+constexpr float kTwistTime = 1.04f;  // the rig's key at frame 25: tip twisted 170°, middle bent 60°
+
+struct Box {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  void add(int x, int y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+
+// The pixel box around every vertex that LBS and DQS put more than 1e-3 (model units) apart, both
+// positions projected as the renderer does, grown by 3 pixels for rasterisation and shading spread.
+Box twist_box(const assets::SkinnedModel& m, std::span<const glm::mat4> palette, const glm::mat4& world,
+              const render::Camera& cam) {
+  const std::size_t n = m.mesh.positions.size();
+  std::vector<glm::vec3> lbs(n), dqs(n), no_normals;
+  const anim::SkinInput in{m.mesh.positions, {}, m.influences.joints, m.influences.weights};
+  anim::skin_lbs(palette, in, lbs, no_normals);
+  std::vector<anim::DqsJoint> dq(palette.size());
+  anim::dqs_joints(palette, dq);
+  anim::skin_dqs(palette, dq, in, dqs, no_normals);
+  const glm::mat4 clip = render::projection_matrix(cam, float(kExtent.width) / float(kExtent.height)) *
+                         render::view_matrix(cam) * world;
+  Box box;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (glm::distance(lbs[v], dqs[v]) < 1e-3f) continue;
+    for (const glm::vec3& p : {lbs[v], dqs[v]}) {
+      const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+      box.add(int((c.x / c.w + 1.0f) * 0.5f * kExtent.width),
+              int((c.y / c.w + 1.0f) * 0.5f * kExtent.height));
+    }
+  }
+  box.x0 -= 3, box.y0 -= 3, box.x1 += 3, box.y1 += 3;
+  return box;
+}
+
+TEST(Skinning, LbsAndDqsDifferOnlyWhereTheTwistIs) {
+  const assets::SkinnedModel model = assets::load_gltf_skinned(QS_TEST_ASSET_DIR "/models/twist_rig.glb");
+  const assets::Mesh skull = assets::load_mesh(QS_TEST_ASSET_DIR "/models/skull.glb");
+  const render::Scene scene = app::make_skinned_scene(model, skull.bounds);
+  ASSERT_TRUE(scene.skin.has_value());
+  app::SkinPlayer player(model);
+  const std::vector<glm::mat4> palette(player.palette(kTwistTime).begin(), player.palette(kTwistTime).end());
+  // Where the clip flies the skull close to the camera (its 0.25 scale), in the middle of the picture.
+  const glm::mat4 placed = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 world = placed * scene.items[0].world;  // item 0 is the skull's: the rig's fit
+  ASSERT_TRUE(scene.items[0].animated);
+  const Box box = twist_box(model, palette, world, scene.camera);
+  ASSERT_GT(box.x1, box.x0);
+
+  gpu::Context ctx({.validate = true});
+  std::vector<std::vector<std::uint8_t>> frames(3);
+  {
+    std::vector<std::string> notes;
+    const auto textures = assets::load_textures(scene.textures, QS_TEST_ASSET_DIR "/textures", notes);
+    render::Renderer renderer(ctx, scene, textures, {.extent = kExtent, .shader_dir = QS_TEST_SHADER_DIR});
+    render::OffscreenTarget target(ctx, kExtent,
+                                   [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+                                     frames[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
+                                   });
+    const render::SkinMode modes[] = {render::SkinMode::kLbs, render::SkinMode::kDqs, render::SkinMode::kLbs};
+    for (std::uint64_t f = 0; f < 3; ++f)
+      renderer.render_frame(target, {.skull_world = placed, .tag = f, .palette = palette, .skin = modes[f]});
+    renderer.finish(target);
+  }
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+  EXPECT_EQ(frames[0], frames[2]) << "LBS again after a DQS frame must give the first LBS frame's bytes";
+
+  int inside = 0, outside = 0;
+  for (int y = 0; y < int(kExtent.height); ++y)
+    for (int x = 0; x < int(kExtent.width); ++x) {
+      const std::size_t i = (std::size_t(y) * kExtent.width + x) * 4;
+      if (std::equal(&frames[0][i], &frames[0][i + 4], &frames[1][i])) continue;
+      (box.contains(x, y) ? inside : outside)++;
+    }
+  EXPECT_EQ(outside, 0) << "pixels differ outside the twist's box [" << box.x0 << ", " << box.x1 << "] x ["
+                        << box.y0 << ", " << box.y1 << "]";
+  // The pinch: LBS loses most of the tube's width at the twist, so many pixels change there.
+  EXPECT_GT(inside, 300);
+}
+
+}  // namespace
