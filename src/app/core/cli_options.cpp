@@ -143,7 +143,12 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   sub.add_flag("--no-static-cache", o.no_static_cache,
                "Draw every object every frame instead of drawing the static scene once per camera "
                "(the same pixels, slower; for comparison)");
-  add_animation_options(sub, o.animation, o.node, o.keyframes);
+  sub.add_option("--skin", o.skin,
+                 "How a skinned --model (a glTF skin, an .m3d) is skinned in the vertex shader: lbs (linear "
+                 "blend) or dqs (dual quaternions, Kavan et al. 2007)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lbs", "dqs"}));
+  add_animation_options(sub, o.animation, o.node, o.keyframes, &o.model);
 }
 
 bool is_m3d_path(const std::string& path) {
@@ -165,6 +170,8 @@ void add_animation_options(CLI::App& sub, std::string& animation, std::string& n
   sub.parse_complete_callback([a, n, &keyframes, model] {
     const bool skinned = model && (is_m3d_path(keyframes) ||
                                    (keyframes.empty() && (is_m3d_path(*model) || is_gltf_path(*model))));
+    const bool model_animated = model && (is_gltf_path(*model) || is_m3d_path(*model));
+    if (n->count() == 0 && model_animated) return;  // --animation chooses the model's skeletal animation
     if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes) && !skinned)
       throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
                                  "needs a .gltf or .glb keyframes file (got " +
