@@ -1,4 +1,5 @@
 // .m3d bone offsets, bone hierarchy and animation clips (m3d_loader.h states the rules).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -18,6 +19,12 @@ constexpr std::size_t kMinOffsetBytes = 44;
 constexpr std::size_t kMinParentBytes = 22;
 constexpr std::size_t kMinBoneClipBytes = 24;
 constexpr std::size_t kMinKeyBytes = 46;
+// What one bone's block of a clip costs in memory besides its keys (an anim::Clip and its track
+// vectors: 927 bytes measured with one key), and the most all blocks together may take: 6x the file, or
+// 1 MiB for a small file. Blocks are refused beyond that before any is read, so a header asking for
+// many clips of many one-key bones cannot take more than about 8x its file (measured: docs/skinning.md).
+constexpr std::size_t kBoneClipMemoryBytes = 1024;
+constexpr std::size_t kMinClipAllowanceBytes = std::size_t(1) << 20;
 
 glm::mat4 read_offset(Tokens& tok, std::size_t k) {
   const std::string label = "BoneOffset" + std::to_string(k);
@@ -116,6 +123,13 @@ std::vector<anim::SkeletalAnimation> read_clips(Tokens& tok, std::uint64_t clips
   if (clips == 0 && tok.peek().empty()) return {};  // no clips: the section may be left out
   tok.section("AnimationClips");
   tok.check_fits(clips, 20 + bones * (kMinBoneClipBytes + kMinKeyBytes), "#AnimationClips");
+  const std::size_t allowance = std::max(6 * tok.size(), kMinClipAllowanceBytes);
+  if (clips * bones > allowance / kBoneClipMemoryBytes)
+    tok.fail("#AnimationClips " + std::to_string(clips) + " of " + std::to_string(bones) +
+             " bones: " + std::to_string(clips * bones) +
+             " bone blocks would take more memory than a file of " + std::to_string(tok.size()) +
+             " bytes may (at most " + std::to_string(allowance / kBoneClipMemoryBytes) +
+             " blocks: about 1 KiB each, within 6x the file)");
   std::vector<anim::SkeletalAnimation> out;
   out.reserve(clips);
   for (std::uint64_t c = 0; c < clips; ++c) {

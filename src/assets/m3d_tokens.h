@@ -37,6 +37,7 @@ class Tokens {
     return t;
   }
   std::size_t remaining() const { return text_.size() - pos_; }
+  std::size_t size() const { return text_.size(); }  // the whole file
   const std::string& name() const { return name_; }
 
   [[noreturn]] void fail(const std::string& what) const { fail_at(token_line_, what); }

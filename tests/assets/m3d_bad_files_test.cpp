@@ -131,6 +131,43 @@ TEST(M3dBadFiles, MissingClipOrBoneIsRefused) {
             "bad.m3d: line 98: expected 'Bone2' (clip Still: one block per bone, in bone order), found '}'");
 }
 
+// Many clips of many one-key bones: each block costs ~1 KiB in memory for ~74 bytes of file, so the
+// blocks are limited to 6x the file (1 MiB for a small one) before any is read.
+TEST(M3dBadFiles, TooManyBoneBlocksForTheFileAreRefused) {
+  const int bones = 1024, clips = 2;
+  std::string t =
+      "***m3d-File-Header***\n#Materials 0\n#Vertices 3\n#Triangles 1\n#Bones 1024\n#AnimationClips 2\n"
+      "***Materials***\n***SubsetTable***\n***Vertices***\n";
+  for (const char* p : {"0 0 0", "1 0 0", "0 1 0"})
+    t += std::string("Position: ") + p + "\nTangent: 1 0 0 1\nNormal: 0 0 -1\nTex-Coords: 0 0\n" +
+         "BlendWeights: 1 0 0 0\nBlendIndices: 0 0 0 0\n";
+  t += "***Triangles***\n0 1 2\n***BoneOffsets***\n";
+  for (int b = 0; b < bones; ++b)
+    t += "BoneOffset" + std::to_string(b) + " 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n";
+  t += "***BoneHierarchy***\n";
+  for (int b = 0; b < bones; ++b)
+    t += "ParentIndexOfBone" + std::to_string(b) + ": " + std::to_string(b - 1) + "\n";
+  t += "***AnimationClips***\n";
+  for (int c = 0; c < clips; ++c) {
+    t += "AnimationClip c" + std::to_string(c) + "\n{\n";
+    for (int b = 0; b < bones; ++b)
+      t += "Bone" + std::to_string(b) +
+           " #Keyframes: 1\n{\nTime: 0 Pos: 0 0 0 Scale: 1 1 1 Quat: 0 0 0 1\n}\n";
+    t += "}\n";
+  }
+  EXPECT_EQ(
+      refusal(t),
+      "bad.m3d: line 2080: #AnimationClips 2 of 1024 bones: 2048 bone blocks would take more "
+      "memory than a file of " +
+          std::to_string(t.size()) +
+          " bytes may (at most 1296 blocks: about 1 KiB each, within 6x the file)");  // 6 · 221338 / 1024
+  // One clip (1,024 blocks) is within the allowance.
+  const std::size_t second = t.find("AnimationClip c1");
+  std::string one = t.substr(0, second);
+  one.replace(one.find("#AnimationClips 2"), 17, "#AnimationClips 1");
+  EXPECT_EQ(parse_m3d(one, "ok.m3d").model.animations.size(), 1u);
+}
+
 TEST(M3dBadFiles, StaticFileWithClipsIsRefused) {
   std::string text = edit(good(), "#Bones 3", "#Bones 0");
   EXPECT_EQ(refusal(text), "bad.m3d: line 6: #AnimationClips 2 with #Bones 0: clips animate bones");
