@@ -473,6 +473,8 @@ class M3dTest(Helpers):
                      ["--model", self.FILE, "--keyframes", os.path.join(DATA, "two_keys.json"), "--time", "0"]):
             self.assertEqual(run("pose", *args)[0], 2, args)
         self.assertEqual(run("pose", "--model", self.FILE, "--animation", "Run", "--time", "0")[0], 1)
+        # --animation still needs a file that has animations to choose from (the JSON default has one).
+        self.assertEqual(run("pose", "--animation", "x", "--time", "0")[0], 2)
 
 
 class CheckTest(Helpers):

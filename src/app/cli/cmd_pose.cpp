@@ -130,8 +130,8 @@ Command add_pose_command(CLI::App& app) {
                    "\"angular_speed\" (rad/s)")
       ->check(method_check());
   add_skinned_options(*c.sub, *opt);
-  add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes, &opt->model);
-  c.sub->parse_complete_callback([opt] { skinned_pose(*opt); });
+  add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes, &opt->model,
+                        [opt] { skinned_pose(*opt); });
   c.run = [opt] {
     if (!opt->model.empty())
       return run_skinned_pose(

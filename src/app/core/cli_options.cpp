@@ -153,7 +153,8 @@ bool is_m3d_path(const std::string& path) {
 }
 
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
-                           const std::string& keyframes, const std::string* model) {
+                           const std::string& keyframes, const std::string* model,
+                           std::function<void()> first) {
   CLI::Option* a = sub.add_option("--animation", animation,
                                   "With a .gltf/.glb keyframes file: the animation to play, by name or index "
                                   "(default: the first)");
@@ -162,7 +163,8 @@ void add_animation_options(CLI::App& sub, std::string& animation, std::string& n
                                   "index (default: the first node the animation animates)");
   a->type_name("NAME|INDEX");
   n->type_name("NAME|INDEX");
-  sub.parse_complete_callback([a, n, &keyframes, model] {
+  sub.parse_complete_callback([a, n, &keyframes, model, first = std::move(first)] {
+    if (first) first();
     const bool skinned = model && (is_m3d_path(keyframes) ||
                                    (keyframes.empty() && (is_m3d_path(*model) || is_gltf_path(*model))));
     if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes) && !skinned)

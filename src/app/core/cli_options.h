@@ -4,6 +4,7 @@
 
 #include <cfloat>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include <vulkan/vulkan.h>
@@ -57,9 +58,12 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o);
 // --animation and --node, which choose inside the glTF file `keyframes` names: given with a keyframes
 // file that is not .gltf/.glb (or with none) they are a usage error (exit 2). With `model` (`pose`, which
 // reads skinned models) an .m3d keyframes file takes them as well (a clip and a bone), and so does no
-// keyframes file when *model is an .m3d, .gltf or .glb (the model's own animations).
+// keyframes file when *model is an .m3d, .gltf or .glb (the model's own animations). The check is the
+// sub-command's parse-complete callback (CLI11 keeps one): a command with checks of its own passes them
+// as `first`, which runs before it.
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
-                           const std::string& keyframes, const std::string* model = nullptr);
+                           const std::string& keyframes, const std::string* model = nullptr,
+                           std::function<void()> first = {});
 // .m3d, in any letter case (Luna's skinned format, assets/m3d_loader.h).
 bool is_m3d_path(const std::string& path);
 // "WxH" -> extent; the CLI check has already accepted the text.
