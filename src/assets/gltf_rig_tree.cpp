@@ -110,9 +110,11 @@ anim::Pose rest_pose(const tinygltf::Model& m, std::size_t node, const std::stri
   for (int c = 0; c < 3; ++c) {
     if (!(std::fabs(p.translation[c]) <= anim::kMaxMagnitude))
       fail(file, what + ".translation: is not finite or beyond ±" + base::shortest(anim::kMaxMagnitude));
-    if (!(p.scale[c] > 0.0f && p.scale[c] <= anim::kMaxMagnitude))
-      fail(file, what + ".scale: has a component <= 0, beyond ±" + base::shortest(anim::kMaxMagnitude) +
-                     " or not finite (expected scales > 0)");
+    // A mirroring scale is a valid node (quatskull's own exports have one); a skeleton refuses it
+    // (anim::Skeleton::build), a node tree played by `pose` does not need to.
+    if (!(p.scale[c] != 0.0f && std::fabs(p.scale[c]) <= anim::kMaxMagnitude))
+      fail(file, what + ".scale: has a component that is 0, beyond ±" + base::shortest(anim::kMaxMagnitude) +
+                     " or not finite (expected non-zero scales)");
   }
   const math::Quat& q = p.rotation;
   const float len = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);

@@ -49,7 +49,7 @@ struct GltfRig {
 // order); its node's own transform does not move the mesh (glTF: only the joints' world matrices do).
 // Refused with LoadError("FILE: FIELD: what is wrong; what was expected"): a node that is its own
 // ancestor (a cycle), a node with two parents, a scene root that has a parent, more than
-// anim::kMaxJoints nodes in the scene, rest poses that are not finite or have scales <= 0, node matrices
+// anim::kMaxJoints nodes in the scene, rest poses that are not finite or have a zero scale, node matrices
 // that are not translation × rotation × scale; a skin with no joints or more than anim::kMaxJoints, a
 // joint node outside the scene, inverseBindMatrices that are not MAT4 float, one per joint, finite and
 // invertible; JOINTS_0 not VEC4 UNSIGNED_BYTE/SHORT, WEIGHTS_0 not VEC4 float or normalized
@@ -62,8 +62,8 @@ GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std
 GltfRig load_gltf_rig(const std::filesystem::path& path, const AnimationSelection& selection = {});
 
 // The rig as a SkinnedModel: refuses files without a skinned mesh node; `animations` holds the one
-// selected animation. Throws LoadError as above (and for what Skeleton::build and Skin::build refuse,
-// which read_gltf_rig has already checked).
+// selected animation. Throws LoadError as above and for what Skeleton::build and Skin::build refuse
+// beyond that: a node with a negative (mirroring) scale.
 SkinnedModel parse_gltf_skinned(std::string_view bytes, const std::string& name,
                                 const std::filesystem::path& base_dir,
                                 const AnimationSelection& selection = {});

@@ -13,6 +13,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import unittest
 
 
@@ -72,6 +73,17 @@ class HierarchyPoseTest(unittest.TestCase):
         self.assertEqual(run("pose", "-k", self.hier, "--node", "parent", *times), plain)
         self.assertEqual(run("pose", "-k", self.hier, "--animation", "all", *times), plain)
         self.assertEqual(run("pose", "-k", self.hier, "--animation", "all", "--node", "1", *times), plain)
+
+    def test_all_on_a_quatskull_export_is_its_one_animation(self):
+        # An export's nodes carry a mirroring scale (1, 1, -1): a node tree may, a skeleton may not.
+        with tempfile.TemporaryDirectory() as d:
+            glb = os.path.join(d, "skull.glb")
+            code, _, err = run("export", "--out", glb)
+            self.assertEqual(code, 0, err)
+            times = ["-t", "0", "-t", "2.5", "-t", "9"]
+            plain = run("pose", "-k", glb, *times)
+            self.assertEqual(plain[0], 0, plain[2])
+            self.assertEqual(run("pose", "-k", glb, "--animation", "all", *times), plain)
 
     def test_a_childs_world_is_its_parents_times_its_own(self):
         for t in ("0.3", "1.1", "2.5"):

@@ -109,7 +109,7 @@ CASES = {
     "no_weights": (lambda g: g["meshes"][0]["primitives"][0]["attributes"].pop("WEIGHTS_0"), "meshes[0].primitives[0]: has no WEIGHTS_0 attribute"),
     "count_lie": (set_(["accessors", 0, "count"], 1000000), "POSITION: accessor 0 (1000000 elements) reaches past the end of its bufferView"),
     "shear_matrix": (set_(["nodes", 0, "matrix"], [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]), "nodes[0].matrix: has shear"),
-    "zero_scale": (set_(["nodes", 0, "scale"], [1, 0, 1]), "nodes[0].scale: has a component <= 0"),
+    "zero_scale": (set_(["nodes", 0, "scale"], [1, 0, 1]), "nodes[0].scale: has a component that is 0"),
     "two_animations_one_node": (lambda g: g["animations"].append(copy.deepcopy(g["animations"][0])),
                                 "animation 1 'bend': channel 0 (node 1 'bone'): animation 0 animates this node too"),
 }
