@@ -206,7 +206,7 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
 }  // namespace gltf_rig
 
 GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
-                      const AnimationSelection& selection) {
+                      const AnimationSelection& selection, bool every_animation) {
   const tinygltf::Model m = read_gltf_model(bytes, name, base_dir);
   const std::vector<gltf_anim::RawAnimation> anims = gltf_anim::read_animations(bytes, name);
   // The file's bytes and its external buffers; the parsed file already holds about twice that, so the
@@ -219,6 +219,14 @@ GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std
   gltf_rig::read_tree(m, name, rig);
   gltf_rig::read_animation(m, anims, name, selection, rig, budget);
   gltf_rig::read_skin(m, name, rig, budget);
+  for (std::size_t a = 0; every_animation && a < anims.size(); ++a) {
+    GltfRig one;  // the tree again (no mesh), for read_animation
+    one.joints = rig.joints;
+    one.node_of_joint = rig.node_of_joint;
+    one.joint_of_node = rig.joint_of_node;
+    gltf_rig::read_animation(m, anims, name, {std::to_string(a), ""}, one, budget);
+    rig.every.push_back(std::move(one.animation));
+  }
   return rig;
 }
 

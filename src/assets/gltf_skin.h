@@ -40,6 +40,8 @@ struct GltfRig {
   Mesh mesh;                               // the skinned node's mesh, bind pose, book axes; finalized
   Influences influences;                   // one per mesh vertex, renormalised
   std::vector<std::string> warnings;       // "FILE: what was ignored"
+  // With every_animation: each glTF animation alone, in the file's order (index i: animation i).
+  std::vector<anim::SkeletalAnimation> every;
 };
 
 // Reads the file's default scene (scene 0 if none is marked). selection.animation: "" the first
@@ -58,12 +60,14 @@ struct GltfRig {
 // refuses in the animation's channels, and whatever tinygltf and the accessor checks refuse. Memory:
 // what the accessors' counts imply is checked against the file's size before anything is allocated.
 GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
-                      const AnimationSelection& selection = {});
+                      const AnimationSelection& selection = {}, bool every_animation = false);
 GltfRig load_gltf_rig(const std::filesystem::path& path, const AnimationSelection& selection = {});
 
-// The rig as a SkinnedModel: refuses files without a skinned mesh node; `animations` holds the one
-// selected animation. Throws LoadError as above and for what Skeleton::build and Skin::build refuse
-// beyond that: a node with a negative (mirroring) scale.
+// The rig as a SkinnedModel: refuses files without a skinned mesh node. `animations` holds every glTF
+// animation in the file's order (so animations[i] is animation i, and a name finds its own), and when
+// the selection is "all" one more at the end, named "all", with every animation at once. The selection
+// is checked as read_gltf_rig checks it. Throws LoadError as above and for what Skeleton::build and
+// Skin::build refuse beyond that: a node with a negative (mirroring) scale.
 SkinnedModel parse_gltf_skinned(std::string_view bytes, const std::string& name,
                                 const std::filesystem::path& base_dir,
                                 const AnimationSelection& selection = {});

@@ -3,11 +3,13 @@
 #include "assets/gltf_model.h"
 #include "assets/gltf_skin.h"
 
+#include <algorithm>
+
 namespace qs::assets {
 
 SkinnedModel parse_gltf_skinned(std::string_view bytes, const std::string& name,
                                 const std::filesystem::path& base_dir, const AnimationSelection& selection) {
-  GltfRig rig = read_gltf_rig(bytes, name, base_dir, selection);
+  GltfRig rig = read_gltf_rig(bytes, name, base_dir, selection, true);
   if (rig.skinned_node < 0)
     throw LoadError(name + ": has no skinned mesh (expected a scene node with both \"mesh\" and \"skin\")");
   SkinnedModel out;
@@ -20,7 +22,13 @@ SkinnedModel parse_gltf_skinned(std::string_view bytes, const std::string& name,
   }
   out.mesh = std::move(rig.mesh);
   out.influences = std::move(rig.influences);
-  out.animations.push_back(std::move(rig.animation));
+  out.animations = std::move(rig.every);
+  const auto named_all = [](const anim::SkeletalAnimation& a) { return a.name == kAllAnimations; };
+  if (selection.animation == kAllAnimations &&
+      std::none_of(out.animations.begin(), out.animations.end(), named_all)) {
+    rig.animation.name = kAllAnimations;  // also when the file has only one
+    out.animations.push_back(std::move(rig.animation));
+  }
   out.warnings = std::move(rig.warnings);
   for (std::string& w : out.mesh.warnings) out.warnings.push_back(std::move(w));
   return out;

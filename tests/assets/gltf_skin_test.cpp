@@ -90,6 +90,21 @@ TEST(GltfRig, AnimationsMoveTheirNodesAndAllPlaysEveryOne) {
   EXPECT_EQ(all.animation.name, "all");
 }
 
+TEST(GltfRig, ASkinnedModelHoldsEveryAnimationInOrderAndAllWhenAsked) {
+  // The twist rig has one animation: animations[0] is it, and "all" adds it once more under that name.
+  const std::string file = kData + "twist_linear.glb";
+  EXPECT_EQ(assets::load_gltf_skinned(file, {"0", ""}).animations.size(), 1u);
+  const assets::SkinnedModel all = assets::load_gltf_skinned(file, {"all", ""});
+  ASSERT_EQ(all.animations.size(), 2u);
+  EXPECT_EQ(all.animations[0].name, "twist");
+  EXPECT_EQ(all.animations[1].name, "all");
+  EXPECT_EQ(all.animations[1].joints[4].times().size(), all.animations[0].joints[4].times().size());
+  EXPECT_EQ(test::error_of<assets::LoadError>([&] {
+              assets::load_gltf_skinned(file, {"walk", ""});
+            }),
+            file + ": has no animation named 'walk' (animations: 0 'twist')");
+}
+
 TEST(GltfRig, AFileWithoutASkinIsARigButNotASkinnedModel) {
   const std::string file = kData + "hier.glb";
   EXPECT_EQ(assets::load_gltf_rig(file).skinned_node, -1);

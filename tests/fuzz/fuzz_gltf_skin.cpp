@@ -2,8 +2,9 @@
 // tinygltf included: the bytes go through parse_gltf_skinned with the first animation and with "all",
 // as a .glb when they start with the GLB magic (the header's length set to the input's size first) and
 // otherwise both as .gltf text and as a .glb's JSON chunk. A model it accepts must hold what
-// gltf_skin.h promises: parents before their children, one clip per joint, skin joints inside the
-// skeleton with one inverse bind each, one influence per vertex with joints inside the skin and weights
+// gltf_skin.h promises: parents before their children, one clip per joint in every animation, skin joints
+// inside the skeleton with one inverse bind each, one influence per vertex with joints inside the skin and
+// weights
 // >= 0 summing to 1, triangles inside the mesh; and the skeleton jobs must run over it at times inside,
 // between and outside the keys.
 #include <cmath>
@@ -27,7 +28,7 @@ constexpr const char* kBase = "/nonexistent/qs-fuzz";  // no input makes the imp
 void check_model(const qs::assets::SkinnedModel& m) {
   const auto joints = m.skeleton.joints();
   for (std::size_t j = 0; j < joints.size(); ++j) require(joints[j].parent < int(j));
-  require(m.animations.size() == 1 && m.animations[0].joints.size() == joints.size());
+  for (const qs::anim::SkeletalAnimation& a : m.animations) require(a.joints.size() == joints.size());
   for (std::uint32_t j : m.skin.joints()) require(j < joints.size());
   require(m.skin.inverse_bind().size() == m.skin.size());
   const std::size_t n = m.mesh.positions.size();
@@ -41,7 +42,8 @@ void check_model(const qs::assets::SkinnedModel& m) {
 }
 
 void run_jobs(const qs::assets::SkinnedModel& m) {
-  const qs::anim::SkeletalAnimation& a = m.animations[0];
+  if (m.animations.empty()) return;
+  const qs::anim::SkeletalAnimation& a = m.animations.back();
   std::vector<qs::anim::Pose> locals(m.skeleton.size());
   std::vector<glm::mat4> world(m.skeleton.size()), palette(m.skin.size());
   const float inf = std::numeric_limits<float>::infinity();
