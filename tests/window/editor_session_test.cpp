@@ -185,6 +185,13 @@ TEST_F(EditorSessionTest, ActOnTheEditorsRequests) {
   s.act(state);
   EXPECT_EQ(state.status, "saved " + file_.string());
   EXPECT_FALSE(state.unsaved_edits);
+  qs::app::KeyRow zero_axis = keys.rows()[0];
+  zero_axis.axis = glm::vec3(0.0f);
+  EXPECT_FALSE(keys.edit(0, zero_axis));  // in the table: an error after the save
+  s.act(state);
+  EXPECT_EQ(state.status, "");  // the stale "saved ..." went; the strip shows the error
+  state.want_undo = true;
+  s.act(state);
   state.field_edits.push_back({2, KeyField::kTime, 2.5f});  // == key 1's time: not a valid clip
   state.want_save = true;
   s.act(state);

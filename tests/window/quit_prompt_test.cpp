@@ -53,6 +53,9 @@ TEST(QuitPrompt, UnsavedEditsAskOnceAndCancelKeepsRunning) {
   qs::app::request_quit(s, ExitReason::kClosed);
   EXPECT_FALSE(s.want_quit);
   EXPECT_TRUE(s.quit.prompt);
+  EXPECT_TRUE(qs::app::editor_requests_pending(s));  // drawn although the close button is no input
+  s.quit.shown = true;                               // the overlay opened it
+  EXPECT_FALSE(qs::app::editor_requests_pending(s));
   qs::app::request_quit(s, ExitReason::kClosed);  // clicked again while it shows
   EXPECT_EQ(s.quit.prompts, 1u);
   qs::app::answer_prompt(s, PromptAnswer::kCancel);

@@ -594,6 +594,7 @@ class EditorTest(unittest.TestCase):
         edits = "3:edit=1.time=1.5,4:edit=2.scale=0.75,5:edit=3.quaternion.w=0.5"
         w, r, edited = self.run_editor("edited", edits + ",8:key=Ctrl+S")
         self.assertNotEqual(edited, clip(4))
+        self.assertIn('"time": 2, "translation": [0, 0, 0], "scale": 0.75,', edited)  # uniform: a number
         self.assertEqual(r["undo"]["depth"], 3, w.log())
         w, r, undone = self.run_editor("undone", edits + ",8:key=Ctrl+Z,10:key=Ctrl+Z,12:key=Ctrl+Z,14:key=Ctrl+S")
         self.assertEqual(undone, clip(4), w.log())

@@ -59,6 +59,10 @@ void EditorSession::act(WindowState& state) {
   }
   if (state.quit.save_then_quit) quit_saved(state, save(state));
   state.unsaved_edits = keys_.dirty();
+  if (keys_.error() != error_seen_) {  // a new problem: a "saved ..." from before it is stale
+    error_seen_ = keys_.error();
+    if (!error_seen_.empty() && state.status.rfind("saved ", 0) == 0) state.status.clear();
+  }
 }
 
 bool EditorSession::save(WindowState& state) {

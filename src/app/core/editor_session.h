@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 
 #include "app/core/file_watcher.h"
 #include "app/core/live_keyframes.h"
@@ -37,7 +38,8 @@ class EditorSession {
   // Once per frame, after the keys and before the overlay: acts on state.want_undo / want_redo /
   // want_save, the prompt's Save (quit.save_then_quit: written, the run ends; refused, it goes on) and
   // the script's field_edits (each as if typed and confirmed: one undo step); the status line says what
-  // happened. Then state.unsaved_edits follows keys.dirty().
+  // happened. Then state.unsaved_edits follows keys.dirty(), and a new problem in keys.error() clears a
+  // "saved ..." status (the strip shows the problem instead).
   void act(WindowState& state);
   // Save (Ctrl+S, the Save button, the prompt): writes the keys; true when written. The status line gets
   // "saved FILE" or the rule that refused the save (also on the log, by LiveKeyframes), so a stale
@@ -60,6 +62,7 @@ class EditorSession {
   FileWatcher::TimeSource now_;
   FileWatcher watcher_;
   std::uint64_t generation_;  // the clip generation the clock follows
+  std::string error_seen_;    // keys_.error() at the last act()
 };
 
 }  // namespace qs::app

@@ -21,7 +21,8 @@ enum class PromptAnswer { kSave, kDiscard, kCancel };
 
 struct QuitState {
   ExitReason reason = ExitReason::kNone;  // set once the run is to end (with WindowState::want_quit)
-  bool prompt = false;                    // the unsaved-edits prompt is showing
+  bool prompt = false;                    // the unsaved-edits prompt is to show
+  bool shown = false;                     // the overlay drew it in the last frame
   ExitReason asked = ExitReason::kNone;   // what opened it: kQuit (Esc) or kClosed
   std::uint64_t prompts = 0;              // how many times it was shown
   bool save_then_quit = false;            // Save was answered: the editor saves, then calls quit_saved

@@ -53,7 +53,7 @@ void set_compare_method(WindowState& s, anim::Method m, bool on) {
 
 bool editor_requests_pending(const WindowState& s) {
   return s.want_undo || s.want_redo || s.want_save || s.want_close_popups || s.quit.save_then_quit ||
-         s.focus_request.has_value() || !s.field_edits.empty();
+         s.quit.prompt != s.quit.shown || s.focus_request.has_value() || !s.field_edits.empty();
 }
 
 void follow_clip(WindowState& s, const anim::Clip& clip) {

@@ -74,7 +74,8 @@ struct WindowState {
   std::vector<FieldRequest> field_edits;      // the script's edit=: as if typed and confirmed
 };
 
-// Requests that the editor or the overlay acts on in the next frame (the idle gate draws for them).
+// Requests that the editor or the overlay acts on in the next frame, and a prompt to open or close (the
+// idle gate draws for them: the close button is no input event).
 bool editor_requests_pending(const WindowState& s);
 
 // The keys' actions, so the overlay buttons and the keyboard do exactly the same thing.

@@ -99,19 +99,23 @@ std::uint64_t gesture(WindowState& s) {
 
 }  // namespace
 
-void one_line(const std::string& text, const ImVec4* color, bool frame_height) {
+void one_line(const std::string& text, const LineStyle& style) {
   std::string line = text.substr(0, text.find('\n'));
   bool clipped = line.size() < text.size();
-  const float avail = ImGui::GetContentRegionAvail().x;
+  const float avail = ImGui::GetContentRegionAvail().x - style.reserve;
   if (ImGui::CalcTextSize(line.c_str()).x > avail) {
     clipped = true;
     while (!line.empty() && ImGui::CalcTextSize((line + "...").c_str()).x > avail) line.pop_back();
     line += "...";
   }
-  if (frame_height) ImGui::AlignTextToFramePadding();
-  if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
+  if (style.frame_height) ImGui::AlignTextToFramePadding();
+  if (style.shadow) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), line.c_str());
+  }
+  if (style.color) ImGui::PushStyleColor(ImGuiCol_Text, *style.color);
   ImGui::TextUnformatted(line.empty() ? " " : line.c_str());
-  if (color) ImGui::PopStyleColor();
+  if (style.color) ImGui::PopStyleColor();
   if (clipped && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
 }
 
@@ -147,10 +151,22 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
   bool loop = keys.loop();
   if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
   ImGui::SameLine();
-  one_line(keys.path().filename().string() + (keys.dirty() ? "  (edited, not saved)" : ""), nullptr);
+  const float revert = button_width("Revert");
+  one_line(keys.path().filename().string() + (keys.dirty() ? "  (edited, not saved)" : ""),
+           {.reserve = revert + ImGui::GetStyle().ItemSpacing.x});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", watcher.path().c_str());
+  // At the line's right end, where it takes no row of its own.
+  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - revert);
+  ImGui::BeginDisabled(!keys.dirty());
+  if (ImGui::Button("Revert")) {
+    s.want_reload = true;  // a reload: one undo step, Ctrl+Z brings the edits back
+    s.disk_conflict = false;
+  }
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
+  ImGui::EndDisabled();
   if (!s.disk_conflict) {
-    one_line(keys.error(), &kErrorColor, true);
+    one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
     return;
   }
   ImGui::AlignTextToFramePadding();
@@ -196,15 +212,8 @@ void key_actions(WindowState& s, LiveKeyframes& keys) {
   flow(button_width("Delete"));
   if (ImGui::Button("Delete") && !keys.rows().empty()) keys.remove(static_cast<std::size_t>(s.selected_key));
   const float save_width = button_width("Save*");  // the same width with and without the star
-  flow(button_width("Revert") + ImGui::GetStyle().ItemSpacing.x + save_width);
+  flow(save_width);
   ImGui::BeginDisabled(!keys.dirty());
-  if (ImGui::Button("Revert")) {
-    s.want_reload = true;  // a reload: one undo step, Ctrl+Z brings the edits back
-    s.disk_conflict = false;
-  }
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
-  ImGui::SameLine();
   if (ImGui::Button(keys.dirty() ? "Save*###save" : "Save###save", ImVec2(save_width, 0))) s.want_save = true;
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("writes %s%s (Ctrl+S)", keys.save_path().c_str(),

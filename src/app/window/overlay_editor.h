@@ -1,8 +1,8 @@
 // The Keyframes panel's editing parts (overlay_panels.cpp draws the panel and its table): the two fixed
 // lines at its top (file with the unsaved marker; the problem or the Reload / Keep mine conflict), the
 // selected key's editor (time, translation, scale with its uniform lock, rotation in the chosen display,
-// interpolation), the action buttons (Add after, Delete, Revert, Save), the script hook's focus= into a
-// field, and the one-line text and row-wrapping helpers the panels share.
+// interpolation), the action buttons (Revert on the file's line; Add after, Delete, Save), the script hook's
+// focus= into a field, and the one-line text and row-wrapping helpers the panels share.
 #pragma once
 
 #include <string>
@@ -15,11 +15,19 @@
 
 namespace qs::app {
 
+// How one_line draws: its colour (nullptr: the text colour); `frame_height`: as tall as a button, for a
+// line that sometimes holds buttons; `shadow`: a dark shadow under it (text on the scene, no panel);
+// `reserve`: pixels left free at the right for a button after it.
+struct LineStyle {
+  const ImVec4* color = nullptr;
+  bool frame_height = false;
+  bool shadow = false;
+  float reserve = 0.0f;
+};
 // `text` on exactly one line whatever its length: up to its first newline, clipped with "..." to the
 // width left, the whole text as a tooltip (and in the log: StatusLog). Blank when empty: the line is
-// always there, so nothing under it moves when a message comes or goes. `frame_height`: as tall as a
-// button, for a line that sometimes holds buttons.
-void one_line(const std::string& text, const ImVec4* color, bool frame_height = false);
+// always there, so nothing under it moves when a message comes or goes.
+void one_line(const std::string& text, const LineStyle& style = {});
 // SameLine() when an item `width` pixels wide still fits on the current row, so rows wrap at any size.
 void flow(float width);
 float button_width(const char* label);
@@ -28,11 +36,11 @@ float button_width(const char* label);
 // editor, and picks the display that has the field (axis-angle or quaternion; the scale lock for scale
 // or scale.x|y|z). A request for a key that does not exist is dropped, said in the status line.
 void prepare_field_focus(WindowState& s, const LiveKeyframes& keys);
-// The panel's top lines: loop, the file name and "(edited, not saved)", then the problem line.
+// The panel's top lines: loop, the file name and "(edited, not saved)", Revert; then the problem line.
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher);
 // The selected key's fields; a change goes through LiveKeyframes::edit, a drag as one undo step.
 void key_editor(WindowState& s, LiveKeyframes& keys);
-// Add after / Delete / Revert / Save; Revert and Save are disabled while nothing changed.
+// Add after / Delete / Save (disabled while nothing changed).
 void key_actions(WindowState& s, LiveKeyframes& keys);
 
 }  // namespace qs::app

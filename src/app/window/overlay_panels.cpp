@@ -160,13 +160,28 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y), ImGuiCond_Always, ImVec2(0, 1));
   ImGui::SetNextWindowSizeConstraints(ImVec2(vp->Size.x, 0), ImVec2(vp->Size.x, vp->Size.y * 0.5f));
-  ImGui::SetNextWindowBgAlpha(0.6f);
   float height = 0.0f;
-  const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoTitleBar;
-  if (ImGui::Begin("timeline", nullptr, flags)) {
+  // The background goes behind the controls only (drawn after them, on a channel below): the status
+  // line is shadowed text on the scene, so while it is empty it hides nothing (the 20 % budget).
+  const ImGuiWindowFlags flags = kAnchored | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBackground;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  const bool open = ImGui::Begin("timeline", nullptr, flags);
+  ImGui::PopStyleVar();
+  if (open) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->ChannelsSplit(2);
+    dl->ChannelsSetCurrent(1);
     strip_controls(s, keys.clip());
+    const ImVec2 at = ImGui::GetWindowPos();
+    const float controls_bottom = ImGui::GetCursorScreenPos().y - ImGui::GetStyle().ItemSpacing.y * 0.5f;
+    ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    bg.w = 0.6f;
+    dl->ChannelsSetCurrent(0);
+    dl->AddRectFilled(at, ImVec2(at.x + ImGui::GetWindowWidth(), controls_bottom), ImGui::GetColorU32(bg));
+    dl->ChannelsSetCurrent(1);
     const bool problem = s.status.empty() || s.status == keys.error();
-    one_line(problem ? keys.error() : s.status, problem ? &kErrorColor : nullptr);
+    one_line(problem ? keys.error() : s.status, {.color = problem ? &kErrorColor : nullptr, .shadow = true});
+    dl->ChannelsMerge();
     height = ImGui::GetWindowSize().y;
     record_panel(out, "timeline");
   }

@@ -1,7 +1,7 @@
 // The overlay's ImGui panels: stats, playback (timeline, play/pause, speed, compare), the keyframe table
-// with add / delete / edit / save, the controls help (a popup), the keyframe file's error, and in compare
-// mode the interpolation lab (overlay_lab.h). Only widgets
-// here: every action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
+// with add / delete / edit / revert / save (its editing parts: overlay_editor.h), the controls help (a
+// popup), the keyframe file's error, and in compare mode the interpolation lab (overlay_lab.h). Only
+// widgets here: every action goes through WindowState helpers or LiveKeyframes, which are unit-tested.
 #pragma once
 
 #include <vector>

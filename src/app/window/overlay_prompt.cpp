@@ -37,6 +37,7 @@ void draw_quit_prompt(WindowState& s) {
     }
     ImGui::EndPopup();
   }
+  s.quit.shown = ImGui::IsPopupOpen(kPrompt);
   s.popup_open = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
 }
 
