@@ -1,6 +1,7 @@
 // The overlay's panels in a headless ImGui context (widgets built, nothing drawn: no GPU, no window):
 // the interactive-mode checkbox on the stats line turns the mode off and on again, as the I key does.
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
 #include "app/window/overlay_panels.h"
+#include "app/window/overlay_prompt.h"
 #include "support/files.h"
 
 namespace {
@@ -49,7 +51,10 @@ class HeadlessOverlay {
     io.MousePos = ImVec2(x, y);
     io.MouseDown[0] = down;
     ImGui::NewFrame();
+    qs::app::close_popups_if_asked(state);  // as the window's overlay frame does
+    if (extra) extra();
     std::vector<PanelRect> panels = qs::app::draw_panels(state, keys_, watcher_, stats_);
+    qs::app::draw_quit_prompt(state);
     ImGui::Render();
     return panels;
   }
@@ -61,6 +66,7 @@ class HeadlessOverlay {
   }
 
   qs::app::WindowState state;
+  std::function<void()> extra;  // more widgets at the start of each frame
   qs::app::LiveKeyframes& keys() { return keys_; }
 
  private:
@@ -198,6 +204,45 @@ TEST(OverlayPanels, FocusRequestOpensTheFieldsTextEntry) {
   o.frame(-1000, -1000, false);
   EXPECT_FALSE(o.state.focus_request.has_value());
   EXPECT_EQ(o.state.status, "focus: there is no key 9");
+}
+
+// The unsaved-edits prompt is an ImGui modal that follows the quit state, and Esc closes it (as Cancel)
+// or any other popup.
+TEST(OverlayPanels, ThePromptFollowsTheQuitStateAndEscClosesPopups) {
+  HeadlessOverlay o;
+  o.state.unsaved_edits = true;
+  qs::app::request_quit(o.state, qs::app::ExitReason::kQuit);
+  o.frame(-1000, -1000, false);
+  EXPECT_TRUE(o.state.quit.shown);
+  EXPECT_TRUE(o.state.popup_open);
+  o.frame(-1000, -1000, false);
+  EXPECT_TRUE(ImGui::GetIO().WantCaptureKeyboard);  // modal: the other keys do not reach the window
+  qs::app::escape(o.state);                         // Cancel
+  o.frame(-1000, -1000, false);
+  o.frame(-1000, -1000, false);
+  EXPECT_FALSE(o.state.quit.shown);
+  EXPECT_FALSE(o.state.popup_open);
+  EXPECT_FALSE(o.state.want_quit);
+  // Another popup (as the ? help): Esc closes it, and only the next Esc quits.
+  bool open_help = true;
+  o.extra = [&] {
+    if (open_help) ImGui::OpenPopup("help");
+    open_help = false;
+    if (ImGui::BeginPopup("help")) {
+      ImGui::TextUnformatted("keys");
+      ImGui::EndPopup();
+    }
+  };
+  o.frame(-1000, -1000, false);
+  ASSERT_TRUE(o.state.popup_open);
+  qs::app::escape(o.state);
+  EXPECT_TRUE(o.state.want_close_popups);
+  o.frame(-1000, -1000, false);
+  EXPECT_FALSE(o.state.popup_open);
+  EXPECT_FALSE(o.state.quit.prompt);
+  o.state.unsaved_edits = false;
+  qs::app::escape(o.state);
+  EXPECT_TRUE(o.state.want_quit);
 }
 
 }  // namespace
