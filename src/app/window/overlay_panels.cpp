@@ -31,7 +31,7 @@ const char* const kControlsHelp =
     "Ctrl+Shift+Z, Ctrl+Y  redo\n"
     "Ctrl+S      save the keyframes\n"
     "Ctrl+click  type a value into a field (Enter confirms, Esc cancels)\n"
-    "Esc         cancel the text entry, else close this help or the prompt, else quit;\n"
+    "Esc         cancel the text entry, else close the ? help or the prompt, else quit;\n"
     "            with unsaved edits Esc and the close button ask Save / Discard / Cancel\n"
     "            (--quit-after and SIGINT/SIGTERM quit without asking)";
 
