@@ -11,8 +11,8 @@ namespace qs::render {
 // (static_assert in gpu_types.h).
 bool StaticKey::operator==(const StaticKey& o) const {
   // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): the bitwise comparison is the point
-  return trilinear == o.trilinear && cells == o.cells && grid_area == o.grid_area &&
-         std::memcmp(&pass, &o.pass, sizeof pass) == 0;
+  return std::memcmp(&pass, &o.pass, sizeof pass) == 0 && trilinear == o.trilinear && cells == o.cells &&
+         grid_area == o.grid_area;
 }
 
 StaticLayer::StaticLayer(const gpu::Context& ctx, VkExtent2D extent, VkSampleCountFlagBits samples,

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include "app/core/compare_layout.h"
 #include "app/core/file_watcher.h"
+#include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
 #include "app/window/overlay_panels.h"
@@ -49,7 +51,7 @@ class HeadlessOverlay {
     io.MousePos = ImVec2(x, y);
     io.MouseDown[0] = down;
     ImGui::NewFrame();
-    std::vector<PanelRect> panels = qs::app::draw_panels(state, keys_, watcher_, stats_);
+    std::vector<PanelRect> panels = qs::app::draw_panels(state, keys_, watcher_, stats_, lab, column);
     ImGui::Render();
     return panels;
   }
@@ -61,6 +63,9 @@ class HeadlessOverlay {
   }
 
   qs::app::WindowState state;
+  const qs::app::LabCurves* lab = nullptr;  // compare mode's lab panel with these curves
+  qs::render::CellRect column{};            // in this column (compare_layout.h)
+  qs::app::LiveKeyframes& keys() { return keys_; }
 
  private:
   static std::FILE* log() {
@@ -140,6 +145,45 @@ TEST(OverlayPanels, OnlyTheQuaternionAndEulerTablesWidenTheKeyframesPanel) {
     EXPECT_LE(wide.x + wide.width, 800.0f);
     EXPECT_GE(wide.x, 400.0f);  // the left half of the scene stays clear
   }
+}
+
+}  // namespace
+
+namespace {
+
+PanelRect panel_named(const std::vector<PanelRect>& panels, const char* name) {
+  for (const PanelRect& p : panels)
+    if (std::string(p.name) == name) return p;
+  ADD_FAILURE() << "no panel " << name;
+  return {};
+}
+
+TEST(OverlayPanels, LabPanelSitsInTheColumnAndAClickOnThePlotSeeks) {
+  HeadlessOverlay o;
+  const qs::app::LabCurves curves = qs::app::compute_lab_curves(o.keys().clip());
+  o.lab = &curves;
+  o.column = qs::app::compare_layout(800, 600, true).column;
+  o.state.compare = true;
+  qs::app::follow_clip(o.state, o.keys().clip());  // 0 to 2 s
+  o.frame(-1000, -1000, false);
+  const std::vector<PanelRect> panels = o.frame(-1000, -1000, false);
+  const PanelRect lab = panel_named(panels, "lab");
+  for (const char* name : {"lab", "stats", "keyframes"}) {  // all inside the column, none over the grid
+    const PanelRect p = panel_named(panels, name);
+    EXPECT_GE(p.x, 520.0f) << name;
+    EXPECT_LE(p.x + p.width, 800.0f) << name;
+  }
+  // The plot is under the clip menu and the two rows of checkboxes: click on it at two places, each
+  // seeks to the time under the pointer (later to the right); the methods stay as they were.
+  const float y = lab.y + 120.0f;
+  o.click(lab.x + 80.0f, y);
+  const float left = o.state.clock.time();
+  o.click(lab.x + 220.0f, y);
+  const float right = o.state.clock.time();
+  EXPECT_GT(left, 0.0f);
+  EXPECT_GT(right, left + 0.5f);
+  EXPECT_LT(right, 2.0f);
+  EXPECT_EQ(o.state.compare_methods.size(), 6u);
 }
 
 }  // namespace

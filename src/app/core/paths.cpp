@@ -27,7 +27,7 @@ std::filesystem::path default_keyframes_path() {
 }
 std::filesystem::path keyframes_path(const std::string& option) {
   if (option.empty()) return default_keyframes_path();
-  const std::filesystem::path p(option);
+  std::filesystem::path p(option);
   std::error_code ec;
   // A bare name that is no file here but a bundled clip's ("turns", "pitch.json") is that clip.
   if (!p.has_parent_path() && !std::filesystem::exists(p, ec))

@@ -43,6 +43,14 @@ std::string layout(const WindowReport& r) {
       {{"cells", array(r.layout_cells, cell)}, {"grid", cell(r.layout_grid)}, {"panels", object(panels)}});
 }
 
+std::string clip(const WindowReport::Clip& c) {
+  return object({{"path", str(c.path)},
+                 {"save_path", str(c.save_path)},
+                 {"keys", num(c.keys)},
+                 {"start", num(c.start)},
+                 {"end", num(c.end)}});
+}
+
 }  // namespace
 
 void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size_t count, bool panels_shown) {
@@ -111,11 +119,7 @@ std::string to_json(const WindowReport& r) {
                           {"cells", num(r.compare_cells)}})},
       {"overlay", object({{"viewport", size(r.overlay_viewport)}, {"panels", array(r.panels, panel)}})},
       {"layout", layout(r)},
-      {"clip", object({{"path", str(r.clip.path)},
-                       {"save_path", str(r.clip.save_path)},
-                       {"keys", num(r.clip.keys)},
-                       {"start", num(r.clip.start)},
-                       {"end", num(r.clip.end)}})},
+      {"clip", clip(r.clip)},
   };
   return document(fields);
 }

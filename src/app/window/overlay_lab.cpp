@@ -23,7 +23,7 @@ constexpr ImGuiWindowFlags kAnchored = ImGuiWindowFlags_NoMove | ImGuiWindowFlag
 // times the panel's height scale (draw_lab_panel).
 constexpr float kPlotAspect = 0.36f, kMinSphere = 80.0f, kMaxSphere = 170.0f;
 constexpr float kAxisGutter = 30.0f;  // left of the plot: the |ω| tick labels
-constexpr float kDotSpacing = 0.5f;   // seconds between the equal-time dots on each sphere path
+constexpr float kDotSpacing = 0.5f;   // seconds between the equal-time rings on each sphere path
 // The inset's fixed view of the sphere: yawed and pitched so that paths near the poles and the
 // equator both stay visible (a view straight down +z would fold the front and back halves together).
 constexpr float kSphereYaw = 0.6f, kSpherePitch = 0.45f;  // radians
@@ -152,9 +152,9 @@ struct SphereView {
   }
 };
 
-// One method's path with a dot every kDotSpacing seconds: equal time apart, so where two methods share
-// a path (slerp and nlerp) their dots still show their different pace. Dots are drawn larger for
-// methods later in the selection, so that coinciding dots stay visible as rings.
+// One method's path with a ring every kDotSpacing seconds: equal time apart, so where two methods share
+// a path (slerp and nlerp) their rings still show their different pace. Rings are larger for methods
+// later in the selection, so that coinciding ones stay visible.
 void sphere_path(ImDrawList* dl, const SphereView& view, const LabCurves& curves, anim::Method m,
                  float ring) {
   const LabCurve& c = curves.of(m);
@@ -203,7 +203,7 @@ void speed_now(const WindowState& s, const anim::Clip& clip) {
   for (anim::Method m : s.compare_methods)
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colour(m)), "%-6s %6.3f", anim::method_name(m),
                        static_cast<double>(anim::angular_speed(clip, m, s.clock.time())));
-  ImGui::TextDisabled("dots: every %.2g s", static_cast<double>(kDotSpacing));
+  ImGui::TextDisabled("rings: %.2g s", static_cast<double>(kDotSpacing));  // apart, along each path
   ImGui::EndGroup();
 }
 

@@ -21,7 +21,7 @@ namespace qs::app {
 // The lab panel, `width` pixels wide with its bottom-left corner at `bottom_left`: the Clips menu
 // (`clip_name`: the bundled clip playing, "" for another file), a checkbox per method, the |ω(t)| plot
 // with tick values, a caption, a hover read-out and click-to-seek, the forward-axis sphere with
-// equal-time dots, and each method's |ω| now; the plot's and the sphere's heights times `scale` (1 at a
+// equal-time rings, and each method's |ω| now; the plot's and the sphere's heights times `scale` (1 at a
 // 600-pixel-high window, less in smaller ones). Returns its rectangle.
 PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip,
                          const std::string& clip_name, ImVec2 bottom_left, float width, float scale = 1.0f);

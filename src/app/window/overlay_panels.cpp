@@ -414,7 +414,8 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
 }  // namespace
 
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
-                                   const WindowStats& stats, const LabCurves* lab, PanelRect column) {
+                                   const WindowStats& stats, const LabCurves* lab,
+                                   const render::CellRect& column_rect) {
   std::vector<PanelRect> out;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float strip_top = vp->Size.y - timeline_strip(state, keys, out);
@@ -430,6 +431,8 @@ std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, File
   }
   // Compare mode: the lab at the bottom of the panels' column (compare_layout.h), the stats above it and
   // the folded Keyframes panel at its top; without a column (a small window), at the left over the grid.
+  const PanelRect column{"column", float(column_rect.x), float(column_rect.y), float(column_rect.width),
+                         float(column_rect.height)};
   const bool col = column.width > 0;
   const float x = col ? column.x + kMargin : kMargin;
   const float width = col ? column.width - 2 * kMargin : std::min(vp->Size.x - 2 * kMargin, 300.0f);

@@ -13,6 +13,7 @@
 #include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
+#include "render/compare_grid.h"
 
 namespace qs::app {
 
@@ -35,7 +36,7 @@ struct PanelRect {
 // Returns the rectangles of the panels drawn.
 std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, FileWatcher& watcher,
                                    const WindowStats& stats, const LabCurves* lab = nullptr,
-                                   PanelRect column = {});
+                                   const render::CellRect& column = {});
 
 // The translation path over the whole clip as a polyline and, at each key, a small axis gizmo (x red,
 // y green, z blue) showing the key's rotation, projected with `view_proj` into a `width` x `height`

@@ -222,9 +222,7 @@ void WindowApp::build_overlay(const render::Camera& cam) {
     report_.overlay_viewport = {static_cast<std::uint32_t>(size.x), static_cast<std::uint32_t>(size.y)};
     report_.panels.clear();
     const LabCurves* lab = state_.compare ? &lab_.get(keys.clip(), keys.generation()) : nullptr;
-    const render::CellRect& c = layout_.column;
-    const PanelRect column{"column", float(c.x), float(c.y), float(c.width), float(c.height)};
-    for (const PanelRect& p : draw_panels(state_, keys, editor_.watcher(), stats_, lab, column))
+    for (const PanelRect& p : draw_panels(state_, keys, editor_.watcher(), stats_, lab, layout_.column))
       report_.panels.push_back({p.name, p.x, p.y, p.width, p.height});
   }
   overlay.end_frame();
