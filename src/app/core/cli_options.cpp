@@ -137,7 +137,7 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
                  "Skull mesh (.glb/.gltf/.obj/skull.txt; default: the bundled skull.glb)");
   sub.add_option("-k,--keyframes", o.keyframes,
                  "Keyframes JSON, or a .gltf/.glb whose animation plays (default: the bundled "
-                 "assets/animations/skull.json)");
+                 "assets/animations/skull.json; skull, turns or pitch alone: that bundled clip)");
   sub.add_flag("--no-static-cache", o.no_static_cache,
                "Draw every object every frame instead of drawing the static scene once per camera "
                "(the same pixels, slower; for comparison)");
