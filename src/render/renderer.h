@@ -115,7 +115,8 @@ class Renderer {
     VkRect2D rect{};
     std::uint32_t cell = kWholeImage;
   };
-  // The views of the frame being recorded, from FrameInput::cells and the image size.
+  // The views of the frame being recorded, from FrameInput::cells and grid_area (the whole image when
+  // the area is empty or does not fit in it).
   void choose_views(std::size_t cells, const CellRect& area);
   std::uint32_t cell_slot(std::uint32_t cell, std::size_t animated_index) const;
   // Inside a pass that clears to kGapColour: each cell's background to the scene's clear colour.
