@@ -39,7 +39,7 @@ qs_layer(media
   DEPS qs_assets Threads::Threads
   PRIVATE_DEPS qs_base PkgConfig::DEFLATE PkgConfig::IMGUI PkgConfig::FFMPEG)
 qs_layer(render
-  SOURCES capture.cpp compare_grid.cpp offscreen_target.cpp renderer.cpp renderer_setup.cpp scene.cpp static_layer.cpp
+  SOURCES capture.cpp cell_cull.cpp compare_grid.cpp offscreen_target.cpp renderer.cpp renderer_setup.cpp scene.cpp static_layer.cpp
           window_target.cpp
   DEPS qs_gpu qs_media qs_assets qs_anim qs_glm)
 

@@ -6,6 +6,7 @@
 
 #include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
+#include "render/cell_cull.h"
 #include "render/compare_grid.h"
 #include "render/gpu_types.h"
 
@@ -166,6 +167,7 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
+  culled_.clear();
   if (!grid) return key;
   for (const View& v : views_)
     for (std::size_t k = first_animated_; k < order_.size(); ++k) {
@@ -173,7 +175,35 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
       objects[cell_slot(v.cell, k - first_animated_)] = {in.cells[v.cell], it.tex_transform,
                                                          glm::uvec4(it.material, 0, 0, 0)};
     }
+  cull_cells(f, in, p.view_proj);
   return key;
+}
+
+void Renderer::cull_cells(Frame& f, const FrameInput& in, const glm::mat4& view_proj) {
+  const VkExtent2D cell = views_.front().rect.extent;
+  const CullViewport vp{.width = float(cell.width),
+                        .height = float(cell.height),
+                        .front_clockwise = true,  // the pipeline's (renderer_setup.cpp)
+                        .single_sample = samples_ == VK_SAMPLE_COUNT_1_BIT};
+  culled_indices_.clear();
+  std::size_t worst = 0;  // every triangle kept in every cell
+  for (const View& v : views_)
+    for (std::size_t k = first_animated_; k < order_.size(); ++k) {
+      const assets::Mesh& m = scene_.meshes[scene_.items[order_[k]].mesh];
+      const std::size_t first = culled_indices_.size();
+      cull_triangles(m.positions, m.indices, view_proj * in.cells[v.cell], vp, culled_indices_);
+      culled_.push_back(
+          {static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(culled_indices_.size() - first)});
+      worst += m.indices.size();
+    }
+  // Sized once for the worst case of the largest grid; the slot's previous frame is complete here.
+  const VkDeviceSize need = worst * sizeof(std::uint32_t) * kMaxCells / views_.size();
+  if (f.cell_indices.size < need)
+    f.cell_indices =
+        gpu::create_buffer(ctx_, need, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  std::memcpy(f.cell_indices.mapped, culled_indices_.data(), culled_indices_.size() * sizeof(std::uint32_t));
+  culled_buffer_ = f.cell_indices.buffer;
 }
 
 void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear) {
@@ -301,6 +331,11 @@ void Renderer::bind_scene(VkCommandBuffer cmd, const Frame& f) {
 void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear) {
   const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
+  VkBuffer bound_indices = indices_.buffer;  // bind_scene's
+  const auto bind_indices = [&](VkBuffer b) {
+    if (b != bound_indices) vkCmdBindIndexBuffer(cmd, b, 0, VK_INDEX_TYPE_UINT32);
+    bound_indices = b;
+  };
   for (const View& v : views_) {
     const VkViewport vp{float(v.rect.offset.x),
                         float(v.rect.offset.y),
@@ -324,9 +359,17 @@ void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t la
       vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof(std::uint32_t), &slot);
       const MeshRange& r = ranges_[it.mesh];
+      if (it.animated && !culled_.empty()) {  // a compare cell: its culled triangles
+        const IndexRange& c = culled_[slot - scene_.items.size()];
+        bind_indices(culled_buffer_);
+        if (c.count > 0) vkCmdDrawIndexed(cmd, c.count, 1, c.first, r.vertex_offset, 0);
+        continue;
+      }
+      bind_indices(indices_.buffer);
       vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, r.vertex_offset, 0);
     }
   }
+  bind_indices(indices_.buffer);  // the next pass of this command buffer starts from bind_scene's
 }
 
 void Renderer::complete(Frame& f, std::uint32_t slot, Target& target) {

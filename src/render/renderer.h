@@ -93,6 +93,7 @@ class Renderer {
     gpu::Buffer pass;                      // GpuPass, host visible
     gpu::Buffer objects;                   // GpuObject[kMaxObjects], host visible
     VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the descriptor pool
+    gpu::Buffer cell_indices;              // the compare cells' culled skull triangles, host visible
     bool pending = false;  // submitted and not yet reported as completed: only then is the fence waited on
     std::uint64_t tag = 0;
   };
@@ -114,6 +115,8 @@ class Renderer {
   // The views of the frame being recorded, from FrameInput::cells and the image size.
   void choose_views(std::size_t cells);
   std::uint32_t cell_slot(std::uint32_t cell, std::size_t animated_index) const;
+  // Each cell's animated items culled for that cell (render/cell_cull.h) into f.cell_indices.
+  void cull_cells(Frame& f, const FrameInput& in, const glm::mat4& view_proj);
   // Inside a pass that clears to kGapColour: each cell's background to the scene's clear colour.
   void clear_cells(VkCommandBuffer cmd) const;
   struct PassImages {
@@ -152,6 +155,14 @@ class Renderer {
   bool static_cache_ = true;
   FramePath last_path_ = FramePath::kDirect;
   std::vector<View> views_;  // this frame's (choose_views)
+  // This frame's culled triangles of animated item k in cell c: culled_[cell_slot(c, k) - items], in
+  // culled_buffer_ (its slot's cell_indices); empty outside compare mode.
+  struct IndexRange {
+    std::uint32_t first = 0, count = 0;
+  };
+  std::vector<IndexRange> culled_;
+  VkBuffer culled_buffer_ = VK_NULL_HANDLE;
+  std::vector<std::uint32_t> culled_indices_;  // scratch, kept for its capacity
 
   // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
   // device).

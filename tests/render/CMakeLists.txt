@@ -1,4 +1,4 @@
-# Renderer tests. scene_tests and compare_grid_tests need no GPU (label unit); frames_tests renders on
+# Renderer tests. scene_tests, compare_grid_tests and cell_cull_tests need no GPU (label unit); frames_tests renders on
 # lavapipe with validation (label render, pinned to the lavapipe ICD). The cli-level checks run the
 # executable. The encoders' own tests are in tests/media.
 add_executable(render_scene_tests scene_test.cpp)
@@ -8,6 +8,10 @@ gtest_discover_tests(render_scene_tests PROPERTIES LABELS unit)
 add_executable(render_compare_grid_tests compare_grid_test.cpp)
 target_link_libraries(render_compare_grid_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
 gtest_discover_tests(render_compare_grid_tests PROPERTIES LABELS unit)
+
+add_executable(render_cell_cull_tests cell_cull_test.cpp)
+target_link_libraries(render_cell_cull_tests PRIVATE qs_defaults qs_render GTest::gtest_main)
+gtest_discover_tests(render_cell_cull_tests PROPERTIES LABELS unit)
 
 set(render_env VK_DRIVER_FILES=${QS_LVP_ICD} VK_ICD_FILENAMES=${QS_LVP_ICD})
 add_executable(render_frames_tests frames_test.cpp)

@@ -1,0 +1,92 @@
+// The compare grid's conservative triangle cull (see cell_cull.h).
+#include "render/cell_cull.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <glm/vec4.hpp>
+
+namespace qs::render {
+
+namespace {
+
+// Beyond this many pixels from the viewport a vertex's pixel-centre range is clamped (no int overflow;
+// a triangle entirely that far out covers no pixel of any viewport either way).
+constexpr float kFar = 1.0e7f;
+
+struct ScreenVertex {
+  // Framebuffer pixels relative to the viewport's corner; NaN for a vertex on or behind the eye, so
+  // that every test on its triangles is false and they are kept.
+  float x = 0.0f, y = 0.0f;
+  // The pixel centres (i + 0.5) a triangle through this vertex could reach on each axis start at
+  // `lo` or later and end at `hi` or earlier (the margin included): for a triangle, the first centre
+  // in its box is the smallest lo and the last the largest hi of its three vertices.
+  std::int32_t x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+};
+
+ScreenVertex project(const glm::mat4& clip_from_object, const glm::vec3& p, float hw, float hh) {
+  const glm::vec4 c = clip_from_object * glm::vec4(p, 1.0f);
+  const float x = (c.x / c.w + 1.0f) * hw, y = (c.y / c.w + 1.0f) * hh;
+  // On or behind the eye, not finite, or absurdly far out (no int overflow below): always kept.
+  if (!(c.w > 1e-6f && std::abs(x) < kFar && std::abs(y) < kFar)) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    constexpr std::int32_t lo = std::numeric_limits<std::int32_t>::min();
+    constexpr std::int32_t hi = std::numeric_limits<std::int32_t>::max();
+    return {nan, nan, lo, hi, lo, hi};
+  }
+  return {x,
+          y,
+          static_cast<std::int32_t>(std::ceil(x - kCullMargin - 0.5f)),
+          static_cast<std::int32_t>(std::floor(x + kCullMargin - 0.5f)),
+          static_cast<std::int32_t>(std::ceil(y - kCullMargin - 0.5f)),
+          static_cast<std::int32_t>(std::floor(y + kCullMargin - 0.5f))};
+}
+
+// Faces away from the viewer by more than the margin can explain (vertices in pixels); false for NaN.
+bool faces_away(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, bool front_clockwise) {
+  const float e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
+  // y points down in framebuffer coordinates: a triangle that turns clockwise on screen has cross > 0.
+  const float cross = e1x * e2y - e2x * e1y;
+  const float m = 2.0f * kCullMargin;  // per edge component
+  const float tol = m * (std::abs(e1x) + std::abs(e1y) + std::abs(e2x) + std::abs(e2y)) + 2.0f * m * m;
+  return front_clockwise ? cross < -tol : cross > tol;
+}
+
+// No pixel centre on one of the axes lies in the triangle's box grown by the margin.
+bool misses_centres(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
+  return std::max(std::max(a.x_hi, b.x_hi), c.x_hi) < std::min(std::min(a.x_lo, b.x_lo), c.x_lo) ||
+         std::max(std::max(a.y_hi, b.y_hi), c.y_hi) < std::min(std::min(a.y_lo, b.y_lo), c.y_lo);
+}
+
+}  // namespace
+
+void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                    const glm::mat4& clip_from_object, const CullViewport& viewport,
+                    std::vector<std::uint32_t>& out) {
+  std::vector<ScreenVertex> screen(positions.size());
+  const float hw = 0.5f * viewport.width, hh = 0.5f * viewport.height;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    screen[i] = project(clip_from_object, positions[i], hw, hh);
+  // Every triangle is written and the end advanced only past the kept ones (no branch on the write).
+  const std::size_t start = out.size();
+  out.resize(start + indices.size() / 3 * 3);
+  std::uint32_t* end = out.data() + start;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const std::uint32_t ia = indices[t], ib = indices[t + 1], ic = indices[t + 2];
+    bool drop = false;
+    if (ia < screen.size() && ib < screen.size() && ic < screen.size()) {  // else: drawn as given
+      const ScreenVertex &a = screen[ia], &b = screen[ib], &c = screen[ic];
+      drop = (viewport.single_sample && misses_centres(a, b, c)) ||
+             faces_away(a, b, c, viewport.front_clockwise);
+    }
+    end[0] = ia;
+    end[1] = ib;
+    end[2] = ic;
+    end += drop ? 0 : 3;
+  }
+  out.resize(static_cast<std::size_t>(end - out.data()));
+}
+
+}  // namespace qs::render

@@ -1,0 +1,41 @@
+// The compare grid's triangle cull. A compare cell is small (six cells at 800x600 are 399x198), so
+// most of the skull's triangles there are far below a pixel: at t = 0 only about 5 % of them can
+// touch a pixel centre, and half of the rest face away. lavapipe still fetches, shades, assembles
+// and sets up every triangle it is given, on one thread, so six cells cost six skulls
+// (docs/performance.md). This drops, on the CPU before drawing, the triangles that cannot produce a
+// fragment, keeping the others in their order: a dropped triangle writes no colour and no depth, and
+// the kept ones are the same vertices drawn in the same order, so the pixels are the same bytes as
+// drawing the whole mesh. Every test is conservative by kCullMargin pixels, far more than the
+// difference between this float transform and the device's (and its 1/256-pixel snapping).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace qs::render {
+
+// Pixels: how far a vertex may land from where the device puts it, and still be culled correctly.
+inline constexpr float kCullMargin = 1.0f / 32.0f;
+
+struct CullViewport {
+  float width = 0.0f, height = 0.0f;  // the viewport's size in pixels (its offset is a whole pixel)
+  bool front_clockwise = true;        // VK_FRONT_FACE_CLOCKWISE with back-face culling
+  // One sample per pixel, at its centre: only then can a triangle be dropped for missing every
+  // centre (with MSAA only the back-facing ones are dropped).
+  bool single_sample = true;
+};
+
+// Contract: `indices` is a triangle list into `positions`; `clip_from_object` maps an object-space
+// position to clip space (projection * view * world). Appends to `out` the indices of every triangle
+// that may cover a sample of the viewport, in their order; drops a triangle only if all three
+// vertices are in front of the eye (w > 0) and it faces away by more than the margin, or its
+// screen bounding box, grown by kCullMargin, holds no pixel centre (single-sampled only).
+void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                    const glm::mat4& clip_from_object, const CullViewport& viewport,
+                    std::vector<std::uint32_t>& out);
+
+}  // namespace qs::render
