@@ -26,6 +26,17 @@ struct ScreenVertex {
   std::int32_t x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
 };
 
+// floor and ceil for |x| < kFar (exact: such floats and their integer parts are exact in float), without
+// the libm call that baseline x86-64 (no SSE4.1 rounding) makes of std::floor.
+std::int32_t floor_int(float x) {
+  const auto i = static_cast<std::int32_t>(x);
+  return i - static_cast<std::int32_t>(x < static_cast<float>(i));
+}
+std::int32_t ceil_int(float x) {
+  const auto i = static_cast<std::int32_t>(x);
+  return i + static_cast<std::int32_t>(x > static_cast<float>(i));
+}
+
 ScreenVertex project(const glm::mat4& clip_from_object, const glm::vec3& p, float hw, float hh) {
   const glm::vec4 c = clip_from_object * glm::vec4(p, 1.0f);
   const float x = (c.x / c.w + 1.0f) * hw, y = (c.y / c.w + 1.0f) * hh;
@@ -38,10 +49,10 @@ ScreenVertex project(const glm::mat4& clip_from_object, const glm::vec3& p, floa
   }
   return {x,
           y,
-          static_cast<std::int32_t>(std::ceil(x - kCullMargin - 0.5f)),
-          static_cast<std::int32_t>(std::floor(x + kCullMargin - 0.5f)),
-          static_cast<std::int32_t>(std::ceil(y - kCullMargin - 0.5f)),
-          static_cast<std::int32_t>(std::floor(y + kCullMargin - 0.5f))};
+          ceil_int(x - kCullMargin - 0.5f),
+          floor_int(x + kCullMargin - 0.5f),
+          ceil_int(y - kCullMargin - 0.5f),
+          floor_int(y + kCullMargin - 0.5f)};
 }
 
 // Faces away from the viewer by more than the margin can explain (vertices in pixels); false for NaN.
@@ -56,8 +67,10 @@ bool faces_away(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex
 
 // No pixel centre on one of the axes lies in the triangle's box grown by the margin.
 bool misses_centres(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
-  return std::max(std::max(a.x_hi, b.x_hi), c.x_hi) < std::min(std::min(a.x_lo, b.x_lo), c.x_lo) ||
-         std::max(std::max(a.y_hi, b.y_hi), c.y_hi) < std::min(std::min(a.y_lo, b.y_lo), c.y_lo);
+  // Both axes always (no || ): they are cheap, and a branch on them would be mispredicted often.
+  const bool x = std::max(std::max(a.x_hi, b.x_hi), c.x_hi) < std::min(std::min(a.x_lo, b.x_lo), c.x_lo);
+  const bool y = std::max(std::max(a.y_hi, b.y_hi), c.y_hi) < std::min(std::min(a.y_lo, b.y_lo), c.y_lo);
+  return (static_cast<int>(x) | static_cast<int>(y)) != 0;
 }
 
 }  // namespace
