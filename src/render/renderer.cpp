@@ -6,6 +6,7 @@
 
 #include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
+#include "render/cell_cull.h"
 #include "render/compare_grid.h"
 #include "render/gpu_types.h"
 
@@ -172,6 +173,7 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
                   glm::uvec4(it.material, 0, 0, 0)};
     if (!it.animated) --dirty_[i];
   }
+  culled_.clear();
   if (!grid) return key;
   for (const View& v : views_)
     for (std::size_t k = first_animated_; k < order_.size(); ++k) {
@@ -179,7 +181,39 @@ StaticKey Renderer::update(Frame& f, const FrameInput& in) {
       objects[cell_slot(v.cell, k - first_animated_)] = {in.cells[v.cell] * it.world, it.tex_transform,
                                                          glm::uvec4(it.material, 0, 0, 0)};
     }
+  cull_cells(f, in, p.view_proj);
   return key;
+}
+
+void Renderer::cull_cells(Frame& f, const FrameInput& in, const glm::mat4& view_proj) {
+  const VkExtent2D cell = views_.front().rect.extent;
+  const CullViewport vp{.width = float(cell.width),
+                        .height = float(cell.height),
+                        .front_clockwise = true,  // the pipeline's (renderer_setup.cpp)
+                        .single_sample = samples_ == VK_SAMPLE_COUNT_1_BIT};
+  culled_indices_.clear();
+  std::size_t worst = 0;  // every triangle kept in every cell
+  for (const View& v : views_)
+    for (std::size_t k = first_animated_; k < order_.size(); ++k) {
+      const RenderItem& it = scene_.items[order_[k]];
+      const assets::Mesh& m = scene_.meshes[it.mesh];
+      const std::size_t first = culled_indices_.size();
+      if (skin_ && it.mesh == skin_->mesh())  // skinned on the GPU: the bind pose says nothing of where
+        culled_indices_.insert(culled_indices_.end(), m.indices.begin(), m.indices.end());
+      else
+        cull_triangles(m.positions, m.indices, view_proj * in.cells[v.cell] * it.world, vp, culled_indices_);
+      culled_.push_back(
+          {static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(culled_indices_.size() - first)});
+      worst += m.indices.size();
+    }
+  // Sized once for the worst case of the largest grid; the slot's previous frame is complete here.
+  const VkDeviceSize need = worst * sizeof(std::uint32_t) * kMaxCells / views_.size();
+  if (f.cell_indices.size < need)
+    f.cell_indices =
+        gpu::create_buffer(ctx_, need, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  std::memcpy(f.cell_indices.mapped, culled_indices_.data(), culled_indices_.size() * sizeof(std::uint32_t));
+  culled_buffer_ = f.cell_indices.buffer;
 }
 
 void Renderer::record(Frame& f, std::uint32_t slot, Target& target, FramePath path, bool trilinear) {
@@ -325,6 +359,11 @@ std::int32_t Renderer::bind_for(VkCommandBuffer cmd, const RenderItem& it) {
 void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear) {
   const std::vector<VkDescriptorSet>& sets = trilinear ? trilinear_texture_sets_ : texture_sets_;
   std::uint32_t bound_texture = ~0u;
+  VkBuffer bound_indices = indices_.buffer;  // bind_scene's
+  const auto bind_indices = [&](VkBuffer b) {
+    if (b != bound_indices) vkCmdBindIndexBuffer(cmd, b, 0, VK_INDEX_TYPE_UINT32);
+    bound_indices = b;
+  };
   for (const View& v : views_) {
     const VkViewport vp{float(v.rect.offset.x),
                         float(v.rect.offset.y),
@@ -349,9 +388,17 @@ void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t la
                          sizeof(std::uint32_t), &slot);
       const std::int32_t vertex_offset = bind_for(cmd, it);
       const MeshRange& r = ranges_[it.mesh];
+      if (it.animated && !culled_.empty()) {  // a compare cell: its culled triangles
+        const IndexRange& c = culled_[slot - scene_.items.size()];
+        bind_indices(culled_buffer_);
+        if (c.count > 0) vkCmdDrawIndexed(cmd, c.count, 1, c.first, vertex_offset, 0);
+        continue;
+      }
+      bind_indices(indices_.buffer);
       vkCmdDrawIndexed(cmd, r.index_count, 1, r.first_index, vertex_offset, 0);
     }
   }
+  bind_indices(indices_.buffer);  // the next pass of this command buffer starts from bind_scene's
 }
 
 void Renderer::complete(Frame& f, std::uint32_t slot, Target& target) {
