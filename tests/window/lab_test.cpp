@@ -113,6 +113,10 @@ struct NoTarget final : qs::app::ScriptTarget {
   void iconify() override {}
   void restore() override {}
   void press(qs::app::Key) override {}
+  void focus(const qs::app::FieldRequest&) override {}
+  void edit(const qs::app::FieldRequest&) override {}
+  void answer(qs::app::PromptAnswer) override {}
+  void close() override {}
 };
 
 TEST(BundledClips, ScriptRunnerHandsTheClipOverOnce) {
