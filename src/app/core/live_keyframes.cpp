@@ -192,6 +192,7 @@ bool LiveKeyframes::open(std::filesystem::path path) {
   const bool gltf = is_gltf_path(path_);
   const std::string text = gltf ? authored_json(path_, *r.clip) : read_keyframes_text(path_);
   adopt(std::move(*r.clip), author_forms(gltf, text));
+  history_ = UndoHistory<Snapshot>(snapshot());  // a new file: undo never steps back into the last one
   if (log_) std::fprintf(log_, "keyframes: opened %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;
 }

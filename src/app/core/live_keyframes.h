@@ -47,7 +47,8 @@ class LiveKeyframes {
   // Plays another keyframes file from now on (the window's Clips menu): loads `path` like the
   // constructor and, when it is valid, makes it path() (watched and reloaded from then on, save_path()
   // back to path()) and logs "keyframes: opened FILE (N keys)". Invalid: nothing changes but error(),
-  // which says why; returns false. Unsaved edits are dropped: the caller asks first (dirty()).
+  // which says why; returns false. Unsaved edits are dropped (the caller asks first: dirty()) and the
+  // undo history starts again at the new file.
   bool open(std::filesystem::path path);
 
   const anim::Clip& clip() const { return player_.clip(); }
