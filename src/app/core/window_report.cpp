@@ -59,6 +59,14 @@ std::string clip(const WindowReport::Clip& c) {
                  {"end", num(c.end)}});
 }
 
+std::string memory(const WindowReport& r) {
+  return object({{"blocks", num(r.memory.blocks)},
+                 {"dedicated_blocks", num(r.memory.dedicated_blocks)},
+                 {"block_bytes", num(r.memory.block_bytes)},
+                 {"allocations", num(r.memory.allocations)},
+                 {"allocated_bytes", num(r.memory.allocated_bytes)}});
+}
+
 }  // namespace
 
 void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size_t count, bool panels_shown) {
@@ -103,11 +111,7 @@ std::string to_json(const WindowReport& r) {
       {"screenshots", array(r.screenshots, screenshot)},
       {"msaa_changes", array(r.msaa_changes, msaa)},
       {"validation_messages", r.validation_messages ? num(std::uint64_t{*r.validation_messages}) : "null"},
-      {"memory", object({{"blocks", num(r.memory.blocks)},
-                         {"dedicated_blocks", num(r.memory.dedicated_blocks)},
-                         {"block_bytes", num(r.memory.block_bytes)},
-                         {"allocations", num(r.memory.allocations)},
-                         {"allocated_bytes", num(r.memory.allocated_bytes)}})},
+      {"memory", memory(r)},
       {"animation_time", num(r.animation_time)},
       {"final_size", size(r.final_size)},
       {"static_cache", boolean(r.static_cache)},
