@@ -7,7 +7,8 @@
 // anim/skinning.h's (docs/skinning.md), line for line; the C++ mirrors are render/gpu_types.h's
 // SkinVertex and GpuJoint.
 
-// 0: linear blend skinning, 1: dual-quaternion skinning (render::SkinMode).
+// 0: linear blend skinning; 1: dual-quaternion skinning, every joint rigid; 2: dual-quaternion
+// skinning with the per-vertex LBS fallback for joints that are not (render::SkinningResources).
 layout(constant_id = 0) const uint kSkinMode = 0;
 
 layout(location = 0) in vec3 in_position;
@@ -21,19 +22,30 @@ layout(location = 1) out vec3 out_normal_w;
 layout(location = 2) out vec2 out_uv;
 
 struct Joint {
-  mat4 matrix;  // world x inverse bind
-  vec4 real;    // its unit dual quaternion r + εd (x, y, z, w), DQS frames only
+  vec4 rows[3];  // world x inverse bind, its top three rows (the matrix is affine)
+  vec4 real;     // its unit dual quaternion r + εd (x, y, z, w), DQS frames only
   vec4 dual;
-  uvec4 flags;  // x: 1 when the matrix is rigid, DQS frames only
+  uvec4 flags;   // x: 1 when the matrix is rigid, DQS frames only
 };
 layout(set = 2, binding = 0, std430) readonly buffer Palette { Joint joints[]; } palette;
 
-// LBS: M = Σ wᵢ·palette[jᵢ]; p' = M·p, n' = M₃ₓ₃·n.
+// LBS: M = Σ wᵢ·palette[jᵢ]; p' = M·p, n' = M₃ₓ₃·n (M as its three rows).
 void skin_lbs(out vec3 p, out vec3 n) {
-  mat4 m = palette.joints[in_joints.x].matrix * in_weights.x + palette.joints[in_joints.y].matrix * in_weights.y +
-           palette.joints[in_joints.z].matrix * in_weights.z + palette.joints[in_joints.w].matrix * in_weights.w;
-  p = (m * vec4(in_position, 1.0)).xyz;
-  n = mat3(m) * in_normal;
+  vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
+  for (int i = 0; i < 4; ++i) {
+    uint j = in_joints[i];
+    float w = in_weights[i];
+    // Unused influences (weight 0) are skipped: the same sum, and on lavapipe a lane that skips does
+    // not load, which makes LBS of a 20k-vertex mesh ~10 % cheaper (docs/performance.md).
+    if (w > 0.0) {
+      r0 += palette.joints[j].rows[0] * w;
+      r1 += palette.joints[j].rows[1] * w;
+      r2 += palette.joints[j].rows[2] * w;
+    }
+  }
+  vec4 p1 = vec4(in_position, 1.0);
+  p = vec3(dot(r0, p1), dot(r1, p1), dot(r2, p1));
+  n = vec3(dot(r0.xyz, in_normal), dot(r1.xyz, in_normal), dot(r2.xyz, in_normal));
 }
 
 // Kavan et al.'s DLB: b = Σ wᵢ sᵢ q̂ᵢ with sᵢ = -1 where q̂ᵢ.real is in the other hemisphere from the
@@ -42,10 +54,11 @@ void skin_dqs(out vec3 p, out vec3 n) {
   vec4 r0 = palette.joints[in_joints.x].real;
   vec4 br = vec4(0.0), bd = vec4(0.0);
   for (int i = 0; i < 4; ++i) {
-    Joint j = palette.joints[in_joints[i]];
-    float s = (i == 0 || dot(r0, j.real) >= 0.0) ? in_weights[i] : -in_weights[i];
-    br += s * j.real;
-    bd += s * j.dual;
+    if (i > 0 && in_weights[i] <= 0.0) continue;  // nothing to add (and no loads: see skin_lbs)
+    vec4 r = palette.joints[in_joints[i]].real, d = palette.joints[in_joints[i]].dual;
+    float s = (i == 0 || dot(r0, r) >= 0.0) ? in_weights[i] : -in_weights[i];
+    br += s * r;
+    bd += s * d;
   }
   float inv = 1.0 / length(br);
   br *= inv;
@@ -66,7 +79,7 @@ bool all_rigid() {
 
 void main() {
   vec3 p, n;
-  if (kSkinMode == 1u && all_rigid())
+  if (kSkinMode == 1u || (kSkinMode == 2u && all_rigid()))
     skin_dqs(p, n);
   else
     skin_lbs(p, n);

@@ -30,6 +30,11 @@ std::vector<SkinVertex> skin_vertices(const SceneSkin& skin, std::size_t mesh_ve
   return out;
 }
 
+// The matrix's top three rows (glm is column-major: row r is m[0][r], m[1][r], m[2][r], m[3][r]).
+void put_rows(const glm::mat4& m, GpuJoint& j) {
+  for (int r = 0; r < 3; ++r) j.rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+}
+
 VkDeviceSize align_up(VkDeviceSize n, VkDeviceSize alignment) {
   return alignment > 1 ? (n + alignment - 1) / alignment * alignment : n;
 }
@@ -101,8 +106,7 @@ void SkinningResources::create_pipelines(const gpu::PipelineDesc& scene,
   d.bindings.push_back({1, sizeof(SkinVertex), VK_VERTEX_INPUT_RATE_VERTEX});
   d.attributes.push_back({3, 1, VK_FORMAT_R16G16B16A16_UINT, offsetof(SkinVertex, joints)});
   d.attributes.push_back({4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SkinVertex, weights)});
-  for (const SkinMode m : {SkinMode::kLbs, SkinMode::kDqs}) {
-    const std::uint32_t value = static_cast<std::uint32_t>(m);  // constant_id 0: 0 LBS, 1 DQS
+  for (std::uint32_t value = 0; value < kVariants; ++value) {  // constant_id 0 (scene_skinned.vert)
     const VkSpecializationMapEntry entry{0, 0, sizeof value};
     const VkSpecializationInfo si{1, &entry, sizeof value, &value};
     d.vertex_constants = &si;
@@ -116,6 +120,7 @@ void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> pa
     throw gpu::Error("skinned mesh: a palette of " + std::to_string(palette.size()) + " matrices for " +
                      std::to_string(joints_) + " joints");
   auto* out = reinterpret_cast<GpuJoint*>(static_cast<std::uint8_t*>(palette_.mapped) + region_ * slot);
+  bool all_rigid = true;
   if (mode == SkinMode::kDqs) {
     // The dual quaternions once per joint here rather than per vertex in the shader.
     std::array<anim::DqsJoint, 64> chunk;
@@ -125,20 +130,22 @@ void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> pa
       anim::dqs_joints(part, std::span(chunk).first(part.size()));
       for (std::size_t k = 0; k < part.size(); ++k) {
         const math::DualQuat& q = chunk[k].dq;
-        out[first + k] = {part[k], glm::vec4(q.real.x, q.real.y, q.real.z, q.real.w),
-                          glm::vec4(q.dual.x, q.dual.y, q.dual.z, q.dual.w),
-                          glm::uvec4(chunk[k].rigid ? 1u : 0u, 0u, 0u, 0u)};
+        put_rows(part[k], out[first + k]);
+        out[first + k].real = glm::vec4(q.real.x, q.real.y, q.real.z, q.real.w);
+        out[first + k].dual = glm::vec4(q.dual.x, q.dual.y, q.dual.z, q.dual.w);
+        out[first + k].flags = glm::uvec4(chunk[k].rigid ? 1u : 0u, 0u, 0u, 0u);
+        all_rigid = all_rigid && chunk[k].rigid;
       }
     }
   } else {
-    for (std::size_t k = 0; k < palette.size(); ++k) out[k].matrix = palette[k];
+    for (std::size_t k = 0; k < palette.size(); ++k) put_rows(palette[k], out[k]);
   }
   slot_ = slot;
-  mode_ = mode;
+  variant_ = mode == SkinMode::kLbs ? kLbsVariant : all_rigid ? kDqsVariant : kDqsFallbackVariant;
 }
 
 void SkinningResources::bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[static_cast<std::size_t>(mode_)]);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[variant_]);
   const VkBuffer buffers[] = {vertices, influences_.buffer};
   const VkDeviceSize offsets[] = {first_vertex_byte, 0};
   vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);

@@ -1,7 +1,7 @@
 // The GPU side of a Scene's skinned mesh (issue 22): its joints + weights vertex buffer (binding 1 beside
 // the scene's Vertex buffer at binding 0), the joint palette (one host-visible buffer with one region per
-// frame in flight, bound as a dynamic storage buffer at set 2) and the two skinning pipelines, LBS and
-// DQS (shaders/scene_skinned.vert, one specialization constant). The Renderer owns one when its scene
+// frame in flight, bound as a dynamic storage buffer at set 2) and the skinning pipelines, LBS and DQS
+// (shaders/scene_skinned.vert, one specialization constant). The Renderer owns one when its scene
 // has a skin; the palette itself comes from the app (anim's jobs), matrices only.
 #pragma once
 
@@ -30,7 +30,7 @@ class SkinningResources {
 
   std::uint32_t mesh() const { return mesh_; }
 
-  // Both pipelines from the scene pipeline's description `scene` (its formats, samples, culling and
+  // The pipelines from the scene pipeline's description `scene` (its formats, samples, culling and
   // write mask), with set 2 (the palette) added to `sets` (the renderer's set 0 and 1 layouts) and
   // `push` the renderer's push constant range, so sets 0 and 1 stay bound across the switch.
   void create_pipelines(const gpu::PipelineDesc& scene, const std::filesystem::path& shader_dir,
@@ -52,15 +52,18 @@ class SkinningResources {
   std::uint32_t mesh_ = 0, joints_ = 0;
   VkDeviceSize region_ = 0;  // bytes per frame slot, aligned for dynamic offsets
   std::uint32_t slot_ = 0;
-  SkinMode mode_ = SkinMode::kLbs;
-  gpu::Buffer influences_;  // SkinVertex per mesh vertex
-  gpu::Buffer palette_;     // kFramesInFlight regions of joints_ GpuJoint
+  // The vertex shader's variants (its constant kSkinMode): DQS without the per-vertex rigidity test for
+  // a palette whose joints are all rigid (the common case; the test costs a branch per vertex).
+  enum Variant : std::uint32_t { kLbsVariant, kDqsVariant, kDqsFallbackVariant, kVariants };
+  std::uint32_t variant_ = kLbsVariant;  // the last update's
+  gpu::Buffer influences_;               // SkinVertex per mesh vertex
+  gpu::Buffer palette_;                  // kFramesInFlight regions of joints_ GpuJoint
   gpu::UniqueDescriptorSetLayout layout_;
   gpu::UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
   gpu::UniquePipelineLayout pipeline_layout_;
-  std::array<gpu::UniquePipeline, 2> pipelines_;  // by SkinMode
-  std::vector<glm::mat4> identity_;               // the bind pose's palette
+  std::array<gpu::UniquePipeline, kVariants> pipelines_;
+  std::vector<glm::mat4> identity_;  // the bind pose's palette
 };
 
 }  // namespace qs::render
