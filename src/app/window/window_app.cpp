@@ -110,6 +110,8 @@ class WindowApp {
   std::uint64_t drawn_generation_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
+  std::shared_ptr<SkinPlayer> skin_;  // a skinned --model's animation (null: the skull)
+  render::SkinMode skin_mode_;
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
   WindowGpu gpu_;
 };
@@ -127,6 +129,8 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       // --quit-after counts presented frames: a paused run would never reach its count idling.
       idle_(!o.no_idle && o.frames == 0),
       drawn_generation_(keys.generation()),
+      skin_(assets.skin),
+      skin_mode_(assets.skin_mode),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
   follow_clip(state_, keys.clip());
@@ -335,7 +339,9 @@ bool WindowApp::frame(double dt) {
                               .tag = target.presented(),
                               .camera = &cam,
                               .trilinear = trilinear,
-                              .cells = cell_worlds_};
+                              .cells = cell_worlds_,
+                              .palette = skin_ ? skin_->palette(t) : std::span<const glm::mat4>{},
+                              .skin = skin_mode_};
   report_frame(gpu_.renderer().render_frame(target, fi), trilinear);
 
   const bool done = captures_.run_over(target.presented(), quitting);
