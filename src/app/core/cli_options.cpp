@@ -6,10 +6,12 @@
 #include "io/suggest.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 namespace qs::app {
 
@@ -149,6 +151,12 @@ void add_scene_options(CLI::App& sub, SceneCliOptions& o) {
   add_animation_options(sub, o.animation, o.node, o.keyframes, &o.model);
 }
 
+bool is_m3d_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".m3d";
+}
+
 void add_animation_options(CLI::App& sub, std::string& animation, std::string& node,
                            const std::string& keyframes, const std::string* model) {
   CLI::Option* a = sub.add_option("--animation", animation,
@@ -160,10 +168,9 @@ void add_animation_options(CLI::App& sub, std::string& animation, std::string& n
   a->type_name("NAME|INDEX");
   n->type_name("NAME|INDEX");
   sub.parse_complete_callback([a, n, &keyframes, model] {
-    const bool model_animated =
-        model && (is_gltf_path(*model) || std::filesystem::path(*model).extension() == ".m3d");
-    if (n->count() == 0 && model_animated) return;  // --animation chooses the model's skeletal animation
-    if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes))
+    const bool skinned = model && (is_m3d_path(keyframes) ||
+                                   (keyframes.empty() && (is_m3d_path(*model) || is_gltf_path(*model))));
+    if ((a->count() > 0 || n->count() > 0) && !is_gltf_path(keyframes) && !skinned)
       throw CLI::ValidationError(a->count() > 0 ? "--animation" : "--node",
                                  "needs a .gltf or .glb keyframes file (got " +
                                      (keyframes.empty() ? std::string("none") : "'" + keyframes + "'") + ")");

@@ -8,6 +8,7 @@
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
+#include "assets/skinned_load.h"
 #include "assets/textures.h"
 #include "io/keyframes_json.h"
 
@@ -26,12 +27,19 @@ assets::Mesh default_skull(bool quiet) {
   return assets::make_sphere(4.0f, 32, 16);
 }
 
-// A .gltf/.glb --model whose scene has a skinned mesh (else nothing: it is read as a plain mesh).
+// An .m3d --model, or a .gltf/.glb one whose scene has a skinned mesh (else nothing: it is read as a
+// plain mesh), with the animation --animation names first (SkinPlayer plays the first).
 std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
-  if (o.model.empty() || !is_gltf_path(o.model)) return std::nullopt;
+  if (o.model.empty()) return std::nullopt;
   const assets::AnimationSelection sel{o.animation, ""};
-  if (assets::load_gltf_rig(o.model, sel).skinned_node < 0) return std::nullopt;
-  assets::SkinnedModel m = assets::load_gltf_skinned(o.model, sel);
+  if (!is_m3d_path(o.model) &&
+      (!is_gltf_path(o.model) || assets::load_gltf_rig(o.model, sel).skinned_node < 0))
+    return std::nullopt;
+  assets::SkinnedModel m = assets::load_skinned_model(o.model, sel);
+  if (is_m3d_path(o.model) && !m.animations.empty()) {
+    const std::size_t a = assets::find_animation(m, o.animation, o.model);
+    std::swap(m.animations.front(), m.animations[a]);
+  }
   for (const std::string& w : m.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return m;
 }
