@@ -35,7 +35,8 @@ std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
   if (!is_m3d_path(o.model) &&
       (!is_gltf_path(o.model) || assets::load_gltf_rig(o.model, sel).skinned_node < 0))
     return std::nullopt;
-  assets::SkinnedModel m = assets::load_skinned_model(o.model, sel);
+  assets::SkinnedModel m = is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel)
+                                                : assets::load_gltf_skinned(o.model, sel);
   if (is_m3d_path(o.model) && !m.animations.empty()) {
     const std::size_t a = assets::find_animation(m, o.animation, o.model);
     std::swap(m.animations.front(), m.animations[a]);
