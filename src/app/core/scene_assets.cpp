@@ -2,14 +2,17 @@
 
 #include <cstdio>
 #include <optional>
+#include <string_view>
 
 #include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
+#include "assets/gltf_scan.h"
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
 #include "assets/shapes.h"
 #include "assets/skinned_load.h"
 #include "assets/textures.h"
+#include "base/read_file.h"
 #include "io/keyframes_json.h"
 
 namespace qs::app {
@@ -27,13 +30,29 @@ assets::Mesh default_skull(bool quiet) {
   return assets::make_sphere(4.0f, 32, 16);
 }
 
+// Whether a glTF file's JSON has a "skins" key: only such a model is read as a rig (a file without
+// skins stays a plain mesh, read exactly as before; the rig reader checks every node, more than the mesh
+// loader). An unreadable file is left to the mesh loader's error.
+bool declares_skins(const std::string& path) {
+  std::string error;
+  const std::optional<std::string> bytes = base::read_regular_file(path, assets::kMaxModelFileBytes, error);
+  if (!bytes) return false;
+  std::string_view json = *bytes;
+  if (bytes->rfind("glTF", 0) == 0) {
+    const std::optional<std::string_view> chunk = assets::glb_json_chunk(*bytes, error);
+    if (!chunk) return false;
+    json = *chunk;
+  }
+  return json.find("\"skins\"") != std::string_view::npos;
+}
+
 // An .m3d --model, or a .gltf/.glb one whose scene has a skinned mesh (else nothing: it is read as a
 // plain mesh), with the animation --animation names first (SkinPlayer plays the first).
 std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
   if (o.model.empty()) return std::nullopt;
   const assets::AnimationSelection sel{o.animation, ""};
-  if (!is_m3d_path(o.model) &&
-      (!is_gltf_path(o.model) || assets::load_gltf_rig(o.model, sel).skinned_node < 0))
+  if (!is_m3d_path(o.model) && (!is_gltf_path(o.model) || !declares_skins(o.model) ||
+                                assets::load_gltf_rig(o.model, sel).skinned_node < 0))
     return std::nullopt;
   assets::SkinnedModel m = is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel)
                                                 : assets::load_gltf_skinned(o.model, sel);
