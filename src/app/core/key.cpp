@@ -6,7 +6,7 @@
 namespace qs::app {
 
 namespace {
-constexpr std::array<std::pair<Key, const char*>, 15> kNames = {{{Key::kEscape, "Escape"},
+constexpr std::array<std::pair<Key, const char*>, 16> kNames = {{{Key::kEscape, "Escape"},
                                                                  {Key::kTab, "Tab"},
                                                                  {Key::kSpace, "Space"},
                                                                  {Key::kHome, "Home"},
@@ -20,7 +20,8 @@ constexpr std::array<std::pair<Key, const char*>, 15> kNames = {{{Key::kEscape, 
                                                                  {Key::kI, "I"},
                                                                  {Key::kM, "M"},
                                                                  {Key::kR, "R"},
-                                                                 {Key::kV, "V"}}};
+                                                                 {Key::kV, "V"},
+                                                                 {Key::kK, "K"}}};
 }  // namespace
 
 const char* key_name(Key k) {

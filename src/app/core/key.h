@@ -24,10 +24,11 @@ enum class Key {
   kM,
   kR,
   kV,
+  kK,
 };
 
 // The name the script hook uses for `k` ("Escape", "Tab", "Space", "Home", "Left", "Right", "[", "]",
-// "F2", "F12", "C", "I", "M", "R", "V"), and the key of such a name (nullopt for any other string).
+// "F2", "F12", "C", "I", "M", "R", "V", "K"), and the key of such a name (nullopt for any other string).
 const char* key_name(Key k);
 std::optional<Key> key_from_name(std::string_view name);
 

@@ -43,6 +43,9 @@ void apply_key(Key k, WindowState& state, CameraController& camera) {
     case Key::kV:
       state.rotation_display = next_display(state.rotation_display);
       break;
+    case Key::kK:  // a skinned --model: LBS <-> DQS (nothing to switch without one)
+      if (state.has_skin) state.skin_dqs = !state.skin_dqs;
+      break;
     case Key::kI:
       toggle_interactive(state);
       break;

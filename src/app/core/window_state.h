@@ -47,6 +47,9 @@ struct WindowState {
   int selected_key = 0;
   // How the keyframe table and editor show rotations (a click on the table's rotation header cycles).
   RotationDisplay rotation_display = RotationDisplay::AxisAngle;
+  // K: how a skinned --model is skinned (issue 22: LBS or DQS); has_skin: there is one to switch.
+  bool has_skin = false;
+  bool skin_dqs = false;
   bool want_screenshot = false;  // F12 or the overlay's button
   bool want_msaa_change = false;
   bool want_quit = false;

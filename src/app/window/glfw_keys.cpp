@@ -36,6 +36,8 @@ std::optional<Key> key_from_glfw(int glfw_key) {
       return Key::kR;
     case GLFW_KEY_V:
       return Key::kV;
+    case GLFW_KEY_K:
+      return Key::kK;
     default:
       return std::nullopt;
   }

@@ -25,6 +25,7 @@ const char* const kControlsHelp =
     "I           interactive mode: trilinear filtering while the camera moves\n"
     "V           rotations in the keyframe table: axis + degrees / quaternion / roll-pitch-yaw\n"
     "C           compare interpolation methods side by side (the lab panel)\n"
+    "K           a skinned model: linear blend / dual-quaternion skinning\n"
     "Tab         show / hide the overlay\n"
     "Esc         quit";
 
@@ -99,6 +100,10 @@ void stats_line(WindowState& s, const WindowStats& st, math::Quat live, ImVec2 a
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
     shadowed_text(text, wrap);
     interactive_toggle(s, wrap);
+    if (s.has_skin)
+      shadowed_text(
+          s.skin_dqs ? "skinning: DQS (dual quaternions)  K: LBS" : "skinning: LBS (linear blend)  K: DQS",
+          wrap);
     // The rotation drawn this frame (issue 21): the quaternion slerp produced, then its axis and angle.
     shadowed_text(quat_text(live).c_str(), wrap);
     shadowed_text(axis_angle_text(live).c_str(), wrap);

@@ -111,7 +111,6 @@ class WindowApp {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
   std::shared_ptr<SkinPlayer> skin_;  // a skinned --model's animation (null: the skull)
-  render::SkinMode skin_mode_;
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
   WindowGpu gpu_;
 };
@@ -130,9 +129,10 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       idle_(!o.no_idle && o.frames == 0),
       drawn_generation_(keys.generation()),
       skin_(assets.skin),
-      skin_mode_(assets.skin_mode),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
+  state_.has_skin = skin_ != nullptr;
+  state_.skin_dqs = assets.skin_mode == render::SkinMode::kDqs;
   follow_clip(state_, keys.clip());
   state_.clock.restart();
   if (o.time_given) state_.clock.seek(o.time);
@@ -341,7 +341,7 @@ bool WindowApp::frame(double dt) {
                               .trilinear = trilinear,
                               .cells = cell_worlds_,
                               .palette = skin_ ? skin_->palette(t) : std::span<const glm::mat4>{},
-                              .skin = skin_mode_};
+                              .skin = state_.skin_dqs ? render::SkinMode::kDqs : render::SkinMode::kLbs};
   report_frame(gpu_.renderer().render_frame(target, fi), trilinear);
 
   const bool done = captures_.run_over(target.presented(), quitting);
