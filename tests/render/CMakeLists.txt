@@ -119,3 +119,12 @@ add_test(NAME render.compare_sequence_cache_same_bytes
   COMMAND sh -c "rm -rf \"$2/cmp_cache\" \"$2/cmp_nocache\" \"$2/cmp_again\" && \"$0\" render --validate --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_nocache\" && \"$0\" render --msaa 4 --size 320x240 --validate --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_again\" && cd \"$2\" && \"$1\" $(for i in 0000 0080 0160 0240 0320 0400; do echo cmp_cache/frame_$i.png cmp_nocache/frame_$i.png cmp_cache/frame_$i.png cmp_again/frame_$i.png; done)"
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
 set_tests_properties(render.compare_sequence_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 180)
+# The window's K (issue 22): the twist rig started with LBS, K pressed at frame 2 through the script hook;
+# the window's last frame (--screenshot, the scene only) has the bytes of `render --skin dqs` at that time.
+if(XVFB_RUN)
+  add_test(NAME window.skin_key_dqs_same_bytes
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "rm -f \"$2/skin_win.png\" \"$2/skin_dqs.png\" && \"$0\" --model \"$3\" --size 320x240 --time 5.04 --paused --frames 6 --script-window 2:key=K --validate --screenshot \"$2/skin_win.png\" && \"$0\" render --model \"$3\" --skin dqs --size 320x240 --time 5.04 --validate --out \"$2/skin_dqs.png\" && \"$1\" \"$2/skin_win.png\" \"$2/skin_dqs.png\""
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb)
+  set_tests_properties(window.skin_key_dqs_same_bytes PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+endif()
