@@ -117,6 +117,7 @@ class WindowApp {
   std::uint64_t drawn_generation_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
+  std::shared_ptr<SkinPlayer> skin_;  // a skinned --model's animation (null: the skull)
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
   WindowGpu gpu_;
 };
@@ -134,8 +135,11 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       // --quit-after counts presented frames: a paused run would never reach its count idling.
       idle_(!o.no_idle && o.frames == 0),
       drawn_generation_(keys.generation()),
+      skin_(assets.skin),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
+  state_.has_skin = skin_ != nullptr;
+  state_.skin_dqs = assets.skin_mode == render::SkinMode::kDqs;
   follow_clip(state_, keys.clip());
   state_.clock.restart();
   if (o.time_given) state_.clock.seek(o.time);
@@ -349,7 +353,9 @@ bool WindowApp::frame(double dt) {
                               .camera = &cam,
                               .trilinear = trilinear,
                               .cells = cell_worlds_,
-                              .grid_area = layout_.grid};
+                              .grid_area = layout_.grid,
+                              .palette = skin_ ? skin_->palette(t) : std::span<const glm::mat4>{},
+                              .skin = state_.skin_dqs ? render::SkinMode::kDqs : render::SkinMode::kLbs};
   report_frame(gpu_.renderer().render_frame(target, fi), trilinear);
 
   const bool done = captures_.run_over(target.presented(), quitting);
