@@ -85,8 +85,9 @@ void shadowed_text(const char* text, float wrap) {
 // on the stats text does not look around.
 // `at` and `pivot` as ImGui::SetNextWindowPos takes them: the top-left corner, or (compare mode) the
 // bottom-left corner just above the lab panel, which leaves the cells' labels at the top free.
+// `compact`: without the interactive checkbox (the I key still toggles it), for a low compare column.
 void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, ImVec2 at, ImVec2 pivot,
-                float max_width, std::vector<PanelRect>& out) {
+                float max_width, std::vector<PanelRect>& out, bool compact = false) {
   ImGui::SetNextWindowPos(at, ImGuiCond_Always, pivot);
   const ImGuiWindowFlags flags =
       kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBackground;
@@ -97,7 +98,7 @@ void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, I
                   static_cast<unsigned long long>(st.frames));
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
     shadowed_text(text, wrap);
-    interactive_toggle(s, wrap);
+    if (!compact) interactive_toggle(s, wrap);
     if (s.has_skin)
       shadowed_text(
           s.skin_dqs ? "skinning: DQS (dual quaternions)  K: LBS" : "skinning: LBS (linear blend)  K: DQS",
@@ -366,12 +367,16 @@ std::vector<PanelRect> draw_panels(WindowState& state, LiveKeyframes& keys, File
   const float x = col ? column.x + kMargin : kMargin;
   const float width = col ? column.width - 2 * kMargin : std::min(vp->Size.x - 2 * kMargin, 300.0f);
   // Smaller plots in a low window, so that the column holds the lab, the stats and the Keyframes title.
-  const float scale = std::clamp((vp->Size.y - 336.0f) / 264.0f, 0.5f, 1.2f);  // 1 at 600 px
+  // From the strip's top, which wraps lower in a narrow window: 1 at 800x600 (strip_top 548).
+  const float scale = std::clamp((strip_top - 284.0f) / 264.0f, 0.3f, 1.2f);
   out.push_back(draw_lab_panel(state, *lab, keys.clip(), current_clip_name(keys),
                                ImVec2(x, strip_top - kMargin), width, scale));
   const PanelRect lab_rect = out.back();
   // The live quaternion is slerp's: the lab's numbers stand for all the methods here.
-  stats_line(state, stats, nullptr, ImVec2(x, lab_rect.y - kMargin), ImVec2(0, 1), width, out);
+  // Below 100 px over the lab (a 640x480 window, whose strip wraps) the stats leave out the checkbox
+  // so that the Keyframes title still fits above them.
+  stats_line(state, stats, nullptr, ImVec2(x, lab_rect.y - kMargin), ImVec2(0, 1), width, out,
+             lab_rect.y < 100.0f);
   keyframe_panel(state, keys, watcher, out.back().y, col ? &column : nullptr, out);
   state.compare_changed = false;
   return out;
