@@ -97,6 +97,33 @@ void add_skinned_options(CLI::App& sub, PoseOptions& o) {
       ->check(CLI::IsMember({"lbs", "dqs"}));
 }
 
+// The command: the skinned model's joints, a glTF node inside its tree, or the clip's own pose.
+int run_pose(const PoseOptions& o) {
+  if (!o.model.empty())
+    return run_skinned_pose({o.model, o.animation, o.node, o.skin, o.joints, o.vertices, o.times});
+  const std::optional<anim::Method> method = anim::parse_method(o.method);  // checked when given
+  if (is_gltf_path(o.keyframes))
+    if (const std::optional<int> rc =
+            pose_in_tree({o.keyframes, o.animation, o.node, method, o.times}, pose_line))
+      return *rc;
+  const io::LoadResult r = load_any_keyframes(keyframes_path(o.keyframes), {o.animation, o.node});
+  for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
+  if (!r.clip) return static_cast<int>(kExitBadInput);
+  anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path
+  std::string out;
+  for (double t : o.times) {
+    const float tf = static_cast<float>(t);
+    if (method) {
+      out += method_line(*r.clip, *method, tf);
+    } else {
+      const anim::Pose p = sampler.sample(tf);
+      out += pose_line(tf, p, anim::world_matrix(p), nullptr);
+    }
+  }
+  std::fputs(out.c_str(), stdout);
+  return std::fflush(stdout) == 0 ? static_cast<int>(kExitOk) : static_cast<int>(kExitBadInput);
+}
+
 }  // namespace
 
 Command add_pose_command(CLI::App& app) {
@@ -115,7 +142,8 @@ Command add_pose_command(CLI::App& app) {
       "\"world\" is then M's own matrix (it scales for lerp, shears for matrix) and \"rotation\" its "
       "nearest\n"
       "rotation. See docs/interpolation.md.\n"
-      "With --model M (a skinned .m3d; its clips by --animation) the fields are joint --node's (default\n"
+      "With --model M (a skinned .m3d, .gltf or .glb; its clips by --animation) the fields are joint "
+      "--node's (default\n"
       "joint 0) local pose and world matrix, with --joints and --vertices adding every joint's matrices\n"
       "and the skinned positions (--skin lbs|dqs). See docs/skinning.md.\n"
       "For a glTF node with parents, \"world\" is its world matrix (the parents' × its own, each parent\n"
@@ -136,32 +164,7 @@ Command add_pose_command(CLI::App& app) {
   add_skinned_options(*c.sub, *opt);
   add_animation_options(*c.sub, opt->animation, opt->node, opt->keyframes, &opt->model,
                         [opt] { skinned_pose(*opt); });
-  c.run = [opt] {
-    if (!opt->model.empty())
-      return run_skinned_pose(
-          {opt->model, opt->animation, opt->node, opt->skin, opt->joints, opt->vertices, opt->times});
-    const std::optional<anim::Method> method = anim::parse_method(opt->method);  // checked when given
-    if (is_gltf_path(opt->keyframes))
-      if (const std::optional<int> rc =
-              pose_in_tree({opt->keyframes, opt->animation, opt->node, method, opt->times}, pose_line))
-        return *rc;
-    const io::LoadResult r = load_any_keyframes(keyframes_path(opt->keyframes), {opt->animation, opt->node});
-    for (const io::Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", d.to_string().c_str());
-    if (!r.clip) return static_cast<int>(kExitBadInput);
-    anim::Sampler sampler(*r.clip);  // times in the given order: forward runs take the cursor's fast path
-    std::string out;
-    for (double t : opt->times) {
-      const float tf = static_cast<float>(t);
-      if (method) {
-        out += method_line(*r.clip, *method, tf);
-      } else {
-        const anim::Pose p = sampler.sample(tf);
-        out += pose_line(tf, p, anim::world_matrix(p), nullptr);
-      }
-    }
-    std::fputs(out.c_str(), stdout);
-    return std::fflush(stdout) == 0 ? static_cast<int>(kExitOk) : static_cast<int>(kExitBadInput);
-  };
+  c.run = [opt] { return run_pose(*opt); };
   return c;
 }
 
