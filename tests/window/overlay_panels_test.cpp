@@ -68,7 +68,7 @@ class HeadlessOverlay {
   }
 
   qs::app::WindowState state;
-  std::function<void()> extra;  // more widgets at the start of each frame
+  std::function<void()> extra;              // more widgets at the start of each frame
   const qs::app::LabCurves* lab = nullptr;  // compare mode's lab panel with these curves
   qs::render::CellRect column{};            // in this column (compare_layout.h)
   qs::app::LiveKeyframes& keys() { return keys_; }
