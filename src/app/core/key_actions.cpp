@@ -2,20 +2,25 @@
 
 namespace qs::app {
 
+namespace {
+// The editor's chords: requests the editor session acts on in the next frame.
+void apply_chord(Key k, WindowState& state) {
+  state.want_undo = state.want_undo || k == Key::kCtrlZ;
+  state.want_redo = state.want_redo || k == Key::kCtrlShiftZ || k == Key::kCtrlY;
+  state.want_save = state.want_save || k == Key::kCtrlS;
+}
+}  // namespace
+
 void apply_key(Key k, WindowState& state, CameraController& camera) {
   switch (k) {
     case Key::kEscape:
       escape(state);
       break;
     case Key::kCtrlZ:
-      state.want_undo = true;
-      break;
     case Key::kCtrlShiftZ:
     case Key::kCtrlY:
-      state.want_redo = true;
-      break;
     case Key::kCtrlS:
-      state.want_save = true;
+      apply_chord(k, state);
       break;
     case Key::kSpace:
       toggle_pause(state);
