@@ -302,21 +302,27 @@ std::vector<glm::mat4> Accessors::mat4s(int index, const std::string& what) cons
   return out;
 }
 
-std::vector<glm::vec2> Accessors::vec2s(int index, const std::string& what) const {
-  const View v = view(index, what, TINYGLTF_TYPE_VEC2);
+// N floats per element, each FLOAT or a normalized UNSIGNED_BYTE / UNSIGNED_SHORT (TEXCOORD_n, WEIGHTS_n).
+template <int N>
+std::vector<glm::vec<N, float>> Accessors::unorm_vectors(int index, const std::string& what, int type) const {
+  const View v = view(index, what, type);
   const bool is_float = v.component == TINYGLTF_COMPONENT_TYPE_FLOAT;
   const bool is_unsigned = v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                            v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
   if (!is_float && !(is_unsigned && v.normalized))
     wrong_component(what, index, v.component, "FLOAT (5126) or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
   const std::size_t csize = component_size(v.component);
-  std::vector<glm::vec2> out(v.count);
+  std::vector<glm::vec<N, float>> out(v.count);
   for (std::size_t i = 0; i < v.count; ++i)
-    for (std::size_t k = 0; k < 2; ++k) {
-      const unsigned char* p = v.data + i * v.stride + k * csize;
-      out[i][int(k)] = is_float ? read_float(p) : read_normalized(p, v.component);
+    for (int k = 0; k < N; ++k) {
+      const unsigned char* p = v.data + i * v.stride + std::size_t(k) * csize;
+      out[i][k] = is_float ? read_float(p) : read_normalized(p, v.component);
     }
   return out;
+}
+
+std::vector<glm::vec2> Accessors::vec2s(int index, const std::string& what) const {
+  return unorm_vectors<2>(index, what, TINYGLTF_TYPE_VEC2);
 }
 
 std::vector<std::array<std::uint16_t, 4>> Accessors::joints(int index, const std::string& what) const {
@@ -335,20 +341,7 @@ std::vector<std::array<std::uint16_t, 4>> Accessors::joints(int index, const std
 }
 
 std::vector<glm::vec4> Accessors::weights(int index, const std::string& what) const {
-  const View v = view(index, what, TINYGLTF_TYPE_VEC4);
-  const bool is_float = v.component == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  const bool is_unsigned = v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                           v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-  if (!is_float && !(is_unsigned && v.normalized))
-    wrong_component(what, index, v.component, "FLOAT (5126) or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
-  const std::size_t csize = component_size(v.component);
-  std::vector<glm::vec4> out(v.count);
-  for (std::size_t i = 0; i < v.count; ++i)
-    for (std::size_t k = 0; k < 4; ++k) {
-      const unsigned char* p = v.data + i * v.stride + k * csize;
-      out[i][int(k)] = is_float ? read_float(p) : read_normalized(p, v.component);
-    }
-  return out;
+  return unorm_vectors<4>(index, what, TINYGLTF_TYPE_VEC4);
 }
 
 std::vector<std::uint32_t> Accessors::indices(int index, const std::string& what) const {

@@ -77,6 +77,8 @@ class Accessors {
  private:
   struct View;
   View view(int index, const std::string& what, int type) const;
+  template <int N>
+  std::vector<glm::vec<N, float>> unorm_vectors(int index, const std::string& what, int type) const;
   const tinygltf::Model& m_;
 };
 
