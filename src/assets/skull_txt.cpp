@@ -1,10 +1,8 @@
 #include "assets/skull_txt.h"
 
-#include <charconv>
-#include <system_error>
-
 #include "assets/mesh_utils.h"
 #include "assets/model_file.h"
+#include "assets/text_tokens.h"
 #include "base/atomic_file.h"
 #include "base/format_number.h"
 
@@ -16,68 +14,10 @@ namespace {
 constexpr std::size_t kMinVertexBytes = 12;
 constexpr std::size_t kMinTriangleBytes = 6;
 
-// Whitespace-separated tokens with line numbers for the error messages.
-class Tokens {
- public:
-  Tokens(std::string_view text, const std::string& name) : text_(text), name_(name) {}
-
-  // Next token; empty at the end of the file.
-  std::string_view next() {
-    while (pos_ < text_.size() && is_space(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
-    return text_.substr(start, pos_ - start);
-  }
-  std::size_t remaining() const { return text_.size() - pos_; }
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw LoadError(name_ + ": line " + std::to_string(line_) + ": " + what);
-  }
-  void expect(std::string_view word, const char* context) {
-    const std::string_view t = next();
-    if (t != word)
-      fail(std::string("expected '") + std::string(word) + "' " + context + ", found " + describe(t));
-  }
-  static std::string describe(std::string_view t) {
-    return t.empty() ? std::string("end of file") : "'" + std::string(t.substr(0, 40)) + "'";
-  }
-
-  float number(const char* what) {
-    std::string_view t = next();
-    if (t.size() > 1 && t[0] == '+') t.remove_prefix(1);  // from_chars does not take a leading '+'.
-    float v = 0.0f;
-    // from_chars ignores the locale and reads "2.0857e-005", "nan" and "inf" (rejected later).
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (t.empty() || ec != std::errc() || end != t.data() + t.size())
-      fail(std::string("expected a number for ") + what + ", found " + describe(t));
-    return v;
-  }
-  std::uint64_t count(const char* what) {
-    const std::string_view t = next();
-    std::uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (t.empty() || ec != std::errc() || end != t.data() + t.size())
-      fail(std::string("expected a non-negative integer for ") + what + ", found " + describe(t));
-    return v;
-  }
-
- private:
-  static bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
-  }
-  std::string_view text_;
-  const std::string& name_;
-  std::size_t pos_ = 0;
-  std::size_t line_ = 1;
-};
-
 }  // namespace
 
 Mesh parse_skull_txt(std::string_view text, const std::string& name) {
-  Tokens tok(text, name);
+  TextTokens tok(text, name);
   tok.expect("VertexCount:", "at the start of the file");
   const std::uint64_t nv = tok.count("VertexCount");
   tok.expect("TriangleCount:", "after the vertex count");
@@ -98,12 +38,12 @@ Mesh parse_skull_txt(std::string_view text, const std::string& name) {
   mesh.normals.reserve(nv);
   for (std::uint64_t i = 0; i < nv; ++i) {
     glm::vec3 p, n;
-    p.x = tok.number("a position");
-    p.y = tok.number("a position");
-    p.z = tok.number("a position");
-    n.x = tok.number("a normal");
-    n.y = tok.number("a normal");
-    n.z = tok.number("a normal");
+    p.x = tok.any_number("a position");
+    p.y = tok.any_number("a position");
+    p.z = tok.any_number("a position");
+    n.x = tok.any_number("a normal");
+    n.y = tok.any_number("a normal");
+    n.z = tok.any_number("a normal");
     mesh.positions.push_back(p);
     mesh.normals.push_back(n);
   }
@@ -125,7 +65,7 @@ Mesh parse_skull_txt(std::string_view text, const std::string& name) {
   }
   tok.expect("}", "after TriangleCount triangles (more triangles than the header says?)");
   const std::string_view rest = tok.next();
-  if (!rest.empty()) tok.fail("unexpected " + Tokens::describe(rest) + " after the TriangleList");
+  if (!rest.empty()) tok.fail("unexpected " + TextTokens::describe(rest) + " after the TriangleList");
   finalize_mesh(name, mesh);
   return mesh;
 }
