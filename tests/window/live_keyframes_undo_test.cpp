@@ -1,7 +1,7 @@
 // LiveKeyframes' undo history on real files: every kind of change (field edits, add, delete, loop, a
 // reload over unsaved edits) undone and redone to the same saved bytes, more than 100 steps, one drag as
-// one step, dirty() after undo to the saved state; a refused save names the rule; Add after writes
-// short decimals; the interpolation written as chosen.
+// one step, dirty() after undo to the saved state and after an edit back to the file's content; a refused
+// save names the rule; Add after writes short decimals; the interpolation written as chosen.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -106,6 +106,38 @@ TEST_F(LiveKeyframesUndoTest, UndoToTheSavedStateIsClean) {
   ASSERT_TRUE(k.redo());
   EXPECT_TRUE(k.dirty());
   EXPECT_FLOAT_EQ(k.rows()[2].degrees, 61.0f);
+}
+
+// dirty() compares content, not undo steps: a typed entry that is cancelled (ImGui writes the old value
+// back within the same gesture) or a value edited back to the file's is clean; a Save of it would write
+// the file's bytes, so the quit prompt does not ask about it.
+TEST_F(LiveKeyframesUndoTest, BackToTheFilesContentIsCleanWhateverTheSteps) {
+  LiveKeyframes k(file_, log_);
+  const KeyRow before = k.rows()[1];
+  KeyRow r = before;
+  r.translation.x = 45.0f;  // typed "45"
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.edit(1, before, /*gesture=*/3));  // Esc: the entry cancelled
+  EXPECT_FALSE(k.dirty());
+  r = before;
+  r.degrees = 80.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/4));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.edit(1, before, /*gesture=*/5));  // a second entry types the old value again
+  EXPECT_FALSE(k.dirty());
+  EXPECT_GE(k.undo_depth(), 2u);  // the steps stay undoable
+  k.set_loop(false);
+  EXPECT_TRUE(k.dirty());
+  k.set_loop(true);
+  EXPECT_FALSE(k.dirty());
+  // A deleted key is an unsaved edit until the delete is undone.
+  ASSERT_TRUE(k.remove(2));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.undo());
+  EXPECT_FALSE(k.dirty());
+  ASSERT_TRUE(k.save()) << k.error();
+  EXPECT_EQ(read_file(file_), kThreeKeys);
 }
 
 TEST_F(LiveKeyframesUndoTest, AReloadOverEditsIsUndone) {

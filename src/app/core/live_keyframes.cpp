@@ -73,6 +73,7 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, std::FILE* log, assets:
   const std::string text = gltf ? authored_json(path_, *r.clip, selection_) : read_keyframes_text(path_);
   adopt(std::move(*r.clip), author_forms(gltf, text));
   history_ = UndoHistory<Snapshot>(snapshot());
+  mark_clean();
   if (log_) std::fprintf(log_, "keyframes: loaded %s (%zu keys)\n", path_.c_str(), clip().size());
 }
 
@@ -83,6 +84,7 @@ LiveKeyframes::LiveKeyframes(std::filesystem::path path, anim::Clip initial, std
   const std::string text = gltf ? authored_json(path_, initial, selection_) : read_keyframes_text(path_);
   adopt(std::move(initial), author_forms(gltf, text));
   history_ = UndoHistory<Snapshot>(snapshot());
+  mark_clean();
 }
 
 void LiveKeyframes::adopt(anim::Clip c, const std::string* text) {
@@ -128,6 +130,29 @@ void LiveKeyframes::restore(const Snapshot& s) {
   ++generation_;
 }
 
+void LiveKeyframes::mark_clean() {
+  history_.mark_clean();
+  clean_ = history_.current();
+}
+
+namespace {
+bool same_row(const KeyRow& a, const KeyRow& b) {
+  return a.time == b.time && a.translation == b.translation && a.scale == b.scale && a.axis == b.axis &&
+         a.degrees == b.degrees && a.interpolation == b.interpolation;
+}
+}  // namespace
+
+bool LiveKeyframes::dirty() const {
+  // What save() would write is a function of these: the author's text (the same object: it is replaced
+  // only by a load, reload or save), which of its keys each row is, the rows and the loop flag.
+  if (authored_ != clean_.authored || origin_ != clean_.origin || loop_ != clean_.loop ||
+      rows_.size() != clean_.rows.size())
+    return true;
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    if (!same_row(rows_[i], clean_.rows[i])) return true;
+  return false;
+}
+
 bool LiveKeyframes::undo() {
   const Snapshot* s = history_.undo();
   if (s) restore(*s);
@@ -151,7 +176,7 @@ bool LiveKeyframes::reload() {
     if (gltf) text = authored_json(path_, *r.clip, selection_);
     adopt(std::move(*r.clip), author_forms(gltf, text));
     record(0);  // undo brings back what the reload replaced
-    history_.mark_clean();
+    mark_clean();
     ++reloads_;
     if (log_) std::fprintf(log_, "keyframes: reloaded %s (%zu keys)\n", path_.c_str(), clip().size());
     return true;
@@ -193,6 +218,7 @@ bool LiveKeyframes::open(std::filesystem::path path) {
   const std::string text = gltf ? authored_json(path_, *r.clip) : read_keyframes_text(path_);
   adopt(std::move(*r.clip), author_forms(gltf, text));
   history_ = UndoHistory<Snapshot>(snapshot());  // a new file: undo never steps back into the last one
+  mark_clean();
   if (log_) std::fprintf(log_, "keyframes: opened %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;
 }
@@ -328,7 +354,7 @@ bool LiveKeyframes::save() {
   save_path_.clear();
   adopt(std::move(*back.clip), &text);  // play exactly what the file now says
   history_.replace(snapshot());         // the same step, now as the file holds it
-  history_.mark_clean();
+  mark_clean();
   gesture_ = 0;
   if (log_) std::fprintf(log_, "keyframes: saved %s (%zu keys)\n", path_.c_str(), clip().size());
   return true;

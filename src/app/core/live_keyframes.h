@@ -87,8 +87,10 @@ class LiveKeyframes {
   bool remove(std::size_t i);
   void set_loop(bool loop);
   bool loop() const { return loop_; }
-  // The table differs from the file on disk (undo back to the saved state makes it clean again).
-  bool dirty() const { return history_.dirty(); }
+  // The table differs from the file on disk: its rows, loop flag and author's forms are not those of the
+  // last load, reload or save (a comparison of content, not of undo steps: undoing back to the saved
+  // state, an entry cancelled or a value edited back to the file's is clean again).
+  bool dirty() const;
   // One step back / forward in the table's history (false when there is none); the clip, the loop flag
   // and an edit's error come back with it.
   bool undo();
@@ -128,6 +130,7 @@ class LiveKeyframes {
   Snapshot snapshot() const;
   void record(std::uint64_t gesture);  // the state as a new undo step (or into the gesture's one)
   void restore(const Snapshot& s);
+  void mark_clean();  // the current state is what the file holds (after a load, reload or save)
 
   std::filesystem::path path_, save_path_;
   std::FILE* log_;
@@ -141,6 +144,7 @@ class LiveKeyframes {
   std::string invalid_;  // why the edited keys are not a clip (anim::ClipError's rule), "" when they are
   std::string error_;
   UndoHistory<Snapshot> history_{Snapshot{}};
+  Snapshot clean_;             // the state the file on disk holds (dirty() compares with it)
   std::uint64_t gesture_ = 0;  // the gesture of the last recorded step (0: none to merge into)
   std::vector<io::Diagnostic> rejection_;
   std::uint64_t generation_ = 0, reloads_ = 0, rejected_ = 0;
