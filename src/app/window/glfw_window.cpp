@@ -1,5 +1,6 @@
 #include "app/window/glfw_window.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -127,6 +128,13 @@ std::vector<Key> GlfwWindow::take_key_presses() {
   return out;
 }
 
+std::vector<int> GlfwWindow::take_key_taps() {
+  std::vector<int> out;
+  out.swap(taps_);
+  down_since_take_.clear();
+  return out;
+}
+
 void GlfwWindow::take_drag(float& dx, float& dy) {
   dx = drag_dx_;
   dy = drag_dy_;
@@ -157,6 +165,13 @@ void GlfwWindow::on_other_event(GLFWwindow* w) {
 void GlfwWindow::on_key(GLFWwindow* w, int key, int, int action, int mods) {
   GlfwWindow* s = self(w);
   s->event_ = true;
+  std::vector<int>& down = s->down_since_take_;
+  const auto pressed = std::find(down.begin(), down.end(), key);
+  if (action == GLFW_PRESS && pressed == down.end()) down.push_back(key);
+  if (action == GLFW_RELEASE && pressed != down.end()) {
+    down.erase(pressed);
+    s->taps_.push_back(key);
+  }
   // Tab always reaches the window (hide the overlay even while a field is active); Esc unless a text
   // entry is active, where it is ImGui's cancel (then it closes popups, then quits: quit_prompt.h).
   const bool always = key == GLFW_KEY_TAB || (key == GLFW_KEY_ESCAPE && !s->ui_text_);

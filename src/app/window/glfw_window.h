@@ -62,6 +62,11 @@ class GlfwWindow final {
   // Any input or window event (key, text, mouse button or motion, scroll, focus, expose, resize, a
   // script's key press) since the last call: the idle gate's "input" (core/idle_gate.h).
   bool take_any_event();
+  // GLFW key codes pressed and released again since the last call, with no call in between: ImGui
+  // 1.86's backend only sets io.KeysDown, so such a tap (xdotool's Return, a quick Esc while a slow frame
+  // draws) would never be seen down and a text entry would not take its Return; the overlay shows each
+  // of them down for one frame (Overlay::begin_frame).
+  std::vector<int> take_key_taps();
   // A movement key (W/S/A/D) is down: the camera keeps moving without new events.
   bool holding_movement() const {
     return hold_w_.down() || hold_s_.down() || hold_a_.down() || hold_d_.down();
@@ -91,6 +96,7 @@ class GlfwWindow final {
 
   GLFWwindow* window_ = nullptr;
   std::vector<Key> presses_;
+  std::vector<int> down_since_take_, taps_;  // for take_key_taps
   bool dragging_ = false;
   double last_x_ = 0.0, last_y_ = 0.0;
   float drag_dx_ = 0.0f, drag_dy_ = 0.0f;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
@@ -115,6 +116,7 @@ Overlay::VulkanBackend::~VulkanBackend() {
 
 Overlay::Overlay(const gpu::Context& ctx, GLFWwindow* window, const gpu::Swapchain& swapchain)
     : ctx_(ctx),
+      window_(window),
       swapchain_(swapchain),
       format_(swapchain.format()),
       glfw_(window),
@@ -153,7 +155,22 @@ void Overlay::swapchain_changed() {
   create_framebuffers();
 }
 
-void Overlay::begin_frame() {
+void Overlay::begin_frame(std::span<const int> taps) {
+  ImGuiIO& io = ImGui::GetIO();
+  const int keys = IM_ARRAYSIZE(io.KeysDown);
+  for (int k : tapped_)
+    if (glfwGetKey(window_, k) != GLFW_PRESS) io.KeysDown[k] = false;
+  tapped_.clear();
+  for (int k : taps)
+    if (k >= 0 && k < keys) {
+      io.KeysDown[k] = true;
+      tapped_.push_back(k);
+    }
+  // As the backend's key callback derives them (imgui_impl_glfw.cpp).
+  io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+  io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
   ImGui_ImplVulkan_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();

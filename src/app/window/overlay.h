@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gpu/context.h"
@@ -23,8 +24,10 @@ class Overlay {
 
   // After the swapchain was recreated (device idle): new framebuffers.
   void swapchain_changed();
-  // Starts an ImGui frame; build widgets after it, then call end_frame().
-  void begin_frame();
+  // Starts an ImGui frame; build widgets after it, then call end_frame(). `taps`: GLFW keys pressed and
+  // released since the last frame (GlfwWindow::take_key_taps), shown to ImGui as down in this frame and
+  // up in the next, so a text entry sees a quick Return or Esc.
+  void begin_frame(std::span<const int> taps = {});
   // Finishes the frame's widgets (none when the overlay is hidden: then nothing is drawn).
   void end_frame();
   // Records the ImGui pass into swapchain image `image_index` (COLOR_ATTACHMENT_OPTIMAL in,
@@ -59,6 +62,7 @@ class Overlay {
   void create_framebuffers();
 
   const gpu::Context& ctx_;
+  GLFWwindow* window_;
   const gpu::Swapchain& swapchain_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   ImGuiContextScope context_;
@@ -67,6 +71,7 @@ class Overlay {
   gpu::UniqueRenderPass pass_;
   VulkanBackend vulkan_;
   std::vector<gpu::UniqueFramebuffer> framebuffers_;
+  std::vector<int> tapped_;  // the keys begin_frame showed down for a tap: up again at the next frame
 };
 
 }  // namespace qs::app
