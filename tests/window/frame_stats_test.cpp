@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/core/frame_stats.h"
+#include "app/core/window_state.h"
 
 namespace {
 
@@ -22,6 +23,33 @@ TEST(FrameStats, RateChangesOncePerHalfSecondWindow) {
   s.add_interval(0.15);  // 10 frames in 0.6 s
   EXPECT_NEAR(s.fps(), 10.0 / 0.6, 1e-9);
   EXPECT_NEAR(s.frame_ms(), 60.0, 1e-9);
+}
+
+// The stats line never reads "0.0 fps 0.0 ms": before the first rate window it gives the last frame's
+// time, and while the window settles before idling it says so (a rate means nothing then).
+TEST(FrameStats, StatsLineShowsTheLastFrameBeforeARateAndWhileIdle) {
+  FrameStats f;
+  EXPECT_EQ(f.last_ms(), 0.0);
+  f.add_interval(0.015);
+  f.add_interval(0.02);
+  EXPECT_DOUBLE_EQ(f.last_ms(), 20.0);
+  qs::app::WindowStats st;
+  st.fps = f.fps();
+  st.frame_ms = f.frame_ms();
+  st.last_frame_ms = f.last_ms();
+  st.cpu_ms = 1.5;
+  st.width = 800;
+  st.height = 600;
+  st.present_mode = "FIFO";
+  st.frames = 3;
+  EXPECT_EQ(qs::app::stats_text(st), "frame 20.0 ms (CPU 1.50 ms)  800x600 FIFO  MSAA 1x  3 frames");
+  st.idle = true;
+  EXPECT_EQ(qs::app::stats_text(st),
+            "idle, last frame 20.0 ms (CPU 1.50 ms)  800x600 FIFO  MSAA 1x  3 frames");
+  st.idle = false;
+  st.fps = 60.0;
+  st.frame_ms = 16.7;
+  EXPECT_EQ(qs::app::stats_text(st), "60.0 fps  16.7 ms (CPU 1.50 ms)  800x600 FIFO  MSAA 1x  3 frames");
 }
 
 TEST(FrameStats, IntervalsCountForTheFrameTheyEnd) {

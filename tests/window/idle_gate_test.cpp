@@ -35,10 +35,14 @@ TEST(IdleGate, EachFactIsAChangeThatDrawsAtOnce) {
 TEST(IdleGate, InputKeepsDrawingForTheGraceFrames) {
   IdleGate g = settled(3);
   EXPECT_TRUE(g.should_draw({.input = true}));
+  EXPECT_FALSE(g.settling());  // a change: the stats line gives its rate
+  EXPECT_TRUE(g.should_draw({}));
+  EXPECT_TRUE(g.settling());  // a grace frame: the stats line says idle
   EXPECT_TRUE(g.should_draw({}));
   EXPECT_TRUE(g.should_draw({}));
-  EXPECT_TRUE(g.should_draw({}));
+  EXPECT_TRUE(g.settling());
   EXPECT_FALSE(g.should_draw({}));
+  EXPECT_FALSE(g.settling());
   EXPECT_EQ(g.skipped(), 1u);
 }
 
@@ -54,6 +58,7 @@ TEST(IdleGate, PendingCaptureOrScriptStepAlwaysDraws) {
 TEST(IdleGate, DisabledAlwaysDraws) {
   IdleGate g(false);
   for (int i = 0; i < 10; ++i) EXPECT_TRUE(g.should_draw({}));
+  EXPECT_FALSE(g.settling());  // --no-idle, --quit-after: it never stops drawing
   EXPECT_EQ(g.skipped(), 0u);
 }
 

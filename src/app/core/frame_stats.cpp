@@ -9,6 +9,7 @@ bool same_pose(const render::Camera& a, const render::Camera& b) {
 }  // namespace
 
 void FrameStats::add_interval(double seconds) {
+  last_ms_ = 1000.0 * seconds;
   window_seconds_ += seconds;
   ++window_frames_;
   if (window_seconds_ < kRateWindow) return;

@@ -22,6 +22,9 @@ class FrameStats {
   void add_interval(double seconds);
   double fps() const { return fps_; }
   double frame_ms() const { return frame_ms_; }
+  // The last interval in milliseconds (0 before the first): what the stats line shows while fps() has no
+  // window yet, or while the window settles before idling.
+  double last_ms() const { return last_ms_; }
 
   // Once per drawn frame with its camera and its interval: returns whether `cam` differs from the
   // previous frame's. The interval ends the previous frame, so it is logged as still or moving by that
@@ -36,7 +39,7 @@ class FrameStats {
  private:
   double window_seconds_ = 0.0;
   std::uint64_t window_frames_ = 0;
-  double fps_ = 0.0, frame_ms_ = 0.0;
+  double fps_ = 0.0, frame_ms_ = 0.0, last_ms_ = 0.0;
   std::optional<render::Camera> last_camera_;
   bool last_moved_ = false;
   FrameTimes times_;

@@ -3,6 +3,7 @@
 namespace qs::app {
 
 bool IdleGate::should_draw(const IdleFacts& f) {
+  settling_ = false;
   if (!enabled_) return true;
   const bool change = f.clock_running || f.camera_moving || f.input || f.ui_animating || f.content_changed ||
                       f.capture_pending || f.script_pending || f.quitting;
@@ -12,6 +13,7 @@ bool IdleGate::should_draw(const IdleFacts& f) {
   }
   if (left_ > 0) {
     --left_;
+    settling_ = true;
     return true;
   }
   ++skipped_;

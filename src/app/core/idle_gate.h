@@ -33,11 +33,15 @@ class IdleGate {
   // for events (bounded) and counts the iteration as skipped. The first frames after start draw.
   bool should_draw(const IdleFacts& f);
   std::uint64_t skipped() const { return skipped_; }
+  // The last should_draw drew a grace frame (nothing changed): unless something changes, the window
+  // stops drawing within grace_frames, so the stats line says "idle" rather than a rate.
+  bool settling() const { return settling_; }
 
  private:
   bool enabled_;
   int grace_;
   int left_;  // grace frames still to draw
+  bool settling_ = false;
   std::uint64_t skipped_ = 0;
 };
 

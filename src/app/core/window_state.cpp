@@ -1,6 +1,7 @@
 #include "app/core/window_state.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace qs::app {
 
@@ -51,9 +52,25 @@ void set_compare_method(WindowState& s, anim::Method m, bool on) {
   v.erase(it);
 }
 
+std::string stats_text(const WindowStats& st) {
+  char rate[64];
+  if (st.idle)
+    std::snprintf(rate, sizeof rate, "idle, last frame %.1f ms", st.last_frame_ms);
+  else if (st.fps > 0.0)
+    std::snprintf(rate, sizeof rate, "%.1f fps  %.1f ms", st.fps, st.frame_ms);
+  else
+    std::snprintf(rate, sizeof rate, "frame %.1f ms", st.last_frame_ms);
+  char text[192];
+  std::snprintf(text, sizeof text, "%s (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames", rate, st.cpu_ms,
+                st.width, st.height, st.present_mode.c_str(), st.msaa,
+                static_cast<unsigned long long>(st.frames));
+  return text;
+}
+
 bool editor_requests_pending(const WindowState& s) {
   return s.want_undo || s.want_redo || s.want_save || s.want_close_popups || s.quit.save_then_quit ||
-         s.quit.prompt != s.quit.shown || s.focus_request.has_value() || !s.field_edits.empty();
+         s.quit.prompt != s.quit.shown || s.focus_request.has_value() || !s.field_edits.empty() ||
+         s.want_next_clip;
 }
 
 void follow_clip(WindowState& s, const anim::Clip& clip) {

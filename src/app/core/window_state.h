@@ -22,9 +22,11 @@ inline constexpr double kMinSpeed = 1.0 / 16.0, kMaxSpeed = 16.0;
 inline constexpr double kStepSeconds = 1.0 / 30.0;
 
 struct WindowStats {
-  double fps = 0.0;       // presented frames per second over the last half second
-  double frame_ms = 0.0;  // average frame time over the same window
-  double cpu_ms = 0.0;    // renderer update + record + submit for the last frame
+  double fps = 0.0;            // presented frames per second over the last half second
+  double frame_ms = 0.0;       // average frame time over the same window
+  double last_frame_ms = 0.0;  // the last frame's interval
+  bool idle = false;           // the window settles (draws nothing new) and stops drawing after this frame
+  double cpu_ms = 0.0;         // renderer update + record + submit for the last frame
   std::uint32_t width = 0, height = 0;
   std::uint32_t msaa = 1;
   std::string present_mode;
@@ -76,7 +78,13 @@ struct WindowState {
   std::optional<FieldRequest> focus_request;  // the script's focus=: keyboard focus into that field
   std::vector<FieldRequest> field_edits;      // the script's edit=: as if typed and confirmed
   std::string want_clip;  // the Clips menu or F:clip=NAME chose this bundled clip (clip_menu.h opens it)
+  bool want_next_clip = false;  // N: the bundled clip after the one playing (clip_menu.h)
 };
+
+// The stats line's text: "F fps  M ms (CPU C ms)  WxH MODE  MSAA Nx  N frames"; while the window
+// settles before idling (st.idle) "idle, last frame M ms (CPU ...)  ..." and, before the first
+// half-second rate window (fps 0), "frame M ms (CPU ...)  ...": never a rate of zero.
+std::string stats_text(const WindowStats& st);
 
 // Requests that the editor or the overlay acts on in the next frame, and a prompt to open or close (the
 // idle gate draws for them: the close button is no input event).

@@ -27,6 +27,8 @@ const char* const kControlsHelp =
     "I           interactive mode: trilinear filtering while the camera moves\n"
     "V           rotations in the keyframe table: axis + degrees / quaternion / roll-pitch-yaw\n"
     "C           compare interpolation methods side by side (the lab panel)\n"
+    "N           the next bundled demonstration clip: skull, turns, pitch (the Clips menu:\n"
+    "            click the file name in the Keyframes panel; unsaved edits are asked about first)\n"
     "K           a skinned model: linear blend / dual-quaternion skinning\n"
     "Tab         show / hide the overlay\n"
     "Ctrl+Z      undo a keyframe edit (add, delete, reload and Revert too)\n"
@@ -92,12 +94,9 @@ void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, I
   const ImGuiWindowFlags flags =
       kAnchored | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBackground;
   if (ImGui::Begin("stats", nullptr, flags)) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%.1f fps  %.1f ms (CPU %.2f ms)  %ux%u %s  MSAA %ux  %llu frames",
-                  st.fps, st.frame_ms, st.cpu_ms, st.width, st.height, st.present_mode.c_str(), st.msaa,
-                  static_cast<unsigned long long>(st.frames));
+    const std::string text = stats_text(st);
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
-    shadowed_text(text, wrap);
+    shadowed_text(text.c_str(), wrap);
     if (!compact) interactive_toggle(s, wrap);
     if (s.has_skin)
       shadowed_text(

@@ -196,6 +196,8 @@ void WindowApp::update_stats(double dt) {
   frame_stats_.add_interval(dt);
   stats_.fps = frame_stats_.fps();
   stats_.frame_ms = frame_stats_.frame_ms();
+  stats_.last_frame_ms = frame_stats_.last_ms();
+  stats_.idle = idle_.settling();
   gpu_.fill_stats(stats_);
 }
 
@@ -210,7 +212,7 @@ void WindowApp::update_title() {
 
 void WindowApp::build_overlay(const render::Camera& cam) {
   Overlay& overlay = gpu_.overlay();
-  overlay.begin_frame();
+  overlay.begin_frame(win_.take_key_taps());
   close_popups_if_asked(state_);
   const VkExtent2D e = gpu_.renderer().extent();
   LiveKeyframes& keys = editor_.keys();
