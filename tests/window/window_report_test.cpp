@@ -49,6 +49,22 @@ TEST(WindowReport, ASnapshotHasEveryFieldWithNullsForWhatIsNotKnownYet) {
   EXPECT_EQ(field(field(v, "frame_time"), "frames").number(), 0.0);
 }
 
+// The --report help names every top-level field the report writes, in its order: each name of
+// to_json's object appears in report_fields_help() after the one before it.
+TEST(WindowReport, TheHelpListsEveryFieldInOrder) {
+  const Parsed report = parse_report(WindowReport{});
+  const std::string help = qs::app::report_fields_help();
+  std::size_t at = 0, fields = 0;
+  for (const json::Member& m : report.root().members()) {
+    const std::string name = m.key.text();
+    const std::size_t found = help.find(name, at);
+    ASSERT_NE(found, std::string::npos) << name << " not in the help (after offset " << at << "): " << help;
+    at = found + name.size();
+    ++fields;
+  }
+  EXPECT_EQ(fields, 30u);  // a new field: add it to report_fields_help() too
+}
+
 TEST(WindowReport, CarriesTheValuesPutIn) {
   WindowReport r;
   r.complete = true;

@@ -9,6 +9,7 @@
 #include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/output_check.h"
+#include "app/core/window_report.h"
 #include "app/window/overlay_panels.h"
 #include "app/window/window_app.h"
 
@@ -80,9 +81,9 @@ std::function<int()> add_window_options(CLI::App& app) {
       ->check(method_list_check())
       ->group(g);
   app.add_option("--report", o->report,
-                 "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "
-                 "reloads, rejections, screenshots, validation messages, median frame times with the "
-                 "camera still and moving); rewritten at events while running, complete at exit")
+                 "Write what the run did as JSON, rewritten at events while running and complete at exit; "
+                 "its fields: " +
+                     report_fields_help())
       ->group(g);
   app.add_flag("--no-idle", o->no_idle,
                "Draw every frame even when nothing changes (by default a paused window with a still camera "

@@ -137,6 +137,17 @@ std::string to_json(const WindowReport& r) {
   return document(fields);
 }
 
+std::string report_fields_help() {
+  return "complete (false while running), exit_code, exit_reason (quit, quit-after, closed, signal), "
+         "unsaved_edits, prompts (unsaved-edits prompts shown), undo {depth, undone, redone}, "
+         "frames_presented, swapchain_recreations, minimised, minimised_waits, minimised_episodes, reloads, "
+         "rejections (each error with file:line:col), screenshots, msaa_changes, validation_messages, "
+         "memory, animation_time, final_size, static_cache, interactive, frame_time, "
+         "frame_time_still_camera, frame_time_moving_camera (median_ms), scene_frames, idle "
+         "{frames_skipped, cpu_seconds, wall_seconds, ...}, compare {methods, cells}, overlay {viewport, "
+         "panels}, layout {cells, grid, panels as [x, y, w, h]}, clip {path, save_path, keys, start, end}";
+}
+
 void write_report(const std::filesystem::path& path, const WindowReport& r) {
   base::write_file_atomically(path, to_json(r), base::Sync::Fast);
 }

@@ -121,6 +121,9 @@ void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size
 
 // The report as a JSON object (keys in a fixed order, two-space indented, a newline at the end).
 std::string to_json(const WindowReport& r);
+// to_json's top-level fields with a few words each, in its order: the --report option's help (a test
+// holds the two together, so the help lists exactly what the report writes).
+std::string report_fields_help();
 // Writes to_json(r) to `path` through base::write_file_atomically: readers see the previous version or
 // this one, never a partial file. Throws std::runtime_error naming the path.
 void write_report(const std::filesystem::path& path, const WindowReport& r);
