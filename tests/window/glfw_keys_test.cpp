@@ -24,7 +24,9 @@ TEST(GlfwKeys, EveryControlKey) {
                                           {GLFW_KEY_I, Key::kI},
                                           {GLFW_KEY_M, Key::kM},
                                           {GLFW_KEY_R, Key::kR},
-                                          {GLFW_KEY_V, Key::kV}};
+                                          {GLFW_KEY_V, Key::kV},
+                                          {GLFW_KEY_K, Key::kK},
+                                          {GLFW_KEY_N, Key::kN}};
   for (const auto& [code, key] : expected) {
     EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
     EXPECT_EQ(qs::app::key_from_glfw(code, GLFW_MOD_CONTROL), key) << code;  // modifiers ignored

@@ -1,7 +1,7 @@
 // Issue 21's lab pieces without a window: the bundled demonstration clips (their names, the files in
 // assets/animations, and that pitch.json really makes euler misbehave), F:clip=NAME in the script hook,
-// the Clips menu's refusal over unsaved edits, LiveKeyframes::open, compare mode's layout (the grid beside
-// the panels' column), the plot's tick steps and the report's "layout".
+// the Clips menu's prompt over unsaved edits and the N key's order, LiveKeyframes::open, compare mode's
+// layout (the grid beside the panels' column), the plot's tick steps and the report's "layout".
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -13,14 +13,18 @@
 
 #include "anim/compare.h"
 #include "app/core/bundled_clips.h"
+#include "app/core/camera.h"
 #include "app/core/clip_menu.h"
 #include "app/core/compare_layout.h"
+#include "app/core/key_actions.h"
 #include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/paths.h"
+#include "app/core/quit_prompt.h"
 #include "app/core/script_runner.h"
 #include "app/core/window_report.h"
 #include "app/core/window_script.h"
+#include "app/core/window_state.h"
 #include "io/keyframes_json.h"
 #include "math/quat.h"
 #include "support/files.h"
@@ -130,7 +134,8 @@ TEST(BundledClips, ScriptRunnerHandsTheClipOverOnce) {
   EXPECT_TRUE(runner.finished());
 }
 
-TEST(ClipMenu, RefusesOverUnsavedEditsAndIgnoresOtherNames) {
+TEST(ClipMenu, AsksBeforeOpeningOverUnsavedEditsAndIgnoresOtherNames) {
+  using qs::app::PromptAnswer;
   const qs::test::ScratchDir dir("clip_menu");
   qs::app::LiveKeyframes keys(dir.write("mine.json", qs::test::kTwoKeysJson), nullptr);
   qs::app::WindowState s;
@@ -143,10 +148,58 @@ TEST(ClipMenu, RefusesOverUnsavedEditsAndIgnoresOtherNames) {
   ASSERT_TRUE(keys.edit(0, row));
   s.want_clip = "turns";
   EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
-  EXPECT_EQ(s.status, "clip turns not opened: mine.json has unsaved edits (Save them first)");
+  EXPECT_TRUE(s.quit.prompt);  // Save / Discard / Cancel, as before quitting
+  EXPECT_EQ(s.quit.clip, "turns");
+  EXPECT_EQ(s.quit.prompts, 1u);
+  s.want_next_clip = true;  // N while the prompt shows: no second prompt
+  EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
+  EXPECT_EQ(s.quit.prompts, 1u);
+  qs::app::answer_prompt(s, PromptAnswer::kCancel);
+  EXPECT_EQ(s.status, "clip turns not opened: the edits are still unsaved");
+  EXPECT_FALSE(s.quit.prompt);
+  EXPECT_TRUE(s.want_clip.empty());
   EXPECT_EQ(keys.path().filename(), "mine.json");
   EXPECT_TRUE(keys.dirty());
   EXPECT_EQ(qs::app::current_clip_name(keys), "");
+  // Save: the clip is asked for again once the edits are written, not when the save is refused.
+  s.want_clip = "pitch";
+  EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
+  qs::app::answer_prompt(s, PromptAnswer::kSave);
+  EXPECT_TRUE(s.quit.save_then_quit);
+  qs::app::quit_saved(s, false);
+  EXPECT_TRUE(s.want_clip.empty());
+  EXPECT_FALSE(s.want_quit);
+  s.want_clip = "pitch";
+  EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
+  qs::app::answer_prompt(s, PromptAnswer::kSave);
+  qs::app::quit_saved(s, true);
+  EXPECT_EQ(s.want_clip, "pitch");
+  EXPECT_FALSE(s.want_quit);
+  // Discard: asked for again, and then opened over the edits without a prompt (this test binary has no
+  // installed clips, so the open itself fails and says so).
+  s.want_clip = "turns";
+  EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
+  EXPECT_EQ(s.quit.prompts, 4u);
+  qs::app::answer_prompt(s, PromptAnswer::kDiscard);
+  EXPECT_FALSE(s.want_quit);
+  EXPECT_EQ(s.want_clip, "turns");
+  EXPECT_FALSE(qs::app::open_requested_clip(keys, s));
+  EXPECT_FALSE(s.quit.prompt);
+  EXPECT_EQ(s.quit.prompts, 4u);
+  EXPECT_EQ(s.status.rfind("clip turns not opened: ", 0), 0u) << s.status;
+  EXPECT_FALSE(s.quit.discard_edits);  // for that one request only
+}
+
+TEST(ClipMenu, NextClipCyclesThroughTheBundledOnes) {
+  EXPECT_EQ(qs::app::next_clip_name("skull"), "turns");
+  EXPECT_EQ(qs::app::next_clip_name("turns"), "pitch");
+  EXPECT_EQ(qs::app::next_clip_name("pitch"), "skull");
+  EXPECT_EQ(qs::app::next_clip_name(""), "skull");  // an own file: the first one
+  qs::app::WindowState s;
+  qs::app::CameraController cam;
+  qs::app::apply_key(qs::app::Key::kN, s, cam);
+  EXPECT_TRUE(s.want_next_clip);
+  EXPECT_TRUE(qs::app::editor_requests_pending(s));
 }
 
 TEST(LiveKeyframes, OpenPlaysAnotherFileOrKeepsTheClip) {

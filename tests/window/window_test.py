@@ -674,6 +674,65 @@ class EditorTest(unittest.TestCase):
         self.assertEqual(redone, edited, w.log())
         self.assertEqual(r["undo"], {"depth": 3, "undone": 3, "redone": 3})
 
+    def test_quick_taps_confirm_and_cancel_a_text_entry(self):
+        """Keys pressed and released between two frames (xdotool, XTEST) still reach the text entry:
+        Return confirms the typed 45 and leaves the entry, so the next Esc is the window's (the prompt)."""
+        w = Window(self, "taps")
+        keys = os.path.join(w.dir, "keys.json")
+        put(keys, clip(4))
+        w.start("--size", "320x240", "--no-vsync", "--keyframes", keys, "--script-window", "3:focus=1.translation.x")
+        w.wait_for("the focused field", lambda r: r["frames_presented"] >= 8, 60)
+        for keysym in (0x34, 0x35, 0xFF0D):  # XK_4, XK_5, XK_Return
+            fake_key_press(keysym)
+            time.sleep(0.15)
+        time.sleep(0.5)
+        fake_key_press(0xFF1B)  # XK_Escape: the entry is left, so it asks about the unsaved 45
+        w.wait_for("the prompt", lambda r: r["prompts"] >= 1, 20)
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
+        self.assertEqual(r["exit_reason"], "signal", w.log())
+        self.assertEqual(r["prompts"], 1)
+        self.assertTrue(r["unsaved_edits"])
+        with open(keys) as f:
+            self.assertEqual(f.read(), clip(4))
+
+    def run_clip(self, name, script):
+        """run_editor with the user's data folder (where edits of a bundled clip are saved) in WORKDIR."""
+        os.environ["XDG_DATA_HOME"] = os.path.join(WORKDIR, name + "_xdg")
+        try:
+            return self.run_editor(name, script)
+        finally:
+            del os.environ["XDG_DATA_HOME"]
+
+    def test_clip_menu_over_unsaved_edits_asks_first(self):
+        """The Clips menu (here its hook, clip=) in the plain view: over unsaved edits it shows the prompt;
+        cancel keeps the edits and the file, discard opens the clip without writing, save writes, then
+        opens it."""
+        edit = "3:edit=1.time=1.5,6:clip=pitch,"
+        w, r, text = self.run_clip("clip_cancel", edit + "12:answer=cancel")
+        self.assertEqual(r["prompts"], 1, w.log())
+        self.assertEqual(os.path.basename(r["clip"]["path"]), "keys.json")
+        self.assertTrue(r["unsaved_edits"])
+        self.assertEqual(r["exit_reason"], "quit-after")
+        self.assertEqual(text, clip(4))
+        w, r, text = self.run_clip("clip_discard", edit + "12:answer=discard")
+        self.assertEqual(r["prompts"], 1, w.log())
+        self.assertEqual(os.path.basename(r["clip"]["path"]), "pitch.json")
+        self.assertEqual(r["clip"]["keys"], 7)
+        self.assertFalse(r["unsaved_edits"])
+        self.assertEqual(r["exit_reason"], "quit-after")  # Discard for a clip never quits
+        self.assertEqual(text, clip(4))
+        w, r, text = self.run_clip("clip_save", edit + "12:answer=save")
+        self.assertEqual(os.path.basename(r["clip"]["path"]), "pitch.json", w.log())
+        self.assertEqual(text, clip(4).replace('"time": 1,', '"time": 1.5,'))
+
+    def test_n_opens_the_next_bundled_clip(self):
+        w, r, _ = self.run_clip("clip_n", "3:key=N")
+        self.assertEqual(os.path.basename(r["clip"]["path"]), "skull.json", w.log())  # an own file: the first
+        self.assertEqual(r["prompts"], 0)
+        w, r, _ = self.run_clip("clip_nn", "3:key=N,8:key=N")
+        self.assertEqual(os.path.basename(r["clip"]["path"]), "turns.json", w.log())
+
     def test_more_than_a_hundred_undo_steps(self):
         n = 105
         steps = [f"{2 + i}:edit=3.time={4 + i * 0.5}" for i in range(n)]

@@ -3,8 +3,9 @@
 namespace qs::app {
 
 namespace {
-// The editor's chords: requests the editor session acts on in the next frame.
+// The editor's chords and N: requests the editor session and the Clips menu act on in the next frame.
 void apply_chord(Key k, WindowState& state) {
+  state.want_next_clip = state.want_next_clip || k == Key::kN;
   state.want_undo = state.want_undo || k == Key::kCtrlZ;
   state.want_redo = state.want_redo || k == Key::kCtrlShiftZ || k == Key::kCtrlY;
   state.want_save = state.want_save || k == Key::kCtrlS;
@@ -20,6 +21,7 @@ void apply_key(Key k, WindowState& state, CameraController& camera) {
     case Key::kCtrlShiftZ:
     case Key::kCtrlY:
     case Key::kCtrlS:
+    case Key::kN:
       apply_chord(k, state);
       break;
     case Key::kSpace:

@@ -1,5 +1,7 @@
 #include "app/core/quit_prompt.h"
 
+#include <utility>
+
 #include "app/core/window_state.h"
 
 namespace qs::app {
@@ -41,6 +43,14 @@ void request_quit(WindowState& s, ExitReason why) {
   ++s.quit.prompts;
 }
 
+void ask_before_clip(WindowState& s, const std::string& name) {
+  if (s.want_quit || s.quit.prompt || s.quit.save_then_quit) return;
+  s.quit.prompt = true;
+  s.quit.asked = ExitReason::kNone;
+  s.quit.clip = name;
+  ++s.quit.prompts;
+}
+
 void request_quits(WindowState& s, bool closed, bool signalled, bool time_up) {
   if (closed) request_quit(s, ExitReason::kClosed);
   if (signalled) request_quit(s, ExitReason::kSignal);
@@ -52,10 +62,19 @@ void answer_prompt(WindowState& s, PromptAnswer a) {
   switch (a) {
     case PromptAnswer::kCancel:
       s.quit.prompt = false;
-      s.status = "quit cancelled: the edits are still unsaved";
+      s.status = s.quit.clip.empty() ? "quit cancelled: the edits are still unsaved"
+                                     : "clip " + s.quit.clip + " not opened: the edits are still unsaved";
+      s.quit.clip.clear();
       break;
     case PromptAnswer::kDiscard:
-      end_run(s, s.quit.asked);
+      if (s.quit.clip.empty()) {
+        end_run(s, s.quit.asked);
+        break;
+      }
+      s.quit.prompt = false;
+      s.quit.discard_edits = true;
+      s.want_clip = std::move(s.quit.clip);
+      s.quit.clip.clear();
       break;
     case PromptAnswer::kSave:
       s.quit.prompt = false;
@@ -67,7 +86,14 @@ void answer_prompt(WindowState& s, PromptAnswer a) {
 void quit_saved(WindowState& s, bool ok) {
   if (!s.quit.save_then_quit) return;
   s.quit.save_then_quit = false;
-  if (ok) end_run(s, s.quit.asked);
+  if (!ok) {
+    s.quit.clip.clear();
+  } else if (s.quit.clip.empty()) {
+    end_run(s, s.quit.asked);
+  } else {
+    s.want_clip = std::move(s.quit.clip);
+    s.quit.clip.clear();
+  }
 }
 
 void escape(WindowState& s) {

@@ -1,10 +1,13 @@
 #include "app/window/overlay_editor.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
 
 #include <imgui_internal.h>  // GetActiveID: which item a drag or a typed entry belongs to
 
+#include "app/core/bundled_clips.h"
+#include "app/core/clip_menu.h"
 #include "app/core/key_field.h"
 #include "app/core/quat_display.h"
 
@@ -13,6 +16,7 @@ namespace qs::app {
 namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
+const ImVec4 kEditedColor{1.0f, 0.85f, 0.4f, 1.0f};  // "edited, not saved"
 
 // The script's focus= for `w`: the keyboard focus into its component, as a Ctrl+click (a Drag widget
 // focused this way becomes its text entry).
@@ -89,6 +93,26 @@ bool scale_editor(WindowState& s, KeyRow& r) {
   return changed;
 }
 
+// The Clips menu: the file playing as its preview (a star while it has unsaved edits), the bundled
+// demonstration clips (core/bundled_clips.h) as its items, opened by clip_menu.h (asking first over
+// unsaved edits); `reserve`: pixels left at the line's right end.
+void clips_combo(WindowState& s, const LiveKeyframes& keys, const FileWatcher& watcher, float reserve) {
+  const std::string current = current_clip_name(keys);
+  const std::string preview = keys.path().filename().string() + (keys.dirty() ? " *" : "");
+  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve));
+  if (ImGui::BeginCombo("##clips", preview.c_str())) {
+    ImGui::TextDisabled("bundled clips (N: the next one)");
+    for (const BundledClip& c : bundled_clips()) {
+      if (ImGui::Selectable(c.name, current == c.name)) s.want_clip = c.name;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.what);
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("watching %s\nclick: the bundled demonstration clips (N: the next one)",
+                      watcher.path().c_str());
+}
+
 // The gesture an edit belongs to: a new one whenever no item was active or another one became active.
 std::uint64_t gesture(WindowState& s) {
   const ImGuiID active = ImGui::GetActiveID();
@@ -152,9 +176,7 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
   if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
   ImGui::SameLine();
   const float revert = button_width("Revert");
-  one_line(keys.path().filename().string() + (keys.dirty() ? "  (edited, not saved)" : ""),
-           {.reserve = revert + ImGui::GetStyle().ItemSpacing.x});
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", watcher.path().c_str());
+  clips_combo(s, keys, watcher, revert + ImGui::GetStyle().ItemSpacing.x);
   // At the line's right end, where it takes no row of its own.
   ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - revert);
   ImGui::BeginDisabled(!keys.dirty());
@@ -166,7 +188,13 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
     ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
   ImGui::EndDisabled();
   if (!s.disk_conflict) {
-    one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
+    // The second line: the problem, else the unsaved state in words (short enough for the panel's
+    // 220 pixels at 640x480), else blank.
+    if (!keys.error().empty())
+      one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
+    else
+      one_line(keys.dirty() ? "edited, not saved (Ctrl+S)" : "",
+               {.color = &kEditedColor, .frame_height = true});
     return;
   }
   ImGui::AlignTextToFramePadding();

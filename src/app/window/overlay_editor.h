@@ -1,5 +1,6 @@
 // The Keyframes panel's editing parts (overlay_panels.cpp draws the panel and its table): the two fixed
-// lines at its top (file with the unsaved marker; the problem or the Reload / Keep mine conflict), the
+// lines at its top (loop, the Clips menu showing the file, Revert; the problem, the unsaved state or the
+// Reload / Keep mine conflict), the
 // selected key's editor (time, translation, scale with its uniform lock, rotation in the chosen display,
 // interpolation), the action buttons (Revert on the file's line; Add after, Delete, Save), the script hook's
 // focus= into a field, and the one-line text and row-wrapping helpers the panels share.
@@ -36,7 +37,8 @@ float button_width(const char* label);
 // editor, and picks the display that has the field (axis-angle or quaternion; the scale lock for scale
 // or scale.x|y|z). A request for a key that does not exist is dropped, said in the status line.
 void prepare_field_focus(WindowState& s, const LiveKeyframes& keys);
-// The panel's top lines: loop, the file name and "(edited, not saved)", Revert; then the problem line.
+// The panel's top lines: loop, the Clips menu (the file name as its preview, starred while edited),
+// Revert; then the problem, else "edited, not saved", else blank.
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher);
 // The selected key's fields; a change goes through LiveKeyframes::edit, a drag as one undo step.
 void key_editor(WindowState& s, LiveKeyframes& keys);

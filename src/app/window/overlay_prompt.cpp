@@ -26,8 +26,11 @@ void draw_quit_prompt(WindowState& s) {
       ImGui::CloseCurrentPopup();  // answered by a key or the script hook
     } else {
       ImGui::TextUnformatted("The keyframe table has edits that are not saved.");
-      ImGui::TextUnformatted(s.quit.asked == ExitReason::kClosed ? "Save them before closing the window?"
-                                                                 : "Save them before quitting?");
+      if (!s.quit.clip.empty())
+        ImGui::Text("Save them before opening the clip %s?", s.quit.clip.c_str());
+      else
+        ImGui::TextUnformatted(s.quit.asked == ExitReason::kClosed ? "Save them before closing the window?"
+                                                                   : "Save them before quitting?");
       if (ImGui::Button("Save", ImVec2(90, 0))) answer_prompt(s, PromptAnswer::kSave);
       ImGui::SameLine();
       if (ImGui::Button("Discard", ImVec2(90, 0))) answer_prompt(s, PromptAnswer::kDiscard);
