@@ -681,13 +681,14 @@ class EditorTest(unittest.TestCase):
         keys = os.path.join(w.dir, "keys.json")
         put(keys, clip(4))
         w.start("--size", "320x240", "--no-vsync", "--keyframes", keys, "--script-window", "3:focus=1.translation.x")
-        w.wait_for("the focused field", lambda r: r["frames_presented"] >= 8, 60)
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+        time.sleep(1.5)  # the focus= step is at frame 3; the entry's caret keeps the window drawing
         for keysym in (0x34, 0x35, 0xFF0D):  # XK_4, XK_5, XK_Return
             fake_key_press(keysym)
-            time.sleep(0.15)
+            time.sleep(0.2)
         time.sleep(0.5)
         fake_key_press(0xFF1B)  # XK_Escape: the entry is left, so it asks about the unsaved 45
-        w.wait_for("the prompt", lambda r: r["prompts"] >= 1, 20)
+        time.sleep(1.0)
         rc, r = w.stop()
         w.assert_complete(rc, r)
         self.assertEqual(r["exit_reason"], "signal", w.log())

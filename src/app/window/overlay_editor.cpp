@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdio>
 #include <iterator>
 
 #include <imgui_internal.h>  // GetActiveID: which item a drag or a typed entry belongs to
@@ -18,6 +19,28 @@ namespace {
 const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
 const ImVec4 kEditedColor{1.0f, 0.85f, 0.4f, 1.0f};  // "edited, not saved"
 
+// The format with the most decimals, from `decimals` down to none, in which every one of the `n`
+// values fits its box of the next item (n boxes side by side): a narrow panel (640x480) shows fewer
+// decimals rather than cutting a number off ("-7.00" against the next box). Typed entries keep every
+// digit; drags move in steps of the decimals shown.
+const char* fit_format(const float* v, int n, int decimals = 3) {
+  static const char* const kFormats[] = {"%.0f", "%.1f", "%.2f", "%.3f", "%.4f"};
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float box =
+      (ImGui::CalcItemWidth() - float(n - 1) * st.ItemInnerSpacing.x) / float(n) - 2 * st.FramePadding.x;
+  int d = std::clamp(decimals, 0, 4);
+  for (; d > 0; --d) {
+    bool fits = true;
+    for (int i = 0; i < n && fits; ++i) {
+      char text[32];
+      std::snprintf(text, sizeof text, kFormats[d], static_cast<double>(v[i]));
+      fits = ImGui::CalcTextSize(text).x <= box;
+    }
+    if (fits) break;
+  }
+  return kFormats[d];
+}
+
 // The script's focus= for `w`: the keyboard focus into its component, as a Ctrl+click (a Drag widget
 // focused this way becomes its text entry).
 void focus_here(WindowState& s, FieldWidget w) {
@@ -33,7 +56,7 @@ bool rotation_editor(WindowState& s, math::Quat q, KeyRow& r) {
   if (s.rotation_display == RotationDisplay::Quaternion) {
     float v[4] = {q.x, q.y, q.z, q.w};
     focus_here(s, FieldWidget::kQuaternion);
-    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, "%.4f")) return false;
+    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, fit_format(v, 4, 4))) return false;
     q = {v[0], v[1], v[2], v[3]};
     if (!(math::norm(q) > 1e-6f)) return false;
     q = math::normalize(q);
@@ -82,7 +105,7 @@ bool scale_editor(WindowState& s, KeyRow& r) {
     }
   } else {
     focus_here(s, FieldWidget::kScaleXyz);
-    changed = ImGui::DragFloat3("##scale", &r.scale.x, 0.01f, 0.001f, 1000.0f);
+    changed = ImGui::DragFloat3("##scale", &r.scale.x, 0.01f, 0.001f, 1000.0f, fit_format(&r.scale.x, 3));
   }
   ImGui::SameLine(0, inner);
   ImGui::Checkbox("##uniform", &s.scale_locked);
@@ -217,11 +240,12 @@ void key_editor(WindowState& s, LiveKeyframes& keys) {
   focus_here(s, FieldWidget::kTime);
   changed |= ImGui::DragFloat("time", &r.time, 0.01f, 0.0f, 0.0f, "%.3f s");
   focus_here(s, FieldWidget::kTranslation);
-  changed |= ImGui::DragFloat3("translation", &r.translation.x, 0.05f);
+  changed |=
+      ImGui::DragFloat3("translation", &r.translation.x, 0.05f, 0.0f, 0.0f, fit_format(&r.translation.x, 3));
   changed |= scale_editor(s, r);
   if (s.rotation_display == RotationDisplay::AxisAngle || keys.keys().size() != keys.rows().size()) {
     focus_here(s, FieldWidget::kAxis);
-    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f);
+    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f, 0.0f, 0.0f, fit_format(&r.axis.x, 3));
     focus_here(s, FieldWidget::kDegrees);
     changed |= ImGui::DragFloat("degrees", &r.degrees, 0.5f, -720.0f, 720.0f, "%.1f");
   } else {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -251,55 +252,101 @@ void key_headers(WindowState& s, const std::vector<Column>& cols) {
   }
 }
 
-// One cell of row r (key k, arc to the next key when there is one) under the column `name`.
-void key_cell(const std::string& name, const KeyRow& r, const anim::Keyframe* k, const KeyArc* arc) {
+// The text of one cell of row r (key k, arc to the next key when there is one) under the column `name`.
+std::string key_cell(const std::string& name, const KeyRow& r, const anim::Keyframe* k, const KeyArc* arc) {
+  char text[96] = "";
   if (name == "translate") {
-    ImGui::Text("%.3g %.3g %.3g", r.translation.x, r.translation.y, r.translation.z);
+    std::snprintf(text, sizeof text, "%.3g %.3g %.3g", r.translation.x, r.translation.y, r.translation.z);
   } else if (name == "scale") {
     if (r.scale.x == r.scale.y && r.scale.y == r.scale.z)
-      ImGui::Text("%.3g", r.scale.x);
+      std::snprintf(text, sizeof text, "%.3g", r.scale.x);
     else
-      ImGui::Text("%.3g %.3g %.3g", r.scale.x, r.scale.y, r.scale.z);
+      std::snprintf(text, sizeof text, "%.3g %.3g %.3g", r.scale.x, r.scale.y, r.scale.z);
   } else if (name == "axis") {
-    ImGui::Text("%.3g %.3g %.3g", r.axis.x, r.axis.y, r.axis.z);
+    std::snprintf(text, sizeof text, "%.3g %.3g %.3g", r.axis.x, r.axis.y, r.axis.z);
   } else if (name == "deg") {
-    ImGui::Text("%.4g", r.degrees);
+    std::snprintf(text, sizeof text, "%.4g", r.degrees);
   } else if (name == "arc") {
-    if (arc) ImGui::TextUnformatted(arc_cell(*arc).c_str());
+    if (arc) return arc_cell(*arc);
+  } else if (name == "t") {
+    std::snprintf(text, sizeof text, "%.3g", static_cast<double>(r.time));
   } else if (k) {
     const bool euler = name == "roll pitch yaw";
-    ImGui::TextUnformatted(
-        rotation_cell(k->rotation, euler ? RotationDisplay::Euler : RotationDisplay::Quaternion).c_str());
+    return rotation_cell(k->rotation, euler ? RotationDisplay::Euler : RotationDisplay::Quaternion);
+  }
+  return text;
+}
+
+// Every cell's text, row by row (cells[i][c] under cols[c]).
+using KeyCells = std::vector<std::vector<std::string>>;
+KeyCells key_cells(const std::vector<Column>& cols, const std::vector<KeyRow>& rows,
+                   std::span<const anim::Keyframe> keys) {
+  const bool with_keys = keys.size() == rows.size();
+  KeyCells cells(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const anim::Keyframe* k = with_keys ? &keys[i] : nullptr;
+    const bool has_arc = with_keys && i + 1 < keys.size();
+    const KeyArc arc = has_arc ? key_arc(keys[i].rotation, keys[i + 1].rotation) : KeyArc{};
+    for (const Column& c : cols) cells[i].push_back(key_cell(c.name, rows[i], k, has_arc ? &arc : nullptr));
+  }
+  return cells;
+}
+
+// Leaves out the scale column (the editor shows it) and then the arc column while the widest cells of all the
+// columns do not fit in `width` side by side (a 640x480 window's 220-pixel panel), so that no cell's text is
+// cut off against its neighbour's; the table then sizes each column to its widest cell.
+void fit_columns(std::vector<Column>& cols, KeyCells& cells, float width) {
+  const float pad = 2 * ImGui::GetStyle().CellPadding.x + 1;  // both sides and the border
+  std::vector<float> widths(cols.size(), 0.0f);
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    widths[c] = ImGui::CalcTextSize("0").x + pad;  // room for a header's first letter
+    for (const std::vector<std::string>& row : cells)
+      widths[c] = std::max(widths[c], ImGui::CalcTextSize(row[c].c_str()).x + pad);
+  }
+  for (const std::string drop : {"scale", "arc"}) {
+    float total = 0.0f;
+    for (float w : widths) total += w;
+    const auto it = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.name == drop; });
+    if (total <= width || it == cols.end()) continue;
+    const auto at = it - cols.begin();
+    cols.erase(it);
+    widths.erase(widths.begin() + at);
+    for (std::vector<std::string>& row : cells) row.erase(row.begin() + at);
   }
 }
 
 // The keys as a table; a click selects a row. `keys` are the rows' keyframes (empty when the clip has
 // no keyframe view: the quaternion and arc cells stay blank then).
 void key_list(WindowState& s, const std::vector<KeyRow>& rows, std::span<const anim::Keyframe> keys) {
-  const std::vector<Column> cols = key_columns(s.rotation_display, ImGui::GetContentRegionAvail().x);
+  const float avail = ImGui::GetContentRegionAvail().x;
+  std::vector<Column> cols = key_columns(s.rotation_display, avail);
+  KeyCells cells = key_cells(cols, rows, keys);
+  fit_columns(cols, cells, avail);
+  // Each column as wide as its widest cell (not its header: "translate" shows as "transla..."), measured
+  // every frame; the last one takes what is left.
   const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
   const float height = ImGui::GetTextLineHeightWithSpacing() * (std::min<float>(rows.size(), 5.0f) + 1.3f);
-  // The ID names the display: each column set keeps its own widths.
-  const char* id = display_name(s.rotation_display);
+  // The ID names the display and the column count: each column set is a table of its own.
+  char id[48];
+  std::snprintf(id, sizeof id, "%s##%zu", display_name(s.rotation_display), cols.size());
   if (!ImGui::BeginTable(id, static_cast<int>(cols.size()), flags, ImVec2(0, height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  for (const Column& c : cols) ImGui::TableSetupColumn(c.name, ImGuiTableColumnFlags_None, c.weight);
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    ImGui::TableSetupColumn(cols[c].name, ImGuiTableColumnFlags_NoHeaderWidth |
+                                              (c + 1 == cols.size() ? ImGuiTableColumnFlags_WidthStretch
+                                                                    : ImGuiTableColumnFlags_WidthFixed));
   key_headers(s, cols);
-  const bool with_keys = keys.size() == rows.size();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     char label[64];
-    std::snprintf(label, sizeof label, "%.3g##row%zu", static_cast<double>(rows[i].time), i);
+    std::snprintf(label, sizeof label, "%s##row%zu", cells[i][0].c_str(), i);
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
     if (ImGui::Selectable(label, s.selected_key == static_cast<int>(i), ImGuiSelectableFlags_SpanAllColumns))
       s.selected_key = static_cast<int>(i);
-    const anim::Keyframe* k = with_keys ? &keys[i] : nullptr;
-    KeyArc arc;
-    if (with_keys && i + 1 < keys.size()) arc = key_arc(keys[i].rotation, keys[i + 1].rotation);
     for (std::size_t c = 1; c < cols.size(); ++c) {
       ImGui::TableSetColumnIndex(static_cast<int>(c));
-      key_cell(cols[c].name, rows[i], k, with_keys && i + 1 < keys.size() ? &arc : nullptr);
+      ImGui::TextUnformatted(cells[i][c].c_str());
     }
   }
   ImGui::EndTable();
