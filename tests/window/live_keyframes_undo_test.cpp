@@ -140,6 +140,27 @@ TEST_F(LiveKeyframesUndoTest, BackToTheFilesContentIsCleanWhateverTheSteps) {
   EXPECT_EQ(read_file(file_), kThreeKeys);
 }
 
+// A cancelled entry's step is taken back whole: the value before it comes back bit for bit (not as the
+// entry printed it), nothing is left to redo, and a step of another gesture is not taken.
+TEST_F(LiveKeyframesUndoTest, ACancelledEntryTakesItsStepBack) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[1];
+  r.degrees = 70.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/2));  // an earlier drag
+  r.translation.y = 45.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));  // typed "45"
+  r.translation.y = 0.1001f;                 // Esc: the old value written back as printed, not bit for bit
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));
+  EXPECT_FALSE(k.cancel_gesture(4));  // not the last step's gesture
+  ASSERT_TRUE(k.cancel_gesture(3));
+  EXPECT_EQ(k.rows()[1].translation.y, 0.1f);
+  EXPECT_EQ(k.rows()[1].degrees, 70.0f);  // the drag before it stays
+  EXPECT_EQ(k.undo_depth(), 1u);
+  EXPECT_EQ(k.redo_depth(), 0u);
+  EXPECT_EQ(k.undone(), 0u);
+  EXPECT_FALSE(k.cancel_gesture(3));  // once
+}
+
 TEST_F(LiveKeyframesUndoTest, AReloadOverEditsIsUndone) {
   LiveKeyframes k(file_, log_);
   KeyRow r = k.rows()[0];

@@ -697,6 +697,26 @@ class EditorTest(unittest.TestCase):
         with open(keys) as f:
             self.assertEqual(f.read(), clip(4))
 
+    def test_esc_after_typing_restores_the_value_bit_for_bit(self):
+        """ImGui's Esc writes the value back as the entry printed it (-2.123 for -2.12345); the editor takes
+        the entry's step back instead, so nothing is edited and nothing is left to undo."""
+        w = Window(self, "cancel_exact")
+        keys = os.path.join(w.dir, "keys.json")
+        text = clip(4).replace('"translation": [-2, 0, 0]', '"translation": [-2.12345, 0, 0]')
+        put(keys, text)
+        w.start("--size", "320x240", "--no-vsync", "--keyframes", keys, "--script-window", "3:focus=1.translation.x")
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+        time.sleep(1.5)
+        fake_key_press(0x34)  # XK_4: the entry now reads 4 (and the key plays it)
+        time.sleep(0.3)
+        fake_key_press(0xFF1B)  # XK_Escape: cancelled
+        time.sleep(1.0)
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
+        self.assertFalse(r["unsaved_edits"], w.log())
+        self.assertEqual(r["undo"]["depth"], 0)
+        self.assertEqual(r["prompts"], 0)
+
     def run_clip(self, name, script):
         """run_editor with the user's data folder (where edits of a bundled clip are saved) in WORKDIR."""
         os.environ["XDG_DATA_HOME"] = os.path.join(WORKDIR, name + "_xdg")

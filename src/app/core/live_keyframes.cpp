@@ -159,6 +159,13 @@ bool LiveKeyframes::undo() {
   return s != nullptr;
 }
 
+bool LiveKeyframes::cancel_gesture(std::uint64_t gesture) {
+  if (gesture == 0 || gesture != gesture_) return false;
+  const Snapshot* s = history_.drop();
+  if (s) restore(*s);
+  return s != nullptr;
+}
+
 bool LiveKeyframes::redo() {
   const Snapshot* s = history_.redo();
   if (s) restore(*s);

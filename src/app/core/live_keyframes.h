@@ -84,6 +84,10 @@ class LiveKeyframes {
   // to 1 ms, translation and scale to 1e-4, axis to 1e-4, degrees to 0.01) so that the file gets
   // "0.48", not "0.48000002", and the key plays exactly what is written.
   bool add_after(std::size_t i);
+  // Takes back the undo step of `gesture` when it is the last one recorded (a typed entry cancelled with
+  // Esc, whose value ImGui writes back as its format printed it, e.g. 0.123 for 0.12345): the table
+  // before the entry comes back bit for bit and the step is gone (not redoable). False: nothing to take.
+  bool cancel_gesture(std::uint64_t gesture);
   bool remove(std::size_t i);
   void set_loop(bool loop);
   bool loop() const { return loop_; }

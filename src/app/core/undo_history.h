@@ -45,6 +45,13 @@ class UndoHistory {
     ++redone_;
     return &entries_[++cursor_].state;
   }
+  // Back one step and forget it (not redoable, not counted as an undo): a cancelled text entry's step.
+  const T* drop() {
+    if (cursor_ == 0) return nullptr;
+    entries_.erase(entries_.begin() + static_cast<std::ptrdiff_t>(cursor_), entries_.end());
+    --cursor_;
+    return &entries_[cursor_].state;
+  }
   const T& current() const { return entries_[cursor_].state; }
   // The current entry is what the file on disk holds (after a load, reload or save).
   void mark_clean() { clean_ = entries_[cursor_].serial; }

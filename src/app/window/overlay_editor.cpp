@@ -254,6 +254,9 @@ void key_editor(WindowState& s, LiveKeyframes& keys) {
   changed |= interpolation_combo(r.interpolation);
   ImGui::PopItemWidth();
   if (changed) keys.edit(i, r, g);
+  // Esc left a typed entry: the key as it was before it, not as ImGui printed it back.
+  const bool left = s.edit_active_id != 0 && ImGui::GetActiveID() == 0;
+  if (left && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) keys.cancel_gesture(g);
 }
 
 void key_actions(WindowState& s, LiveKeyframes& keys) {
