@@ -208,27 +208,25 @@ float timeline_strip(WindowState& s, const LiveKeyframes& keys, std::vector<Pane
   return height;
 }
 
-// The columns of each display (name, stretch weight): every display ends with the arc slerp walks to the
-// next key (Ω, with "flip" when it took the short way); the quaternion display has q next to the axis and
-// degrees, or in their place when the panel is narrower than kWideQuaternionTable (so no column is cut
-// off at 640x480); the roll-pitch-yaw display has them in place of axis and degrees.
+// The columns of each display: every display ends with the arc slerp walks to the next key (Ω, with
+// "flip" when it took the short way); the quaternion display has q next to the axis and degrees, or in
+// their place when the panel is narrower than kWideQuaternionTable; the roll-pitch-yaw display has them
+// in place of axis and degrees. fit_columns leaves out what does not fit (640x480).
 struct Column {
   const char* name;
-  float weight;
 };
 constexpr float kWideQuaternionTable = 400.0f;  // pixels: room for axis, degrees and q side by side
 std::vector<Column> key_columns(RotationDisplay d, float width) {
   switch (d) {
     case RotationDisplay::AxisAngle:
-      return {{"t", 0.45f},   {"translate", 1.7f}, {"scale", 0.8f},
-              {"axis", 1.2f}, {"deg", 0.6f},       {"arc", 1.0f}};
+      return {{"t"}, {"translate"}, {"scale"}, {"axis"}, {"deg"}, {"arc"}};
     case RotationDisplay::Quaternion:
-      if (width < kWideQuaternionTable) return {{"t", 0.4f}, {"q (x y z w)", 4.4f}, {"arc", 1.6f}};
-      return {{"t", 0.4f}, {"axis", 1.0f}, {"deg", 0.8f}, {"q (x y z w)", 4.6f}, {"arc", 1.8f}};
+      if (width < kWideQuaternionTable) return {{"t"}, {"q (x y z w)"}, {"arc"}};
+      return {{"t"}, {"axis"}, {"deg"}, {"q (x y z w)"}, {"arc"}};
     case RotationDisplay::Euler:
       break;
   }
-  return {{"t", 0.4f}, {"translate", 1.7f}, {"scale", 0.9f}, {"roll pitch yaw", 2.6f}, {"arc", 1.6f}};
+  return {{"t"}, {"translate"}, {"scale"}, {"roll pitch yaw"}, {"arc"}};
 }
 
 // The header row; a click on a rotation column's header cycles the display (axis-angle, quaternion,
