@@ -1,7 +1,7 @@
 // LiveKeyframes' undo history on real files: every kind of change (field edits, add, delete, loop, a
 // reload over unsaved edits) undone and redone to the same saved bytes, more than 100 steps, one drag as
-// one step, dirty() after undo to the saved state; a refused save names the rule; Add after writes
-// short decimals; the interpolation written as chosen.
+// one step, dirty() after undo to the saved state and after an edit back to the file's content; a refused
+// save names the rule; Add after writes short decimals; the interpolation written as chosen.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -106,6 +106,59 @@ TEST_F(LiveKeyframesUndoTest, UndoToTheSavedStateIsClean) {
   ASSERT_TRUE(k.redo());
   EXPECT_TRUE(k.dirty());
   EXPECT_FLOAT_EQ(k.rows()[2].degrees, 61.0f);
+}
+
+// dirty() compares content, not undo steps: a typed entry that is cancelled (ImGui writes the old value
+// back within the same gesture) or a value edited back to the file's is clean; a Save of it would write
+// the file's bytes, so the quit prompt does not ask about it.
+TEST_F(LiveKeyframesUndoTest, BackToTheFilesContentIsCleanWhateverTheSteps) {
+  LiveKeyframes k(file_, log_);
+  const KeyRow before = k.rows()[1];
+  KeyRow r = before;
+  r.translation.x = 45.0f;  // typed "45"
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.edit(1, before, /*gesture=*/3));  // Esc: the entry cancelled
+  EXPECT_FALSE(k.dirty());
+  r = before;
+  r.degrees = 80.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/4));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.edit(1, before, /*gesture=*/5));  // a second entry types the old value again
+  EXPECT_FALSE(k.dirty());
+  EXPECT_GE(k.undo_depth(), 2u);  // the steps stay undoable
+  k.set_loop(false);
+  EXPECT_TRUE(k.dirty());
+  k.set_loop(true);
+  EXPECT_FALSE(k.dirty());
+  // A deleted key is an unsaved edit until the delete is undone.
+  ASSERT_TRUE(k.remove(2));
+  EXPECT_TRUE(k.dirty());
+  ASSERT_TRUE(k.undo());
+  EXPECT_FALSE(k.dirty());
+  ASSERT_TRUE(k.save()) << k.error();
+  EXPECT_EQ(read_file(file_), kThreeKeys);
+}
+
+// A cancelled entry's step is taken back whole: the value before it comes back bit for bit (not as the
+// entry printed it), nothing is left to redo, and a step of another gesture is not taken.
+TEST_F(LiveKeyframesUndoTest, ACancelledEntryTakesItsStepBack) {
+  LiveKeyframes k(file_, log_);
+  KeyRow r = k.rows()[1];
+  r.degrees = 70.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/2));  // an earlier drag
+  r.translation.y = 45.0f;
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));  // typed "45"
+  r.translation.y = 0.1001f;                 // Esc: the old value written back as printed, not bit for bit
+  ASSERT_TRUE(k.edit(1, r, /*gesture=*/3));
+  EXPECT_FALSE(k.cancel_gesture(4));  // not the last step's gesture
+  ASSERT_TRUE(k.cancel_gesture(3));
+  EXPECT_EQ(k.rows()[1].translation.y, 0.1f);
+  EXPECT_EQ(k.rows()[1].degrees, 70.0f);  // the drag before it stays
+  EXPECT_EQ(k.undo_depth(), 1u);
+  EXPECT_EQ(k.redo_depth(), 0u);
+  EXPECT_EQ(k.undone(), 0u);
+  EXPECT_FALSE(k.cancel_gesture(3));  // once
 }
 
 TEST_F(LiveKeyframesUndoTest, AReloadOverEditsIsUndone) {

@@ -1,10 +1,14 @@
 #include "app/window/overlay_editor.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdio>
 #include <iterator>
 
 #include <imgui_internal.h>  // GetActiveID: which item a drag or a typed entry belongs to
 
+#include "app/core/bundled_clips.h"
+#include "app/core/clip_menu.h"
 #include "app/core/key_field.h"
 #include "app/core/quat_display.h"
 
@@ -13,6 +17,29 @@ namespace qs::app {
 namespace {
 
 const ImVec4 kErrorColor{1.0f, 0.45f, 0.4f, 1.0f};
+const ImVec4 kEditedColor{1.0f, 0.85f, 0.4f, 1.0f};  // "edited, not saved"
+
+// The format with the most decimals, from `decimals` down to none, in which every one of the `n`
+// values fits its box of the next item (n boxes side by side): a narrow panel (640x480) shows fewer
+// decimals rather than cutting a number off ("-7.00" against the next box). Typed entries keep every
+// digit; drags move in steps of the decimals shown.
+const char* fit_format(const float* v, int n, int decimals = 3) {
+  static const char* const kFormats[] = {"%.0f", "%.1f", "%.2f", "%.3f", "%.4f"};
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float box =
+      (ImGui::CalcItemWidth() - float(n - 1) * st.ItemInnerSpacing.x) / float(n) - 2 * st.FramePadding.x;
+  int d = std::clamp(decimals, 0, 4);
+  for (; d > 0; --d) {
+    bool fits = true;
+    for (int i = 0; i < n && fits; ++i) {
+      char text[32];
+      std::snprintf(text, sizeof text, kFormats[d], static_cast<double>(v[i]));
+      fits = ImGui::CalcTextSize(text).x <= box;
+    }
+    if (fits) break;
+  }
+  return kFormats[d];
+}
 
 // The script's focus= for `w`: the keyboard focus into its component, as a Ctrl+click (a Drag widget
 // focused this way becomes its text entry).
@@ -29,7 +56,7 @@ bool rotation_editor(WindowState& s, math::Quat q, KeyRow& r) {
   if (s.rotation_display == RotationDisplay::Quaternion) {
     float v[4] = {q.x, q.y, q.z, q.w};
     focus_here(s, FieldWidget::kQuaternion);
-    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, "%.4f")) return false;
+    if (!ImGui::DragFloat4("x y z w", v, 0.005f, -1.0f, 1.0f, fit_format(v, 4, 4))) return false;
     q = {v[0], v[1], v[2], v[3]};
     if (!(math::norm(q) > 1e-6f)) return false;
     q = math::normalize(q);
@@ -78,7 +105,7 @@ bool scale_editor(WindowState& s, KeyRow& r) {
     }
   } else {
     focus_here(s, FieldWidget::kScaleXyz);
-    changed = ImGui::DragFloat3("##scale", &r.scale.x, 0.01f, 0.001f, 1000.0f);
+    changed = ImGui::DragFloat3("##scale", &r.scale.x, 0.01f, 0.001f, 1000.0f, fit_format(&r.scale.x, 3));
   }
   ImGui::SameLine(0, inner);
   ImGui::Checkbox("##uniform", &s.scale_locked);
@@ -87,6 +114,26 @@ bool scale_editor(WindowState& s, KeyRow& r) {
   ImGui::SameLine(0, inner);
   ImGui::TextUnformatted("scale");
   return changed;
+}
+
+// The Clips menu: the file playing as its preview (a star while it has unsaved edits), the bundled
+// demonstration clips (core/bundled_clips.h) as its items, opened by clip_menu.h (asking first over
+// unsaved edits); `reserve`: pixels left at the line's right end.
+void clips_combo(WindowState& s, const LiveKeyframes& keys, const FileWatcher& watcher, float reserve) {
+  const std::string current = current_clip_name(keys);
+  const std::string preview = keys.path().filename().string() + (keys.dirty() ? " *" : "");
+  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve));
+  if (ImGui::BeginCombo("##clips", preview.c_str())) {
+    ImGui::TextDisabled("bundled clips (N: the next one)");
+    for (const BundledClip& c : bundled_clips()) {
+      if (ImGui::Selectable(c.name, current == c.name)) s.want_clip = c.name;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.what);
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("watching %s\nclick: the bundled demonstration clips (N: the next one)",
+                      watcher.path().c_str());
 }
 
 // The gesture an edit belongs to: a new one whenever no item was active or another one became active.
@@ -152,9 +199,7 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
   if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
   ImGui::SameLine();
   const float revert = button_width("Revert");
-  one_line(keys.path().filename().string() + (keys.dirty() ? "  (edited, not saved)" : ""),
-           {.reserve = revert + ImGui::GetStyle().ItemSpacing.x});
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("watching %s", watcher.path().c_str());
+  clips_combo(s, keys, watcher, revert + ImGui::GetStyle().ItemSpacing.x);
   // At the line's right end, where it takes no row of its own.
   ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - revert);
   ImGui::BeginDisabled(!keys.dirty());
@@ -166,7 +211,13 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
     ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
   ImGui::EndDisabled();
   if (!s.disk_conflict) {
-    one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
+    // The second line: the problem, else the unsaved state in words (short enough for the panel's
+    // 220 pixels at 640x480), else blank.
+    if (!keys.error().empty())
+      one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
+    else
+      one_line(keys.dirty() ? "edited, not saved (Ctrl+S)" : "",
+               {.color = &kEditedColor, .frame_height = true});
     return;
   }
   ImGui::AlignTextToFramePadding();
@@ -189,11 +240,12 @@ void key_editor(WindowState& s, LiveKeyframes& keys) {
   focus_here(s, FieldWidget::kTime);
   changed |= ImGui::DragFloat("time", &r.time, 0.01f, 0.0f, 0.0f, "%.3f s");
   focus_here(s, FieldWidget::kTranslation);
-  changed |= ImGui::DragFloat3("translation", &r.translation.x, 0.05f);
+  changed |=
+      ImGui::DragFloat3("translation", &r.translation.x, 0.05f, 0.0f, 0.0f, fit_format(&r.translation.x, 3));
   changed |= scale_editor(s, r);
   if (s.rotation_display == RotationDisplay::AxisAngle || keys.keys().size() != keys.rows().size()) {
     focus_here(s, FieldWidget::kAxis);
-    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f);
+    changed |= ImGui::DragFloat3("axis", &r.axis.x, 0.01f, 0.0f, 0.0f, fit_format(&r.axis.x, 3));
     focus_here(s, FieldWidget::kDegrees);
     changed |= ImGui::DragFloat("degrees", &r.degrees, 0.5f, -720.0f, 720.0f, "%.1f");
   } else {
@@ -202,6 +254,9 @@ void key_editor(WindowState& s, LiveKeyframes& keys) {
   changed |= interpolation_combo(r.interpolation);
   ImGui::PopItemWidth();
   if (changed) keys.edit(i, r, g);
+  // Esc left a typed entry: the key as it was before it, not as ImGui printed it back.
+  const bool left = s.edit_active_id != 0 && ImGui::GetActiveID() == 0;
+  if (left && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) keys.cancel_gesture(g);
 }
 
 void key_actions(WindowState& s, LiveKeyframes& keys) {
