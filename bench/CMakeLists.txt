@@ -17,3 +17,8 @@ add_executable(media_bench media_bench.cpp)
 target_link_libraries(media_bench PRIVATE qs_defaults qs_media qs_assets PkgConfig::DEFLATE benchmark::benchmark)
 target_compile_definitions(media_bench PRIVATE
                            QS_BENCH_FRAME_DIR="${PROJECT_SOURCE_DIR}/tests/golden/lvp-mesa22.3.6-llvm15")
+# cull_bench: the compare grid's per-cell triangle cull on the shipped skull (render/cell_cull.h).
+add_executable(cull_bench cull_bench.cpp)
+target_link_libraries(cull_bench PRIVATE qs_defaults qs_app_core benchmark::benchmark)
+target_compile_definitions(cull_bench PRIVATE QS_SKULL_GLB="${PROJECT_SOURCE_DIR}/assets/models/skull.glb"
+                                              QS_SKULL_JSON="${PROJECT_SOURCE_DIR}/assets/animations/skull.json")

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace qs::render {
@@ -37,5 +38,17 @@ struct CullViewport {
 void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                     const glm::mat4& clip_from_object, const CullViewport& viewport,
                     std::vector<std::uint32_t>& out);
+
+// The per-vertex arrays cull_triangles fills (kept by a caller that culls every frame, for their
+// capacity): the vertices in pixels for the facing test, and their pixel-centre gap codes, 4 bytes a
+// vertex so that a mesh's fit in the cache the triangle pass reads them from in mesh order.
+struct CullScratch {
+  std::vector<glm::vec2> xy;
+  std::vector<std::uint32_t> gaps;
+};
+// The same, with the caller's scratch.
+void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                    const glm::mat4& clip_from_object, const CullViewport& viewport,
+                    std::vector<std::uint32_t>& out, CullScratch& scratch);
 
 }  // namespace qs::render

@@ -201,7 +201,8 @@ void Renderer::cull_cells(Frame& f, const FrameInput& in, const glm::mat4& view_
       if (skin_ && it.mesh == skin_->mesh())  // skinned on the GPU: the bind pose says nothing of where
         culled_indices_.insert(culled_indices_.end(), m.indices.begin(), m.indices.end());
       else
-        cull_triangles(m.positions, m.indices, view_proj * in.cells[v.cell] * it.world, vp, culled_indices_);
+        cull_triangles(m.positions, m.indices, view_proj * in.cells[v.cell] * it.world, vp, culled_indices_,
+                       cull_scratch_);
       culled_.push_back(
           {static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(culled_indices_.size() - first)});
       worst += m.indices.size();

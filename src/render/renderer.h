@@ -15,6 +15,7 @@
 
 #include "assets/image.h"
 #include "gpu/resources.h"
+#include "render/cell_cull.h"
 #include "render/compare_grid.h"
 #include "render/config.h"
 #include "render/scene.h"
@@ -177,6 +178,7 @@ class Renderer {
   std::vector<IndexRange> culled_;
   VkBuffer culled_buffer_ = VK_NULL_HANDLE;
   std::vector<std::uint32_t> culled_indices_;  // scratch, kept for its capacity
+  CullScratch cull_scratch_;                   // the cull's per-vertex arrays, likewise
 
   // Members are destroyed in reverse order: frames first, the images last (after ~Renderer idled the
   // device).
