@@ -2,8 +2,9 @@
 // runs it for `render --compare` with six methods at 800x600: each cell's clip_from_object from the
 // scene's camera, the cell's aspect and the skull clip's world matrix at frames spread over the loop.
 // Reports CPU time per cell and, as counters, ns per triangle and the fraction of triangles kept. The
-// baseline in the same run: the cull as it was before the gap codes (commit 3e04ff9, copied below);
-// before timing, the bench checks that both keep the same triangles at every sampled frame.
+// baseline in the same run: the cull as it was before (commit 3e04ff9, margin 1/32, copied below);
+// before timing, the bench checks that the cull keeps a subsequence of the baseline's triangles at
+// every sampled frame.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,7 +25,8 @@
 
 namespace {
 
-// ---- the baseline: render/cell_cull.cpp at 3e04ff9 ----
+// ---- the baseline: render/cell_cull.cpp at 3e04ff9, with its margin ----
+constexpr float kBeforeMargin = 1.0f / 32.0f;
 
 // Beyond this many pixels from the viewport a vertex's pixel-centre range is clamped (no int overflow;
 // a triangle entirely that far out covers no pixel of any viewport either way).
@@ -63,10 +65,10 @@ ScreenVertex project(const glm::mat4& clip_from_object, const glm::vec3& p, floa
   }
   return {x,
           y,
-          ceil_int(x - qs::render::kCullMargin - 0.5f),
-          floor_int(x + qs::render::kCullMargin - 0.5f),
-          ceil_int(y - qs::render::kCullMargin - 0.5f),
-          floor_int(y + qs::render::kCullMargin - 0.5f)};
+          ceil_int(x - kBeforeMargin - 0.5f),
+          floor_int(x + kBeforeMargin - 0.5f),
+          ceil_int(y - kBeforeMargin - 0.5f),
+          floor_int(y + kBeforeMargin - 0.5f)};
 }
 
 // Faces away from the viewer by more than the margin can explain (vertices in pixels); false for NaN.
@@ -74,7 +76,7 @@ bool faces_away(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex
   const float e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
   // y points down in framebuffer coordinates: a triangle that turns clockwise on screen has cross > 0.
   const float cross = e1x * e2y - e2x * e1y;
-  const float m = 2.0f * qs::render::kCullMargin;  // per edge component
+  const float m = 2.0f * kBeforeMargin;  // per edge component
   const float tol = m * (std::abs(e1x) + std::abs(e1y) + std::abs(e2x) + std::abs(e2y)) + 2.0f * m * m;
   return front_clockwise ? cross < -tol : cross > tol;
 }
@@ -151,8 +153,9 @@ const CullCase& skull_case() {
   return c;
 }
 
-// Both culls keep the same triangles at every sampled frame, or the bench stops (exit 1).
-void check_same(const CullCase& c) {
+// At every sampled frame, the cull keeps a subsequence of the baseline's triangles (it drops more, by
+// its centre-by-centre pass, and keeps the order), or the bench stops (exit 1).
+void check_subset(const CullCase& c) {
   const qs::assets::Mesh& m = c.scene.meshes.front();
   std::vector<std::uint32_t> a, b;
   for (const glm::mat4& mvp : c.clip_from_object) {
@@ -160,8 +163,11 @@ void check_same(const CullCase& c) {
     b.clear();
     cull_triangles_before(m.positions, m.indices, mvp, c.viewport, a);
     qs::render::cull_triangles(m.positions, m.indices, mvp, c.viewport, b);
-    if (a != b) {
-      std::fprintf(stderr, "cull_bench: the cull keeps %zu indices, the baseline %zu\n", b.size(), a.size());
+    std::size_t j = 0;
+    for (std::size_t i = 0; i + 2 < a.size() && j + 2 < b.size(); i += 3)
+      if (a[i] == b[j] && a[i + 1] == b[j + 1] && a[i + 2] == b[j + 2]) j += 3;
+    if (j != b.size()) {
+      std::fprintf(stderr, "cull_bench: the cull keeps a triangle the baseline drops (or reorders)\n");
       std::exit(1);
     }
   }
@@ -171,7 +177,7 @@ void check_same(const CullCase& c) {
 template <typename Cull>
 void run_cells(benchmark::State& state, Cull cull) {
   const CullCase& c = skull_case();
-  check_same(c);
+  check_subset(c);
   const qs::assets::Mesh& m = c.scene.meshes.front();
   std::vector<std::uint32_t> out;
   out.reserve(m.indices.size());
@@ -184,7 +190,8 @@ void run_cells(benchmark::State& state, Cull cull) {
     ++cells;
     i = (i + 1) % c.clip_from_object.size();
   }
-  const double triangles = double(m.indices.size() / 3);
+  const std::size_t triangle_count = m.indices.size() / 3;
+  const auto triangles = double(triangle_count);
   state.counters["ns_per_triangle"] = benchmark::Counter(
       double(cells) * triangles * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["kept"] = double(kept) / double(cells) / double(m.indices.size());

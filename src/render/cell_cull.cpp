@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #if defined(__SSE2__)
@@ -150,7 +151,71 @@ bool faces_away(glm::vec2 a, glm::vec2 b, glm::vec2 c, float away) {
 // All three vertices in the same gap on one axis (gap_code): the grown box holds no pixel centre.
 bool misses_centres(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   const std::uint32_t d = (a ^ b) | (b ^ c) | (a & kNoGapBoth);
-  return ((d >> 16) == 0) | ((d & 0xFFFFu) == 0);
+  return (static_cast<int>((d >> 16) == 0) | static_cast<int>((d & 0xFFFFu) == 0)) != 0;
+}
+
+// At most this many pixel centres in a triangle's grown box are tested one by one (below); a larger
+// triangle is kept untested (it covers a centre all but always).
+constexpr int kMaxCentres = 16;
+
+// Whether the triangle (framebuffer pixels, all finite) may cover one of the pixel centres in its box
+// grown by the margin: when there are at most kMaxCentres, each centre p is tested by the three edge
+// functions, each within the margin's effect of the sign a covered centre has (either winding; ties
+// count as covered), else true. With each device vertex within m of ours per axis, an edge u -> v's
+// function at p, (v - u) x (p - u), moves by at most m(|dx| + |dy|) + 2m(|rx| + |ry|) + 4m^2 (d = v - u,
+// r = p - u). Float is enough: the differences of nearby coordinates are exact (Sterbenz), and the
+// products' rounding (kRounding) is far below the margin's effect.
+bool may_cover_a_centre(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  constexpr float m = kCullMargin, kRounding = 1e-4f;
+  const int x0 = ceil_int(std::min({a.x, b.x, c.x}) - m - 0.5f),
+            x1 = floor_int(std::max({a.x, b.x, c.x}) + m - 0.5f);
+  const int y0 = ceil_int(std::min({a.y, b.y, c.y}) - m - 0.5f),
+            y1 = floor_int(std::max({a.y, b.y, c.y}) + m - 0.5f);
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;  // each below 2 kFar + 2: no overflow
+  if (w > kMaxCentres || h > kMaxCentres || w * h > kMaxCentres) return true;
+  const glm::vec2 v[3] = {a, b, c};
+  glm::vec2 d[3];
+  float tol_d[3];
+  for (int k = 0; k < 3; ++k) {
+    d[k] = v[(k + 1) % 3] - v[k];
+    tol_d[k] = m * (std::abs(d[k].x) + std::abs(d[k].y)) + 4.0f * m * m + kRounding;
+  }
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+      bool above = true, below = true;
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec2 r = p - v[k];
+        const float e = d[k].x * r.y - d[k].y * r.x;
+        const float tol = tol_d[k] + 2.0f * m * (std::abs(r.x) + std::abs(r.y));
+        above &= e >= -tol;
+        below &= e <= tol;
+      }
+      if (above || below) return true;
+    }
+  return false;
+}
+
+// The second pass (single-sampled only): of the triangles the first kept, those whose box holds a
+// centre, drops the ones that cover none of them; most of the skull's triangles in a cell are smaller
+// than a pixel, and two thirds of the first pass's are of this kind. Keeps their order.
+void drop_uncovering(std::vector<std::uint32_t>& out, std::size_t start, std::span<const glm::vec2> xy) {
+  std::uint32_t* end = out.data() + start;
+  for (std::size_t t = start; t + 2 < out.size(); t += 3) {
+    const std::uint32_t ia = out[t], ib = out[t + 1], ic = out[t + 2];
+    bool keep = true;
+    if (ia < xy.size() && ib < xy.size() && ic < xy.size()) {
+      const glm::vec2 a = xy[ia], b = xy[ib], c = xy[ic];
+      // A NaN vertex (on or behind the eye) fails every comparison: such a triangle stays.
+      const bool finite = a.x == a.x && b.x == b.x && c.x == c.x;
+      keep = !finite || may_cover_a_centre(a, b, c);
+    }
+    end[0] = ia;
+    end[1] = ib;
+    end[2] = ic;
+    end += keep ? 3 : 0;
+  }
+  out.resize(static_cast<std::size_t>(end - out.data()));
 }
 
 }  // namespace
@@ -178,14 +243,16 @@ void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::u
     // A triangle with an index out of range is drawn as given (the tests read a valid vertex instead).
     const bool valid = (ia < n) & (ib < n) & (ic < n);
     const std::uint32_t a = std::min(ia, last), b = std::min(ib, last), c = std::min(ic, last);
-    const bool drop =
-        valid & (misses_centres(gaps[a], gaps[b], gaps[c]) | faces_away(xy[a], xy[b], xy[c], away));
+    const int misses = static_cast<int>(misses_centres(gaps[a], gaps[b], gaps[c]));  // (both, no branch)
+    const int faces = static_cast<int>(faces_away(xy[a], xy[b], xy[c], away));
+    const bool drop = (static_cast<int>(valid) & (misses | faces)) != 0;
     end[0] = ia;
     end[1] = ib;
     end[2] = ic;
     end += drop ? 0 : 3;
   }
   out.resize(static_cast<std::size_t>(end - out.data()));
+  if (viewport.single_sample) drop_uncovering(out, start, scratch.xy);
 }
 
 void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,

@@ -3,7 +3,8 @@
 // touch a pixel centre, and half of the rest face away. lavapipe still fetches, shades, assembles
 // and sets up every triangle it is given, on one thread, so six cells cost six skulls
 // (docs/performance.md). This drops, on the CPU before drawing, the triangles that cannot produce a
-// fragment, keeping the others in their order: a dropped triangle writes no colour and no depth, and
+// fragment (facing away, or covering no pixel centre: first by their box, then the small ones centre
+// by centre), keeping the others in their order: a dropped triangle writes no colour and no depth, and
 // the kept ones are the same vertices drawn in the same order, so the pixels are the same bytes as
 // drawing the whole mesh. Every test is conservative by kCullMargin pixels, far more than the
 // difference between this float transform and the device's (and its 1/256-pixel snapping).
@@ -20,7 +21,10 @@
 namespace qs::render {
 
 // Pixels: how far a vertex may land from where the device puts it, and still be culled correctly.
-inline constexpr float kCullMargin = 1.0f / 32.0f;
+// lavapipe snaps to 1/256 pixel (at most 1/512 off), and its float transform (world, then view_proj)
+// differs from ours (one product matrix) by about 1e-4 pixel in a cell: 1/64 is 7 times their sum.
+// (It was 1/32; halving it halved the triangles the cull keeps in a cell, docs/performance.md.)
+inline constexpr float kCullMargin = 1.0f / 64.0f;
 
 struct CullViewport {
   float width = 0.0f, height = 0.0f;  // the viewport's size in pixels (its offset is a whole pixel)
@@ -33,8 +37,9 @@ struct CullViewport {
 // Contract: `indices` is a triangle list into `positions`; `clip_from_object` maps an object-space
 // position to clip space (projection * view * world). Appends to `out` the indices of every triangle
 // that may cover a sample of the viewport, in their order; drops a triangle only if all three
-// vertices are in front of the eye (w > 0) and it faces away by more than the margin, or its
-// screen bounding box, grown by kCullMargin, holds no pixel centre (single-sampled only).
+// vertices are in front of the eye (w > 0) and it faces away by more than the margin, or (single-sampled
+// only) its screen bounding box, grown by kCullMargin, holds no pixel centre, or none of the at most 16
+// centres there could be covered with its vertices moved by up to kCullMargin on each axis.
 void cull_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                     const glm::mat4& clip_from_object, const CullViewport& viewport,
                     std::vector<std::uint32_t>& out);

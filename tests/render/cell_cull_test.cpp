@@ -3,6 +3,7 @@
 // eye, indices it cannot judge) and that the kept triangles stay in their order.
 #include "render/cell_cull.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -56,12 +57,14 @@ TEST(CellCull, DropsTrianglesBetweenPixelCentres) {
 }
 
 TEST(CellCull, KeepsACentreWithinTheMargin) {
-  // The box ends 1/100 of a pixel short of the centre x = 3.5: within kCullMargin, so kept.
+  // The triangle's vertical edge is 1/100 of a pixel short of the centres x = 3.5: within
+  // kCullMargin, so kept (by the box test and the centre-by-centre one).
   const float x = 3.5f - 0.01f;
   ASSERT_LT(0.01f, kCullMargin);
-  const std::vector<glm::vec3> p{at(2.6f, 1), at(x, 1), at(2.6f, 4)};
+  const std::vector<glm::vec3> p{at(2.6f, 1), at(x, 1), at(x, 4)};
   EXPECT_EQ(cull(p, {0, 1, 2}).size(), 3u);
-  const std::vector<glm::vec3> q{at(2.6f, 1), at(3.5f - 2.0f * kCullMargin, 1), at(2.6f, 4)};
+  const float far = 3.5f - 2.0f * kCullMargin;
+  const std::vector<glm::vec3> q{at(2.6f, 1), at(far, 1), at(far, 4)};
   EXPECT_TRUE(cull(q, {0, 1, 2}).empty());
 }
 
@@ -87,42 +90,69 @@ TEST(CellCull, KeepsOrderAppendsAndPassesIndicesItCannotJudge) {
   EXPECT_EQ(out, (std::vector<std::uint32_t>{7, 0, 1, 2, 0, 1, 9, 1, 3, 2}));
 }
 
-TEST(CellCull, KeepsExactlyTheTrianglesWhoseGrownBoxHoldsACentre) {
-  // Random small front-facing triangles, culled in one call (so the cull's four-vertex path runs too):
-  // kept if and only if their box grown by kCullMargin holds a pixel centre, counted here one centre at
-  // a time in double (coordinates within 1e-3 px of a margin's edge are left out: float may round
-  // either way there; so are slivers, whose facing is the margin's to decide).
+// Whether the triangle (pixels, double) covers the pixel centre (cx, cy): inside or on every edge, in
+// either winding.
+bool covers(const double (&x)[3], const double (&y)[3], double cx, double cy) {
+  bool above = true, below = true;
+  for (int k = 0; k < 3; ++k) {
+    const int l = (k + 1) % 3;
+    const double e = (x[l] - x[k]) * (cy - y[k]) - (y[l] - y[k]) * (cx - x[k]);
+    above = above && e >= 0.0;
+    below = below && e <= 0.0;
+  }
+  return above || below;
+}
+
+TEST(CellCull, KeepsEveryTriangleThatCoversACentreWithItsVerticesMovedByTheMargin) {
+  // Random small front-facing triangles, culled in one call (so the four-vertex path runs too). A
+  // triangle must be kept if, with each vertex moved by up to kCullMargin per axis (the corners of
+  // that square and random points in it, 16 tries), it covers a pixel centre: counted here one
+  // centre at a time in double. And it must be dropped if its box grown by the margin holds no centre.
   std::mt19937 rng(21);
-  std::uniform_real_distribution<float> where(1.0f, 9.0f), size(0.05f, 1.2f);
+  std::uniform_real_distribution<float> where(1.0f, 9.0f), size(-1.2f, 1.2f);
+  std::uniform_real_distribution<double> jitter(-kCullMargin, kCullMargin);
   std::vector<glm::vec3> p;
   std::vector<std::uint32_t> idx;
-  std::vector<bool> holds;
-  while (holds.size() < 4000) {
-    const float x = where(rng), y = where(rng), w = size(rng), h = size(rng);
-    const double x0 = x, x1 = double(x) + w, y0 = y, y1 = double(y) + h, m = kCullMargin;
-    bool near_edge = false, any = false;
+  std::vector<int> must;  // 1: must be kept, -1: must be dropped, 0: either
+  for (int n = 0; n < 6000; ++n) {
+    const float x0 = where(rng), y0 = where(rng);
+    const float xs[3] = {x0, x0 + size(rng), x0 + size(rng)}, ys[3] = {y0, y0 + size(rng), y0 + size(rng)};
+    const auto first = static_cast<std::uint32_t>(p.size());
+    for (int k = 0; k < 3; ++k) p.push_back(at(xs[k], ys[k]));
+    idx.insert(idx.end(), {first, first + 1, first + 2});
+    idx.insert(idx.end(), {first, first + 2, first + 1});  // the other winding: one of the two faces us
+    const double m = kCullMargin;
+    bool covered = false, box = false;
     for (int i = 0; i < 10; ++i)
       for (int j = 0; j < 10; ++j) {
         const double cx = i + 0.5, cy = j + 0.5;
-        for (double e : {cx - x0 + m, x1 + m - cx, cy - y0 + m, y1 + m - cy}) near_edge |= std::abs(e) < 1e-3;
-        any |= x0 - m <= cx && cx <= x1 + m && y0 - m <= cy && cy <= y1 + m;
+        box |= std::min({xs[0], xs[1], xs[2]}) - m <= cx && cx <= std::max({xs[0], xs[1], xs[2]}) + m &&
+               std::min({ys[0], ys[1], ys[2]}) - m <= cy && cy <= std::max({ys[0], ys[1], ys[2]}) + m;
+        for (int t = 0; t < 16 && !covered; ++t) {
+          double jx[3], jy[3];
+          for (int k = 0; k < 3; ++k) {
+            jx[k] = xs[k] + (t < 4 ? ((t & 1) ? m : -m) : jitter(rng));
+            jy[k] = ys[k] + (t < 4 ? ((t & 2) ? m : -m) : jitter(rng));
+          }
+          covered = covers(jx, jy, cx, cy);
+        }
       }
-    if (near_edge) continue;
-    const auto first = static_cast<std::uint32_t>(p.size());
-    p.insert(p.end(), {at(x, y), at(x + w, y), at(x, y + h)});  // clockwise on screen
-    idx.insert(idx.end(), {first, first + 1, first + 2});
-    holds.push_back(any);
+    must.push_back(covered ? 1 : box ? 0 : -1);
   }
   const std::vector<std::uint32_t> out = cull(p, idx);
-  std::vector<bool> kept(holds.size(), false);
+  std::vector<bool> kept(must.size(), false);
   for (std::size_t t = 0; t + 2 < out.size(); t += 3) kept[out[t] / 3] = true;
-  int n_kept = 0;
-  for (std::size_t t = 0; t < holds.size(); ++t) {
-    EXPECT_EQ(kept[t], holds[t]) << "triangle " << t << " at " << p[3 * t].x << ", " << p[3 * t].y;
+  int n_kept = 0, n_dropped_in_box = 0;
+  for (std::size_t t = 0; t < must.size(); ++t) {
+    if (must[t] != 0) {
+      EXPECT_EQ(kept[t], must[t] > 0) << "triangle " << t << " at " << p[3 * t].x << ", " << p[3 * t].y;
+    }
     n_kept += kept[t] ? 1 : 0;
+    n_dropped_in_box += must[t] == 0 && !kept[t] ? 1 : 0;
   }
-  EXPECT_GT(n_kept, 500);  // both outcomes were exercised
-  EXPECT_LT(n_kept, 3500);
+  EXPECT_GT(n_kept, 1000);  // both outcomes were exercised,
+  EXPECT_LT(n_kept, 5000);
+  EXPECT_GT(n_dropped_in_box, 200);  // and the centre-by-centre test dropped some the box kept
 }
 
 TEST(CellCull, KeepsATriangleSpanningTensOfThousandsOfPixels) {
