@@ -22,8 +22,9 @@ namespace qs::render {
 
 // Pixels: how far a vertex may land from where the device puts it, and still be culled correctly.
 // lavapipe snaps to 1/256 pixel (at most 1/512 off), and its float transform (world, then view_proj)
-// differs from ours (one product matrix) by about 1e-4 pixel in a cell: 1/64 is 7 times their sum.
-// (It was 1/32; halving it halved the triangles the cull keeps in a cell, docs/performance.md.)
+// differs from ours (one product matrix) by an estimated 1e-4 pixel in a cell (float rounding, not
+// measured): 1/64 is 7 times their sum. (It was 1/32; with the centre-by-centre pass, halving it took
+// the skull's triangles kept in a cell from 12 % to 8 %, docs/performance.md.)
 inline constexpr float kCullMargin = 1.0f / 64.0f;
 
 struct CullViewport {
