@@ -2,7 +2,9 @@
 // normals, UVs, JOINTS_0 / WEIGHTS_0 renormalised), and the entry points of gltf_skin.h.
 #include "assets/gltf_skin.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "assets/gltf_rig_parts.h"
 #include "assets/mesh_utils.h"
@@ -50,31 +52,99 @@ std::vector<glm::mat4> inverse_binds(const tinygltf::Model& m, const tinygltf::S
   return ib;
 }
 
-// One vertex's influences checked and renormalised: weights finite and >= 0, summing to more than 0, and
-// each joint with a weight above 0 inside the skin; unused slots get joint 0.
-void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_size, std::size_t vertex,
-               const std::string& what, const std::string& file) {
+using Joints4 = std::array<std::uint16_t, 4>;
+
+[[noreturn]] void bad_influence(const std::string& file, const std::string& what, std::size_t vertex,
+                                const std::string& attr, int k, const std::string& why) {
+  std::string at = what + " vertex " + std::to_string(vertex) + " " + attr;
+  if (k >= 0) at.append("[").append(std::to_string(k)).append("]");
+  fail(file, at.append(": ").append(why));
+}
+
+// One vertex's set `set` of 4 influences (JOINTS_<set> / WEIGHTS_<set>) checked: weights finite and
+// >= 0, each joint with a weight above 0 inside the skin; unused slots get joint 0. Returns the sum.
+float check_influences(Joints4& j, const glm::vec4& w, std::size_t skin_size, std::size_t vertex, int set,
+                       const std::string& what, const std::string& file) {
   // Messages are made only for a refusal: this runs once per vertex.
-  const auto bad = [&](const char* attr, int k, const std::string& why) {
-    std::string at = what + " vertex " + std::to_string(vertex) + " " + attr;
-    if (k >= 0) at.append("[").append(std::to_string(k)).append("]");
-    fail(file, at.append(": ").append(why));
-  };
+  const auto attr = [set](const char* name) { return name + std::to_string(set); };
   float sum = 0.0f;
   for (int k = 0; k < 4; ++k) {
     const std::size_t ks = std::size_t(k);
-    if (!std::isfinite(w[k])) bad("WEIGHTS_0", k, "is not finite");
-    if (w[k] < 0.0f) bad("WEIGHTS_0", k, base::shortest(w[k]) + " is negative");
+    if (!std::isfinite(w[k])) bad_influence(file, what, vertex, attr("WEIGHTS_"), k, "is not finite");
+    if (w[k] < 0.0f)
+      bad_influence(file, what, vertex, attr("WEIGHTS_"), k, base::shortest(w[k]) + " is negative");
     if (w[k] == 0.0f) j[ks] = 0;
     if (j[ks] >= skin_size)
-      bad("JOINTS_0", k,
-          "joint " + std::to_string(j[ks]) + " (weight " + base::shortest(w[k]) + ") is not in the skin (" +
-              std::to_string(skin_size) + " joints)");
+      bad_influence(file, what, vertex, attr("JOINTS_"), k,
+                    "joint " + std::to_string(j[ks]) + " (weight " + base::shortest(w[k]) +
+                        ") is not in the skin (" + std::to_string(skin_size) + " joints)");
     sum += w[k];
   }
-  if (!(sum > 0.0f) || !std::isfinite(sum))
-    bad("WEIGHTS_0", -1, "the weights sum to " + base::shortest(sum) + "; expected weights summing to 1");
-  w /= sum;
+  return sum;
+}
+
+// Renormalises the kept weights `w` by `kept` (their sum), refusing a sum of 0 over every set.
+void renormalise(glm::vec4& w, float kept, float total, std::size_t vertex, const char* attrs,
+                 const std::string& what, const std::string& file) {
+  if (!(total > 0.0f) || !std::isfinite(total))
+    bad_influence(file, what, vertex, attrs, -1,
+                  "the weights sum to " + base::shortest(total) + "; expected weights summing to 1");
+  w /= kept;
+}
+
+// One vertex's influences checked and renormalised: weights finite and >= 0, summing to more than 0, and
+// each joint with a weight above 0 inside the skin; unused slots get joint 0.
+void influence(Joints4& j, glm::vec4& w, std::size_t skin_size, std::size_t vertex, const std::string& what,
+               const std::string& file) {
+  const float sum = check_influences(j, w, skin_size, vertex, 0, what, file);
+  renormalise(w, sum, sum, vertex, "WEIGHTS_0", what, file);
+}
+
+// Vertices with more than 4 influences (JOINTS_1 / WEIGHTS_1), for the file's one warning.
+struct Dropped {
+  std::size_t vertices = 0;  // vertices that lost an influence whose weight was above 0
+  std::size_t seen = 0;      // vertices that had a second set
+  float largest = 0.0f;      // the largest weight lost, as a share of its vertex's total
+  std::string where;         // where that was: "meshes[0].primitives[0] vertex 17"
+};
+
+// Eight influences (j, w: set 0; j1, w1: set 1) into the 4 largest weights in j, w (among equal ones
+// set 0's first, in slot order), checked and renormalised; what was lost goes into `dropped`.
+void merge_influences(Joints4& j, glm::vec4& w, Joints4 j1, const glm::vec4& w1, std::size_t skin_size,
+                      std::size_t vertex, const std::string& what, const std::string& file,
+                      Dropped& dropped) {
+  const float total = check_influences(j, w, skin_size, vertex, 0, what, file) +
+                      check_influences(j1, w1, skin_size, vertex, 1, what, file);
+  std::array<std::pair<float, std::uint16_t>, 8> all{};
+  for (std::size_t k = 0; k < 4; ++k) {
+    all[k] = {w[int(k)], j[k]};
+    all[k + 4] = {w1[int(k)], j1[k]};
+  }
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  float kept = 0.0f;
+  for (std::size_t k = 0; k < 4; ++k) {
+    w[int(k)] = all[k].first;
+    j[k] = all[k].second;
+    kept += all[k].first;
+  }
+  renormalise(w, kept, total, vertex, "WEIGHTS_0/WEIGHTS_1", what, file);
+  ++dropped.seen;
+  if (!(all[4].first > 0.0f)) return;
+  ++dropped.vertices;
+  if (all[4].first / total > dropped.largest) {
+    dropped.largest = all[4].first / total;
+    dropped.where = what + " vertex " + std::to_string(vertex);
+  }
+}
+
+// The file's one warning about influences beyond 4 per vertex.
+std::string dropped_warning(const std::string& file, const Dropped& d) {
+  if (d.vertices == 0)
+    return file + ": JOINTS_1/WEIGHTS_1 read: no vertex has more than 4 influences above 0, none dropped";
+  return file + ": " + std::to_string(d.vertices) + " of " + std::to_string(d.seen) +
+         " vertices with JOINTS_1/WEIGHTS_1 have more than 4 influences: each keeps its 4 largest weights, "
+         "renormalised; the largest weight dropped is " +
+         base::significant(d.largest, 3) + " of its vertex's total (" + d.where + ")";
 }
 
 int attribute(const tinygltf::Primitive& p, const char* name) {
@@ -93,27 +163,55 @@ void reserve(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::
   const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
   const std::size_t ni =
       p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
-  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
-  budget.take(n, std::size_t{2} * (12 + 12 + 8 + 8 + 16), what + " vertices");
+  // Positions, normals, UVs and influences twice over (read, then appended), a second set of
+  // influences once, and the indices.
+  const bool second = attribute(p, "JOINTS_1") >= 0 || attribute(p, "WEIGHTS_1") >= 0;
+  budget.take(n, std::size_t{2} * (12 + 12 + 8 + 8 + 16) + (second ? 24 : 0), what + " vertices");
   budget.take(ni, 8, what + " indices");
+}
+
+// A primitive's JOINTS_0 / WEIGHTS_0 and, when it has them, JOINTS_1 / WEIGHTS_1 (more than 4 influences:
+// each vertex keeps its 4 largest, merge_influences), `n` of each, checked and renormalised.
+void read_influences(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                     const std::string& file, std::size_t n, std::size_t skin_size, std::vector<Joints4>& js,
+                     std::vector<glm::vec4>& ws, Dropped& dropped) {
+  const gltf_anim::Accessors acc(m);
+  const std::string at = file + ": " + what;
+  const auto read = [&](int set, std::vector<Joints4>& j, std::vector<glm::vec4>& w) {
+    const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
+    const int ja = attribute(p, jn.c_str()), wa = attribute(p, wn.c_str());
+    if (ja < 0 || wa < 0)
+      fail(file, what + ": has no " + (ja < 0 ? jn : wn) +
+                     " attribute (a skinned mesh needs JOINTS_0 and WEIGHTS_0, and JOINTS_1 with WEIGHTS_1)");
+    j = acc.joints(ja, at + " " + jn);
+    w = acc.weights(wa, at + " " + wn);
+    const auto same_count = [&](std::size_t count, const std::string& name) {
+      if (count != n)
+        fail(file, what + " " + name + ": has " + std::to_string(count) + " elements, expected " +
+                       std::to_string(n) + " (one per POSITION)");
+    };
+    same_count(j.size(), jn);
+    same_count(w.size(), wn);
+  };
+  read(0, js, ws);
+  if (attribute(p, "JOINTS_1") < 0 && attribute(p, "WEIGHTS_1") < 0) {
+    for (std::size_t v = 0; v < n; ++v) influence(js[v], ws[v], skin_size, v, what, file);
+    return;
+  }
+  std::vector<Joints4> js1;
+  std::vector<glm::vec4> ws1;
+  read(1, js1, ws1);
+  for (std::size_t v = 0; v < n; ++v)
+    merge_influences(js[v], ws[v], js1[v], ws1[v], skin_size, v, what, file, dropped);
 }
 
 // One primitive appended to rig.mesh and rig.influences, in the book's axes.
 void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
-                    const std::string& file, GltfRig& rig) {
+                    const std::string& file, GltfRig& rig, Dropped& dropped) {
   if (p.mode != TINYGLTF_MODE_TRIANGLES)
     fail(file, what + ".mode: " + std::to_string(p.mode) + " is not supported, only TRIANGLES (4)");
   const int pos = attribute(p, "POSITION"), nrm = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0");
-  const int joints = attribute(p, "JOINTS_0"), weights = attribute(p, "WEIGHTS_0");
   if (pos < 0) fail(file, what + ": has no POSITION attribute");
-  if (joints < 0 || weights < 0)
-    fail(file, what + ": has no " + (joints < 0 ? "JOINTS_0" : "WEIGHTS_0") +
-                   " attribute (a skinned mesh needs JOINTS_0 and WEIGHTS_0)");
-  if (attribute(p, "JOINTS_1") >= 0 || attribute(p, "WEIGHTS_1") >= 0)
-    rig.warnings.push_back(
-        file + ": " + what +
-        ": JOINTS_1/WEIGHTS_1 dropped (at most 4 influences per vertex: JOINTS_0/WEIGHTS_0, "
-        "renormalised)");
   const gltf_anim::Accessors acc(m);
   const std::string at = file + ": " + what;
   const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
@@ -128,11 +226,9 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   if (nrm >= 0) same_count(prim.normals.size(), "NORMAL");
   if (uv >= 0) prim.uvs = acc.vec2s(uv, at + " TEXCOORD_0");
   if (uv >= 0) same_count(prim.uvs.size(), "TEXCOORD_0");
-  std::vector<std::array<std::uint16_t, 4>> js = acc.joints(joints, at + " JOINTS_0");
-  std::vector<glm::vec4> ws = acc.weights(weights, at + " WEIGHTS_0");
-  same_count(js.size(), "JOINTS_0");
-  same_count(ws.size(), "WEIGHTS_0");
-  for (std::size_t v = 0; v < n; ++v) influence(js[v], ws[v], rig.skin_joints.size(), v, what, file);
+  std::vector<Joints4> js;
+  std::vector<glm::vec4> ws;
+  read_influences(m, p, what, file, n, rig.skin_joints.size(), js, ws, dropped);
   if (p.indices >= 0) {
     prim.indices = acc.indices(p.indices, at + " indices");
   } else {
@@ -195,8 +291,10 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
   };
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
     reserve(m, mesh.primitives[p], label(p), file, budget);
+  Dropped dropped;
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-    read_primitive(m, mesh.primitives[p], label(p), file, rig);
+    read_primitive(m, mesh.primitives[p], label(p), file, rig, dropped);
+  if (dropped.seen > 0) rig.warnings.push_back(dropped_warning(file, dropped));
   // A primitive without normals or UVs leaves the lists short: computed for the whole mesh instead.
   if (rig.mesh.normals.size() != rig.mesh.positions.size()) rig.mesh.normals.clear();
   if (rig.mesh.uvs.size() != rig.mesh.positions.size()) rig.mesh.uvs.clear();

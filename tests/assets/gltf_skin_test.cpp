@@ -1,7 +1,8 @@
 // The glTF rig importer (assets/gltf_skin.h) on the Blender 3.4 exports of tools/make-test-rigs.py
 // (tests/gltf/data) and on small hand-built files: the node tree's order, the mesh in the book's axes
 // against the plain glTF mesh loader, the bind pose giving identity skin matrices, the animations on
-// every node (and all at once), normalized integer weights, and the refusals the CLI corpus does not
+// every node (and all at once), normalized integer weights, more than 4 influences (tests/gltf/odd), and
+// the refusals the CLI corpus does not
 // reach (tests/gltf/bad, gltf.cli_skin, holds the rest).
 #include <gtest/gtest.h>
 
@@ -158,6 +159,34 @@ TEST(GltfRig, AZeroWeightJointOutsideTheSkinIsIgnored) {
   const assets::GltfRig rig =
       assets::read_gltf_rig(skinned_triangle(joints, 5121, weights, 5126, false), "t.gltf", ".");
   EXPECT_EQ(rig.influences.joints[0], (std::array<std::uint16_t, 4>{0, 0, 0, 0}));
+}
+
+TEST(GltfRig, MoreThanFourInfluencesKeepTheFourLargestAndSayWhatWasDropped) {
+  // tests/gltf/odd/make_odd.py: vertex 0 has 0.3, 0.25, 0.2, 0.1 on joints 0-3 and 0.1, 0.05 on joints 4
+  // and 5 in the second set; vertex 2 has 0.1 on joint 5, then 0.5 and 0.4 on joints 2 and 3.
+  const std::string file = std::string(QS_SOURCE_DIR) + "/tests/gltf/odd/six_influences.gltf";
+  const assets::GltfRig rig = assets::load_gltf_rig(file);
+  ASSERT_EQ(rig.influences.joints.size(), 3u);
+  EXPECT_EQ(rig.influences.joints[0], (std::array<std::uint16_t, 4>{0, 1, 2, 3}));
+  const glm::vec4 w0 = rig.influences.weights[0];
+  EXPECT_FLOAT_EQ(w0.x, 0.3f / 0.85f);
+  EXPECT_FLOAT_EQ(w0.y, 0.25f / 0.85f);
+  EXPECT_FLOAT_EQ(w0.z, 0.2f / 0.85f);
+  EXPECT_FLOAT_EQ(w0.w, 0.1f / 0.85f);
+  EXPECT_EQ(rig.influences.joints[1], (std::array<std::uint16_t, 4>{1, 0, 0, 0}));
+  EXPECT_EQ(rig.influences.weights[1], glm::vec4(1, 0, 0, 0));
+  EXPECT_EQ(rig.influences.joints[2], (std::array<std::uint16_t, 4>{2, 3, 5, 0}));
+  EXPECT_FLOAT_EQ(rig.influences.weights[2].x, 0.5f);
+  EXPECT_FLOAT_EQ(rig.influences.weights[2].y, 0.4f);
+  EXPECT_FLOAT_EQ(rig.influences.weights[2].z, 0.1f);
+  EXPECT_EQ(rig.influences.weights[2].w, 0.0f);
+  // One warning for the file: how many vertices lost influences, and the largest weight lost.
+  ASSERT_EQ(rig.warnings.size(), 1u);
+  EXPECT_EQ(rig.warnings[0],
+            file +
+                ": 1 of 3 vertices with JOINTS_1/WEIGHTS_1 have more than 4 influences: each "
+                "keeps its 4 largest weights, renormalised; the largest weight dropped is 0.1 "
+                "of its vertex's total (meshes[0].primitives[0] vertex 0)");
 }
 
 }  // namespace

@@ -80,6 +80,23 @@ def many_primitives():
     return g
 
 
+def second_set(joints1, weights1, drop=None):
+    """The good file with a JOINTS_1 / WEIGHTS_1 pair (more than 4 influences); `drop` leaves one out."""
+    def f(g):
+        data = pack("B", joints1) + pack("f", weights1)
+        g["buffers"].append({"byteLength": len(data),
+                             "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()})
+        g["bufferViews"] += [{"buffer": 1, "byteLength": len(joints1)},
+                             {"buffer": 1, "byteOffset": len(joints1), "byteLength": 4 * len(weights1)}]
+        g["accessors"] += [{"bufferView": 6, "componentType": 5121, "count": 3, "type": "VEC4"},
+                           {"bufferView": 7, "componentType": 5126, "count": 3, "type": "VEC4"}]
+        attributes = g["meshes"][0]["primitives"][0]["attributes"]
+        attributes.update({"JOINTS_1": 6, "WEIGHTS_1": 7})
+        if drop:
+            attributes.pop(drop)
+    return f
+
+
 def set_(path, value):
     def f(g):
         obj = g
@@ -110,6 +127,10 @@ CASES = {
     "count_lie": (set_(["accessors", 0, "count"], 1000000), "POSITION: accessor 0 (1000000 elements) reaches past the end of its bufferView"),
     "shear_matrix": (set_(["nodes", 0, "matrix"], [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]), "nodes[0].matrix: has shear"),
     "zero_scale": (set_(["nodes", 0, "scale"], [1, 0, 1]), "nodes[0].scale: has a component that is 0"),
+    "joint1_outside_skin": (second_set([0, 0, 0, 0, 7, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0.25, 0, 0, 0, 0, 0, 0, 0]),
+                            "meshes[0].primitives[0] vertex 1 JOINTS_1[0]: joint 7 (weight 0.25) is not in the skin (2 joints)"),
+    "negative_weight1": (second_set([1] * 12, [0, -0.5, 0, 0] * 3), "vertex 0 WEIGHTS_1[1]: -0.5 is negative"),
+    "no_weights1": (second_set([1] * 12, [0.1] * 12, drop="WEIGHTS_1"), "meshes[0].primitives[0]: has no WEIGHTS_1 attribute"),
     "two_animations_one_node": (lambda g: g["animations"].append(copy.deepcopy(g["animations"][0])),
                                 "animation 1 'bend': channel 0 (node 1 'bone'): animation 0 animates this node too"),
 }
