@@ -15,16 +15,17 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   std::size_t done = 0;
   // The readback buffer is only valid during the callback: copy it out (into a consumed frame's buffer
   // when the sink has one) and let the sink's worker encode it while the device renders the next frames.
-  const GridLayout grid =
-      options.compare.empty()
-          ? GridLayout{}
-          : grid_layout(renderer.extent().width, renderer.extent().height, options.compare.size());
+  const std::vector<CellLabel> labels =
+      options.compare.empty() ? skin_labels(options.compare_skin) : method_labels(options.compare);
+  const GridLayout grid = labels.empty()
+                              ? GridLayout{}
+                              : grid_layout(renderer.extent().width, renderer.extent().height, labels.size());
   OffscreenTarget target(ctx, renderer.extent(),
                          [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
                            assets::Image image{e.width, e.height, sink.spare_pixels()};
                            image.rgba.assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
                            if (!grid.cells.empty())
-                             stamp_labels({image.rgba, int(e.width), int(e.height)}, grid, options.compare);
+                             stamp_labels({image.rgba, int(e.width), int(e.height)}, grid, labels);
                            sink.push(tag, std::move(image));
                            ++done;
                            if (options.on_frame) options.on_frame(done, times.size());
@@ -39,14 +40,16 @@ CaptureStats capture(const gpu::Context& ctx, Renderer& renderer, const anim::Cl
   CaptureStats stats;
   std::vector<double> cpu;
   anim::Sampler sampler(clip);  // a sequence's times run forward: the cursor's fast path
-  std::vector<glm::mat4> cells(options.compare.size());
+  std::vector<glm::mat4> cells(labels.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
     FrameInput in{times[i], sampler.sample_world(times[i]), i};
     for (std::size_t c = 0; c < cells.size(); ++c)
-      cells[c] = anim::world_matrix_with(clip, options.compare[c], times[i]);
+      cells[c] = options.compare.empty() ? in.skull_world
+                                         : anim::world_matrix_with(clip, options.compare[c], times[i]);
     in.cells = cells;
     if (options.palette) in.palette = options.palette(times[i]);
     in.skin = options.skin;
+    if (options.compare.empty()) in.cell_skins = options.compare_skin;
     renderer.render_frame(target, in);
     cpu.push_back(renderer.last_cpu_seconds());
     stats.cpu_seconds += cpu.back();

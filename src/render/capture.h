@@ -35,6 +35,9 @@ struct CaptureOptions {
   // valid until the next call), and the skinning the vertex shader does. Unset: the bind pose.
   std::function<std::span<const glm::mat4>(float time)> palette;
   SkinMode skin = SkinMode::kLbs;
+  // Non-empty (and `compare` empty): every frame is the compare grid of these skinnings (--compare-skin),
+  // cell i showing the same pose and placement skinned by compare_skin[i], labelled "LBS" or "DQS".
+  std::vector<SkinMode> compare_skin;
 };
 // times[i] (animation times, already wrapped into the clip) is frame i, pushed to `sink` as index i;
 // sink.finish() is called after the last frame. Throws what the renderer or the sink throws.

@@ -91,16 +91,39 @@ Rgba method_colour(anim::Method m) {
   return {255, 255, 255, 255};
 }
 
-void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const anim::Method> methods) {
-  const std::size_t n = std::min(methods.size(), layout.cells.size());
+Rgba skin_mode_colour(SkinMode m) {
+  return m == SkinMode::kDqs ? method_colour(anim::Method::Slerp) : method_colour(anim::Method::Lerp);
+}
+
+std::string_view skin_mode_label(SkinMode m) {
+  return m == SkinMode::kDqs ? "DQS" : "LBS";
+}
+
+std::vector<CellLabel> method_labels(std::span<const anim::Method> methods) {
+  std::vector<CellLabel> out;
+  for (anim::Method m : methods) out.push_back({anim::method_name(m), method_colour(m)});
+  return out;
+}
+
+std::vector<CellLabel> skin_labels(std::span<const SkinMode> modes) {
+  std::vector<CellLabel> out;
+  for (SkinMode m : modes) out.push_back({skin_mode_label(m), skin_mode_colour(m)});
+  return out;
+}
+
+void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const CellLabel> labels) {
+  const std::size_t n = std::min(labels.size(), layout.cells.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string_view name = anim::method_name(methods[i]);
-    const LabelPlacement p = label_placement(layout.cells[i], name);
+    const LabelPlacement p = label_placement(layout.cells[i], labels[i].text);
     if (p.box_width == 0) continue;
     media::fill_rect(image, p.box_x, p.box_y, p.box_width, p.box_height, kLabelBox);
-    media::fill_rect(image, p.swatch_x, p.swatch_y, p.swatch_side, p.swatch_side, method_colour(methods[i]));
-    media::draw_text(image, p.text_x, p.text_y, name, 1, kLabelText);
+    media::fill_rect(image, p.swatch_x, p.swatch_y, p.swatch_side, p.swatch_side, labels[i].colour);
+    media::draw_text(image, p.text_x, p.text_y, labels[i].text, 1, kLabelText);
   }
+}
+
+void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const anim::Method> methods) {
+  stamp_labels(image, layout, method_labels(methods));
 }
 
 }  // namespace qs::render

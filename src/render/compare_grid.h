@@ -1,5 +1,6 @@
 // The interpolation lab's small multiples (issue 13): one image split into a grid of cells, one per
-// interpolation method, each cell the whole scene from the same camera with that method's skull. The
+// interpolation method, each cell the whole scene from the same camera with that method's skull (or,
+// with --compare-skin, one per skinning of a skinned model: LBS | DQS, issue 22). The
 // renderer draws the cells (FrameInput::cells); this file holds what the renderer, the headless capture
 // and the window's overlay must agree on: where the cells are, where each label goes, and the colour of
 // each method (labels here, curves in the overlay's plots).
@@ -12,6 +13,7 @@
 
 #include "anim/compare.h"
 #include "media/text_stamp.h"
+#include "render/scene.h"
 
 namespace qs::render {
 
@@ -65,8 +67,23 @@ inline constexpr Rgba kLabelText{255, 255, 255, 255};
 // A distinct colour per method (slerp green: the product's), the same in labels and plots.
 Rgba method_colour(anim::Method m);
 
-// Stamps each cell's method name (methods[i] in layout.cells[i]) into a read-back RGBA image of the
-// layout's size. Deterministic: the same image and methods give the same bytes.
+// A skinning's colour (LBS vermillion like lerp, DQS bluish green like slerp: the linear blend and the
+// rigid one) and its label, "LBS" or "DQS".
+Rgba skin_mode_colour(SkinMode m);
+std::string_view skin_mode_label(SkinMode m);
+
+// One cell's label: its text and swatch colour.
+struct CellLabel {
+  std::string_view text;  // a method's or a skinning's name: static strings
+  Rgba colour{};
+};
+std::vector<CellLabel> method_labels(std::span<const anim::Method> methods);
+std::vector<CellLabel> skin_labels(std::span<const SkinMode> modes);
+
+// Stamps each cell's label (labels[i] in layout.cells[i]) into a read-back RGBA image of the layout's
+// size. Deterministic: the same image and labels give the same bytes.
+void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const CellLabel> labels);
+// The same with each cell's method name and colour.
 void stamp_labels(RgbaView image, const GridLayout& layout, std::span<const anim::Method> methods);
 
 }  // namespace qs::render

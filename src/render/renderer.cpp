@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <string>
 
 #include "gpu/image_ops.h"
 #include "gpu/pipeline.h"
@@ -336,16 +337,21 @@ void Renderer::bind_scene(VkCommandBuffer cmd, const Frame& f) {
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.buffer.address(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &f.set, 0, nullptr);
-  skinned_bound_ = false;
+  bound_ = Bound::kScene;
 }
 
-std::int32_t Renderer::bind_for(VkCommandBuffer cmd, const RenderItem& it) {
+SkinMode Renderer::view_skin(const View& v) const {
+  return v.cell != kWholeImage && v.cell < cell_skins_.size() ? cell_skins_[v.cell] : skin_mode_;
+}
+
+std::int32_t Renderer::bind_for(VkCommandBuffer cmd, const RenderItem& it, SkinMode mode) {
   const MeshRange& r = ranges_[it.mesh];
   const bool skinned = skin_ && it.mesh == skin_->mesh();
-  if (skinned != skinned_bound_) {
-    skinned_bound_ = skinned;
+  const Bound want = !skinned ? Bound::kScene : mode == SkinMode::kDqs ? Bound::kDqs : Bound::kLbs;
+  if (want != bound_) {
+    bound_ = want;
     if (skinned) {
-      skin_->bind(cmd, vertices_.buffer, VkDeviceSize(r.vertex_offset) * sizeof(Vertex));
+      skin_->bind(cmd, vertices_.buffer, VkDeviceSize(r.vertex_offset) * sizeof(Vertex), mode);
     } else {
       // Back to the scene's pipeline: its layout is compatible for sets 0 and 1, which stay bound.
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
@@ -373,6 +379,7 @@ void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t la
                         1.0f};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &v.rect);
+    const SkinMode mode = view_skin(v);
     for (std::size_t k = first; k < last; ++k) {
       const RenderItem& it = scene_.items[order_[k]];
       const std::uint32_t tex = scene_.materials[it.material].texture;
@@ -386,7 +393,7 @@ void Renderer::draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t la
           it.animated && v.cell != kWholeImage ? cell_slot(v.cell, k - first_animated_) : order_[k];
       vkCmdPushConstants(cmd, pipeline_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof(std::uint32_t), &slot);
-      const std::int32_t vertex_offset = bind_for(cmd, it);
+      const std::int32_t vertex_offset = bind_for(cmd, it, mode);
       const MeshRange& r = ranges_[it.mesh];
       if (it.animated && !culled_.empty()) {  // a compare cell: its culled triangles
         const IndexRange& c = culled_[slot - scene_.items.size()];
@@ -416,7 +423,14 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   const auto t0 = std::chrono::steady_clock::now();
   choose_views(in.cells.size(), in.grid_area);
   const StaticKey key = update(f, in);
-  if (skin_) skin_->update(slot, in.palette, in.skin);
+  skin_mode_ = in.skin;
+  cell_skins_.assign(in.cell_skins.begin(), in.cell_skins.end());
+  if (!cell_skins_.empty() && cell_skins_.size() != in.cells.size())
+    throw gpu::Error("compare mode: " + std::to_string(cell_skins_.size()) + " cell skinnings for " +
+                     std::to_string(in.cells.size()) + " cells");
+  const bool dqs = in.skin == SkinMode::kDqs ||
+                   std::find(cell_skins_.begin(), cell_skins_.end(), SkinMode::kDqs) != cell_skins_.end();
+  if (skin_) skin_->update(slot, in.palette, dqs);
   const FramePath path = static_ ? static_->choose(key) : FramePath::kDirect;
   record(f, slot, target, path, in.trilinear);
   submit(f, slot, target);

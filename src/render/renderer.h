@@ -54,6 +54,9 @@ struct FrameInput {
   // compare cell shows the same pose.
   std::span<const glm::mat4> palette{};
   SkinMode skin = SkinMode::kLbs;
+  // Compare mode's skinning per cell (cell_skins[i] for cells[i], --compare-skin's LBS | DQS); empty:
+  // every cell in `skin`. Otherwise as many as cells.
+  std::span<const SkinMode> cell_skins{};
 };
 
 // The first format of config.h's kDepthFormats that the device can render depth to and copy.
@@ -147,9 +150,12 @@ class Renderer {
   void bind_scene(VkCommandBuffer cmd, const Frame& f);
   // order_[first, last) in every view of the frame: static objects first, then the animated ones.
   void draw_items(VkCommandBuffer cmd, std::size_t first, std::size_t last, bool trilinear);
-  // Before item `it`'s draw: the skinned or the scene pipeline and vertex buffers when it needs the
-  // other one (skinned_bound_ says which is bound). Returns the draw's vertexOffset.
-  std::int32_t bind_for(VkCommandBuffer cmd, const RenderItem& it);
+  // Before item `it`'s draw in a view skinned by `mode`: the skinned pipeline of that mode or the scene
+  // pipeline, and their vertex buffers, when it needs another one than bound_ says is bound. Returns the
+  // draw's vertexOffset.
+  std::int32_t bind_for(VkCommandBuffer cmd, const RenderItem& it, SkinMode mode);
+  // The skinning of view `v` this frame (FrameInput::cell_skins, else skin).
+  SkinMode view_skin(const View& v) const;
   void draw_static_layer(VkCommandBuffer cmd, bool trilinear);
   void load_static_layer(VkCommandBuffer cmd);
   void submit(Frame& f, std::uint32_t slot, Target& target);
@@ -197,9 +203,13 @@ class Renderer {
   gpu::UniquePipeline pipeline_;
   std::array<Frame, kFramesInFlight> frames_{};
   std::optional<SkinningResources> skin_;  // with Scene::skin
-  bool skinned_bound_ = false;             // the skinned pipeline is bound (bind_for)
-  std::filesystem::path shader_dir_;       // kept for reconfigure()
-  std::uint64_t frame_number_ = 0;         // frames submitted so far; slot = frame_number_ % kFramesInFlight
+  // What bind_for last bound: the scene pipeline, or the skinned one of a mode.
+  enum class Bound { kScene, kLbs, kDqs };
+  Bound bound_ = Bound::kScene;
+  SkinMode skin_mode_ = SkinMode::kLbs;  // this frame's FrameInput::skin
+  std::vector<SkinMode> cell_skins_;     // this frame's FrameInput::cell_skins
+  std::filesystem::path shader_dir_;     // kept for reconfigure()
+  std::uint64_t frame_number_ = 0;       // frames submitted so far; slot = frame_number_ % kFramesInFlight
   double last_cpu_seconds_ = 0.0;
 };
 

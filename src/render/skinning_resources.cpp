@@ -114,14 +114,14 @@ void SkinningResources::create_pipelines(const gpu::PipelineDesc& scene,
   }
 }
 
-void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> palette, SkinMode mode) {
+void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> palette, bool dqs) {
   if (palette.empty()) palette = identity_;
   if (palette.size() != joints_)
     throw gpu::Error("skinned mesh: a palette of " + std::to_string(palette.size()) + " matrices for " +
                      std::to_string(joints_) + " joints");
   auto* out = reinterpret_cast<GpuJoint*>(static_cast<std::uint8_t*>(palette_.mapped) + region_ * slot);
   bool all_rigid = true;
-  if (mode == SkinMode::kDqs) {
+  if (dqs) {
     // The dual quaternions once per joint here rather than per vertex in the shader.
     std::array<anim::DqsJoint, 64> chunk;
     for (std::size_t first = 0; first < palette.size(); first += chunk.size()) {
@@ -141,11 +141,13 @@ void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> pa
     for (std::size_t k = 0; k < palette.size(); ++k) put_rows(palette[k], out[k]);
   }
   slot_ = slot;
-  variant_ = mode == SkinMode::kLbs ? kLbsVariant : all_rigid ? kDqsVariant : kDqsFallbackVariant;
+  dqs_variant_ = all_rigid ? kDqsVariant : kDqsFallbackVariant;
 }
 
-void SkinningResources::bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[variant_]);
+void SkinningResources::bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte,
+                             SkinMode mode) const {
+  const std::uint32_t variant = mode == SkinMode::kDqs ? dqs_variant_ : kLbsVariant;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[variant]);
   const VkBuffer buffers[] = {vertices, influences_.buffer};
   const VkDeviceSize offsets[] = {first_vertex_byte, 0};
   vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);

@@ -37,15 +37,16 @@ class SkinningResources {
                         std::span<const VkDescriptorSetLayout, 2> sets, const VkPushConstantRange& push);
 
   // Writes frame slot `slot`'s palette region: `palette` (skin.joints matrices; empty: the bind pose,
-  // every joint the identity) and, for DQS, each joint's unit dual quaternion and rigid flag
-  // (anim::dqs_joints). The slot's previous frame must be complete (the renderer waits for its fence).
-  // Throws gpu::Error when palette has another size.
-  void update(std::uint32_t slot, std::span<const glm::mat4> palette, SkinMode mode);
+  // every joint the identity) and, with `dqs` (some view of the frame is DQS-skinned), each joint's unit
+  // dual quaternion and rigid flag (anim::dqs_joints) beside it, so one region serves both pipelines.
+  // The slot's previous frame must be complete (the renderer waits for its fence). Throws gpu::Error
+  // when palette has another size.
+  void update(std::uint32_t slot, std::span<const glm::mat4> palette, bool dqs);
 
-  // Binds `mode`'s pipeline (the last update's), the vertex buffers (binding 0: `vertices` from the
-  // mesh's first vertex, so the draw's vertexOffset is 0; binding 1: the influences) and set 2 at the
-  // last updated slot's region.
-  void bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte) const;
+  // Binds `mode`'s pipeline (DQS only after an update with dqs), the vertex buffers (binding 0:
+  // `vertices` from the mesh's first vertex, so the draw's vertexOffset is 0; binding 1: the
+  // influences) and set 2 at the last updated slot's region.
+  void bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSize first_vertex_byte, SkinMode mode) const;
 
  private:
   VkDevice dev_ = VK_NULL_HANDLE;
@@ -55,9 +56,9 @@ class SkinningResources {
   // The vertex shader's variants (its constant kSkinMode): DQS without the per-vertex rigidity test for
   // a palette whose joints are all rigid (the common case; the test costs a branch per vertex).
   enum Variant : std::uint32_t { kLbsVariant, kDqsVariant, kDqsFallbackVariant, kVariants };
-  std::uint32_t variant_ = kLbsVariant;  // the last update's
-  gpu::Buffer influences_;               // SkinVertex per mesh vertex
-  gpu::Buffer palette_;                  // kFramesInFlight regions of joints_ GpuJoint
+  std::uint32_t dqs_variant_ = kDqsVariant;  // the last update's DQS variant (with or without fallback)
+  gpu::Buffer influences_;                   // SkinVertex per mesh vertex
+  gpu::Buffer palette_;                      // kFramesInFlight regions of joints_ GpuJoint
   gpu::UniqueDescriptorSetLayout layout_;
   gpu::UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_

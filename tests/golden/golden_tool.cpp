@@ -25,7 +25,7 @@ namespace {
 struct Case {
   std::string name, time, size, msaa, model;  // model: "default", "skull.txt" or a file in assets/models
   std::string compare;                        // optional column "compare=LIST": render --compare LIST
-  std::string skin;                           // optional column "skin=lbs|dqs": render --skin
+  std::string skin;  // optional column "skin=lbs|dqs": render --skin; "skin=compare": --compare-skin
 };
 
 std::vector<Case> read_cases(const fs::path& file) {
@@ -40,8 +40,9 @@ std::vector<Case> read_cases(const fs::path& file) {
     std::istringstream ls(line);
     Case c;
     if (!(ls >> c.name >> c.time >> c.size >> c.msaa >> c.model))
-      throw std::runtime_error(file.string() + ":" + std::to_string(n) +
-                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...] [skin=lbs|dqs]");
+      throw std::runtime_error(
+          file.string() + ":" + std::to_string(n) +
+          ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...] [skin=lbs|dqs|compare]");
     std::string extra;
     while (ls >> extra && extra[0] != '#') {
       if (extra.rfind("compare=", 0) == 0)
@@ -50,7 +51,7 @@ std::vector<Case> read_cases(const fs::path& file) {
         c.skin = extra.substr(5);
       else
         throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": unknown column '" + extra +
-                                 "' (expected compare=METHOD,..., skin=lbs|dqs or a # comment)");
+                                 "' (expected compare=METHOD,..., skin=lbs|dqs|compare or a # comment)");
     }
     out.push_back(c);
   }
@@ -101,7 +102,10 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
                                p.skull.parent_path().string());
     model_arg = " --model " + quote(model.string());
   }
-  if (!c.skin.empty()) model_arg += " --skin " + quote(c.skin);
+  if (c.skin == "compare")
+    model_arg += " --compare-skin";
+  else if (!c.skin.empty())
+    model_arg += " --skin " + quote(c.skin);
   const fs::path actual = dir / "actual.png";
   const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
   const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time +

@@ -24,7 +24,8 @@ gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "$
 add_executable(render_skinning_tests skinning_test.cpp)
 target_link_libraries(render_skinning_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
 target_compile_definitions(render_skinning_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
-                                                        QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+                                                        QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                                        QS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(render_skinning_tests qs_shaders)
 gtest_discover_tests(render_skinning_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
@@ -123,6 +124,27 @@ add_test(NAME render.compare_sequence_cache_same_bytes
   COMMAND sh -c "rm -rf \"$2/cmp_cache\" \"$2/cmp_nocache\" \"$2/cmp_again\" && \"$0\" render --validate --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_nocache\" && \"$0\" render --msaa 4 --size 320x240 --validate --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_again\" && cd \"$2\" && \"$1\" $(for i in 0000 0080 0160 0240 0320 0400; do echo cmp_cache/frame_$i.png cmp_nocache/frame_$i.png cmp_cache/frame_$i.png cmp_again/frame_$i.png; done)"
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
 set_tests_properties(render.compare_sequence_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 180)
+# --compare-skin (issue 22): without a --model or with --compare a usage error, with a model that has no
+# skin bad input naming --model; validated, one frame and a short sequence exit 0.
+set(twist ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb)
+qs_render_exit(compare_skin_no_model_exit2 2 "${render_env}" render --compare-skin --out ${out}/cs.png)
+qs_render_exit(compare_skin_with_compare_exit2 2 "${render_env}" render --compare-skin --compare slerp,nlerp --model ${twist} --out ${out}/cs.png)
+add_test(NAME render.compare_skin_unskinned_model_exit1
+  COMMAND sh -c "msg=$(\"$0\" render --compare-skin --model \"$1\" --out \"$2\" 2>&1); rc=$?; echo \"$msg\"; test $rc -eq 1 && echo \"$msg\" | grep -q -- '--model .*skull.glb: has no skinned mesh'"
+  $<TARGET_FILE:quatskull> ${PROJECT_SOURCE_DIR}/assets/models/skull.glb ${out}/cs.png)
+set_tests_properties(render.compare_skin_unskinned_model_exit1 PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 60)
+qs_render_exit(window_compare_skin_no_model_exit2 2 "${render_env}" --compare-skin --frames 1)
+qs_render_exit(compare_skin_validated_exit0 0 "${render_env}" render --validate --compare-skin --model ${twist} --time 5.04 --size 320x482 --out ${out}/cs_ok.png)
+qs_render_exit(compare_skin_sheet_validated_exit0 0 "${render_env}" render --validate --msaa 4 --compare-skin --model ${twist} --frames 0:96:48 --size 160x242 --contact-sheet ${out}/cs_sheet.png)
+# The window's L: the twist rig in the single view, L pressed at frame 2 through the script hook; the last
+# frame (--screenshot, labels stamped as render does) has the bytes of `render --compare-skin`.
+if(XVFB_RUN)
+  add_test(NAME window.compare_skin_key_same_bytes
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "rm -f \"$2/cs_win.png\" \"$2/cs_render.png\" && \"$0\" --model \"$3\" --size 320x482 --time 5.04 --paused --frames 6 --script-window 2:key=L --validate --screenshot \"$2/cs_win.png\" && \"$0\" render --model \"$3\" --compare-skin --size 320x482 --time 5.04 --validate --out \"$2/cs_render.png\" && \"$1\" \"$2/cs_win.png\" \"$2/cs_render.png\""
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${twist})
+  set_tests_properties(window.compare_skin_key_same_bytes PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+endif()
 # The window's K (issue 22): the twist rig started with LBS, K pressed at frame 2 through the script hook;
 # the window's last frame (--screenshot, the scene only) has the bytes of `render --skin dqs` at that time.
 if(XVFB_RUN)

@@ -2,13 +2,15 @@
 // ~170°, drawn by the vertex shader with LBS and with DQS in one renderer. The two images must differ
 // where the two skinnings move vertices apart (CPU anim::skin_lbs vs anim::skin_dqs, projected with the
 // renderer's camera) and be identical everywhere else; switching back to LBS gives the first frame's
-// bytes again.
+// bytes again. The compare grid of the two (--compare-skin) holds in each cell the bytes of the single
+// view of that skinning rendered at the cell's size.
 #include <gtest/gtest.h>
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "anim/skinning.h"
@@ -17,6 +19,7 @@
 #include "assets/load_mesh.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
+#include "render/compare_grid.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 
@@ -104,6 +107,79 @@ TEST(Skinning, LbsAndDqsDifferOnlyWhereTheTwistIs) {
                         << box.y0 << ", " << box.y1 << "]";
   // The pinch: LBS loses most of the tube's width at the twist, so many pixels change there.
   EXPECT_GT(inside, 300);
+}
+
+// Renders `frames` through one renderer of `extent` and returns each frame's RGBA bytes.
+std::vector<std::vector<std::uint8_t>> render_frames(gpu::Context& ctx, const render::Scene& scene,
+                                                     VkExtent2D extent,
+                                                     std::span<const render::FrameInput> frames) {
+  std::vector<std::vector<std::uint8_t>> out(frames.size());
+  std::vector<std::string> notes;
+  const auto textures = assets::load_textures(scene.textures, QS_TEST_ASSET_DIR "/textures", notes);
+  render::Renderer renderer(ctx, scene, textures, {.extent = extent, .shader_dir = QS_TEST_SHADER_DIR});
+  render::OffscreenTarget target(ctx, extent, [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
+    out[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
+  });
+  for (const render::FrameInput& in : frames) renderer.render_frame(target, in);
+  renderer.finish(target);
+  return out;
+}
+
+// Cell `c` of a grid_extent image as its own kExtent-sized RGBA image.
+std::vector<std::uint8_t> cell_pixels(const std::vector<std::uint8_t>& image, VkExtent2D image_extent,
+                                      const render::CellRect& r) {
+  std::vector<std::uint8_t> out;
+  for (std::uint32_t y = 0; y < r.height; ++y) {
+    const auto row = image.begin() + std::ptrdiff_t(((std::size_t(r.y) + y) * image_extent.width + r.x) * 4);
+    out.insert(out.end(), row, row + std::ptrdiff_t(r.width) * 4);
+  }
+  return out;
+}
+
+TEST(Skinning, CompareSkinCellsHoldTheSingleViewsBytes) {
+  const assets::SkinnedModel model = assets::load_gltf_skinned(QS_TEST_ASSET_DIR "/models/twist_rig.glb");
+  const assets::Mesh skull = assets::load_mesh(QS_TEST_ASSET_DIR "/models/skull.glb");
+  const render::Scene scene = app::make_skinned_scene(model, skull.bounds);
+  app::SkinPlayer player(model);
+  const std::vector<glm::mat4> palette(player.palette(kTwistTime).begin(), player.palette(kTwistTime).end());
+  const glm::mat4 placed = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  // Two cells of kExtent, one above the other (the grid's layout for two cells in this image).
+  constexpr VkExtent2D grid_extent{kExtent.width, 2 * kExtent.height + render::kCellGap};
+  const render::GridLayout grid = render::grid_layout(grid_extent.width, grid_extent.height, 2);
+  ASSERT_EQ(grid.cells.size(), 2u);
+  ASSERT_EQ(grid.cells[0].width, kExtent.width);
+  ASSERT_EQ(grid.cells[1].height, kExtent.height);
+  const glm::mat4 cells[] = {placed, placed};
+  using render::SkinMode;
+  const SkinMode lbs_dqs[] = {SkinMode::kLbs, SkinMode::kDqs}, dqs_lbs[] = {SkinMode::kDqs, SkinMode::kLbs},
+                 lbs_lbs[] = {SkinMode::kLbs, SkinMode::kLbs}, dqs_dqs[] = {SkinMode::kDqs, SkinMode::kDqs};
+  const auto grid_in = [&](std::uint64_t tag, std::span<const SkinMode> skins) {
+    return render::FrameInput{
+        .skull_world = placed, .tag = tag, .cells = cells, .palette = palette, .cell_skins = skins};
+  };
+  gpu::Context ctx({.validate = true});
+  // Frame 4 repeats frame 0 from the static-layer cache.
+  const render::FrameInput grids[] = {grid_in(0, lbs_dqs), grid_in(1, dqs_lbs), grid_in(2, lbs_lbs),
+                                      grid_in(3, dqs_dqs), grid_in(4, lbs_dqs)};
+  const auto got = render_frames(ctx, scene, grid_extent, grids);
+  const render::FrameInput single[] = {
+      {.skull_world = placed, .tag = 0, .palette = palette, .skin = SkinMode::kLbs},
+      {.skull_world = placed, .tag = 1, .palette = palette, .skin = SkinMode::kDqs}};
+  const auto want = render_frames(ctx, scene, kExtent, single);
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+  EXPECT_TRUE(got[0] == got[4]);
+  ASSERT_TRUE(want[0] != want[1]);
+  const auto cell = [&](std::size_t frame, std::size_t c) {
+    return cell_pixels(got[frame], grid_extent, grid.cells[c]);
+  };
+  // The first cell, at the image's origin, holds the single view's bytes: LBS in LBS | DQS, DQS in DQS | LBS.
+  EXPECT_TRUE(cell(0, 0) == want[0]) << "LBS | DQS: the LBS cell is not the --skin lbs view";
+  EXPECT_TRUE(cell(1, 0) == want[1]) << "DQS | LBS: the DQS cell is not the --skin dqs view";
+  // The second cell is drawn 242 rows down, where the viewport's offset rounds a few edge samples
+  // differently; it equals the same skinning's cell of a grid skinned one way throughout.
+  EXPECT_TRUE(cell(0, 1) == cell(3, 1)) << "LBS | DQS: the DQS cell is not DQS | DQS's";
+  EXPECT_TRUE(cell(1, 1) == cell(2, 1)) << "DQS | LBS: the LBS cell is not LBS | LBS's";
+  EXPECT_TRUE(cell(0, 1) != cell(2, 1)) << "the second cell is not skinned by its own mode";
 }
 
 }  // namespace

@@ -82,6 +82,33 @@ TEST(KeyActions, TogglesFlipAndFlipBack) {
   EXPECT_EQ(s.compare, before.compare);
 }
 
+TEST(KeyActions, LShowsLbsAndDqsSideBySideOnlyWithASkinAndNeverWithC) {
+  WindowState s = paused_at(1.0f);
+  qs::app::CameraController cam;
+  qs::app::apply_key(Key::kL, s, cam);  // the skull: nothing to compare, the status says why
+  EXPECT_FALSE(s.compare_skin);
+  EXPECT_NE(s.status.find("no skin"), std::string::npos) << s.status;
+  EXPECT_TRUE(qs::app::compare_cell_labels(s).empty());
+  s.has_skin = true;
+  qs::app::apply_key(Key::kC, s, cam);
+  qs::app::apply_key(Key::kL, s, cam);  // L turns C's grid off ...
+  EXPECT_TRUE(s.compare_skin);
+  EXPECT_FALSE(s.compare);
+  const auto labels = qs::app::compare_cell_labels(s);
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[0].text, "LBS");
+  EXPECT_EQ(labels[1].text, "DQS");
+  qs::app::apply_key(Key::kC, s, cam);  // ... and C turns L's off
+  EXPECT_TRUE(s.compare);
+  EXPECT_FALSE(s.compare_skin);
+  EXPECT_EQ(qs::app::compare_cell_labels(s).size(), s.compare_methods.size());
+  qs::app::apply_key(Key::kL, s, cam);
+  qs::app::apply_key(Key::kL, s, cam);
+  EXPECT_FALSE(s.compare_skin);
+  EXPECT_FALSE(s.compare);
+  EXPECT_EQ(qs::app::key_from_name("L"), Key::kL);
+}
+
 TEST(KeyActions, PlaybackKeys) {
   WindowState s = paused_at(2.0f);
   qs::app::CameraController cam;

@@ -43,6 +43,7 @@ struct RenderCliOptions {
   std::string contact_sheet;  // with --frames: one PNG of the frames, labelled with their times
   int columns = 0;            // the sheet's columns; 0: about square
   std::string compare;        // --compare METHOD,...: the grid of methods (empty: the ordinary frame)
+  bool compare_skin = false;  // --compare-skin: the grid of a skinned --model's LBS and DQS
 };
 
 constexpr long long kMaxSequenceFrames = 1000000;
@@ -216,15 +217,15 @@ Frames sequence_frames(const RenderCliOptions& o, const anim::Clip& clip) {
 }
 
 // A video (--out loop.mp4) or a contact sheet (--contact-sheet sheet.png) of the --frames range, each
-// frame the compare grid of `methods` when there are any.
+// frame the compare grid of `methods` when there are any (or of LBS | DQS with --compare-skin).
 int run_media(const RenderCliOptions& o, const std::vector<anim::Method>& methods, const std::string& out,
               bool contact_sheet) {
   FrameRange range;
   parse_frames(o.frames, range);
   const bool tty = isatty(STDERR_FILENO);
-  const MediaRequest r{o.gpu,  o.scene, range.start, range.end, range.step,
-                       o.fps,  out,     o.columns,   tty,       tty ? nullptr : progress_lines(),
-                       methods};
+  const MediaRequest r{o.gpu,   o.scene,       range.start, range.end, range.step,
+                       o.fps,   out,           o.columns,   tty,       tty ? nullptr : progress_lines(),
+                       methods, o.compare_skin};
   int code = kExitOk;
   const std::string why =
       contact_sheet ? contact_sheet_request_problem(r, code) : video_request_problem(r, code);
@@ -235,13 +236,15 @@ int run_media(const RenderCliOptions& o, const std::vector<anim::Method>& method
   return contact_sheet ? render_contact_sheet(r) : render_video(r);
 }
 
-// False (with the message) when --size cannot hold a cell of at least kMinCellSide per method.
+// False (with the message) when --size cannot hold a cell of at least kMinCellSide per method (or per
+// skinning with --compare-skin).
 bool grid_fits(const RenderCliOptions& o, const std::vector<anim::Method>& methods) {
-  if (methods.empty()) return true;
+  const std::size_t cells = o.compare_skin ? kCompareSkinModes.size() : methods.size();
+  if (cells == 0) return true;
   const VkExtent2D e = parse_size(o.scene.size);
-  if (!render::grid_layout(e.width, e.height, methods.size()).cells.empty()) return true;
+  if (!render::grid_layout(e.width, e.height, cells).cells.empty()) return true;
   std::fprintf(stderr, "quatskull render: --size %s is too small for %zu compare cells of at least %ux%u\n",
-               o.scene.size.c_str(), methods.size(), render::kMinCellSide, render::kMinCellSide);
+               o.scene.size.c_str(), cells, render::kMinCellSide, render::kMinCellSide);
   return false;
 }
 
@@ -255,6 +258,11 @@ int run_render(const RenderCliOptions& o) {
   const bool sequence = !o.frames.empty();
   const std::vector<anim::Method> methods =
       o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
+  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, o.scene.model);
+      !why.empty()) {
+    std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
+    return kExitUsage;
+  }
   if (!o.contact_sheet.empty())
     return grid_fits(o, methods) ? run_media(o, methods, o.contact_sheet, true) : kExitUsage;
   if (o.out.empty()) {
@@ -269,6 +277,7 @@ int run_render(const RenderCliOptions& o) {
   if (!grid_fits(o, methods)) return kExitUsage;
   if (sequence && media::video_format_for(o.out)) return run_media(o, methods, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
+  require_skin_to_compare(o.compare_skin, o.scene.model, a.skin != nullptr);
   const anim::Clip& clip = a.clip;
   Frames frames =
       sequence ? sequence_frames(o, clip)
@@ -289,12 +298,29 @@ int run_render(const RenderCliOptions& o) {
                         {.on_frame = sequence ? (tty ? progress_bar() : progress_lines()) : nullptr,
                          .compare = methods,
                          .palette = palette_source(a),
-                         .skin = a.skin_mode});
+                         .skin = a.skin_mode,
+                         .compare_skin = compare_skin_cells(o.compare_skin)});
     const VkExtent2D e = renderer.extent();
     std::fprintf(stderr, "wrote %zu frame%s (%ux%u) to %s in %.1f s\n", stats.frames,
                  stats.frames == 1 ? "" : "s", e.width, e.height, o.out.c_str(), stats.seconds);
     return static_cast<int>(kExitOk);
   });
+}
+
+// --compare and --compare-skin.
+void add_compare_options(CLI::App& sub, RenderCliOptions& o) {
+  sub.add_option(
+         "--compare", o.compare,
+         "Interpolation lab: a grid of views, one per method (" + method_names() +
+             "), each the same scene and camera with the skull's rotation interpolated by that method "
+             "and labelled, e.g. --compare slerp,nlerp,euler; with --frames every frame of the PNG "
+             "sequence, video or contact sheet is the grid")
+      ->check(method_list_check());
+  sub.add_flag("--compare-skin", o.compare_skin,
+               "Skinning lab: a skinned --model's pose twice in the compare grid, linear blend (LBS) and "
+               "dual quaternions (DQS), labelled; each cell is the --skin lbs / dqs view at the cell's size "
+               "(--skin is not used). Not with --compare; with --frames every frame of "
+               "the PNG sequence, video or contact sheet is the grid");
 }
 
 }  // namespace
@@ -309,6 +335,7 @@ Command add_render_command(CLI::App& app) {
       "  sequence:   quatskull render --frames 0:480:10 --out DIR   (DIR/frame_0000.png, frame_0010.png, "
       "...)\n"
       "  compare:    quatskull render --compare slerp,nlerp,euler --time 1 --out grid.png\n"
+      "  skinnings:  quatskull render --compare-skin --model assets/models/twist_rig.glb --out lbs_dqs.png\n"
       "              (with --frames: PNGs, a video or a contact sheet of grids, e.g. --out lab.mp4)\n"
       "  video:      quatskull render --frames 0:480:1 --out loop.mp4   (.mp4 H.264, .webm VP9, .gif)\n"
       "  sheet:      quatskull render --frames 0:480:60 --contact-sheet sheet.png --columns 8\n"
@@ -332,14 +359,7 @@ Command add_render_command(CLI::App& app) {
       "-o,--out", opt->out,
       "Output .png file, or with --frames a directory (created if missing) for frame_NNNN.png, or a "
       "video: .mp4 (H.264), .webm (VP9), .gif (one palette, dithered)");
-  c.sub
-      ->add_option(
-          "--compare", opt->compare,
-          "Interpolation lab: a grid of views, one per method (" + method_names() +
-              "), each the same scene and camera with the skull's rotation interpolated by that method "
-              "and labelled, e.g. --compare slerp,nlerp,euler; with --frames every frame of the PNG "
-              "sequence, video or contact sheet is the grid")
-      ->check(method_list_check());
+  add_compare_options(*c.sub, *opt);
   c.sub->add_flag("--clean", opt->clean,
                   "With --frames: first remove DIR's frame_*.png files outside the new range (without it "
                   "they are kept and a warning names them)");

@@ -30,6 +30,11 @@ std::string window_output_problem(const WindowOptions& o) {
 }
 
 int run_window_checked(const WindowOptions& o) {
+  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, o.scene.model);
+      !why.empty()) {
+    std::fprintf(stderr, "quatskull: %s\n", why.c_str());
+    return kExitUsage;
+  }
   if (const std::string why = o.gpu.list_devices ? "" : window_output_problem(o); !why.empty()) {
     std::fprintf(stderr, "quatskull: %s\n", why.c_str());
     return kExitBadInput;
@@ -78,6 +83,10 @@ std::function<int()> add_window_options(CLI::App& app) {
                  "Start in compare mode (key C) showing these interpolation methods side by side (" +
                      method_names() + "), e.g. --compare slerp,nlerp,euler")
       ->check(method_list_check())
+      ->group(g);
+  app.add_flag("--compare-skin", o->compare_skin,
+               "Start with a skinned --model's pose twice side by side (key L): linear blend (LBS) and dual "
+               "quaternions (DQS). Not with --compare")
       ->group(g);
   app.add_option("--report", o->report,
                  "Write what the run did as JSON (frames presented, swapchain recreations, minimised waits, "

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "anim/playback.h"
+#include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/gpu_run.h"
 #include "app/core/output_check.h"
@@ -103,6 +104,7 @@ struct Prepared {
 
 Prepared prepare(const MediaRequest& r) {
   Prepared p{load_scene_assets(r.scene), {}};
+  require_skin_to_compare(r.compare_skin, r.scene.model, p.assets.skin != nullptr);
   const anim::Clip& clip = p.assets.clip;
   for (long long f = r.start; f < r.end; f += r.step)
     p.times.push_back(anim::fixed_step_time(f, 1.0 / r.fps, clip.start_time(), clip.end_time(), clip.loop()));
@@ -123,7 +125,8 @@ int render_shots(const MediaRequest& r, Prepared& p, media::FrameSink& sink,
                         {.on_frame = r.progress_bar ? progress_bar() : r.on_frame,
                          .compare = r.compare,
                          .palette = palette_source(p.assets),
-                         .skin = p.assets.skin_mode});
+                         .skin = p.assets.skin_mode,
+                         .compare_skin = compare_skin_cells(r.compare_skin)});
     summary(stats.seconds);
     return static_cast<int>(kExitOk);
   });

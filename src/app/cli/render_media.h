@@ -1,6 +1,6 @@
 // `render`'s outputs other than PNG files, kept apart from cmd_render.cpp's option handling: a video
 // (--frames ... --out loop.mp4 / .webm / .gif) and a contact sheet (--frames ... --contact-sheet s.png),
-// either of them made of compare grids with --compare.
+// either of them made of compare grids with --compare or --compare-skin.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +23,7 @@ struct MediaRequest {
   bool progress_bar = false;                               // stderr is a terminal
   std::function<void(std::size_t, std::size_t)> on_frame;  // else: progress lines
   std::vector<anim::Method> compare;  // non-empty: every frame is this compare grid (size checked)
+  bool compare_skin = false;          // --compare-skin (not with compare): every frame is LBS | DQS
 };
 
 // A progress bar redrawn in place on stderr (a terminal): capture's on_frame with (done, total).

@@ -71,4 +71,30 @@ CLI::Validator method_list_check() {
       "METHOD,...");
 }
 
+std::string compare_skin_usage_problem(bool compare_skin, const std::string& compare,
+                                       const std::string& model) {
+  if (!compare_skin) return "";
+  if (!compare.empty())
+    return "--compare-skin and --compare " + compare +
+           " both choose the grid's cells (LBS | DQS of one pose, or one cell per interpolation method); "
+           "give one of them";
+  if (model.empty())
+    return "--compare-skin shows a skinned model's LBS and DQS side by side and the skull has no skin; "
+           "give a skinned --model (a glTF with a skin or an .m3d), e.g. --model assets/models/twist_rig.glb";
+  return "";
+}
+
+std::vector<render::SkinMode> compare_skin_cells(bool compare_skin) {
+  if (!compare_skin) return {};
+  return {kCompareSkinModes.begin(), kCompareSkinModes.end()};
+}
+
+void require_skin_to_compare(bool compare_skin, const std::string& model, bool skinned) {
+  if (compare_skin && !skinned)
+    throw std::runtime_error(
+        "--model " + model +
+        ": has no skinned mesh (no glTF skin, not an .m3d), so --compare-skin has no "
+        "LBS and DQS to show; expected a skinned model, e.g. assets/models/twist_rig.glb");
+}
+
 }  // namespace qs::app

@@ -6,17 +6,27 @@
 namespace qs::app {
 
 namespace {
-constexpr std::array<std::pair<Key, const char*>, 20> kNames = {
-    {{Key::kEscape, "Escape"}, {Key::kTab, "Tab"},
-     {Key::kSpace, "Space"},   {Key::kHome, "Home"},
-     {Key::kLeft, "Left"},     {Key::kRight, "Right"},
-     {Key::kLeftBracket, "["}, {Key::kRightBracket, "]"},
-     {Key::kF2, "F2"},         {Key::kF12, "F12"},
-     {Key::kC, "C"},           {Key::kI, "I"},
-     {Key::kM, "M"},           {Key::kR, "R"},
-     {Key::kV, "V"},           {Key::kK, "K"},
-     {Key::kCtrlZ, "Ctrl+Z"},  {Key::kCtrlShiftZ, "Ctrl+Shift+Z"},
-     {Key::kCtrlY, "Ctrl+Y"},  {Key::kCtrlS, "Ctrl+S"}}};
+constexpr std::array<std::pair<Key, const char*>, 21> kNames = {{{Key::kEscape, "Escape"},
+                                                                 {Key::kTab, "Tab"},
+                                                                 {Key::kSpace, "Space"},
+                                                                 {Key::kHome, "Home"},
+                                                                 {Key::kLeft, "Left"},
+                                                                 {Key::kRight, "Right"},
+                                                                 {Key::kLeftBracket, "["},
+                                                                 {Key::kRightBracket, "]"},
+                                                                 {Key::kF2, "F2"},
+                                                                 {Key::kF12, "F12"},
+                                                                 {Key::kC, "C"},
+                                                                 {Key::kI, "I"},
+                                                                 {Key::kM, "M"},
+                                                                 {Key::kR, "R"},
+                                                                 {Key::kV, "V"},
+                                                                 {Key::kK, "K"},
+                                                                 {Key::kL, "L"},
+                                                                 {Key::kCtrlZ, "Ctrl+Z"},
+                                                                 {Key::kCtrlShiftZ, "Ctrl+Shift+Z"},
+                                                                 {Key::kCtrlY, "Ctrl+Y"},
+                                                                 {Key::kCtrlS, "Ctrl+S"}}};
 }  // namespace
 
 const char* key_name(Key k) {

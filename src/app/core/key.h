@@ -25,6 +25,7 @@ enum class Key {
   kR,
   kV,
   kK,
+  kL,
   // Chords: a key with modifiers, named with '+' ("Ctrl+Shift+Z").
   kCtrlZ,       // undo
   kCtrlShiftZ,  // redo
@@ -33,8 +34,8 @@ enum class Key {
 };
 
 // The name the script hook uses for `k` ("Escape", "Tab", "Space", "Home", "Left", "Right", "[", "]",
-// "F2", "F12", "C", "I", "M", "R", "V", "K", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+S"), and the key of
-// such a name (nullopt for any other string).
+// "F2", "F12", "C", "I", "M", "R", "V", "K", "L", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+S"), and the key
+// of such a name (nullopt for any other string).
 const char* key_name(Key k);
 std::optional<Key> key_from_name(std::string_view name);
 

@@ -61,6 +61,9 @@ void apply_key(Key k, WindowState& state, CameraController& camera) {
     case Key::kK:  // a skinned --model: LBS <-> DQS (nothing to switch without one)
       if (state.has_skin) state.skin_dqs = !state.skin_dqs;
       break;
+    case Key::kL:
+      toggle_compare_skin(state);
+      break;
     case Key::kI:
       toggle_interactive(state);
       break;

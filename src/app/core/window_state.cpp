@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "app/core/compare_options.h"
+
 namespace qs::app {
 
 void toggle_pause(WindowState& s) {
@@ -30,8 +32,26 @@ void toggle_interactive(WindowState& s) {
 void toggle_compare(WindowState& s) {
   s.compare = !s.compare;
   s.compare_changed = true;
+  if (s.compare) s.compare_skin = false;
   s.status =
       s.compare ? "compare: one view per interpolation method (C again for the single view)" : "compare off";
+}
+
+void toggle_compare_skin(WindowState& s) {
+  if (!s.has_skin) {
+    s.status = "LBS | DQS: the model has no skin (start with a skinned --model, e.g. twist_rig.glb)";
+    return;
+  }
+  s.compare_skin = !s.compare_skin;
+  if (s.compare_skin && s.compare) toggle_compare(s);
+  s.status =
+      s.compare_skin ? "LBS | DQS: one view per skinning (L again for the single view)" : "LBS | DQS off";
+}
+
+std::vector<render::CellLabel> compare_cell_labels(const WindowState& s) {
+  if (s.compare) return render::method_labels(s.compare_methods);
+  if (s.compare_skin) return render::skin_labels(kCompareSkinModes);
+  return {};
 }
 
 bool compare_method_selected(const WindowState& s, anim::Method m) {

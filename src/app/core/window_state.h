@@ -13,6 +13,7 @@
 #include "app/core/key_field.h"
 #include "app/core/quat_display.h"
 #include "app/core/quit_prompt.h"
+#include "render/compare_grid.h"
 
 namespace qs::app {
 
@@ -53,6 +54,9 @@ struct WindowState {
   // K: how a skinned --model is skinned (issue 22: LBS or DQS); has_skin: there is one to switch.
   bool has_skin = false;
   bool skin_dqs = false;
+  // L: the skinned --model's pose twice in the compare grid, LBS | DQS (--compare-skin); never with
+  // `compare` (each turns the other off).
+  bool compare_skin = false;
   bool want_screenshot = false;  // F12 or the overlay's button
   bool want_msaa_change = false;
   bool want_quit = false;
@@ -90,6 +94,11 @@ void restart(WindowState& s);
 // I / the overlay's checkbox: interactive mode on or off, said in the status line.
 void toggle_interactive(WindowState& s);
 void toggle_compare(WindowState& s);
+// L / the overlay's checkbox: LBS | DQS side by side on or off (only with a skinned model: else the status
+// line says there is none).
+void toggle_compare_skin(WindowState& s);
+// The compare grid's cells' labels: the methods with C, "LBS" and "DQS" with L, none in the single view.
+std::vector<render::CellLabel> compare_cell_labels(const WindowState& s);
 // The lab panel's checkbox for `m`: on appends it to compare_methods, off removes it, except the last
 // one (the grid always has a cell; the status line says so).
 void set_compare_method(WindowState& s, anim::Method m, bool on);

@@ -9,7 +9,7 @@ namespace qs::app {
 
 namespace {
 // The plain keys: one GLFW code each, whatever the modifiers.
-constexpr std::array<std::pair<int, Key>, 16> kPlain = {{{GLFW_KEY_ESCAPE, Key::kEscape},
+constexpr std::array<std::pair<int, Key>, 17> kPlain = {{{GLFW_KEY_ESCAPE, Key::kEscape},
                                                          {GLFW_KEY_TAB, Key::kTab},
                                                          {GLFW_KEY_SPACE, Key::kSpace},
                                                          {GLFW_KEY_HOME, Key::kHome},
@@ -24,7 +24,8 @@ constexpr std::array<std::pair<int, Key>, 16> kPlain = {{{GLFW_KEY_ESCAPE, Key::
                                                          {GLFW_KEY_M, Key::kM},
                                                          {GLFW_KEY_R, Key::kR},
                                                          {GLFW_KEY_V, Key::kV},
-                                                         {GLFW_KEY_K, Key::kK}}};
+                                                         {GLFW_KEY_K, Key::kK},
+                                                         {GLFW_KEY_L, Key::kL}}};
 }  // namespace
 
 std::optional<Key> key_from_glfw(int glfw_key, int mods) {

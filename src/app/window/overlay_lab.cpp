@@ -230,20 +230,20 @@ PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim
   return r;
 }
 
-void draw_cell_labels(const render::GridLayout& grid, std::span<const anim::Method> methods) {
+void draw_cell_labels(const render::GridLayout& grid, std::span<const render::CellLabel> labels) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  const std::size_t n = std::min(grid.cells.size(), methods.size());
+  const std::size_t n = std::min(grid.cells.size(), labels.size());
   const auto col = [](render::Rgba c) { return IM_COL32(c[0], c[1], c[2], c[3]); };
   for (std::size_t i = 0; i < n; ++i) {
-    const char* name = anim::method_name(methods[i]);
+    const std::string_view name = labels[i].text;
     const render::LabelPlacement p = render::label_placement(grid.cells[i], name);
     if (p.box_width == 0) continue;
     const auto at = [](int x, int y) { return ImVec2(static_cast<float>(x), static_cast<float>(y)); };
     dl->AddRectFilled(at(p.box_x, p.box_y), at(p.box_x + p.box_width, p.box_y + p.box_height),
                       col(render::kLabelBox));
     dl->AddRectFilled(at(p.swatch_x, p.swatch_y), at(p.swatch_x + p.swatch_side, p.swatch_y + p.swatch_side),
-                      col(render::method_colour(methods[i])));
-    dl->AddText(at(p.text_x, p.text_y), col(render::kLabelText), name);
+                      col(labels[i].colour));
+    dl->AddText(at(p.text_x, p.text_y), col(render::kLabelText), name.data(), name.data() + name.size());
   }
 }
 

@@ -26,8 +26,8 @@ namespace qs::app {
 PanelRect draw_lab_panel(WindowState& state, const LabCurves& curves, const anim::Clip& clip,
                          const std::string& clip_name, ImVec2 bottom_left, float width, float scale = 1.0f);
 
-// Each cell's label (method colour swatch and name) where render::stamp_labels puts it in the
-// screenshots, on ImGui's background list (behind the panels, drawn with the overlay hidden too).
-void draw_cell_labels(const render::GridLayout& grid, std::span<const anim::Method> methods);
+// Each cell's label (colour swatch and name: a method's or a skinning's) where render::stamp_labels puts
+// it in the screenshots, on ImGui's background list (behind the panels, drawn with the overlay hidden too).
+void draw_cell_labels(const render::GridLayout& grid, std::span<const render::CellLabel> labels);
 
 }  // namespace qs::app

@@ -28,6 +28,7 @@ const char* const kControlsHelp =
     "V           rotations in the keyframe table: axis + degrees / quaternion / roll-pitch-yaw\n"
     "C           compare interpolation methods side by side (the lab panel)\n"
     "K           a skinned model: linear blend / dual-quaternion skinning\n"
+    "L           a skinned model: LBS and DQS side by side\n"
     "Tab         show / hide the overlay\n"
     "Ctrl+Z      undo a keyframe edit (add, delete, reload and Revert too)\n"
     "Ctrl+Shift+Z, Ctrl+Y  redo\n"
@@ -55,6 +56,13 @@ void record_panel(std::vector<PanelRect>& out, const char* name) {
 // Interactive mode (the I key) as a small checkbox after the stats, on their line when it fits within
 // `wrap`: it hides a few hundred pixels of the scene, where a row of its own in the timeline strip would
 // hide a whole 800-pixel-wide row (the overlay's 20 % budget at 800x600, tests/window).
+// The overlay's switch for L: LBS | DQS side by side.
+void compare_skin_toggle(WindowState& s) {
+  bool on = s.compare_skin;
+  if (ImGui::Checkbox("LBS | DQS", &on)) toggle_compare_skin(s);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same pose skinned both ways, side by side (L)");
+}
+
 void interactive_toggle(WindowState& s, float wrap) {
   const char* label = "interactive";
   const ImGuiStyle& style = ImGui::GetStyle();
@@ -103,6 +111,7 @@ void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, I
       shadowed_text(
           s.skin_dqs ? "skinning: DQS (dual quaternions)  K: LBS" : "skinning: LBS (linear blend)  K: DQS",
           wrap);
+    if (s.has_skin && !compact) compare_skin_toggle(s);
     // The rotation drawn this frame (issue 21): the quaternion slerp produced, then its axis and angle.
     if (live) {
       shadowed_text(quat_text(*live).c_str(), wrap);

@@ -23,7 +23,7 @@ void write_png(media::PngWriter& writer, const std::string& path, const std::uin
 }  // namespace
 
 render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
-                                                 std::vector<anim::Method> labels,
+                                                 std::vector<render::CellLabel> labels,
                                                  const render::CellRect& grid_area, media::PngWriter& png,
                                                  WindowReport& report, std::string* status) {
   if (request.overlay) labels.clear();

@@ -16,11 +16,11 @@
 
 namespace qs::app {
 
-// `labels`: the compare grid's methods, in cell order (empty: one view, nothing stamped; ignored for an
-// overlay screenshot), their grid in `grid_area` (FrameInput::grid_area). `status`, when given, receives
-// "saved PATH". `png`, `report` and `status` must outlive the capture.
+// `labels`: the compare grid's cells' labels (methods or skinnings), in cell order (empty: one view, nothing
+// stamped; ignored for an overlay screenshot), their grid in `grid_area` (FrameInput::grid_area). `status`,
+// when given, receives "saved PATH". `png`, `report` and `status` must outlive the capture.
 render::WindowTarget::Capture screenshot_capture(const CaptureRequest& request,
-                                                 std::vector<anim::Method> labels,
+                                                 std::vector<render::CellLabel> labels,
                                                  const render::CellRect& grid_area, media::PngWriter& png,
                                                  WindowReport& report, std::string* status);
 

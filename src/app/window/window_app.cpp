@@ -87,7 +87,8 @@ class WindowApp {
   void update_stats(double dt);
   void update_title();
   void build_overlay(const render::Camera& cam);
-  void compare_cells(float t);  // the compare grid's world matrices at `t` (none outside compare mode)
+  // The compare grid's world matrices at `t` and, with L, their skinnings (none outside compare mode).
+  void compare_cells(float t);
   void report_frame(bool drawn, bool trilinear);
   void report_stats();
   void snapshot();  // the report so far, for tests that wait on it (no-op without --report)
@@ -109,9 +110,10 @@ class WindowApp {
   MinimisedTracker minimised_;
   StatusLog status_log_;
   LabCurvesCache lab_;
-  CompareLayout layout_;                // compare mode's grid and panel column in this frame
-  std::vector<glm::mat4> cell_worlds_;  // this frame's compare cells
-  bool up_reported_ = false;            // the report says the first frame was presented
+  CompareLayout layout_;                      // compare mode's grid and panel column in this frame
+  std::vector<glm::mat4> cell_worlds_;        // this frame's compare cells
+  std::vector<render::SkinMode> cell_skins_;  // their skinnings with L (--compare-skin), else empty
+  bool up_reported_ = false;                  // the report says the first frame was presented
   IdleGate idle_;
   bool camera_moved_ = false;  // the last drawn frame's camera differed from the one before
   std::uint64_t drawn_generation_ = 0;
@@ -150,6 +152,7 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
     state_.compare = state_.compare_changed = true;
     state_.compare_methods = parse_method_list(o.compare);
   }
+  state_.compare_skin = o.compare_skin && state_.has_skin;
   report_.static_cache = !o.scene.no_static_cache;
 }
 
@@ -185,10 +188,8 @@ render::Camera WindowApp::update_camera(double dt) {
 }
 
 void WindowApp::capture(const CaptureRequest& request) {
-  std::vector<anim::Method> labels;
-  if (state_.compare) labels = state_.compare_methods;
-  gpu_.target().capture_next(screenshot_capture(request, std::move(labels), layout_.grid, png_, report_,
-                                                request.user ? &state_.status : nullptr),
+  gpu_.target().capture_next(screenshot_capture(request, compare_cell_labels(state_), layout_.grid, png_,
+                                                report_, request.user ? &state_.status : nullptr),
                              request.overlay);
 }
 
@@ -214,11 +215,11 @@ void WindowApp::build_overlay(const render::Camera& cam) {
   close_popups_if_asked(state_);
   const VkExtent2D e = gpu_.renderer().extent();
   LiveKeyframes& keys = editor_.keys();
-  layout_ = compare_layout(e.width, e.height, state_.show_panels);
-  if (state_.compare) {
+  // LBS | DQS has no lab panel: its cells take the whole window, the panels float over them.
+  layout_ = compare_layout(e.width, e.height, state_.show_panels && !state_.compare_skin);
+  if (const std::vector<render::CellLabel> labels = compare_cell_labels(state_); !labels.empty()) {
     // Where the renderer puts the cells (the motion path is not drawn: it belongs to one full view).
-    draw_cell_labels(render::grid_layout(layout_.grid, state_.compare_methods.size()),
-                     state_.compare_methods);
+    draw_cell_labels(render::grid_layout(layout_.grid, labels.size()), labels);
   } else if (state_.show_path) {
     const glm::mat4 vp =
         render::projection_matrix(cam, float(e.width) / float(e.height)) * render::view_matrix(cam);
@@ -241,6 +242,11 @@ void WindowApp::build_overlay(const render::Camera& cam) {
 
 void WindowApp::compare_cells(float t) {
   cell_worlds_.clear();
+  cell_skins_.clear();
+  if (state_.compare_skin) {
+    cell_skins_.assign(kCompareSkinModes.begin(), kCompareSkinModes.end());
+    cell_worlds_.assign(cell_skins_.size(), editor_.keys().world(t));
+  }
   if (!state_.compare) return;
   for (anim::Method m : state_.compare_methods)
     cell_worlds_.push_back(anim::world_matrix_with(editor_.keys().clip(), m, t));
@@ -250,11 +256,11 @@ void WindowApp::compare_cells(float t) {
 void WindowApp::report_frame(bool drawn, bool trilinear) {
   if (drawn) frame_stats_.count_scene_frame(gpu_.renderer().last_path(), trilinear);
   report_.compare_methods.clear();
-  if (state_.compare)
-    for (anim::Method m : state_.compare_methods) report_.compare_methods.emplace_back(anim::method_name(m));
+  // The cells' labels: the methods' names, or "LBS" and "DQS".
+  for (const render::CellLabel& l : compare_cell_labels(state_)) report_.compare_methods.emplace_back(l.text);
   report_.compare_cells = gpu_.renderer().last_cells();
   report_layout(report_, report_.compare_cells > 0 ? layout_.grid : render::CellRect{},
-                state_.compare_methods.size(), state_.show_panels);
+                report_.compare_methods.size(), state_.show_panels);
   if (!up_reported_ && gpu_.target().presented() > 0) {
     up_reported_ = true;
     fill_idle();
@@ -355,7 +361,8 @@ bool WindowApp::frame(double dt) {
                               .cells = cell_worlds_,
                               .grid_area = layout_.grid,
                               .palette = skin_ ? skin_->palette(t) : std::span<const glm::mat4>{},
-                              .skin = state_.skin_dqs ? render::SkinMode::kDqs : render::SkinMode::kLbs};
+                              .skin = state_.skin_dqs ? render::SkinMode::kDqs : render::SkinMode::kLbs,
+                              .cell_skins = cell_skins_};
   report_frame(gpu_.renderer().render_frame(target, fi), trilinear);
 
   const bool done = captures_.run_over(target.presented(), quitting);
@@ -455,6 +462,7 @@ int run_window(const WindowOptions& o) {
   if (!problem.empty()) throw NoDisplayError(problem);
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
+  require_skin_to_compare(o.compare_skin, o.scene.model, assets.skin != nullptr);
   LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
                      {o.scene.animation, o.scene.node});
   // Never the bundled file: edits of a bundled clip are saved to the user's copy of it.

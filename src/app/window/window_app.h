@@ -21,6 +21,7 @@ struct WindowOptions {
   bool no_overlay = false;      // --no-overlay: start with the panels hidden
   bool no_interactive = false;  // --no-interactive: anisotropic filtering even while the camera moves
   std::string compare;          // --compare METHOD,...: start in compare mode with these methods
+  bool compare_skin = false;    // --compare-skin: start with a skinned --model's LBS | DQS (key L)
   std::string report;           // --report FILE.json: what the run did (core/window_report.h)
   bool no_idle = false;         // --no-idle: draw every iteration even with nothing changing
   // Hidden test hooks (not in --help; documented in docs and tests/window):
