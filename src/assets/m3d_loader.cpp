@@ -221,6 +221,7 @@ M3dFile parse_m3d(std::string_view text, const std::string& name) {
     tok.fail("unexpected " + Tokens::describe(rest) + " after the last section");
   finalize_mesh(name, f.model.mesh);
   f.model.warnings = f.model.mesh.warnings;
+  f.model.book_placement = true;
   return f;
 }
 

@@ -28,6 +28,9 @@ struct SkinnedModel {
   anim::Skin skin;
   std::vector<anim::SkeletalAnimation> animations;  // each with one clip per skeleton joint
   std::vector<std::string> warnings;  // "FILE: what was repaired or dropped", for the caller to print
+  // An .m3d: placed in a scene as Luna's SkinnedMesh demo places its soldier, with a reflection
+  // (app::book_placement); glTF models are already in the scene's axes.
+  bool book_placement = false;
 };
 
 }  // namespace qs::assets

@@ -3,20 +3,24 @@
 // where the two skinnings move vertices apart (CPU anim::skin_lbs vs anim::skin_dqs, projected with the
 // renderer's camera) and be identical everywhere else; switching back to LBS gives the first frame's
 // bytes again. The compare grid of the two (--compare-skin) holds in each cell the bytes of the single
-// view of that skinning rendered at the cell's size.
+// view of that skinning rendered at the cell's size. An .m3d stands mirrored as Luna's demo places it.
 #include <gtest/gtest.h>
 
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/ext/scalar_constants.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "anim/skinning.h"
 #include "app/core/skin_player.h"
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
+#include "assets/m3d_loader.h"
 #include "assets/textures.h"
 #include "gpu/context.h"
 #include "render/compare_grid.h"
@@ -180,6 +184,69 @@ TEST(Skinning, CompareSkinCellsHoldTheSingleViewsBytes) {
   EXPECT_TRUE(cell(0, 1) == cell(3, 1)) << "LBS | DQS: the DQS cell is not DQS | DQS's";
   EXPECT_TRUE(cell(1, 1) == cell(2, 1)) << "DQS | LBS: the LBS cell is not LBS | LBS's";
   EXPECT_TRUE(cell(0, 1) != cell(2, 1)) << "the second cell is not skinned by its own mode";
+}
+
+// The book's placement of an .m3d (docs/skinning.md): tests/data/m3d/marker.m3d, a board with a flag
+// on its +x side, must show the flag on the side Luna's SkinnedMesh demo puts it, front faces visible
+// and lit; the same board wound the other way (marker_book_wound.m3d) must give the same bytes.
+TEST(Skinning, AnM3dStandsAsTheBookPlacesItMirroredAndFrontFacing) {
+  // The demo's world for its soldier, in its row-vector form scale(0.05, 0.05, -0.05) · rotationY(π) ·
+  // translation(0, 0, -5), i.e. T · R · S on column vectors; x is to the right for a camera looking
+  // along +z in the book's axes and ours (render::Camera's default).
+  const glm::mat4 I(1.0f);
+  const glm::mat4 book = glm::translate(I, {0.0f, 0.0f, -5.0f}) *
+                         glm::rotate(I, glm::pi<float>(), glm::vec3(0.0f, 1.0f, 0.0f)) *
+                         glm::scale(I, {0.05f, 0.05f, -0.05f});
+  const float flag_side = (book * glm::vec4(1.75f, 3.5f, 0.0f, 1.0f)).x - (book * glm::vec4(0, 2, 0, 1)).x;
+  ASSERT_NE(flag_side, 0.0f);
+
+  const assets::Mesh skull = assets::load_mesh(QS_TEST_ASSET_DIR "/models/skull.glb");
+  const glm::mat4 placed = glm::scale(glm::translate(I, {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 away = glm::translate(I, {0.0f, 0.0f, -1000.0f});  // behind the camera
+  gpu::Context ctx({.validate = true});
+  std::vector<std::vector<std::uint8_t>> shots;
+  render::Scene scene;
+  for (const char* file : {"marker.m3d", "marker_book_wound.m3d"}) {
+    const assets::SkinnedModel model = assets::load_m3d(std::string(QS_TEST_DATA_DIR "/m3d/") + file).model;
+    scene = app::make_skinned_scene(model, skull.bounds);
+    const render::FrameInput frames[] = {{.skull_world = placed, .tag = 0}, {.skull_world = away, .tag = 1}};
+    const auto got = render_frames(ctx, scene, kExtent, frames);
+    shots.insert(shots.end(), got.begin(), got.end());
+  }
+  EXPECT_EQ(ctx.validation_messages(), 0u);
+  EXPECT_TRUE(shots[0] == shots[2]) << "both windings must give the same picture";
+  EXPECT_TRUE(shots[1] == shots[3]);
+
+  // The board's pixels: where the frame with it differs from the frame without it.
+  Box box;
+  std::vector<std::pair<int, int>> board;
+  for (int y = 0; y < int(kExtent.height); ++y)
+    for (int x = 0; x < int(kExtent.width); ++x) {
+      const std::size_t i = (std::size_t(y) * kExtent.width + x) * 4;
+      if (std::equal(&shots[0][i], &shots[0][i + 4], &shots[1][i])) continue;
+      box.add(x, y);
+      board.emplace_back(x, y);
+    }
+  // Back faces are culled: an inside-out board would leave no pixel.
+  ASSERT_GT(board.size(), 1000u);
+  // The flag widens the top quarter to one side: those rows' mean x lies to that side of the lower
+  // half's (the board alone).
+  double top_x = 0.0, low_x = 0.0;
+  int top = 0, low = 0;
+  for (const auto& [x, y] : board) {
+    if (y < box.y0 + (box.y1 - box.y0) / 4) top_x += x, ++top;
+    if (y > (box.y0 + box.y1) / 2) low_x += x, ++low;
+  }
+  ASSERT_GT(top, 0);
+  ASSERT_GT(low, 0);
+  top_x /= top, low_x /= low;
+  EXPECT_GT(std::abs(top_x - low_x), 5.0) << "no flag found";
+  EXPECT_EQ(top_x > low_x, flag_side > 0.0f)
+      << "the flag's rows average x " << top_x << ", the board's lower half " << low_x
+      << "; the book puts the flag on the " << (flag_side > 0.0f ? "right" : "left");
+  // The lit side faces the camera: the file's normal through the item's world points back at the eye.
+  const glm::vec3 n = glm::mat3(placed * scene.items[0].world) * glm::vec3(0.0f, 0.0f, -1.0f);
+  EXPECT_LT(glm::dot(n, scene.camera.look), 0.0f);
 }
 
 }  // namespace

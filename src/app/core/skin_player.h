@@ -25,6 +25,20 @@ namespace qs::app {
 // its volume). A model with an empty box (a point) is only moved.
 glm::mat4 fit_into_box(const assets::Bounds& model, const assets::Bounds& target);
 
+// An .m3d's placement (SkinnedModel::book_placement): Luna's SkinnedMesh demo places its soldier with
+// scale (0.05, 0.05, −0.05) (the reflection out of the right-handed axes the data was exported in), then
+// a half-turn about y, then an offset: the linear part diag(−0.05, 0.05, 0.05), an x mirror. This keeps
+// the mirror and the half-turn, diag(−1, 1, 1), and fits like fit_into_box (the same uniform scale,
+// the box centre onto the target's centre). In the item's world, outside the palette: DQS stays rigid.
+glm::mat4 book_placement(const assets::Bounds& model, const assets::Bounds& target);
+
+// A world matrix with a negative determinant turns clockwise triangles counter-clockwise on screen.
+// Under such a `world`, rewinds `mesh` (swaps each triangle's last two corners) when its triangles, by
+// majority, are wound as mesh.h says (cross(b − a, c − a) along the vertex normals), so that the side
+// the normals point to stays the front face; triangles already wound against their normals (wound for
+// the mirror, as the book's data must be for its pipeline) are kept. Returns whether it rewound.
+bool wind_for_world(const glm::mat4& world, assets::Mesh& mesh);
+
 class SkinPlayer {
  public:
   // Keeps the model's skeleton, skin and first animation (the loaders' selected one; none: the rest
@@ -50,7 +64,8 @@ class SkinPlayer {
 };
 
 // The QuatDemo scene with `model` where the skull flies: its mesh in the skull item's place, fitted
-// into `skull`'s box (RenderItem::world, under the clip's matrix), and its influences as Scene::skin.
+// into `skull`'s box (RenderItem::world, under the clip's matrix; an .m3d by book_placement, its mesh
+// wound for it), and its influences as Scene::skin.
 render::Scene make_skinned_scene(const assets::SkinnedModel& model, const assets::Bounds& skull);
 
 }  // namespace qs::app
