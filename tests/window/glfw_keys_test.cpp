@@ -26,7 +26,8 @@ TEST(GlfwKeys, EveryControlKey) {
                                           {GLFW_KEY_R, Key::kR},
                                           {GLFW_KEY_V, Key::kV},
                                           {GLFW_KEY_K, Key::kK},
-                                          {GLFW_KEY_N, Key::kN}};
+                                          {GLFW_KEY_N, Key::kN},
+                                          {GLFW_KEY_L, Key::kL}};
   for (const auto& [code, key] : expected) {
     EXPECT_EQ(qs::app::key_from_glfw(code), key) << code;
     EXPECT_EQ(qs::app::key_from_glfw(code, GLFW_MOD_CONTROL), key) << code;  // modifiers ignored
