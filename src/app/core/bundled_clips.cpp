@@ -16,6 +16,10 @@ constexpr std::array kClips = {
     BundledClip{"pitch",
                 "pitch about x through +90 and -90 deg: euler's yaw and roll swing and the skull "
                 "rolls sideways"},
+    BundledClip{"twist",
+                "the twist rig turning in front of the camera: its tip twists 170 deg; K switches "
+                "linear blend (the tube pinches) and dual-quaternion skinning (it keeps its volume)",
+                "models/twist_rig.glb"},
 };
 }  // namespace
 
@@ -40,6 +44,11 @@ std::optional<BundledClip> bundled_clip_of(const std::filesystem::path& path) {
   if (!c || path.extension() != ".json") return std::nullopt;
   std::error_code ec;
   return std::filesystem::equivalent(path, bundled_clip_path(c->name), ec) ? c : std::nullopt;
+}
+
+std::string bundled_model_for(const std::string& keyframes_option) {
+  const std::optional<BundledClip> c = bundled_clip_of(keyframes_path(keyframes_option));
+  return c && c->model ? asset_path(c->model).string() : std::string();
 }
 
 std::filesystem::path user_copy_of(const BundledClip& clip) {

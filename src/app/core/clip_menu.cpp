@@ -44,8 +44,11 @@ bool open_requested_clip(LiveKeyframes& keys, WindowState& state) {
 }
 
 void report_clip(WindowReport& report, const LiveKeyframes& keys) {
-  report.clip = {keys.path().string(), keys.save_path().string(), keys.clip().size(),
-                 keys.clip().start_time(), keys.clip().end_time()};
+  report.clip.path = keys.path().string();
+  report.clip.save_path = keys.save_path().string();
+  report.clip.keys = keys.clip().size();
+  report.clip.start = keys.clip().start_time();
+  report.clip.end = keys.clip().end_time();
 }
 
 }  // namespace qs::app

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string_view>
 
+#include "app/core/bundled_clips.h"
 #include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
 #include "assets/gltf_scan.h"
@@ -71,7 +72,9 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
   return [p = a.skin](float t) { return p->palette(t); };
 }
 
-SceneAssets load_scene_assets(const SceneCliOptions& o) {
+SceneAssets load_scene_assets(const SceneCliOptions& given) {
+  SceneCliOptions o = given;
+  if (o.model.empty()) o.model = bundled_model_for(o.keyframes);  // the twist clip brings its rig
   SceneAssets a;
   a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
   std::optional<assets::SkinnedModel> skinned = load_skinned(o);

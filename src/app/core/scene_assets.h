@@ -31,6 +31,7 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
 // stand-ins (missing default skull or textures) to stderr. A .gltf/.glb --model with a skinned mesh
 // (selected animation: --animation) stands in for the skull, fitted into the default skull's box
 // (skin_player.h); --animation then chooses inside the keyframes file only when that is glTF too.
+// Without --model, a bundled clip made for a model of its own (bundled_clips.h: twist) brings that model.
 SceneAssets load_scene_assets(const SceneCliOptions& o);
 
 render::RendererOptions renderer_options(const SceneCliOptions& o);

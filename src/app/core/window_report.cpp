@@ -1,5 +1,7 @@
 #include "app/core/window_report.h"
 
+#include <sys/resource.h>
+
 #include "app/core/json_out.h"
 #include "base/atomic_file.h"
 
@@ -56,7 +58,8 @@ std::string clip(const WindowReport::Clip& c) {
                  {"save_path", str(c.save_path)},
                  {"keys", num(c.keys)},
                  {"start", num(c.start)},
-                 {"end", num(c.end)}});
+                 {"end", num(c.end)},
+                 {"model", str(c.model)}});
 }
 
 std::string memory(const WindowReport& r) {
@@ -77,6 +80,15 @@ void report_layout(WindowReport& r, const render::CellRect& grid_area, std::size
   r.layout_grid = {grid_area.x, grid_area.y, grid_area.width, grid_area.height};
   for (const render::CellRect& c : render::grid_layout(grid_area, count).cells)
     r.layout_cells.push_back({c.x, c.y, c.width, c.height});
+}
+
+void fill_idle(WindowReport& r, std::uint64_t skipped, std::chrono::steady_clock::time_point start) {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+  r.idle.frames_skipped = skipped;
+  r.idle.cpu_seconds = seconds(u.ru_utime) + seconds(u.ru_stime);
+  r.idle.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::string to_json(const WindowReport& r) {

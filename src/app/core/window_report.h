@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -112,8 +113,13 @@ struct WindowReport {
     std::string path, save_path;
     std::uint64_t keys = 0;
     double start = 0.0, end = 0.0;
+    std::string model;  // the model drawn: --model, a bundled clip's (twist: the rig), "" the skull
   } clip;
 };
+
+// The process's CPU time (getrusage, every thread: lavapipe's too) and the wall time since `start`, with
+// `skipped` idle iterations, into r.idle.
+void fill_idle(WindowReport& r, std::uint64_t skipped, std::chrono::steady_clock::time_point start);
 
 // The last frame's layout: the cells of `count` methods in `grid_area` (render::grid_layout; width 0:
 // none), and whether the panels were shown.

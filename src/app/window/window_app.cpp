@@ -5,8 +5,6 @@
 // left here is the order of a frame and the run report's snapshots.
 #include "app/window/window_app.h"
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -81,6 +79,7 @@ class WindowApp {
   bool idle(bool content_changed);  // true: nothing changes; waited for events instead of drawing
   void fill_idle();
   void handle_keys();
+  void follow_clip_model();  // after the Clips menu or the script's clip=: the scene of that clip's model
   void apply_msaa_request();
   render::Camera update_camera(double dt);
   void capture(const CaptureRequest& request);
@@ -120,6 +119,7 @@ class WindowApp {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
   std::shared_ptr<SkinPlayer> skin_;  // a skinned --model's animation (null: the skull)
+  std::string model_;                 // the model drawn: --model, a bundled clip's, or "" (the skull)
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
   WindowGpu gpu_;
 };
@@ -138,6 +138,7 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       idle_(!o.no_idle && o.frames == 0),
       drawn_generation_(keys.generation()),
       skin_(assets.skin),
+      model_(o.scene.model.empty() ? bundled_model_for(o.scene.keyframes) : o.scene.model),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
   state_.has_skin = skin_ != nullptr;
@@ -158,7 +159,21 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
 
 void WindowApp::handle_keys() {
   for (Key k : win_.take_key_presses()) apply_key(k, state_, camera_);
-  open_requested_clip(editor_.keys(), state_);  // the Clips menu's choice, or the script's clip=
+  if (open_requested_clip(editor_.keys(), state_)) follow_clip_model();
+}
+
+void WindowApp::follow_clip_model() {
+  SceneCliOptions so = o_.scene;
+  so.keyframes = editor_.keys().path().string();
+  if (so.model.empty()) so.model = bundled_model_for(so.keyframes);
+  if (so.model == model_) return;
+  std::string error;
+  if (!gpu_.load_scene(ctx_, so, state_.msaa, skin_, error)) {
+    state_.status = "the clip's model is not loaded: " + error;
+    return;
+  }
+  state_.has_skin = skin_ != nullptr;
+  model_ = so.model;
 }
 
 void WindowApp::apply_msaa_request() {
@@ -279,18 +294,13 @@ void WindowApp::report_stats() {
   report_.frame_time_moving = frame_stats_.times().moving();
   report_.scene_frames = frame_stats_.scene_frames();
   report_clip(report_, editor_.keys());
+  report_.clip.model = model_;
   fill_idle();
   editor_.report(state_, report_);
 }
 
 void WindowApp::fill_idle() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);  // every thread: lavapipe's too
-  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
-  report_.idle.frames_skipped = idle_.skipped();
-  report_.idle.cpu_seconds = seconds(u.ru_utime) + seconds(u.ru_stime);
-  report_.idle.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  app::fill_idle(report_, idle_.skipped(), start_);
 }
 
 void WindowApp::snapshot() {

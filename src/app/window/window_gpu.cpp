@@ -73,6 +73,25 @@ std::optional<VkExtent2D> WindowGpu::recreate(VkExtent2D framebuffer, std::uint3
   return e;
 }
 
+bool WindowGpu::load_scene(const gpu::Context& ctx, const SceneCliOptions& so, std::uint32_t msaa,
+                           std::shared_ptr<SkinPlayer>& skin, std::string& error) {
+  SceneAssets next;
+  try {
+    next = load_scene_assets(so);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  renderer_->finish(*target_);
+  render::RendererOptions ro = renderer_options(so);
+  ro.extent = renderer_->extent();
+  ro.msaa = msaa;
+  renderer_.reset();  // its device memory goes before the new renderer's is taken
+  renderer_ = std::make_unique<render::Renderer>(ctx, std::move(next.scene), next.textures, ro);
+  skin = next.skin;
+  return true;
+}
+
 void WindowGpu::fill_stats(WindowStats& s) const {
   s.cpu_ms = renderer_->last_cpu_seconds() * 1000.0;
   s.width = renderer_->extent().width;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <vulkan/vulkan.h>
 
@@ -33,6 +34,13 @@ class WindowGpu {
   // For the framebuffer's size now (pending screenshots are written from the old buffers first) with
   // `msaa`: the new extent, or nullopt while the surface is 0x0 (the swapchain stays invalid).
   std::optional<VkExtent2D> recreate(VkExtent2D framebuffer, std::uint32_t msaa);
+  // The scene `so` names (the Clips menu's twist clip brings its rig; another clip the start's model
+  // back) in place of the renderer's: load_scene_assets, then the frames in flight finish (pending
+  // screenshots are written) and a renderer for it replaces the old one at the current size and `msaa`,
+  // the swapchain, target and overlay kept; `skin` becomes its skinned model's player (null: none).
+  // False, with `error`, when the assets cannot be loaded: nothing changed.
+  bool load_scene(const gpu::Context& ctx, const SceneCliOptions& so, std::uint32_t msaa,
+                  std::shared_ptr<SkinPlayer>& skin, std::string& error);
   // The stats line's GPU facts: size, samples, present mode, frames, recreations, CPU time, scene path.
   void fill_stats(WindowStats& s) const;
 
