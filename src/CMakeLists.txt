@@ -26,8 +26,8 @@ qs_layer(io
   PRIVATE_DEPS qs_math)
 qs_layer(assets
   SOURCES gltf_anim_data.cpp gltf_animation.cpp gltf_animation_extras.cpp gltf_export.cpp gltf_loader.cpp
-          gltf_rig_tree.cpp gltf_scan.cpp gltf_skin.cpp gltf_skinned_model.cpp image.cpp load_mesh.cpp m3d_loader.cpp
-          m3d_skeleton.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skinned_load.cpp skull_txt.cpp textures.cpp
+          gltf_rig_tree.cpp gltf_scan.cpp gltf_scene_tree.cpp gltf_skin.cpp gltf_skinned_model.cpp image.cpp
+          load_mesh.cpp m3d_loader.cpp m3d_skeleton.cpp mesh_utils.cpp obj_loader.cpp shapes.cpp skinned_load.cpp skull_txt.cpp textures.cpp
   DEPS qs_glm qs_base qs_anim
   PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::SPNG)
 qs_layer(gpu

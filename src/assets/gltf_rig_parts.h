@@ -32,5 +32,19 @@ void read_animation(const tinygltf::Model& m, const std::vector<gltf_anim::RawAn
                     Budget& budget);
 // The first skinned mesh node's skin, mesh and influences, when there is one.
 void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, Budget& budget);
+// For a node tree (is_node_tree): every mesh node's primitives as one mesh, each vertex bound to its
+// node's joint alone, identity inverse binds (gltf_scene_tree.cpp).
+void read_tree_mesh(const tinygltf::Model& m, const std::string& file, GltfRig& rig, Budget& budget);
+
+// A primitive's attribute accessor, -1 when absent.
+int attribute(const tinygltf::Primitive& p, const char* name);
+// What one primitive will allocate, taken from the budget before any primitive is read (primitives
+// may share accessors, so a small file can name many times its size in vertices).
+void reserve_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                       const std::string& file, Budget& budget);
+// One TRIANGLES primitive's positions, normals, UVs and indices appended to `mesh` in the book's axes
+// (z negated, each triangle re-wound so it stays counter-clockwise); returns its vertex count.
+std::size_t append_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                             const std::string& file, Mesh& mesh);
 
 }  // namespace qs::assets::gltf_rig

@@ -168,6 +168,7 @@ void read_tree(const tinygltf::Model& m, const std::string& file, GltfRig& rig) 
     rig.joint_of_node[node] = int(rig.joints.size());
     rig.node_of_joint.push_back(node);
     rig.joints.push_back({m.nodes[node].name, parent_joint, rest_pose(m, node, file)});
+    if (m.nodes[node].mesh >= 0) rig.mesh_joints.push_back(std::uint32_t(rig.joint_of_node[node]));
     const std::vector<int>& children = m.nodes[node].children;
     for (std::size_t k = children.size(); k-- > 0;)
       stack.emplace_back(std::size_t(children[k]), rig.joint_of_node[node]);

@@ -77,33 +77,12 @@ void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_s
   w /= sum;
 }
 
-int attribute(const tinygltf::Primitive& p, const char* name) {
-  const auto it = p.attributes.find(name);
-  return it == p.attributes.end() ? -1 : it->second;
-}
-
-// What one primitive will allocate, taken from the budget before any primitive is read (primitives
-// may share accessors, so a small file can name many times its size in vertices).
-void reserve(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
-             const std::string& file, Budget& budget) {
-  const gltf_anim::Accessors acc(m);
-  const int pos = attribute(p, "POSITION");
-  if (pos < 0) fail(file, what + ": has no POSITION attribute");
-  const std::string at = file + ": " + what;
-  const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
-  const std::size_t ni =
-      p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
-  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
-  budget.take(n, std::size_t{2} * (12 + 12 + 8 + 8 + 16), what + " vertices");
-  budget.take(ni, 8, what + " indices");
-}
-
-// One primitive appended to rig.mesh and rig.influences, in the book's axes.
-void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
-                    const std::string& file, GltfRig& rig) {
+// One primitive's influences appended to rig.influences (before its geometry, by append_primitive).
+void read_influences(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                     const std::string& file, GltfRig& rig) {
   if (p.mode != TINYGLTF_MODE_TRIANGLES)
     fail(file, what + ".mode: " + std::to_string(p.mode) + " is not supported, only TRIANGLES (4)");
-  const int pos = attribute(p, "POSITION"), nrm = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0");
+  const int pos = attribute(p, "POSITION");
   const int joints = attribute(p, "JOINTS_0"), weights = attribute(p, "WEIGHTS_0");
   if (pos < 0) fail(file, what + ": has no POSITION attribute");
   if (joints < 0 || weights < 0)
@@ -117,8 +96,49 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   const gltf_anim::Accessors acc(m);
   const std::string at = file + ": " + what;
   const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
+  std::vector<std::array<std::uint16_t, 4>> js = acc.joints(joints, at + " JOINTS_0");
+  std::vector<glm::vec4> ws = acc.weights(weights, at + " WEIGHTS_0");
+  for (const auto& [count, attr] : {std::pair{js.size(), "JOINTS_0"}, std::pair{ws.size(), "WEIGHTS_0"}})
+    if (count != n)
+      fail(file, what + " " + attr + ": has " + std::to_string(count) + " elements, expected " +
+                     std::to_string(n) + " (one per POSITION)");
+  for (std::size_t v = 0; v < n; ++v) influence(js[v], ws[v], rig.skin_joints.size(), v, what, file);
+  rig.influences.joints.insert(rig.influences.joints.end(), js.begin(), js.end());
+  rig.influences.weights.insert(rig.influences.weights.end(), ws.begin(), ws.end());
+}
+
+}  // namespace
+
+int attribute(const tinygltf::Primitive& p, const char* name) {
+  const auto it = p.attributes.find(name);
+  return it == p.attributes.end() ? -1 : it->second;
+}
+
+void reserve_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                       const std::string& file, Budget& budget) {
+  const gltf_anim::Accessors acc(m);
+  const int pos = attribute(p, "POSITION");
+  if (pos < 0) fail(file, what + ": has no POSITION attribute");
+  const std::string at = file + ": " + what;
+  const std::size_t n = acc.checked_count(pos, at + " POSITION", TINYGLTF_TYPE_VEC3);
+  const std::size_t ni =
+      p.indices >= 0 ? acc.checked_count(p.indices, at + " indices", TINYGLTF_TYPE_SCALAR) : n;
+  // Positions, normals, UVs and influences twice over (read, then appended), and the indices.
+  budget.take(n, std::size_t{2} * (12 + 12 + 8 + 8 + 16), what + " vertices");
+  budget.take(ni, 8, what + " indices");
+}
+
+std::size_t append_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
+                             const std::string& file, Mesh& mesh) {
+  if (p.mode != TINYGLTF_MODE_TRIANGLES)
+    fail(file, what + ".mode: " + std::to_string(p.mode) + " is not supported, only TRIANGLES (4)");
+  const int pos = attribute(p, "POSITION"), nrm = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0");
+  if (pos < 0) fail(file, what + ": has no POSITION attribute");
+  const gltf_anim::Accessors acc(m);
+  const std::string at = file + ": " + what;
   Mesh prim;
   prim.positions = acc.vec3s(pos, at + " POSITION");
+  const std::size_t n = prim.positions.size();
   const auto same_count = [&](std::size_t count, const char* attr) {
     if (count != n)
       fail(file, what + " " + attr + ": has " + std::to_string(count) + " elements, expected " +
@@ -128,11 +148,6 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   if (nrm >= 0) same_count(prim.normals.size(), "NORMAL");
   if (uv >= 0) prim.uvs = acc.vec2s(uv, at + " TEXCOORD_0");
   if (uv >= 0) same_count(prim.uvs.size(), "TEXCOORD_0");
-  std::vector<std::array<std::uint16_t, 4>> js = acc.joints(joints, at + " JOINTS_0");
-  std::vector<glm::vec4> ws = acc.weights(weights, at + " WEIGHTS_0");
-  same_count(js.size(), "JOINTS_0");
-  same_count(ws.size(), "WEIGHTS_0");
-  for (std::size_t v = 0; v < n; ++v) influence(js[v], ws[v], rig.skin_joints.size(), v, what, file);
   if (p.indices >= 0) {
     prim.indices = acc.indices(p.indices, at + " indices");
   } else {
@@ -140,7 +155,7 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
   }
   if (prim.indices.size() % 3 != 0)
     fail(file, what + " indices: the count is not a multiple of 3 (triangles)");
-  const std::size_t base = rig.mesh.positions.size();
+  const std::size_t base = mesh.positions.size();
   if (base + n > 0xFFFFFFFFull) fail(file, what + ": more vertices than 32-bit indices can address");
   for (std::size_t t = 0; t < prim.indices.size(); ++t) {
     if (prim.indices[t] >= n)
@@ -148,16 +163,13 @@ void read_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, cons
                      " does not exist (" + std::to_string(n) + " vertices)");
     // The mirror turns counter-clockwise into clockwise: swap each triangle's last two corners.
     const std::size_t src = t % 3 == 0 ? t : t % 3 == 1 ? t + 1 : t - 1;
-    rig.mesh.indices.push_back(std::uint32_t(base + prim.indices[src]));
+    mesh.indices.push_back(std::uint32_t(base + prim.indices[src]));
   }
-  for (glm::vec3 v : prim.positions) rig.mesh.positions.emplace_back(v.x, v.y, -v.z);
-  for (glm::vec3 v : prim.normals) rig.mesh.normals.emplace_back(v.x, v.y, -v.z);
-  rig.mesh.uvs.insert(rig.mesh.uvs.end(), prim.uvs.begin(), prim.uvs.end());
-  rig.influences.joints.insert(rig.influences.joints.end(), js.begin(), js.end());
-  rig.influences.weights.insert(rig.influences.weights.end(), ws.begin(), ws.end());
+  for (glm::vec3 v : prim.positions) mesh.positions.emplace_back(v.x, v.y, -v.z);
+  for (glm::vec3 v : prim.normals) mesh.normals.emplace_back(v.x, v.y, -v.z);
+  mesh.uvs.insert(mesh.uvs.end(), prim.uvs.begin(), prim.uvs.end());
+  return n;
 }
-
-}  // namespace
 
 void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, Budget& budget) {
   for (std::size_t j = 0; j < rig.joints.size() && rig.skinned_node < 0; ++j) {
@@ -194,9 +206,11 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
     return "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
   };
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-    reserve(m, mesh.primitives[p], label(p), file, budget);
-  for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-    read_primitive(m, mesh.primitives[p], label(p), file, rig);
+    reserve_primitive(m, mesh.primitives[p], label(p), file, budget);
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+    read_influences(m, mesh.primitives[p], label(p), file, rig);
+    append_primitive(m, mesh.primitives[p], label(p), file, rig.mesh);
+  }
   // A primitive without normals or UVs leaves the lists short: computed for the whole mesh instead.
   if (rig.mesh.normals.size() != rig.mesh.positions.size()) rig.mesh.normals.clear();
   if (rig.mesh.uvs.size() != rig.mesh.positions.size()) rig.mesh.uvs.clear();
@@ -206,7 +220,7 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
 }  // namespace gltf_rig
 
 GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
-                      const AnimationSelection& selection, bool every_animation) {
+                      const AnimationSelection& selection, bool as_model) {
   const tinygltf::Model m = read_gltf_model(bytes, name, base_dir);
   const std::vector<gltf_anim::RawAnimation> anims = gltf_anim::read_animations(bytes, name);
   // The file's bytes and its external buffers; the parsed file already holds about twice that, so the
@@ -219,7 +233,8 @@ GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std
   gltf_rig::read_tree(m, name, rig);
   gltf_rig::read_animation(m, anims, name, selection, rig, budget);
   gltf_rig::read_skin(m, name, rig, budget);
-  for (std::size_t a = 0; every_animation && a < anims.size(); ++a) {
+  if (as_model && is_node_tree(rig)) gltf_rig::read_tree_mesh(m, name, rig, budget);
+  for (std::size_t a = 0; as_model && a < anims.size(); ++a) {
     GltfRig one;  // the tree again (no mesh), for read_animation
     one.joints = rig.joints;
     one.node_of_joint = rig.node_of_joint;

@@ -33,19 +33,32 @@ struct GltfRig {
   std::vector<int> joint_of_node;          // per glTF node: its joint, -1 when the scene leaves it out
   anim::SkeletalAnimation animation;       // one clip per joint (empty: the joint keeps its rest pose)
   std::vector<std::size_t> animations;     // the glTF animations `animation` holds (none, one or all)
+  std::vector<std::uint32_t> mesh_joints;  // the joints whose node has a mesh, in joint order
   int skinned_node = -1;                   // the first node (in joint order) with a mesh and a skin
   int skin_index = -1;                     // its skin
   std::vector<std::uint32_t> skin_joints;  // the skin's joints as joint indices (skins[].joints mapped)
   std::vector<glm::mat4> inverse_bind;     // one per skin joint, book axes (S·IB·S); identity if absent
   Mesh mesh;                               // the skinned node's mesh, bind pose, book axes; finalized
   Influences influences;                   // one per mesh vertex, renormalised
-  std::vector<std::string> warnings;       // "FILE: what was ignored"
-  // With every_animation: each glTF animation alone, in the file's order (index i: animation i).
+  // Set for a node tree read as a model (is_node_tree, read_gltf_rig's as_model): skin_joints are
+  // mesh_joints, inverse_bind identities, and mesh every mesh node's primitives in its node's own
+  // space, each vertex with weight 1 on its node.
+  bool tree_mesh = false;
+  std::vector<std::string> warnings;  // "FILE: what was ignored"
+  // With as_model: each glTF animation alone, in the file's order (index i: animation i).
   std::vector<anim::SkeletalAnimation> every;
 };
 
-// Reads the file's default scene (scene 0 if none is marked). selection.animation: "" the first
-// animation (none: every joint at rest), a name or an index, or "all": every animation at once, as
+// Whether the scene plays as a node tree where a model stands (render, the window; gltf_scene_tree.cpp):
+// no skinned mesh node, two or more mesh nodes, and the animation moves one of them or a node above one.
+// A scene with one mesh stays one plain mesh, read by the mesh loader as before, whatever moves it: that
+// is the skull's case, whose motion is the keyframes clip's (quatskull's own export puts the skull's
+// animation on the node above its mesh).
+bool is_node_tree(const GltfRig& rig);
+
+// Reads the file's default scene (scene 0 if none is marked). as_model: also each animation alone
+// (GltfRig::every) and a node tree's meshes (tree_mesh), what a SkinnedModel needs. selection.animation: ""
+// the first animation (none: every joint at rest), a name or an index, or "all": every animation at once, as
 // Blender writes one per object (a node animated by two of them is refused). selection.node is not used.
 // The skin part is read when the scene has a node with both "mesh" and "skin" (the first in joint
 // order); its node's own transform does not move the mesh (glTF: only the joints' world matrices do).
@@ -60,10 +73,13 @@ struct GltfRig {
 // refuses in the animation's channels, and whatever tinygltf and the accessor checks refuse. Memory:
 // what the accessors' counts imply is checked against the file's size before anything is allocated.
 GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
-                      const AnimationSelection& selection = {}, bool every_animation = false);
+                      const AnimationSelection& selection = {}, bool as_model = false);
 GltfRig load_gltf_rig(const std::filesystem::path& path, const AnimationSelection& selection = {});
 
-// The rig as a SkinnedModel: refuses files without a skinned mesh node. `animations` holds every glTF
+// The rig as a SkinnedModel: a skinned mesh node's, or a node tree's (is_node_tree) as a skin with one
+// influence per vertex: its skeleton is the scene's nodes, its palette their world matrices, and
+// mesh.bounds the box of the tree at rest (where fit_into_box puts it), not of the node-space positions.
+// Refuses files with neither. `animations` holds every glTF
 // animation in the file's order (so animations[i] is animation i, and a name finds its own), and when
 // the selection is "all" one more at the end, named "all", with every animation at once. The selection
 // is checked as read_gltf_rig checks it. Throws LoadError as above and for what Skeleton::build and

@@ -105,11 +105,9 @@ TEST(GltfRig, ASkinnedModelHoldsEveryAnimationInOrderAndAllWhenAsked) {
             file + ": has no animation named 'walk' (animations: 0 'twist')");
 }
 
-TEST(GltfRig, AFileWithoutASkinIsARigButNotASkinnedModel) {
-  const std::string file = kData + "hier.glb";
-  EXPECT_EQ(assets::load_gltf_rig(file).skinned_node, -1);
-  EXPECT_EQ(test::error_of<assets::LoadError>([&] { assets::load_gltf_skinned(file); }),
-            file + ": has no skinned mesh (expected a scene node with both \"mesh\" and \"skin\")");
+TEST(GltfRig, AFileWithoutASkinIsARigWithoutASkinnedNode) {
+  // As a model it is a node tree (gltf_scene_tree_test.cpp).
+  EXPECT_EQ(assets::load_gltf_rig(kData + "hier.glb").skinned_node, -1);
 }
 
 // One triangle on two joints with the given JOINTS_0 / WEIGHTS_0 accessors' data and types.

@@ -77,6 +77,9 @@ std::string rig_listing(const std::string& file, const assets::GltfAnimationSumm
   const assets::GltfRig rig = assets::load_gltf_rig(file);
   std::string out = tree(rig, summary, by);
   if (rig.skinned_node >= 0) out += skin(rig, summary);
+  if (assets::is_node_tree(rig))
+    out += "  node tree: --model plays its " + plural(rig.mesh_joints.size(), "mesh node") +
+           ", each at its animated world matrix (render, the window; docs/skinning.md)\n";
   return out;
 }
 

@@ -8,7 +8,8 @@
 namespace qs::app {
 
 // The scene's node tree (each node with the animations that move it) and the skinned mesh's skin
-// (its joints, inverse binds, vertices and how many influences they have), two-space indented lines
+// (its joints, inverse binds, vertices and how many influences they have), and whether --model plays
+// the scene as a node tree (assets::is_node_tree, first animation), two-space indented lines
 // ending in '\n'; "" when the file has no skin and no animated node with a parent (a single node's
 // animation says it all; the tree is then not read). Throws assets::LoadError for what assets::load_gltf_rig
 // refuses.

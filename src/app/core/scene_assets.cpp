@@ -30,10 +30,10 @@ assets::Mesh default_skull(bool quiet) {
   return assets::make_sphere(4.0f, 32, 16);
 }
 
-// Whether a glTF file's JSON has a "skins" key: only such a model is read as a rig (a file without
-// skins stays a plain mesh, read exactly as before; the rig reader checks every node, more than the mesh
-// loader). An unreadable file is left to the mesh loader's error.
-bool declares_skins(const std::string& path) {
+// Whether a glTF file's JSON has `key` (quoted): only a file with "skins" or "children" is read as a rig
+// (any other stays a plain mesh, read exactly as before; the rig reader checks every node, more than the
+// mesh loader). An unreadable file is left to the mesh loader's error.
+bool json_has(const std::string& path, std::string_view key) {
   std::string error;
   const std::optional<std::string> bytes = base::read_regular_file(path, assets::kMaxModelFileBytes, error);
   if (!bytes) return false;
@@ -43,24 +43,41 @@ bool declares_skins(const std::string& path) {
     if (!chunk) return false;
     json = *chunk;
   }
-  return json.find("\"skins\"") != std::string_view::npos;
+  return json.find(key) != std::string_view::npos;
 }
 
-// An .m3d --model, or a .gltf/.glb one whose scene has a skinned mesh (else nothing: it is read as a
-// plain mesh), with the animation --animation names first (SkinPlayer plays the first).
-std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
-  if (o.model.empty()) return std::nullopt;
-  const assets::AnimationSelection sel{o.animation, ""};
-  if (!is_m3d_path(o.model) && (!is_gltf_path(o.model) || !declares_skins(o.model) ||
-                                assets::load_gltf_rig(o.model, sel).skinned_node < 0))
+// A glTF --model as a rig: its skinned mesh, or its node tree (assets::is_node_tree: the whole scene,
+// each node at its animated world); nothing for a plain mesh. A file with skins that cannot be read so
+// is refused; one without (a tree the rig reader or a skeleton refuses, e.g. for a mirroring node) is
+// drawn as one plain mesh, as before trees were played, with a note saying why.
+std::optional<assets::SkinnedModel> load_gltf_rig_model(const std::string& path,
+                                                        const assets::AnimationSelection& sel) {
+  const bool skins = json_has(path, "\"skins\"");
+  if (!skins && !json_has(path, "\"children\"")) return std::nullopt;
+  try {
+    const assets::GltfRig rig = assets::load_gltf_rig(path, sel);
+    if (rig.skinned_node < 0 && !assets::is_node_tree(rig)) return std::nullopt;
+    return assets::load_gltf_skinned(path, sel);
+  } catch (const assets::LoadError& e) {
+    if (skins) throw;
+    std::fprintf(stderr, "note: %s; not played as a node tree, drawn as one mesh\n", e.what());
     return std::nullopt;
-  assets::SkinnedModel m = is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel)
-                                                : assets::load_gltf_skinned(o.model, sel);
-  if (is_m3d_path(o.model) && !m.animations.empty()) {
-    const std::size_t a = assets::find_animation(m, o.animation, o.model);
-    std::swap(m.animations.front(), m.animations[a]);
   }
-  for (const std::string& w : m.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
+// An .m3d --model, or a .gltf/.glb one that plays as a rig (else nothing: it is read as a plain mesh),
+// with the animation --animation names first (SkinPlayer plays the first).
+std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
+  if (o.model.empty() || (!is_m3d_path(o.model) && !is_gltf_path(o.model))) return std::nullopt;
+  const assets::AnimationSelection sel{o.animation, ""};
+  std::optional<assets::SkinnedModel> m =
+      is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel) : load_gltf_rig_model(o.model, sel);
+  if (!m) return std::nullopt;
+  if (!m->animations.empty()) {
+    const std::size_t a = assets::find_animation(*m, o.animation, o.model);
+    std::swap(m->animations.front(), m->animations[a]);
+  }
+  for (const std::string& w : m->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return m;
 }
 
