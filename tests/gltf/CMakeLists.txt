@@ -110,6 +110,18 @@ foreach(case all:0 all:1 1:0 0:1)
   set_tests_properties(gltf.threejs_pose.hier.${animation}.node${node} PROPERTIES
     FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
 endforeach()
+# `quatskull pose --model` on the two-object scene, played as a node tree (a one-influence skin, as
+# render and the window draw it): every node's world and every vertex (each cube's own positions times
+# its node's matrixWorld in three.js) for each animation and all at once.
+foreach(animation all 0 child_action)
+  add_test(NAME gltf.threejs_tree.hier.${animation}
+           COMMAND ${CMAKE_COMMAND} -DQUATSKULL=$<TARGET_FILE:quatskull> -DPOSE_NODE=model -DNODE=${QS_NODE}
+                   -DSCRIPT=${npm_dir}/three_skin.mjs -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/hier.glb
+                   -DANIMATION=${animation} "-DTIMES=${skin_times}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/skin
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/three_skin.cmake)
+  set_tests_properties(gltf.threejs_tree.hier.${animation} PROPERTIES
+    FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
+endforeach()
 # The command line with node trees and skins: the bad-rig corpus (tests/gltf/bad), pose down the tree,
 # check's tree and skin lines (cli_skin_test.py).
 add_test(NAME gltf.cli_skin

@@ -1,6 +1,7 @@
 # One gltf.threejs_skin test: skin_dump FILE ANIMATION TIMES... > OUT/NAME.jsonl, then
 # node three_skin.mjs FILE ANIMATION OUT/NAME.jsonl (its exit code is the test's). With POSE_NODE:
-# `QUATSKULL pose -k FILE --animation ANIMATION --node POSE_NODE -t ...` instead of skin_dump.
+# `QUATSKULL pose -k FILE --animation ANIMATION --node POSE_NODE -t ...` instead of skin_dump; with
+# POSE_NODE "model", `QUATSKULL pose --model FILE --animation ANIMATION --joints --vertices -t ...`.
 get_filename_component(name ${FILE} NAME_WE)
 file(MAKE_DIRECTORY ${OUT})
 if(DEFINED POSE_NODE)
@@ -9,7 +10,12 @@ if(DEFINED POSE_NODE)
   foreach(t ${TIMES})
     list(APPEND args -t ${t})
   endforeach()
-  execute_process(COMMAND ${QUATSKULL} pose -k ${FILE} --animation ${ANIMATION} --node ${POSE_NODE} ${args}
+  if(POSE_NODE STREQUAL "model")
+    set(what --model ${FILE} --joints --vertices)
+  else()
+    set(what -k ${FILE} --node ${POSE_NODE})
+  endif()
+  execute_process(COMMAND ${QUATSKULL} pose ${what} --animation ${ANIMATION} ${args}
                   OUTPUT_FILE ${dump} RESULT_VARIABLE rc)
 else()
   set(dump ${OUT}/${name}.${ANIMATION}.jsonl)

@@ -9,6 +9,11 @@
 // With NODE (an index), DUMP is `quatskull pose --node NODE` output instead: its "world" is compared
 // with that node's matrixWorld.
 //   node three_skin.mjs FILE.glb ANIMATION POSES.jsonl NODE
+// With NODE "model", DUMP is `quatskull pose --model FILE --joints --vertices` output: each joint's
+// "world" is compared with the matrixWorld of the node of that name, and for a file without a skinned
+// mesh (a node tree, played as a one-influence skin) the vertices with every mesh's own positions times
+// its matrixWorld, meshes in scene order (three.js's traverse: parents before children).
+//   node three_skin.mjs FILE.glb ANIMATION POSES.jsonl model
 import fs from 'node:fs';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -19,8 +24,9 @@ if (!file || !animation || !dumpFile) {
   process.exit(2);
 }
 const lines = fs.readFileSync(dumpFile, 'utf8').split('\n').filter((l) => l.trim()).map((l) => JSON.parse(l));
-// pose lines as a dump of one joint
-const dump = poseNode === undefined ? lines
+// pose lines as a dump of one joint, or of every joint (by name) and the vertices
+const modelMode = poseNode === 'model';
+const dump = poseNode === undefined || modelMode ? lines
   : lines.map((p) => ({ time: p.time, joints: [{ node: Number(poseNode), world: p.world }] }));
 const bytes = fs.readFileSync(file);
 const gltf = await new Promise((resolve, reject) =>
@@ -39,13 +45,35 @@ const actions = clips.map((clip) => {
   a.clampWhenFinished = true;
   return a.play();
 });
-const nodes = await Promise.all(dump[0].joints.map((j) => gltf.parser.getDependency('node', j.node)));
+const nodes = modelMode ? dump[0].joints.map((j) => gltf.scene.getObjectByName(j.name))
+  : await Promise.all(dump[0].joints.map((j) => gltf.parser.getDependency('node', j.node)));
+if (nodes.includes(undefined)) {
+  console.error(`${file}: a joint of the dump is no node of three.js's scene`);
+  process.exit(1);
+}
 let skinned = null;
-gltf.scene.traverse((o) => { if (o.isSkinnedMesh && !skinned) skinned = o; });
-if (!!skinned !== ('vertices' in dump[0])) {
+const meshes = [];
+gltf.scene.traverse((o) => {
+  if (o.isSkinnedMesh && !skinned) skinned = o;
+  if (o.isMesh) meshes.push(o);
+});
+const rigid = modelMode && !skinned;  // a node tree: every mesh at its node's world
+if (!!(skinned || rigid) !== ('vertices' in dump[0])) {
   console.error(`${file}: three.js ${skinned ? 'has' : 'has no'} skinned mesh, the dump disagrees`);
   process.exit(1);
 }
+// Vertex i at the current time in three.js's world space.
+const vertexCountOf = () => skinned ? skinned.geometry.attributes.position.count
+  : meshes.reduce((n, m) => n + m.geometry.attributes.position.count, 0);
+const worldVertex = (i, v) => {
+  if (skinned) return skinned.getVertexPosition(i, v).applyMatrix4(skinned.matrixWorld);
+  for (const m of meshes) {
+    const pos = m.geometry.attributes.position;
+    if (i < pos.count) return v.fromBufferAttribute(pos, i).applyMatrix4(m.matrixWorld);
+    i -= pos.count;
+  }
+  return v;
+};
 
 const mirror = [1, 1, -1, 1];
 const worst = { joint: [0, 0, ''], vertex: [0, 0, ''] };
@@ -62,10 +90,10 @@ for (const p of dump) {
   p.joints.forEach((j, k) => {
     const e = nodes[k].matrixWorld.elements;  // column-major, like quatskull's
     for (let c = 0; c < 4; ++c)
-      for (let r = 0; r < 4; ++r) note('joint', e[c * 4 + r] * mirror[r] * mirror[c], j.world[c * 4 + r], p.time, `node ${j.node}`);
+      for (let r = 0; r < 4; ++r) note('joint', e[c * 4 + r] * mirror[r] * mirror[c], j.world[c * 4 + r], p.time, `node ${j.node ?? j.name}`);
   });
-  if (!skinned) continue;
-  const count = skinned.geometry.attributes.position.count;
+  if (!skinned && !rigid) continue;
+  const count = vertexCountOf();
   if (count !== p.vertices.length) {
     console.error(`${file}: three.js has ${count} vertices, quatskull ${p.vertices.length}`);
     process.exit(1);
@@ -73,7 +101,7 @@ for (const p of dump) {
   vertexCount = count;
   const v = new THREE.Vector3();
   for (let i = 0; i < count; ++i) {
-    skinned.getVertexPosition(i, v).applyMatrix4(skinned.matrixWorld);
+    worldVertex(i, v);
     const [x, y, z] = p.vertices[i];
     note('vertex', v.x, x, p.time, `vertex ${i}`);
     note('vertex', v.y, y, p.time, `vertex ${i}`);
@@ -84,7 +112,7 @@ const tracks = clips.flatMap((c) => c.tracks.map((t) => `${t.name} ${t.createInt
 console.log(`${file} (${animation}): three.js r${THREE.REVISION}, ${dump.length} times, ${nodes.length} joints, ` +
   `${vertexCount} vertices; tracks: ${tracks.join(', ')}`);
 let ok = dump.length >= 10;
-for (const what of skinned ? ['joint', 'vertex'] : ['joint']) {
+for (const what of skinned || rigid ? ['joint', 'vertex'] : ['joint']) {
   const [d, t, where] = worst[what];
   console.log(`${file}: largest ${what} difference ${d.toExponential(3)} (relative) at t = ${t}, ${where} (limit 1e-5)`);
   ok = ok && d <= 1e-5;
