@@ -27,6 +27,13 @@ target_compile_definitions(render_skinning_tests PRIVATE QS_TEST_SHADER_DIR="${Q
                                                         QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(render_skinning_tests qs_shaders)
 gtest_discover_tests(render_skinning_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
+# A glTF node tree (issue 22): each of hier.glb's cubes drawn at its node's world, at two times.
+add_executable(render_scene_tree_tests scene_tree_test.cpp)
+target_link_libraries(render_scene_tree_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
+target_compile_definitions(render_scene_tree_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
+                                                           QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(render_scene_tree_tests qs_shaders)
+gtest_discover_tests(render_scene_tree_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
 # Exit codes of `quatskull render` (the lavapipe ICD pinned unless the test is about a missing one).
 function(qs_render_exit name code env)
