@@ -138,4 +138,12 @@ if(XVFB_RUN)
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb)
   set_tests_properties(window.skin_key_dqs_same_bytes PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+  # The window plays a glTF node tree (issue 22): hier.glb with every animation at once, paused at two
+  # times; each last frame (--screenshot) has the bytes of `render` at that time (render_scene_tree_tests
+  # checks that picture's cubes).
+  add_test(NAME window.tree_same_bytes_as_render
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "for t in 5.04 5.7; do rm -f \"$2/tree_win_$t.png\" \"$2/tree_render_$t.png\" && \"$0\" --model \"$3\" --animation all --size 320x240 --time $t --paused --frames 4 --validate --screenshot \"$2/tree_win_$t.png\" && \"$0\" render --model \"$3\" --animation all --size 320x240 --time $t --validate --out \"$2/tree_render_$t.png\" && \"$1\" \"$2/tree_win_$t.png\" \"$2/tree_render_$t.png\" || exit 1; done"
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+  set_tests_properties(window.tree_same_bytes_as_render PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
