@@ -23,9 +23,12 @@ using namespace qs;
 namespace {
 
 struct Case {
-  std::string name, time, size, msaa, model;  // model: "default", "skull.txt" or a file in assets/models
-  std::string compare;                        // optional column "compare=LIST": render --compare LIST
-  std::string skin;                           // optional column "skin=lbs|dqs": render --skin
+  // model: "default", "skull.txt", a file in assets/models or a test file under tests/ (e.g.
+  // tests/gltf/data/hier.glb, a node tree)
+  std::string name, time, size, msaa, model;
+  std::string compare;    // optional column "compare=LIST": render --compare LIST
+  std::string skin;       // optional column "skin=lbs|dqs": render --skin
+  std::string animation;  // optional column "animation=NAME": render --animation (a glTF model's)
 };
 
 std::vector<Case> read_cases(const fs::path& file) {
@@ -41,16 +44,20 @@ std::vector<Case> read_cases(const fs::path& file) {
     Case c;
     if (!(ls >> c.name >> c.time >> c.size >> c.msaa >> c.model))
       throw std::runtime_error(file.string() + ":" + std::to_string(n) +
-                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...] [skin=lbs|dqs]");
+                               ": expected NAME TIME WxH MSAA MODEL [compare=METHOD,...] [skin=lbs|dqs] "
+                               "[animation=NAME]");
     std::string extra;
     while (ls >> extra && extra[0] != '#') {
       if (extra.rfind("compare=", 0) == 0)
         c.compare = extra.substr(8);
       else if (extra.rfind("skin=", 0) == 0)
         c.skin = extra.substr(5);
+      else if (extra.rfind("animation=", 0) == 0)
+        c.animation = extra.substr(10);
       else
-        throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": unknown column '" + extra +
-                                 "' (expected compare=METHOD,..., skin=lbs|dqs or a # comment)");
+        throw std::runtime_error(
+            file.string() + ":" + std::to_string(n) + ": unknown column '" + extra +
+            "' (expected compare=METHOD,..., skin=lbs|dqs, animation=NAME or a # comment)");
     }
     out.push_back(c);
   }
@@ -93,6 +100,12 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
     const fs::path txt = dir / "skull.txt";
     assets::write_skull_txt(txt, assets::load_mesh(p.skull));
     model_arg = " --model " + quote(txt.string());
+  } else if (c.model.rfind("tests/", 0) == 0 && c.model.find("..") == std::string::npos) {
+    // A test file of the project (the skull is at assets/models/skull.glb under its root).
+    const fs::path model = p.skull.parent_path().parent_path().parent_path() / c.model;
+    if (!fs::exists(model))
+      throw std::runtime_error("case " + c.name + ": " + model.string() + " does not exist");
+    model_arg = " --model " + quote(model.string());
   } else if (c.model != "default") {
     // Another bundled model, next to the skull (e.g. the skinning demonstration rig twist_rig.glb).
     const fs::path model = p.skull.parent_path() / c.model;
@@ -102,6 +115,7 @@ fs::path render_case(const Paths& p, const Case& c, const fs::path& dir) {
     model_arg = " --model " + quote(model.string());
   }
   if (!c.skin.empty()) model_arg += " --skin " + quote(c.skin);
+  if (!c.animation.empty()) model_arg += " --animation " + quote(c.animation);
   const fs::path actual = dir / "actual.png";
   const std::string compare_arg = c.compare.empty() ? "" : " --compare " + quote(c.compare);
   const std::string cmd = quote(p.exe) + " render --validate=" + p.validate + " --time " + c.time +
