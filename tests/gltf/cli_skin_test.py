@@ -128,6 +128,7 @@ class CheckListingTest(unittest.TestCase):
                       "        node 1 'mid' (moved by animation 0)\n          node 0 'tip' (moved by animation 0)\n"
                       "  skin 0: 3 joints (node 2 'root', node 1 'mid', node 0 'tip')\n"
                       "  skinned mesh: 156 vertices, 288 triangles; influences per vertex: ", out)
+        self.assertNotIn("node tree:", out)  # a skinned mesh is no node tree
         self.assertTrue(out.splitlines()[-1].startswith(f"{f}: ok: animation 0 'twist', node 1 'mid'"))
 
     def test_all_animations(self):
@@ -136,6 +137,7 @@ class CheckListingTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertIn("  scene: 2 nodes\n    node 1 'parent' (moved by animation 0)\n"
                       "      node 0 'child' (moved by animation 1)\n", out)
+        self.assertIn("\n  node tree: --model plays its 2 mesh nodes, each at its animated world matrix", out)
         self.assertEqual(out.splitlines()[-1], f"{f}: ok: all 2 animations at once, 2 nodes moved, 0.04\u20132.04 s")
 
 

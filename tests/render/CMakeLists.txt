@@ -130,6 +130,11 @@ add_test(NAME render.compare_sequence_cache_same_bytes
   COMMAND sh -c "rm -rf \"$2/cmp_cache\" \"$2/cmp_nocache\" \"$2/cmp_again\" && \"$0\" render --validate --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_cache\" && \"$0\" render --validate --no-static-cache --msaa 4 --size 320x240 --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_nocache\" && \"$0\" render --msaa 4 --size 320x240 --validate --compare slerp,nlerp,lerp,euler,matrix,squad --frames 0:480:80 --out \"$2/cmp_again\" && cd \"$2\" && \"$1\" $(for i in 0000 0080 0160 0240 0320 0400; do echo cmp_cache/frame_$i.png cmp_nocache/frame_$i.png cmp_cache/frame_$i.png cmp_again/frame_$i.png; done)"
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
 set_tests_properties(render.compare_sequence_cache_same_bytes PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 180)
+# A rigid tree under DQS: each joint's dual quaternion is its exact rigid motion, the same picture as LBS.
+add_test(NAME render.tree_dqs_same_bytes_as_lbs
+  COMMAND sh -c "\"$0\" render --validate --model \"$3\" --animation all --skin lbs --size 320x240 --time 5.5 --out \"$2/tree_lbs.png\" && \"$0\" render --validate --model \"$3\" --animation all --skin dqs --size 320x240 --time 5.5 --out \"$2/tree_dqs.png\" && \"$1\" \"$2/tree_lbs.png\" \"$2/tree_dqs.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+set_tests_properties(render.tree_dqs_same_bytes_as_lbs PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
 # The window's K (issue 22): the twist rig started with LBS, K pressed at frame 2 through the script hook;
 # the window's last frame (--screenshot, the scene only) has the bytes of `render --skin dqs` at that time.
 if(XVFB_RUN)
