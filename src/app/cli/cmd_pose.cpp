@@ -85,7 +85,8 @@ std::string method_line(const anim::Clip& clip, anim::Method m, float t) {
 
 void add_skinned_options(CLI::App& sub, PoseOptions& o) {
   sub.add_option("--model", o.model,
-                 "A skinned model (.m3d; .gltf/.glb skins): pose its skeleton with its own animation "
+                 "A skinned model (.m3d; .gltf/.glb skins, or a glTF node tree of two or more animated mesh "
+                 "nodes, as render draws it): pose its skeleton with its own animation "
                  "(--animation: a clip; --node: the joint that leads each line, default joint 0)");
   sub.add_flag("--joints", o.joints,
                "With --model: add \"joints\": [{\"name\", \"parent\", \"world\": [16], \"skin\": [16]}] "
