@@ -1,5 +1,6 @@
 // The glTF rig importer's skin (joints, inverse binds in the book's axes) and skinned mesh (positions,
-// normals, UVs, JOINTS_0 / WEIGHTS_0 renormalised), and the entry points of gltf_skin.h.
+// normals, UVs, JOINTS_0 / WEIGHTS_0 renormalised), the primitive reader it shares with node trees
+// (gltf_scene_tree.cpp), and the entry points of gltf_skin.h.
 #include "assets/gltf_skin.h"
 
 #include <cmath>
@@ -77,7 +78,8 @@ void influence(std::array<std::uint16_t, 4>& j, glm::vec4& w, std::size_t skin_s
   w /= sum;
 }
 
-// One primitive's influences appended to rig.influences (before its geometry, by append_primitive).
+// One skinned primitive's JOINTS_0 / WEIGHTS_0, checked and renormalised, appended to rig.influences
+// (read_skin then appends its geometry with append_primitive).
 void read_influences(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& what,
                      const std::string& file, GltfRig& rig) {
   if (p.mode != TINYGLTF_MODE_TRIANGLES)
