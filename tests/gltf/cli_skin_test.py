@@ -119,6 +119,23 @@ class HierarchyPoseTest(unittest.TestCase):
         self.assertIn(f"{self.hier}: the scene has no node named 'nobody'", err)
 
 
+class TreeExportTest(unittest.TestCase):
+    def test_export_of_a_tree_is_the_scene_at_rest(self):
+        # render draws hier.glb as a node tree (node-space cubes moved by their nodes); export still writes
+        # the scene merged at rest: the parent cube (side 0.6) at (1, 0.5, 0), the child (0.3) at z = -2.
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "tree.glb")
+            code, _, err = run("export", "--model", os.path.join(DATA, "hier.glb"), "--out", out)
+            self.assertEqual(code, 0, err)
+            with open(out, "rb") as f:
+                glb = f.read()
+        length = int.from_bytes(glb[12:16], "little")
+        position = json.loads(glb[20:20 + length])["accessors"][0]
+        self.assertEqual(position["count"], 48)
+        for got, want in zip(position["min"] + position["max"], [0.7, 0.2, -2.15, 1.3, 0.8, 0.3]):
+            self.assertAlmostEqual(got, want, places=6)
+
+
 class CheckListingTest(unittest.TestCase):
     def test_tree_skin_and_influences(self):
         f = os.path.join(DATA, "twist_bezier.glb")

@@ -12,6 +12,8 @@
 #include "app/core/paths.h"
 #include "app/core/scene_assets.h"
 #include "assets/gltf_export.h"
+#include "assets/gltf_skin.h"
+#include "assets/load_mesh.h"
 
 namespace qs::app {
 
@@ -40,7 +42,12 @@ int run_export(const ExportOptions& o) {
   std::size_t item = 0;
   while (item < s.items.size() && !s.items[item].animated) ++item;
   if (item == s.items.size()) throw std::runtime_error("export: the scene has no animated item");
-  const assets::Mesh& mesh = s.meshes[s.items[item].mesh];
+  // A glTF node tree is drawn as a skin over node-space vertices; its export stays the scene merged at
+  // rest by the mesh loader, as before trees were played.
+  const bool tree = a.skin && is_gltf_path(o.scene.model) &&
+                    assets::is_node_tree(assets::load_gltf_rig(o.scene.model, {o.scene.animation, ""}));
+  const assets::Mesh rest = tree ? assets::load_mesh(o.scene.model) : assets::Mesh{};
+  const assets::Mesh& mesh = tree ? rest : s.meshes[s.items[item].mesh];
   const render::Material& m = s.materials[s.items[item].material];
   assets::ExportMaterial mat;
   mat.name = m.name;
