@@ -119,6 +119,23 @@ class HierarchyPoseTest(unittest.TestCase):
         self.assertIn(f"{self.hier}: the scene has no node named 'nobody'", err)
 
 
+class TreeExportTest(unittest.TestCase):
+    def test_export_of_a_tree_is_the_scene_at_rest(self):
+        # render draws hier.glb as a node tree (node-space cubes moved by their nodes); export still writes
+        # the scene merged at rest: the parent cube (side 0.6) at (1, 0.5, 0), the child (0.3) at z = -2.
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "tree.glb")
+            code, _, err = run("export", "--model", os.path.join(DATA, "hier.glb"), "--out", out)
+            self.assertEqual(code, 0, err)
+            with open(out, "rb") as f:
+                glb = f.read()
+        length = int.from_bytes(glb[12:16], "little")
+        position = json.loads(glb[20:20 + length])["accessors"][0]
+        self.assertEqual(position["count"], 48)
+        for got, want in zip(position["min"] + position["max"], [0.7, 0.2, -2.15, 1.3, 0.8, 0.3]):
+            self.assertAlmostEqual(got, want, places=6)
+
+
 class CheckListingTest(unittest.TestCase):
     def test_tree_skin_and_influences(self):
         f = os.path.join(DATA, "twist_bezier.glb")
@@ -128,6 +145,7 @@ class CheckListingTest(unittest.TestCase):
                       "        node 1 'mid' (moved by animation 0)\n          node 0 'tip' (moved by animation 0)\n"
                       "  skin 0: 3 joints (node 2 'root', node 1 'mid', node 0 'tip')\n"
                       "  skinned mesh: 156 vertices, 288 triangles; influences per vertex: ", out)
+        self.assertNotIn("node tree:", out)  # a skinned mesh is no node tree
         self.assertTrue(out.splitlines()[-1].startswith(f"{f}: ok: animation 0 'twist', node 1 'mid'"))
 
     def test_all_animations(self):
@@ -136,6 +154,7 @@ class CheckListingTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertIn("  scene: 2 nodes\n    node 1 'parent' (moved by animation 0)\n"
                       "      node 0 'child' (moved by animation 1)\n", out)
+        self.assertIn("\n  node tree: --model plays its 2 mesh nodes, each at its animated world matrix", out)
         self.assertEqual(out.splitlines()[-1], f"{f}: ok: all 2 animations at once, 2 nodes moved, 0.04\u20132.04 s")
 
 

@@ -28,6 +28,13 @@ target_compile_definitions(render_skinning_tests PRIVATE QS_TEST_SHADER_DIR="${Q
                                                         QS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(render_skinning_tests qs_shaders)
 gtest_discover_tests(render_skinning_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
+# A glTF node tree (issue 22): each of hier.glb's cubes drawn at its node's world, at two times.
+add_executable(render_scene_tree_tests scene_tree_test.cpp)
+target_link_libraries(render_scene_tree_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
+target_compile_definitions(render_scene_tree_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
+                                                           QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(render_scene_tree_tests qs_shaders)
+gtest_discover_tests(render_scene_tree_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 
 # Exit codes of `quatskull render` (the lavapipe ICD pinned unless the test is about a missing one).
 function(qs_render_exit name code env)
@@ -145,6 +152,11 @@ if(XVFB_RUN)
   set_tests_properties(window.compare_skin_key_same_bytes PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
+# A rigid tree under DQS: each joint's dual quaternion is its exact rigid motion, the same picture as LBS.
+add_test(NAME render.tree_dqs_same_bytes_as_lbs
+  COMMAND sh -c "\"$0\" render --validate --model \"$3\" --animation all --skin lbs --size 320x240 --time 5.5 --out \"$2/tree_lbs.png\" && \"$0\" render --validate --model \"$3\" --animation all --skin dqs --size 320x240 --time 5.5 --out \"$2/tree_dqs.png\" && \"$1\" \"$2/tree_lbs.png\" \"$2/tree_dqs.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+set_tests_properties(render.tree_dqs_same_bytes_as_lbs PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
 # The window's K (issue 22): the twist rig started with LBS, K pressed at frame 2 through the script hook;
 # the window's last frame (--screenshot, the scene only) has the bytes of `render --skin dqs` at that time.
 if(XVFB_RUN)
@@ -152,5 +164,13 @@ if(XVFB_RUN)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "rm -f \"$2/skin_win.png\" \"$2/skin_dqs.png\" && \"$0\" --model \"$3\" --size 320x240 --time 5.04 --paused --frames 6 --script-window 2:key=K --validate --screenshot \"$2/skin_win.png\" && \"$0\" render --model \"$3\" --skin dqs --size 320x240 --time 5.04 --validate --out \"$2/skin_dqs.png\" && \"$1\" \"$2/skin_win.png\" \"$2/skin_dqs.png\""
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb)
   set_tests_properties(window.skin_key_dqs_same_bytes PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+  # The window plays a glTF node tree (issue 22): hier.glb with every animation at once, paused at two
+  # times; each last frame (--screenshot) has the bytes of `render` at that time (render_scene_tree_tests
+  # checks that picture's cubes).
+  add_test(NAME window.tree_same_bytes_as_render
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "for t in 5.04 5.7; do rm -f \"$2/tree_win_$t.png\" \"$2/tree_render_$t.png\" && \"$0\" --model \"$3\" --animation all --size 320x240 --time $t --paused --frames 4 --validate --screenshot \"$2/tree_win_$t.png\" && \"$0\" render --model \"$3\" --animation all --size 320x240 --time $t --validate --out \"$2/tree_render_$t.png\" && \"$1\" \"$2/tree_win_$t.png\" \"$2/tree_render_$t.png\" || exit 1; done"
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+  set_tests_properties(window.tree_same_bytes_as_render PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
