@@ -62,7 +62,7 @@ endif()
 
 # The bundled demonstration clips (src/app/core/bundled_clips.h) are installed, valid, and found by name
 # (--keyframes NAME) from another directory: by `pose` and, under Xvfb when there is one, by the window.
-foreach(clip skull turns pitch)
+foreach(clip skull turns pitch twist)
   set(file ${PREFIX}/share/quatskull/assets/animations/${clip}.json)
   execute_process(COMMAND ${PREFIX}/bin/quatskull check ${file} WORKING_DIRECTORY ${WORK}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

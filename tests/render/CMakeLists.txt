@@ -157,6 +157,11 @@ add_test(NAME render.tree_dqs_same_bytes_as_lbs
   COMMAND sh -c "\"$0\" render --validate --model \"$3\" --animation all --skin lbs --size 320x240 --time 5.5 --out \"$2/tree_lbs.png\" && \"$0\" render --validate --model \"$3\" --animation all --skin dqs --size 320x240 --time 5.5 --out \"$2/tree_dqs.png\" && \"$1\" \"$2/tree_lbs.png\" \"$2/tree_dqs.png\""
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
 set_tests_properties(render.tree_dqs_same_bytes_as_lbs PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# The bundled twist clip brings its rig without --model: the bytes of the rig given by hand.
+add_test(NAME render.twist_clip_brings_the_rig
+  COMMAND sh -c "\"$0\" render --keyframes twist --time 1 --size 320x240 --out \"$2/tw_name.png\" && \"$0\" render --model \"$3/models/twist_rig.glb\" --keyframes \"$3/animations/twist.json\" --time 1 --size 320x240 --out \"$2/tw_hand.png\" && \"$1\" \"$2/tw_name.png\" \"$2/tw_hand.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/assets)
+set_tests_properties(render.twist_clip_brings_the_rig PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
 # The window's K (issue 22): the twist rig started with LBS, K pressed at frame 2 through the script hook;
 # the window's last frame (--screenshot, the scene only) has the bytes of `render --skin dqs` at that time.
 if(XVFB_RUN)
@@ -165,6 +170,14 @@ if(XVFB_RUN)
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb)
   set_tests_properties(window.skin_key_dqs_same_bytes PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+  # The Clips menu's twist clip brings the twist rig (issue 22): the skull window opens it through the
+  # script hook at frame 2 and presses K at 5 (the last frame: `render --keyframes twist --skin dqs`, and
+  # the report names the rig); a second run goes back to the skull (its bytes at t = 0).
+  add_test(NAME window.twist_clip_brings_the_rig
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "cd \"$2\" && rm -f tw_win.png tw_render.png tw_back.png tw_skull.png tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,5:key=K --validate --screenshot tw_win.png --report tw.json && \"$0\" render --keyframes twist --skin dqs --size 320x240 --time 0 --validate --out tw_render.png && \"$1\" tw_win.png tw_render.png && grep -q '\"model\": \".*twist_rig.glb\"' tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,5:clip=skull --validate --screenshot tw_back.png && \"$0\" render --size 320x240 --time 0 --validate --out tw_skull.png && \"$1\" tw_back.png tw_skull.png"
+    $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
+  set_tests_properties(window.twist_clip_brings_the_rig PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
   # The window plays a glTF node tree (issue 22): hier.glb with every animation at once, paused at two
   # times; each last frame (--screenshot) has the bytes of `render` at that time (render_scene_tree_tests
   # checks that picture's cubes).

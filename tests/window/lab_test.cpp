@@ -108,7 +108,7 @@ TEST(BundledClips, ScriptStepNamesABundledClip) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "--script-window: unknown clip 'nosuch' in '3:clip=nosuch' (bundled: skull, turns, pitch)");
+                 "--script-window: unknown clip 'nosuch' in '3:clip=nosuch' (bundled: skull, turns, pitch, twist)");
   }
 }
 
@@ -193,7 +193,8 @@ TEST(ClipMenu, AsksBeforeOpeningOverUnsavedEditsAndIgnoresOtherNames) {
 TEST(ClipMenu, NextClipCyclesThroughTheBundledOnes) {
   EXPECT_EQ(qs::app::next_clip_name("skull"), "turns");
   EXPECT_EQ(qs::app::next_clip_name("turns"), "pitch");
-  EXPECT_EQ(qs::app::next_clip_name("pitch"), "skull");
+  EXPECT_EQ(qs::app::next_clip_name("pitch"), "twist");
+  EXPECT_EQ(qs::app::next_clip_name("twist"), "skull");
   EXPECT_EQ(qs::app::next_clip_name(""), "skull");  // an own file: the first one
   qs::app::WindowState s;
   qs::app::CameraController cam;

@@ -523,7 +523,7 @@ class CompareModeTest(unittest.TestCase):
                            text=True, timeout=60)
         self.assertEqual(p.returncode, 1, p.stderr)  # as every malformed --script-window
         self.assertIn("unknown clip 'nosuch'", p.stderr)
-        self.assertIn("skull, turns, pitch", p.stderr)
+        self.assertIn("skull, turns, pitch, twist", p.stderr)
 
     def test_r_resets_the_moved_camera(self):
         w = Window(self, "camera_reset")

@@ -10,7 +10,7 @@
 // was pressed (NAME: a key_name of key.h: F2, F12, M, I, C, R, V, Tab, Space, Home, Left, Right, [, ],
 // Escape), through the same handler as real key presses; `F:move=N` moves the camera forward for the
 // next N frames as if W were held (a moving camera for the frame-time report and interactive mode);
-// `F:clip=NAME` opens a bundled demonstration clip (bundled_clips.h: skull, turns, pitch) as the Clips
+// `F:clip=NAME` opens a bundled demonstration clip (bundled_clips.h: skull, turns, pitch, twist) as the Clips
 // menu does.
 // The editor's steps (issue 21): `F:focus=K.FIELD` puts the keyboard focus into that field's text entry
 // of key K, as a Ctrl+click does (FIELD: a key_field_name of key_field.h: time, translation.x|y|z,

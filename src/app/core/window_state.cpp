@@ -101,4 +101,16 @@ void follow_clip(WindowState& s, const anim::Clip& clip) {
   s.clock = c;
 }
 
+void compare_cell_worlds(const WindowState& s, const anim::Clip& clip, const glm::mat4& world, float t,
+                         std::vector<glm::mat4>& worlds, std::vector<render::SkinMode>& skins) {
+  worlds.clear();
+  skins.clear();
+  if (s.compare_skin) {
+    skins.assign(kCompareSkinModes.begin(), kCompareSkinModes.end());
+    worlds.assign(skins.size(), world);
+  }
+  if (!s.compare) return;
+  for (anim::Method m : s.compare_methods) worlds.push_back(anim::world_matrix_with(clip, m, t));
+}
+
 }  // namespace qs::app

@@ -107,6 +107,10 @@ void toggle_compare(WindowState& s);
 void toggle_compare_skin(WindowState& s);
 // The compare grid's cells' labels: the methods with C, "LBS" and "DQS" with L, none in the single view.
 std::vector<render::CellLabel> compare_cell_labels(const WindowState& s);
+// This frame's compare cells at `t`: with L both skinnings at `world` (the clip's placement), with C one
+// world per method from `clip`; none in the single view. Cleared and refilled.
+void compare_cell_worlds(const WindowState& s, const anim::Clip& clip, const glm::mat4& world, float t,
+                         std::vector<glm::mat4>& worlds, std::vector<render::SkinMode>& skins);
 // The lab panel's checkbox for `m`: on appends it to compare_methods, off removes it, except the last
 // one (the grid always has a cell; the status line says so).
 void set_compare_method(WindowState& s, anim::Method m, bool on);

@@ -86,8 +86,6 @@ class WindowApp {
   void update_stats(double dt);
   void update_title();
   void build_overlay(const render::Camera& cam);
-  // The compare grid's world matrices at `t` and, with L, their skinnings (none outside compare mode).
-  void compare_cells(float t);
   void report_frame(bool drawn, bool trilinear);
   void report_stats();
   void snapshot();  // the report so far, for tests that wait on it (no-op without --report)
@@ -257,18 +255,6 @@ void WindowApp::build_overlay(const render::Camera& cam) {
   win_.set_ui_capture(overlay.wants_mouse(), overlay.wants_keyboard(), ImGui::GetIO().WantTextInput);
 }
 
-void WindowApp::compare_cells(float t) {
-  cell_worlds_.clear();
-  cell_skins_.clear();
-  if (state_.compare_skin) {
-    cell_skins_.assign(kCompareSkinModes.begin(), kCompareSkinModes.end());
-    cell_worlds_.assign(cell_skins_.size(), editor_.keys().world(t));
-  }
-  if (!state_.compare) return;
-  for (anim::Method m : state_.compare_methods)
-    cell_worlds_.push_back(anim::world_matrix_with(editor_.keys().clip(), m, t));
-}
-
 // What the frame just drawn adds to the report: its scene path, the compare grid, the first frame up.
 void WindowApp::report_frame(bool drawn, bool trilinear) {
   if (drawn) frame_stats_.count_scene_frame(gpu_.renderer().last_path(), trilinear);
@@ -364,7 +350,7 @@ bool WindowApp::frame(double dt) {
   drawn_generation_ = editor_.keys().generation();
   const bool trilinear = state_.interactive && moving;
   stats_.trilinear = trilinear;
-  compare_cells(t);
+  compare_cell_worlds(state_, editor_.keys().clip(), editor_.keys().world(t), t, cell_worlds_, cell_skins_);
   const render::FrameInput fi{.time = t,
                               .skull_world = editor_.keys().world(t),
                               .tag = target.presented(),
