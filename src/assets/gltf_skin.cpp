@@ -136,10 +136,8 @@ void merge_influences(Joints4& j, glm::vec4& w, Joints4 j1, const glm::vec4& w1,
   }
 }
 
-// The file's one warning about influences beyond 4 per vertex.
+// The file's one warning about influences beyond 4 per vertex (when some vertex lost one).
 std::string dropped_warning(const std::string& file, const Dropped& d) {
-  if (d.vertices == 0)
-    return file + ": JOINTS_1/WEIGHTS_1 read: no vertex has more than 4 influences above 0, none dropped";
   return file + ": " + std::to_string(d.vertices) + " of " + std::to_string(d.seen) +
          " vertices with JOINTS_1/WEIGHTS_1 have more than 4 influences: each keeps its 4 largest weights, "
          "renormalised; the largest weight dropped is " +
@@ -157,8 +155,10 @@ void read_influences(const tinygltf::Model& m, const tinygltf::Primitive& p, con
     const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
     const int ja = attribute(p, jn.c_str()), wa = attribute(p, wn.c_str());
     if (ja < 0 || wa < 0)
-      fail(file, what + ": has no " + (ja < 0 ? jn : wn) +
-                     " attribute (a skinned mesh needs JOINTS_0 and WEIGHTS_0, and JOINTS_1 with WEIGHTS_1)");
+      fail(file, what + ": has no " + (ja < 0 ? jn : wn) + " attribute (" +
+                     (set == 0 ? std::string("a skinned mesh needs JOINTS_0 and WEIGHTS_0")
+                               : std::string("JOINTS_1 and WEIGHTS_1 go together")) +
+                     ")");
     j = acc.joints(ja, at + " " + jn);
     w = acc.weights(wa, at + " " + wn);
     const auto same_count = [&](std::size_t count, const std::string& name) {
@@ -304,7 +304,7 @@ void read_skin(const tinygltf::Model& m, const std::string& file, GltfRig& rig, 
     append_influences(m, mesh.primitives[p], label(p), file, rig, dropped);
     append_primitive(m, mesh.primitives[p], label(p), file, rig.mesh);
   }
-  if (dropped.seen > 0) rig.warnings.push_back(dropped_warning(file, dropped));
+  if (dropped.vertices > 0) rig.warnings.push_back(dropped_warning(file, dropped));
   // A primitive without normals or UVs leaves the lists short: computed for the whole mesh instead.
   if (rig.mesh.normals.size() != rig.mesh.positions.size()) rig.mesh.normals.clear();
   if (rig.mesh.uvs.size() != rig.mesh.positions.size()) rig.mesh.uvs.clear();

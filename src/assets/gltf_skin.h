@@ -69,9 +69,12 @@ bool is_node_tree(const GltfRig& rig);
 // joint node outside the scene, inverseBindMatrices that are not MAT4 float, one per joint, finite and
 // invertible; JOINTS_0 not VEC4 UNSIGNED_BYTE/SHORT, WEIGHTS_0 not VEC4 float or normalized
 // UNSIGNED_BYTE/SHORT, either missing or not one per vertex, a joint index outside the skin (with a
-// weight above 0), weights that are negative, not finite or sum to 0; everything load_gltf_animation
-// refuses in the animation's channels, and whatever tinygltf and the accessor checks refuse. Memory:
-// what the accessors' counts imply is checked against the file's size before anything is allocated.
+// weight above 0), weights that are negative, not finite or sum to 0, and the same for JOINTS_1 /
+// WEIGHTS_1 when either is there (one without the other is refused; each vertex keeps its 4 largest of
+// the 8 weights, renormalised, and one warning says how many vertices lost an influence); everything
+// load_gltf_animation refuses in the animation's channels, and whatever tinygltf and the accessor checks
+// refuse. Memory: what the accessors' counts imply is checked against the file's size before anything is
+// allocated.
 GltfRig read_gltf_rig(std::string_view bytes, const std::string& name, const std::filesystem::path& base_dir,
                       const AnimationSelection& selection = {}, bool as_model = false);
 GltfRig load_gltf_rig(const std::filesystem::path& path, const AnimationSelection& selection = {});

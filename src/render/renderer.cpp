@@ -417,6 +417,9 @@ void Renderer::complete(Frame& f, std::uint32_t slot, Target& target) {
 }
 
 bool Renderer::render_frame(Target& target, const FrameInput& in) {
+  if (!in.cell_skins.empty() && in.cell_skins.size() != in.cells.size())  // before anything is acquired
+    throw gpu::Error("compare mode: " + std::to_string(in.cell_skins.size()) + " cell skinnings for " +
+                     std::to_string(in.cells.size()) + " cells");
   const std::uint32_t slot = static_cast<std::uint32_t>(frame_number_ % kFramesInFlight);
   Frame& f = frames_[slot];
   complete(f, slot, target);
@@ -426,9 +429,6 @@ bool Renderer::render_frame(Target& target, const FrameInput& in) {
   const StaticKey key = update(f, in);
   skin_mode_ = in.skin;
   cell_skins_.assign(in.cell_skins.begin(), in.cell_skins.end());
-  if (!cell_skins_.empty() && cell_skins_.size() != in.cells.size())
-    throw gpu::Error("compare mode: " + std::to_string(cell_skins_.size()) + " cell skinnings for " +
-                     std::to_string(in.cells.size()) + " cells");
   const bool dqs = in.skin == SkinMode::kDqs ||
                    std::find(cell_skins_.begin(), cell_skins_.end(), SkinMode::kDqs) != cell_skins_.end();
   if (skin_) skin_->update(slot, in.palette, dqs);

@@ -73,7 +73,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Waits for the next frame slot (UINT64_MAX), reports its previous frame to target.completed, then
-  // updates, records and submits this frame. Returns false if the target skipped the frame.
+  // updates, records and submits this frame. Returns false if the target skipped the frame. Throws
+  // gpu::Error, before anything is acquired, when in.cell_skins is neither empty nor one per cell.
   bool render_frame(Target& target, const FrameInput& in);
   // Waits for every frame still in flight, oldest first, and reports each to target.completed.
   void finish(Target& target);

@@ -172,9 +172,10 @@ if(XVFB_RUN)
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
   # The Clips menu's twist clip brings the twist rig (issue 22): the skull window opens it through the
   # script hook at frame 2 and presses K at 5 (the last frame: `render --keyframes twist --skin dqs`, and
-  # the report names the rig); a second run goes back to the skull (its bytes at t = 0).
+  # the report names the rig); a second run turns L on with the rig, then goes back to the skull (its
+  # bytes at t = 0, L's grid gone with the skin).
   add_test(NAME window.twist_clip_brings_the_rig
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "cd \"$2\" && rm -f tw_win.png tw_render.png tw_back.png tw_skull.png tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,5:key=K --validate --screenshot tw_win.png --report tw.json && \"$0\" render --keyframes twist --skin dqs --size 320x240 --time 0 --validate --out tw_render.png && \"$1\" tw_win.png tw_render.png && grep -q '\"model\": \".*twist_rig.glb\"' tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,5:clip=skull --validate --screenshot tw_back.png && \"$0\" render --size 320x240 --time 0 --validate --out tw_skull.png && \"$1\" tw_back.png tw_skull.png"
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "cd \"$2\" && rm -f tw_win.png tw_render.png tw_back.png tw_skull.png tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,5:key=K --validate --screenshot tw_win.png --report tw.json && \"$0\" render --keyframes twist --skin dqs --size 320x240 --time 0 --validate --out tw_render.png && \"$1\" tw_win.png tw_render.png && grep -q '\"model\": \".*twist_rig.glb\"' tw.json && \"$0\" --size 320x240 --paused --frames 8 --script-window 2:clip=twist,3:key=L,5:clip=skull --validate --screenshot tw_back.png --report tw_back.json && \"$0\" render --size 320x240 --time 0 --validate --out tw_skull.png && \"$1\" tw_back.png tw_skull.png && grep -q '\"methods\": \\[\\]' tw_back.json"
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
   set_tests_properties(window.twist_clip_brings_the_rig PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 180)

@@ -39,8 +39,10 @@ using qs::render::CellRect;
 const fs::path kSourceClips = fs::path(QS_SOURCE_ASSETS) / "animations";
 
 TEST(BundledClips, NamesAndFilesAreFound) {
-  ASSERT_EQ(qs::app::bundled_clips().size(), 3u);
+  ASSERT_EQ(qs::app::bundled_clips().size(), 4u);
   EXPECT_STREQ(qs::app::bundled_clips()[0].name, "skull");  // the default clip first
+  EXPECT_EQ(qs::app::bundled_clips()[0].model, nullptr);    // the skull's clip: the skull
+  EXPECT_STREQ(qs::app::find_bundled_clip("twist")->model, "models/twist_rig.glb");
   EXPECT_STREQ(qs::app::find_bundled_clip("turns")->name, "turns");
   EXPECT_STREQ(qs::app::find_bundled_clip("pitch.json")->name, "pitch");
   EXPECT_FALSE(qs::app::find_bundled_clip("nosuch"));
@@ -107,8 +109,9 @@ TEST(BundledClips, ScriptStepNamesABundledClip) {
     qs::app::parse_script("3:clip=nosuch");
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "--script-window: unknown clip 'nosuch' in '3:clip=nosuch' (bundled: skull, turns, pitch, twist)");
+    EXPECT_STREQ(
+        e.what(),
+        "--script-window: unknown clip 'nosuch' in '3:clip=nosuch' (bundled: skull, turns, pitch, twist)");
   }
 }
 

@@ -258,7 +258,7 @@ int run_render(const RenderCliOptions& o) {
   const bool sequence = !o.frames.empty();
   const std::vector<anim::Method> methods =
       o.compare.empty() ? std::vector<anim::Method>{} : parse_method_list(o.compare);
-  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, o.scene.model);
+  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, scene_model(o.scene));
       !why.empty()) {
     std::fprintf(stderr, "quatskull render: %s\n", why.c_str());
     return kExitUsage;
@@ -277,7 +277,7 @@ int run_render(const RenderCliOptions& o) {
   if (!grid_fits(o, methods)) return kExitUsage;
   if (sequence && media::video_format_for(o.out)) return run_media(o, methods, o.out, false);
   SceneAssets a = load_scene_assets(o.scene);
-  require_skin_to_compare(o.compare_skin, o.scene.model, a.skin != nullptr);
+  require_skin_to_compare(o.compare_skin, scene_model(o.scene), a.skin != nullptr);
   const anim::Clip& clip = a.clip;
   Frames frames =
       sequence ? sequence_frames(o, clip)

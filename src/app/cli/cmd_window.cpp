@@ -9,6 +9,7 @@
 #include "app/core/compare_options.h"
 #include "app/core/exit_codes.h"
 #include "app/core/output_check.h"
+#include "app/core/scene_assets.h"
 #include "app/core/window_report.h"
 #include "app/window/overlay_panels.h"
 #include "app/window/window_app.h"
@@ -31,7 +32,7 @@ std::string window_output_problem(const WindowOptions& o) {
 }
 
 int run_window_checked(const WindowOptions& o) {
-  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, o.scene.model);
+  if (const std::string why = compare_skin_usage_problem(o.compare_skin, o.compare, scene_model(o.scene));
       !why.empty()) {
     std::fprintf(stderr, "quatskull: %s\n", why.c_str());
     return kExitUsage;

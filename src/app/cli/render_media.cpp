@@ -104,7 +104,7 @@ struct Prepared {
 
 Prepared prepare(const MediaRequest& r) {
   Prepared p{load_scene_assets(r.scene), {}};
-  require_skin_to_compare(r.compare_skin, r.scene.model, p.assets.skin != nullptr);
+  require_skin_to_compare(r.compare_skin, scene_model(r.scene), p.assets.skin != nullptr);
   const anim::Clip& clip = p.assets.clip;
   for (long long f = r.start; f < r.end; f += r.step)
     p.times.push_back(anim::fixed_step_time(f, 1.0 / r.fps, clip.start_time(), clip.end_time(), clip.loop()));

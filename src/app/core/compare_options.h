@@ -30,7 +30,8 @@ CLI::Validator method_list_check();
 inline constexpr std::array<render::SkinMode, 2> kCompareSkinModes{render::SkinMode::kLbs,
                                                                    render::SkinMode::kDqs};
 // Before any loading: why --compare-skin (`compare_skin`) cannot go with --compare `compare` (both make
-// the grid's cells) or without a --model (the skull has no skin), a usage error (exit 2); "" when it can.
+// the grid's cells) or without a model (`model`: app::scene_model, --model or a bundled clip's; the skull
+// has no skin), a usage error (exit 2); "" when it can.
 std::string compare_skin_usage_problem(bool compare_skin, const std::string& compare,
                                        const std::string& model);
 // The capture's compare_skin cells: kCompareSkinModes with --compare-skin, else none.

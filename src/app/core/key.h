@@ -26,7 +26,7 @@ enum class Key {
   kV,
   kK,
   kN,  // the next bundled clip (the Clips menu)
-  kL,
+  kL,  // LBS | DQS side by side (--compare-skin)
   // Chords: a key with modifiers, named with '+' ("Ctrl+Shift+Z").
   kCtrlZ,       // undo
   kCtrlShiftZ,  // redo

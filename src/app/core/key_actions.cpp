@@ -10,6 +10,31 @@ void apply_chord(Key k, WindowState& state) {
   state.want_redo = state.want_redo || k == Key::kCtrlShiftZ || k == Key::kCtrlY;
   state.want_save = state.want_save || k == Key::kCtrlS;
 }
+// The display toggles: what is drawn and how, not the clock or the camera.
+void apply_toggle(Key k, WindowState& state) {
+  switch (k) {
+    case Key::kM:
+      state.show_path = !state.show_path;
+      break;
+    case Key::kV:
+      state.rotation_display = next_display(state.rotation_display);
+      break;
+    case Key::kK:  // a skinned model: LBS <-> DQS (nothing to switch without one)
+      if (state.has_skin) state.skin_dqs = !state.skin_dqs;
+      break;
+    case Key::kL:
+      toggle_compare_skin(state);
+      break;
+    case Key::kI:
+      toggle_interactive(state);
+      break;
+    case Key::kTab:
+      state.show_panels = !state.show_panels;
+      break;
+    default:
+      break;
+  }
+}
 }  // namespace
 
 void apply_key(Key k, WindowState& state, CameraController& camera) {
@@ -55,22 +80,12 @@ void apply_key(Key k, WindowState& state, CameraController& camera) {
       state.want_screenshot = true;
       break;
     case Key::kM:
-      state.show_path = !state.show_path;
-      break;
     case Key::kV:
-      state.rotation_display = next_display(state.rotation_display);
-      break;
-    case Key::kK:  // a skinned --model: LBS <-> DQS (nothing to switch without one)
-      if (state.has_skin) state.skin_dqs = !state.skin_dqs;
-      break;
+    case Key::kK:
     case Key::kL:
-      toggle_compare_skin(state);
-      break;
     case Key::kI:
-      toggle_interactive(state);
-      break;
     case Key::kTab:
-      state.show_panels = !state.show_panels;
+      apply_toggle(k, state);
       break;
   }
 }

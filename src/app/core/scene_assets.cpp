@@ -91,7 +91,7 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
 
 SceneAssets load_scene_assets(const SceneCliOptions& given) {
   SceneCliOptions o = given;
-  if (o.model.empty()) o.model = bundled_model_for(o.keyframes);  // the twist clip brings its rig
+  o.model = scene_model(given);  // the twist clip brings its rig
   SceneAssets a;
   a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
   std::optional<assets::SkinnedModel> skinned = load_skinned(o);
@@ -135,6 +135,10 @@ render::RendererOptions renderer_options(const SceneCliOptions& o) {
   r.shader_dir = shader_dir();
   r.static_cache = !o.no_static_cache;
   return r;
+}
+
+std::string scene_model(const SceneCliOptions& o) {
+  return o.model.empty() ? bundled_model_for(o.keyframes) : o.model;
 }
 
 }  // namespace qs::app

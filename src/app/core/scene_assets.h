@@ -35,5 +35,8 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
 SceneAssets load_scene_assets(const SceneCliOptions& o);
 
 render::RendererOptions renderer_options(const SceneCliOptions& o);
+// The model the scene draws: --model, else the bundled clip's own (bundled_model_for: twist brings the
+// twist rig), else "" (the skull).
+std::string scene_model(const SceneCliOptions& o);
 
 }  // namespace qs::app

@@ -39,7 +39,7 @@ void toggle_compare(WindowState& s) {
 }
 
 void toggle_compare_skin(WindowState& s) {
-  if (!s.has_skin) {
+  if (!s.has_skin && !s.compare_skin) {
     s.status = "LBS | DQS: the model has no skin (start with a skinned --model, e.g. twist_rig.glb)";
     return;
   }
@@ -105,7 +105,7 @@ void compare_cell_worlds(const WindowState& s, const anim::Clip& clip, const glm
                          std::vector<glm::mat4>& worlds, std::vector<render::SkinMode>& skins) {
   worlds.clear();
   skins.clear();
-  if (s.compare_skin) {
+  if (s.compare_skin && s.has_skin) {
     skins.assign(kCompareSkinModes.begin(), kCompareSkinModes.end());
     worlds.assign(skins.size(), world);
   }

@@ -57,15 +57,16 @@ void record_panel(std::vector<PanelRect>& out, const char* name) {
   out.push_back({name, p.x, p.y, sz.x, sz.y});
 }
 
-// Interactive mode (the I key) as a small checkbox after the stats, on their line when it fits within
-// `wrap`: it hides a few hundred pixels of the scene, where a row of its own in the timeline strip would
-// hide a whole 800-pixel-wide row (the overlay's 20 % budget at 800x600, tests/window).
 // The overlay's switch for L: LBS | DQS side by side.
 void compare_skin_toggle(WindowState& s) {
   bool on = s.compare_skin;
   if (ImGui::Checkbox("LBS | DQS", &on)) toggle_compare_skin(s);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the same pose skinned both ways, side by side (L)");
 }
+
+// Interactive mode (the I key) as a small checkbox after the stats, on their line when it fits within
+// `wrap`: it hides a few hundred pixels of the scene, where a row of its own in the timeline strip would
+// hide a whole 800-pixel-wide row (the overlay's 20 % budget at 800x600, tests/window).
 
 void interactive_toggle(WindowState& s, float wrap) {
   const char* label = "interactive";

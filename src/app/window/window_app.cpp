@@ -136,7 +136,7 @@ WindowApp::WindowApp(const WindowOptions& o, gpu::Context& ctx, GlfwWindow& win,
       idle_(!o.no_idle && o.frames == 0),
       drawn_generation_(keys.generation()),
       skin_(assets.skin),
-      model_(o.scene.model.empty() ? bundled_model_for(o.scene.keyframes) : o.scene.model),
+      model_(scene_model(o.scene)),
       gpu_(ctx, win, assets, renderer_options(o.scene), !o.no_vsync) {
   state_.msaa = o.scene.msaa;
   state_.has_skin = skin_ != nullptr;
@@ -163,7 +163,7 @@ void WindowApp::handle_keys() {
 void WindowApp::follow_clip_model() {
   SceneCliOptions so = o_.scene;
   so.keyframes = editor_.keys().path().string();
-  if (so.model.empty()) so.model = bundled_model_for(so.keyframes);
+  so.model = scene_model(so);
   if (so.model == model_) return;
   std::string error;
   if (!gpu_.load_scene(ctx_, so, state_.msaa, skin_, error)) {
@@ -171,6 +171,7 @@ void WindowApp::follow_clip_model() {
     return;
   }
   state_.has_skin = skin_ != nullptr;
+  if (!state_.has_skin) state_.compare_skin = state_.skin_dqs = false;  // L's grid needs a skin
   model_ = so.model;
 }
 
@@ -460,7 +461,7 @@ int run_window(const WindowOptions& o) {
   if (!problem.empty()) throw NoDisplayError(problem);
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
-  require_skin_to_compare(o.compare_skin, o.scene.model, assets.skin != nullptr);
+  require_skin_to_compare(o.compare_skin, scene_model(o.scene), assets.skin != nullptr);
   LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
                      {o.scene.animation, o.scene.node});
   // Never the bundled file: edits of a bundled clip are saved to the user's copy of it.

@@ -86,8 +86,12 @@ bool WindowGpu::load_scene(const gpu::Context& ctx, const SceneCliOptions& so, s
   render::RendererOptions ro = renderer_options(so);
   ro.extent = renderer_->extent();
   ro.msaa = msaa;
-  renderer_.reset();  // its device memory goes before the new renderer's is taken
-  renderer_ = std::make_unique<render::Renderer>(ctx, std::move(next.scene), next.textures, ro);
+  try {  // built before the old one goes: a renderer that cannot be made leaves the old scene drawing
+    renderer_ = std::make_unique<render::Renderer>(ctx, std::move(next.scene), next.textures, ro);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
   skin = next.skin;
   return true;
 }

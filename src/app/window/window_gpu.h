@@ -38,7 +38,8 @@ class WindowGpu {
   // back) in place of the renderer's: load_scene_assets, then the frames in flight finish (pending
   // screenshots are written) and a renderer for it replaces the old one at the current size and `msaa`,
   // the swapchain, target and overlay kept; `skin` becomes its skinned model's player (null: none).
-  // False, with `error`, when the assets cannot be loaded: nothing changed.
+  // False, with `error`, when the assets cannot be loaded or the new renderer cannot be made: the old
+  // renderer keeps drawing the old scene.
   bool load_scene(const gpu::Context& ctx, const SceneCliOptions& so, std::uint32_t msaa,
                   std::shared_ptr<SkinPlayer>& skin, std::string& error);
   // The stats line's GPU facts: size, samples, present mode, frames, recreations, CPU time, scene path.
