@@ -157,6 +157,13 @@ add_test(NAME render.tree_dqs_same_bytes_as_lbs
   COMMAND sh -c "\"$0\" render --validate --model \"$3\" --animation all --skin lbs --size 320x240 --time 5.5 --out \"$2/tree_lbs.png\" && \"$0\" render --validate --model \"$3\" --animation all --skin dqs --size 320x240 --time 5.5 --out \"$2/tree_dqs.png\" && \"$1\" \"$2/tree_lbs.png\" \"$2/tree_dqs.png\""
   $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
 set_tests_properties(render.tree_dqs_same_bytes_as_lbs PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+# An .m3d --keyframes is the model, as in `pose` (its clips on its own skeleton, the default clip placing
+# it): the bytes of the same file given as --model; with another --model it is refused (exit 1).
+add_test(NAME render.m3d_keyframes_is_the_model
+  COMMAND sh -c "\"$0\" render --keyframes \"$3\" --animation Take1 --time 5.04 --size 160x120 --out \"$2/m3d_kf.png\" && \"$0\" render --model \"$3\" --animation Take1 --time 5.04 --size 160x120 --out \"$2/m3d_model.png\" && \"$1\" \"$2/m3d_kf.png\" \"$2/m3d_model.png\""
+  $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/data/m3d/three_bone.m3d)
+set_tests_properties(render.m3d_keyframes_is_the_model PROPERTIES LABELS render ENVIRONMENT "${render_env}" TIMEOUT 120)
+qs_render_exit(m3d_keyframes_other_model_exit1 1 "${render_env}" render --keyframes ${PROJECT_SOURCE_DIR}/tests/data/m3d/three_bone.m3d --model ${PROJECT_SOURCE_DIR}/assets/models/twist_rig.glb --out ${out}/m3d_other.png)
 # The bundled twist clip brings its rig without --model: the bytes of the rig given by hand.
 add_test(NAME render.twist_clip_brings_the_rig
   COMMAND sh -c "\"$0\" render --keyframes twist --time 1 --size 320x240 --out \"$2/tw_name.png\" && \"$0\" render --model \"$3/models/twist_rig.glb\" --keyframes \"$3/animations/twist.json\" --time 1 --size 320x240 --out \"$2/tw_hand.png\" && \"$1\" \"$2/tw_name.png\" \"$2/tw_hand.png\""

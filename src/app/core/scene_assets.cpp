@@ -90,8 +90,7 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
 }
 
 SceneAssets load_scene_assets(const SceneCliOptions& given) {
-  SceneCliOptions o = given;
-  o.model = scene_model(given);  // the twist clip brings its rig
+  const SceneCliOptions o = resolved_scene(given);
   SceneAssets a;
   a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
   std::optional<assets::SkinnedModel> skinned = load_skinned(o);
@@ -137,8 +136,23 @@ render::RendererOptions renderer_options(const SceneCliOptions& o) {
   return r;
 }
 
+SceneCliOptions resolved_scene(const SceneCliOptions& given) {
+  SceneCliOptions o = given;
+  if (is_m3d_path(o.keyframes)) {
+    std::error_code ec;
+    if (!o.model.empty() && !std::filesystem::equivalent(o.model, o.keyframes, ec))
+      throw std::runtime_error("--keyframes " + o.keyframes +
+                               ": an .m3d file plays its own clips on its own " + "model, not on --model " +
+                               o.model + " (give the .m3d as --model, or leave " + "--model out)");
+    o.model = o.keyframes;
+    o.keyframes.clear();  // the default clip places it, as it places the skull
+  }
+  if (o.model.empty()) o.model = bundled_model_for(o.keyframes);
+  return o;
+}
+
 std::string scene_model(const SceneCliOptions& o) {
-  return o.model.empty() ? bundled_model_for(o.keyframes) : o.model;
+  return resolved_scene(o).model;
 }
 
 }  // namespace qs::app

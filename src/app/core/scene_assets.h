@@ -31,12 +31,17 @@ std::function<std::span<const glm::mat4>(float)> palette_source(const SceneAsset
 // stand-ins (missing default skull or textures) to stderr. A .gltf/.glb --model with a skinned mesh
 // (selected animation: --animation) stands in for the skull, fitted into the default skull's box
 // (skin_player.h); --animation then chooses inside the keyframes file only when that is glTF too.
-// Without --model, a bundled clip made for a model of its own (bundled_clips.h: twist) brings that model.
+// Without --model, a bundled clip made for a model of its own (bundled_clips.h: twist) brings that model,
+// and an .m3d --keyframes is the model (resolved_scene).
 SceneAssets load_scene_assets(const SceneCliOptions& o);
 
 render::RendererOptions renderer_options(const SceneCliOptions& o);
-// The model the scene draws: --model, else the bundled clip's own (bundled_model_for: twist brings the
-// twist rig), else "" (the skull).
+// The scene options as load_scene_assets reads them: an .m3d --keyframes is the model (its clips play on
+// its own skeleton, as in `pose`; --animation picks one) and the default clip places it; without a
+// --model a bundled clip's own model (bundled_model_for: twist brings the twist rig). Throws
+// std::runtime_error (exit 1) for an .m3d --keyframes with another --model.
+SceneCliOptions resolved_scene(const SceneCliOptions& o);
+// resolved_scene(o).model: "" for the skull.
 std::string scene_model(const SceneCliOptions& o);
 
 }  // namespace qs::app

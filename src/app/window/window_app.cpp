@@ -462,7 +462,7 @@ int run_window(const WindowOptions& o) {
   parse_script(o.script);  // a bad test hook fails before anything opens
   SceneAssets assets = load_scene_assets(o.scene);
   require_skin_to_compare(o.compare_skin, scene_model(o.scene), assets.skin != nullptr);
-  LiveKeyframes keys(keyframes_path(o.scene.keyframes), std::move(assets.clip), stderr,
+  LiveKeyframes keys(keyframes_path(resolved_scene(o.scene).keyframes), std::move(assets.clip), stderr,
                      {o.scene.animation, o.scene.node});
   // Never the bundled file: edits of a bundled clip are saved to the user's copy of it.
   if (const std::optional<BundledClip> b = bundled_clip_of(keys.path())) keys.set_save_path(user_copy_of(*b));
