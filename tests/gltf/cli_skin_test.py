@@ -11,6 +11,7 @@
 """
 import json
 import os
+import struct
 import subprocess
 import sys
 import tempfile
@@ -134,6 +135,45 @@ class TreeExportTest(unittest.TestCase):
         self.assertEqual(position["count"], 48)
         for got, want in zip(position["min"] + position["max"], [0.7, 0.2, -2.15, 1.3, 0.8, 0.3]):
             self.assertAlmostEqual(got, want, places=6)
+
+
+class M3dExportTest(unittest.TestCase):
+    def test_export_of_an_m3d_keeps_its_own_winding(self):
+        # render rewinds marker.m3d's scene mesh for the book's mirrored placement (app::wind_for_world);
+        # export carries no mirror, so every exported triangle must still wind along its normals, as the
+        # hand-made file does (glTF: counter-clockwise front, cross(b - a, c - a) along the normal).
+        m3d = os.path.join(DATA, "..", "..", "data", "m3d", "marker.m3d")
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "marker.glb")
+            code, _, err = run("export", "--model", m3d, "--out", out)
+            self.assertEqual(code, 0, err)
+            with open(out, "rb") as f:
+                glb = f.read()
+        length = int.from_bytes(glb[12:16], "little")
+        doc = json.loads(glb[20:20 + length])
+        binary = glb[20 + length + 8:]
+        prim = doc["meshes"][0]["primitives"][0]
+
+        def read(index, comps, fmt):
+            acc = doc["accessors"][index]
+            view = doc["bufferViews"][acc["bufferView"]]
+            start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+            size = struct.calcsize(fmt)
+            flat = [struct.unpack_from(fmt, binary, start + i * size)[0] for i in range(acc["count"] * comps)]
+            return [flat[i:i + comps] for i in range(0, len(flat), comps)]
+
+        pos = read(prim["attributes"]["POSITION"], 3, "<f")
+        nrm = read(prim["attributes"]["NORMAL"], 3, "<f")
+        fmt = {5121: "<B", 5123: "<H", 5125: "<I"}[doc["accessors"][prim["indices"]]["componentType"]]
+        idx = [i[0] for i in read(prim["indices"], 1, fmt)]
+        self.assertEqual(len(idx), 12)
+        for t in range(0, len(idx), 3):
+            a, b, c = (pos[i] for i in idx[t:t + 3])
+            e1 = [b[k] - a[k] for k in range(3)]
+            e2 = [c[k] - a[k] for k in range(3)]
+            cross = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+            n = nrm[idx[t]]
+            self.assertGreater(sum(cross[k] * n[k] for k in range(3)), 0, f"triangle {t // 3} winds against its normal")
 
 
 class CheckListingTest(unittest.TestCase):

@@ -14,6 +14,7 @@
 #include "assets/gltf_export.h"
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
+#include "assets/skinned_load.h"
 
 namespace qs::app {
 
@@ -37,17 +38,22 @@ const char* interpolation_name(const anim::Clip& clip, anim::Path p) {
 }
 
 int run_export(const ExportOptions& o) {
-  SceneAssets a = load_scene_assets(o.scene);
+  const SceneCliOptions so = resolved_scene(o.scene);  // the model an .m3d or bundled --keyframes brings
+  SceneAssets a = load_scene_assets(so);
   const render::Scene& s = a.scene;
   std::size_t item = 0;
   while (item < s.items.size() && !s.items[item].animated) ++item;
   if (item == s.items.size()) throw std::runtime_error("export: the scene has no animated item");
   // A glTF node tree is drawn as a skin over node-space vertices; its export stays the scene merged at
-  // rest by the mesh loader, as before trees were played.
-  const bool tree = a.skin && is_gltf_path(o.scene.model) &&
-                    assets::is_node_tree(assets::load_gltf_rig(o.scene.model, {o.scene.animation, ""}));
-  const assets::Mesh rest = tree ? assets::load_mesh(o.scene.model) : assets::Mesh{};
-  const assets::Mesh& mesh = tree ? rest : s.meshes[s.items[item].mesh];
+  // rest by the mesh loader, as before trees were played. An .m3d's scene mesh may be rewound for the
+  // book's mirrored placement (app::wind_for_world), which the export does not carry: its file's own
+  // triangles go out.
+  const bool tree = a.skin && is_gltf_path(so.model) &&
+                    assets::is_node_tree(assets::load_gltf_rig(so.model, {so.animation, ""}));
+  const assets::Mesh rest = tree                    ? assets::load_mesh(so.model)
+                            : is_m3d_path(so.model) ? assets::load_skinned_model(so.model).mesh
+                                                    : assets::Mesh{};
+  const assets::Mesh& mesh = tree || is_m3d_path(so.model) ? rest : s.meshes[s.items[item].mesh];
   const render::Material& m = s.materials[s.items[item].material];
   assets::ExportMaterial mat;
   mat.name = m.name;
@@ -55,8 +61,7 @@ int run_export(const ExportOptions& o) {
   mat.roughness = m.roughness;
   mat.fresnel_r0 = m.fresnel_r0;
   // The keyframes file's own text goes into the extras too, so that its forms survive the round trip.
-  const std::string json =
-      authored_json(keyframes_path(o.scene.keyframes), a.clip, {o.scene.animation, o.scene.node});
+  const std::string json = authored_json(keyframes_path(so.keyframes), a.clip, {so.animation, so.node});
   assets::export_glb(o.out, mesh, mat, a.clip, {}, json);
   std::printf(
       "%s: wrote %zu vertices, %zu triangles, material '%s', animation 'skull' (translation %s, rotation %s, "
