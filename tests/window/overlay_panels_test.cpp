@@ -122,6 +122,36 @@ TEST(OverlayPanels, StatsLineCheckboxTogglesInteractiveMode) {
   EXPECT_TRUE(o.state.interactive);
 }
 
+TEST(OverlayPanels, WithASkinTheStatsLineSwitchesLbsAndDqs) {
+  HeadlessOverlay o;
+  o.state.has_skin = true;  // a skinned model: the skinning switch under the stats
+  o.frame(-1000, -1000, false);
+  const PanelRect stats = stats_panel(o.frame(-1000, -1000, false));
+  // Click every 3 pixels over the stats panel until one picks DQS; then a click that picks LBS again.
+  float dqs_x = -1, dqs_y = -1;
+  for (float y = stats.y + 1; y < stats.y + stats.height && dqs_x < 0; y += 3)
+    for (float x = stats.x + 1; x < stats.x + stats.width && dqs_x < 0; x += 3) {
+      o.click(x, y);
+      if (o.state.skin_dqs) dqs_x = x, dqs_y = y;
+      o.state.interactive = true;  // a click on the interactive checkbox is not what is tested here
+      o.state.compare_skin = false;
+    }
+  ASSERT_GE(dqs_x, 0.0f) << "no click on the stats line picked DQS";
+  o.click(dqs_x, dqs_y);
+  EXPECT_TRUE(o.state.skin_dqs);  // a radio button: clicking DQS again keeps DQS
+  bool lbs = false;
+  for (float x = stats.x + 1; x < dqs_x && !lbs; x += 3) {  // LBS sits left of DQS on the same line
+    o.click(x, dqs_y);
+    lbs = !o.state.skin_dqs;
+  }
+  EXPECT_TRUE(lbs) << "no click left of DQS picked LBS";
+  // Without a skin there is nothing to switch: the same click changes nothing.
+  o.state.has_skin = false;
+  o.frame(-1000, -1000, false);
+  o.click(dqs_x, dqs_y);
+  EXPECT_FALSE(o.state.skin_dqs);
+}
+
 TEST(OverlayPanels, TextOfTheStatsLineIsNotAToggle) {
   HeadlessOverlay o;
   o.frame(-1000, -1000, false);

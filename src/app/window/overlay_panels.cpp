@@ -92,6 +92,18 @@ void shadowed_text(const char* text, float wrap) {
   ImGui::PopTextWrapPos();
 }
 
+// The overlay's switch for K: "skinning  (o) LBS  ( ) DQS" (a skinned model's vertex shader).
+void skin_switch(WindowState& s) {
+  shadowed_text("skinning", 200.0f);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("LBS", !s.skin_dqs)) s.skin_dqs = false;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("linear blend skinning (K switches)");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("DQS", s.skin_dqs)) s.skin_dqs = true;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("dual-quaternion skinning: keeps a twisted joint's volume (K)");
+}
+
 // One line of stats at the top left, as shadowed text without a panel behind it (it hides less of the
 // scene), the interactive-mode toggle, and the live rotation `live` as q = (x, y, z, w) and as axis and
 // angle; wraps before the side panel. The window takes mouse input for the toggle, so a drag that starts
@@ -109,10 +121,11 @@ void stats_line(WindowState& s, const WindowStats& st, const math::Quat* live, I
     const float wrap = std::max(40.0f, max_width - 2 * ImGui::GetStyle().WindowPadding.x);
     shadowed_text(text.c_str(), wrap);
     if (!compact) interactive_toggle(s, wrap);
-    if (s.has_skin)
+    if (s.has_skin && compact)
       shadowed_text(
           s.skin_dqs ? "skinning: DQS (dual quaternions)  K: LBS" : "skinning: LBS (linear blend)  K: DQS",
           wrap);
+    if (s.has_skin && !compact) skin_switch(s);
     if (s.has_skin && !compact) compare_skin_toggle(s);
     // The rotation drawn this frame (issue 21): the quaternion slerp produced, then its axis and angle.
     if (live) {
