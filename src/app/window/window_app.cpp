@@ -351,9 +351,10 @@ bool WindowApp::frame(double dt) {
   drawn_generation_ = editor_.keys().generation();
   const bool trilinear = state_.interactive && moving;
   stats_.trilinear = trilinear;
-  compare_cell_worlds(state_, editor_.keys().clip(), editor_.keys().world(t), t, cell_worlds_, cell_skins_);
+  const glm::mat4 world = editor_.keys().world(t);  // sampled once: the single view and L's cells
+  compare_cell_worlds(state_, editor_.keys().clip(), world, t, cell_worlds_, cell_skins_);
   const render::FrameInput fi{.time = t,
-                              .skull_world = editor_.keys().world(t),
+                              .skull_world = world,
                               .tag = target.presented(),
                               .camera = &cam,
                               .trilinear = trilinear,
