@@ -10,6 +10,10 @@
 // 0: linear blend skinning; 1: dual-quaternion skinning, every joint rigid; 2: dual-quaternion
 // skinning with the per-vertex LBS fallback for joints that are not (render::SkinningResources).
 layout(constant_id = 0) const uint kSkinMode = 0;
+// Influences read per vertex, 1 to 4: the mesh's most (past its last weighted one a vertex's
+// influences all have weight 0, so they add nothing), so a mesh of one or two influences per vertex
+// reads no palette entries it does not use.
+layout(constant_id = 1) const int kInfluences = 4;
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -21,27 +25,27 @@ layout(location = 0) out vec3 out_position_w;
 layout(location = 1) out vec3 out_normal_w;
 layout(location = 2) out vec2 out_uv;
 
-struct Joint {
-  vec4 rows[3];  // world x inverse bind, its top three rows (the matrix is affine)
-  vec4 real;     // its unit dual quaternion r + εd (x, y, z, w), DQS frames only
-  vec4 dual;
-  uvec4 flags;   // x: 1 when the matrix is rigid, DQS frames only
-};
-layout(set = 2, binding = 0, std430) readonly buffer Palette { Joint joints[]; } palette;
+// The palette, a uniform texel buffer of RGBA32F texels: joint j is texels 6j to 6j + 5 (GpuJoint):
+// the top three rows of world x inverse bind (the matrix is affine), then for DQS frames its unit dual
+// quaternion r + εd (x, y, z, w) and its rigid flag (x: 1.0 when rigid). A texel fetch rather than a
+// storage-buffer read because lavapipe loads each lane's scalar of a storage buffer at a varying index
+// in a loop, and fetches a texel per lane in one gather: LBS of a 20k-vertex mesh costs half as much
+// over the unskinned frame (docs/performance.md).
+layout(set = 2, binding = 0) uniform samplerBuffer palette;
+vec4 joint_row(uint j, int r) { return texelFetch(palette, int(j) * 6 + r); }
+vec4 joint_real(uint j) { return texelFetch(palette, int(j) * 6 + 3); }
+vec4 joint_dual(uint j) { return texelFetch(palette, int(j) * 6 + 4); }
+bool joint_rigid(uint j) { return texelFetch(palette, int(j) * 6 + 5).x != 0.0; }
 
 // LBS: M = Σ wᵢ·palette[jᵢ]; p' = M·p, n' = M₃ₓ₃·n (M as its three rows).
 void skin_lbs(out vec3 p, out vec3 n) {
   vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kInfluences; ++i) {
     uint j = in_joints[i];
-    float w = in_weights[i];
-    // Unused influences (weight 0) are skipped: the same sum, and on lavapipe a lane that skips does
-    // not load, which makes LBS of a 20k-vertex mesh ~10 % cheaper (docs/performance.md).
-    if (w > 0.0) {
-      r0 += palette.joints[j].rows[0] * w;
-      r1 += palette.joints[j].rows[1] * w;
-      r2 += palette.joints[j].rows[2] * w;
-    }
+    float w = in_weights[i];  // 0 adds nothing: no branch (the fetches cost no less behind one)
+    r0 += joint_row(j, 0) * w;
+    r1 += joint_row(j, 1) * w;
+    r2 += joint_row(j, 2) * w;
   }
   vec4 p1 = vec4(in_position, 1.0);
   p = vec3(dot(r0, p1), dot(r1, p1), dot(r2, p1));
@@ -51,11 +55,11 @@ void skin_lbs(out vec3 p, out vec3 n) {
 // Kavan et al.'s DLB: b = Σ wᵢ sᵢ q̂ᵢ with sᵢ = -1 where q̂ᵢ.real is in the other hemisphere from the
 // first influence's, c = b / |b.real|, then the rigid motion of c applied to p and n.
 void skin_dqs(out vec3 p, out vec3 n) {
-  vec4 r0 = palette.joints[in_joints.x].real;
+  vec4 r0 = joint_real(in_joints.x);
   vec4 br = vec4(0.0), bd = vec4(0.0);
-  for (int i = 0; i < 4; ++i) {
-    if (i > 0 && in_weights[i] <= 0.0) continue;  // nothing to add (and no loads: see skin_lbs)
-    vec4 r = palette.joints[in_joints[i]].real, d = palette.joints[in_joints[i]].dual;
+  for (int i = 0; i < kInfluences; ++i) {
+    if (i > 0 && in_weights[i] <= 0.0) continue;  // nothing to add
+    vec4 r = joint_real(in_joints[i]), d = joint_dual(in_joints[i]);
     float s = (i == 0 || dot(r0, r) >= 0.0) ? in_weights[i] : -in_weights[i];
     br += s * r;
     bd += s * d;
@@ -72,8 +76,8 @@ void skin_dqs(out vec3 p, out vec3 n) {
 // anim::skin_dqs's fallback: a vertex with a weighted influence on a joint that is not rigid (scale,
 // shear, reflection: no dual quaternion holds it) is skinned by LBS.
 bool all_rigid() {
-  for (int i = 0; i < 4; ++i)
-    if (in_weights[i] > 0.0 && palette.joints[in_joints[i]].flags.x == 0u) return false;
+  for (int i = 0; i < kInfluences; ++i)
+    if (in_weights[i] > 0.0 && !joint_rigid(in_joints[i])) return false;
   return true;
 }
 

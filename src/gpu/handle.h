@@ -82,6 +82,7 @@ using UniqueMemory = Unique<VkDeviceMemory, vkFreeMemory>;
 using UniqueBuffer = Unique<VkBuffer, vkDestroyBuffer>;
 using UniqueImage = Unique<VkImage, vkDestroyImage>;
 using UniqueImageView = Unique<VkImageView, vkDestroyImageView>;
+using UniqueBufferView = Unique<VkBufferView, vkDestroyBufferView>;
 using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
 using UniqueCommandPool = Unique<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = Unique<VkFence, vkDestroyFence>;

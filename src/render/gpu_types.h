@@ -55,15 +55,16 @@ struct SkinVertex {
 };
 static_assert(sizeof(SkinVertex) == 24);
 
-// One joint of the palette (set 2, std430): LBS reads the matrix, DQS the dual quaternion (x, y, z, w
-// order, both parts), or the matrix when the joint is not rigid (anim/skinning.h's fallback). The
-// matrix is kept as its top three rows: palette matrices are affine (TRS world x inverse bind), and a
-// 3x4 blend is a quarter less work per influence than a 4x4 one in the vertex shader.
+// One joint of the palette (set 2, six RGBA32F texels of a uniform texel buffer): LBS reads the matrix,
+// DQS the dual quaternion (x, y, z, w order, both parts), or the matrix when the joint is not rigid
+// (anim/skinning.h's fallback). The matrix is kept as its top three rows: palette matrices are affine
+// (TRS world x inverse bind), and a 3x4 blend is a quarter less work per influence than a 4x4 one in
+// the vertex shader.
 struct GpuJoint {
   glm::vec4 rows[3];  // world x inverse bind, the mesh's space: rows 0-2 (row 3 is 0, 0, 0, 1)
   glm::vec4 real;     // the matrix's unit dual quaternion r + εd (DQS frames only)
   glm::vec4 dual;
-  glm::uvec4 flags;  // x: 1 when the matrix is rigid (math::is_rigid) (DQS frames only)
+  glm::vec4 rigid;  // x: 1 when the matrix is rigid (math::is_rigid), else 0 (DQS frames only)
 };
 static_assert(sizeof(GpuJoint) == 96);
 

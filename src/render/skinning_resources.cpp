@@ -10,6 +10,15 @@
 namespace qs::render {
 namespace {
 
+// The most influences a vertex uses: 1 + the index of the last weighted one, over the mesh (at least 1).
+std::int32_t influences_used(const std::vector<SkinVertex>& vertices) {
+  std::int32_t most = 1;
+  for (const SkinVertex& v : vertices)
+    for (std::int32_t i = most; i < 4; ++i)
+      if (v.weights[i] != 0.0f) most = i + 1;
+  return most;
+}
+
 std::vector<SkinVertex> skin_vertices(const SceneSkin& skin, std::size_t mesh_vertices) {
   const assets::Influences& in = skin.influences;
   if (in.joints.size() != mesh_vertices || in.weights.size() != mesh_vertices)
@@ -45,44 +54,57 @@ SkinningResources::SkinningResources(const gpu::Context& ctx, const SceneSkin& s
                                      std::size_t mesh_vertices)
     : dev_(ctx.device()), mesh_(skin.mesh), joints_(skin.joints), identity_(skin.joints, glm::mat4(1.0f)) {
   const std::vector<SkinVertex> vertices = skin_vertices(skin, mesh_vertices);
+  influences_used_ = influences_used(vertices);
   influences_ = gpu::create_static_buffer(ctx, vertices.data(), vertices.size() * sizeof(SkinVertex),
                                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   region_ = align_up(VkDeviceSize{joints_} * sizeof(GpuJoint),
-                     ctx.properties().limits.minStorageBufferOffsetAlignment);
-  palette_ = gpu::create_buffer(ctx, region_ * kFramesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                     ctx.properties().limits.minTexelBufferOffsetAlignment);
+  palette_ = gpu::create_buffer(ctx, region_ * kFramesInFlight, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   std::memset(palette_.mapped, 0, palette_.size);
 
   const VkDevice dev = dev_;
-  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1,
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1,
                                              VK_SHADER_STAGE_VERTEX_BIT, nullptr};
   const VkDescriptorSetLayoutCreateInfo li{
       .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, .bindingCount = 1, .pBindings = &binding};
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &layout));
   layout_ = {dev, layout};
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 1};
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kFramesInFlight};
   const VkDescriptorPoolCreateInfo pi{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                      .maxSets = 1,
+                                      .maxSets = kFramesInFlight,
                                       .poolSizeCount = 1,
                                       .pPoolSizes = &size};
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
   pool_ = {dev, pool};
+  std::array<VkDescriptorSetLayout, kFramesInFlight> layouts;
+  layouts.fill(layout_);
   const VkDescriptorSetAllocateInfo ai{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
                                        .descriptorPool = pool_,
-                                       .descriptorSetCount = 1,
-                                       .pSetLayouts = layout_.address()};
-  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set_));
-  // One frame's region; the dynamic offset picks the slot.
-  const VkDescriptorBufferInfo bi{palette_.buffer, 0, VkDeviceSize{joints_} * sizeof(GpuJoint)};
-  const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = set_,
-                               .dstBinding = 0,
-                               .descriptorCount = 1,
-                               .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
-                               .pBufferInfo = &bi};
-  vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+                                       .descriptorSetCount = kFramesInFlight,
+                                       .pSetLayouts = layouts.data()};
+  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets_.data()));
+  // Every device holds this many texels in a view (the minimum of maxTexelBufferElements).
+  static_assert(kMaxSkinJoints * (sizeof(GpuJoint) / sizeof(glm::vec4)) <= 65536);
+  for (std::uint32_t slot = 0; slot < kFramesInFlight; ++slot) {
+    const VkBufferViewCreateInfo vi{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+                                    .buffer = palette_.buffer,
+                                    .format = VK_FORMAT_R32G32B32A32_SFLOAT,
+                                    .offset = region_ * slot,
+                                    .range = VkDeviceSize{joints_} * sizeof(GpuJoint)};
+    VkBufferView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateBufferView(dev, &vi, nullptr, &view));
+    views_[slot] = {dev, view};
+    const VkWriteDescriptorSet w{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                 .dstSet = sets_[slot],
+                                 .dstBinding = 0,
+                                 .descriptorCount = 1,
+                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                                 .pTexelBufferView = views_[slot].address()};
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+  }
 }
 
 void SkinningResources::create_pipelines(const gpu::PipelineDesc& scene,
@@ -106,9 +128,12 @@ void SkinningResources::create_pipelines(const gpu::PipelineDesc& scene,
   d.bindings.push_back({1, sizeof(SkinVertex), VK_VERTEX_INPUT_RATE_VERTEX});
   d.attributes.push_back({3, 1, VK_FORMAT_R16G16B16A16_UINT, offsetof(SkinVertex, joints)});
   d.attributes.push_back({4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SkinVertex, weights)});
-  for (std::uint32_t value = 0; value < kVariants; ++value) {  // constant_id 0 (scene_skinned.vert)
-    const VkSpecializationMapEntry entry{0, 0, sizeof value};
-    const VkSpecializationInfo si{1, &entry, sizeof value, &value};
+  // scene_skinned.vert's constants: 0 the variant, 1 the influences read per vertex.
+  const std::array<VkSpecializationMapEntry, 2> entries{
+      {{0, 0, sizeof(std::uint32_t)}, {1, sizeof(std::uint32_t), sizeof(std::int32_t)}}};
+  for (std::uint32_t value = 0; value < kVariants; ++value) {
+    const std::array<std::int32_t, 2> data{static_cast<std::int32_t>(value), influences_used_};
+    const VkSpecializationInfo si{2, entries.data(), sizeof data, data.data()};
     d.vertex_constants = &si;
     pipelines_[value] = gpu::create_graphics_pipeline(dev, d);
   }
@@ -133,7 +158,7 @@ void SkinningResources::update(std::uint32_t slot, std::span<const glm::mat4> pa
         put_rows(part[k], out[first + k]);
         out[first + k].real = glm::vec4(q.real.x, q.real.y, q.real.z, q.real.w);
         out[first + k].dual = glm::vec4(q.dual.x, q.dual.y, q.dual.z, q.dual.w);
-        out[first + k].flags = glm::uvec4(chunk[k].rigid ? 1u : 0u, 0u, 0u, 0u);
+        out[first + k].rigid = glm::vec4(chunk[k].rigid ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
         all_rigid = all_rigid && chunk[k].rigid;
       }
     }
@@ -151,8 +176,8 @@ void SkinningResources::bind(VkCommandBuffer cmd, VkBuffer vertices, VkDeviceSiz
   const VkBuffer buffers[] = {vertices, influences_.buffer};
   const VkDeviceSize offsets[] = {first_vertex_byte, 0};
   vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
-  const std::uint32_t offset = static_cast<std::uint32_t>(region_ * slot_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 2, 1, &set_, 1, &offset);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 2, 1, &sets_[slot_], 0,
+                          nullptr);
 }
 
 }  // namespace qs::render

@@ -1,8 +1,8 @@
 // The GPU side of a Scene's skinned mesh (issue 22): its joints + weights vertex buffer (binding 1 beside
 // the scene's Vertex buffer at binding 0), the joint palette (one host-visible buffer with one region per
-// frame in flight, bound as a dynamic storage buffer at set 2) and the skinning pipelines, LBS and DQS
-// (shaders/scene_skinned.vert, one specialization constant). The Renderer owns one when its scene
-// has a skin; the palette itself comes from the app (anim's jobs), matrices only.
+// frame in flight, each bound as a uniform texel buffer at set 2 through its own view and set) and the
+// skinning pipelines, LBS and DQS (shaders/scene_skinned.vert, its specialization constants). The Renderer
+// owns one when its scene has a skin; the palette itself comes from the app (anim's jobs), matrices only.
 #pragma once
 
 #include <array>
@@ -51,7 +51,8 @@ class SkinningResources {
  private:
   VkDevice dev_ = VK_NULL_HANDLE;
   std::uint32_t mesh_ = 0, joints_ = 0;
-  VkDeviceSize region_ = 0;  // bytes per frame slot, aligned for dynamic offsets
+  std::int32_t influences_used_ = 4;  // the shader's kInfluences: the mesh's most per vertex
+  VkDeviceSize region_ = 0;           // bytes per frame slot, aligned for a texel buffer view's offset
   std::uint32_t slot_ = 0;
   // The vertex shader's variants (its constant kSkinMode): DQS without the per-vertex rigidity test for
   // a palette whose joints are all rigid (the common case; the test costs a branch per vertex).
@@ -61,7 +62,8 @@ class SkinningResources {
   gpu::Buffer palette_;                      // kFramesInFlight regions of joints_ GpuJoint
   gpu::UniqueDescriptorSetLayout layout_;
   gpu::UniqueDescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
+  std::array<gpu::UniqueBufferView, kFramesInFlight> views_;  // one texel view per frame slot
+  std::array<VkDescriptorSet, kFramesInFlight> sets_{};       // freed with pool_
   gpu::UniquePipelineLayout pipeline_layout_;
   std::array<gpu::UniquePipeline, kVariants> pipelines_;
   std::vector<glm::mat4> identity_;  // the bind pose's palette
