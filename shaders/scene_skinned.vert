@@ -56,11 +56,10 @@ void skin_lbs(out vec3 p, out vec3 n) {
 // first influence's, c = b / |b.real|, then the rigid motion of c applied to p and n.
 void skin_dqs(out vec3 p, out vec3 n) {
   vec4 r0 = joint_real(in_joints.x);
-  vec4 br = vec4(0.0), bd = vec4(0.0);
-  for (int i = 0; i < kInfluences; ++i) {
-    if (i > 0 && in_weights[i] <= 0.0) continue;  // nothing to add
+  vec4 br = in_weights.x * r0, bd = in_weights.x * joint_dual(in_joints.x);
+  for (int i = 1; i < kInfluences; ++i) {
     vec4 r = joint_real(in_joints[i]), d = joint_dual(in_joints[i]);
-    float s = (i == 0 || dot(r0, r) >= 0.0) ? in_weights[i] : -in_weights[i];
+    float s = dot(r0, r) >= 0.0 ? in_weights[i] : -in_weights[i];  // weight 0 adds nothing
     br += s * r;
     bd += s * d;
   }
