@@ -29,8 +29,8 @@ layout(location = 2) out vec2 out_uv;
 // the top three rows of world x inverse bind (the matrix is affine), then for DQS frames its unit dual
 // quaternion r + εd (x, y, z, w) and its rigid flag (x: 1.0 when rigid). A texel fetch rather than a
 // storage-buffer read because lavapipe loads each lane's scalar of a storage buffer at a varying index
-// in a loop, and fetches a texel per lane in one gather: LBS of a 20k-vertex mesh costs half as much
-// over the unskinned frame (docs/performance.md).
+// in a loop, and fetches a texel per lane in one gather: the process time LBS adds to a 20k-vertex
+// mesh's frame halves (docs/performance.md).
 layout(set = 2, binding = 0) uniform samplerBuffer palette;
 vec4 joint_row(uint j, int r) { return texelFetch(palette, int(j) * 6 + r); }
 vec4 joint_real(uint j) { return texelFetch(palette, int(j) * 6 + 3); }
