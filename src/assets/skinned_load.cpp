@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <string>
+#include <vector>
 
 #include "assets/gltf_skin.h"
 #include "assets/m3d_loader.h"
@@ -30,20 +31,27 @@ SkinnedModel load_skinned_model(const std::filesystem::path& path, const Animati
   throw LoadError(path.string() + ": unknown skinned model format (expected .m3d, .gltf or .glb)");
 }
 
-std::size_t find_animation(const SkinnedModel& model, const std::string& name, const std::string& file) {
-  const auto& a = model.animations;
-  if (a.empty()) throw LoadError(file + ": the file has no animations");
+std::size_t find_animation(const std::vector<std::string>& names, const std::string& name,
+                           const std::string& file) {
+  if (names.empty() && name.empty()) throw LoadError(file + ": the file has no animations");
   if (name.empty()) return 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].name == name) return i;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
   if (std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isdigit(c); }) &&
       name.size() < 10) {
     const std::size_t i = std::stoul(name);
-    if (i < a.size()) return i;
+    if (i < names.size()) return i;
   }
-  std::string names;
-  for (const anim::SkeletalAnimation& s : a) names += (names.empty() ? "" : ", ") + s.name;
-  throw LoadError(file + ": animation '" + name + "': not in the file (it has: " + names + ")");
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw LoadError(file + ": animation '" + name + "': not in the file (it has" +
+                  (list.empty() ? std::string(" none") : ": " + list) + ")");
+}
+
+std::size_t find_animation(const SkinnedModel& model, const std::string& name, const std::string& file) {
+  std::vector<std::string> names;
+  for (const anim::SkeletalAnimation& s : model.animations) names.push_back(s.name);
+  return find_animation(names, name, file);
 }
 
 }  // namespace qs::assets

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -149,6 +151,17 @@ TEST(M3d, LoadSkinnedModelByExtensionAndAnimationsByName) {
   EXPECT_EQ(test::error_of<LoadError>([&] { find_animation(m, "Run", "f"); }),
             "f: animation 'Run': not in the file (it has: Take1, Still)");
   EXPECT_NE(test::error_of<LoadError>([] { load_skinned_model(kData + "README.md"); }), "(no error)");
+}
+
+TEST(M3d, FindAnimationAmongNamesSaysWhenTheFileHasNone) {
+  const std::vector<std::string> names{"a", "b"};
+  EXPECT_EQ(find_animation(names, "b", "f"), 1u);
+  EXPECT_EQ(test::error_of<LoadError>([&] { find_animation(names, "c", "f"); }),
+            "f: animation 'c': not in the file (it has: a, b)");
+  EXPECT_EQ(test::error_of<LoadError>([] { find_animation(std::vector<std::string>{}, "c", "f"); }),
+            "f: animation 'c': not in the file (it has none)");
+  EXPECT_EQ(test::error_of<LoadError>([] { find_animation(std::vector<std::string>{}, "", "f"); }),
+            "f: the file has no animations");
 }
 
 }  // namespace

@@ -123,8 +123,9 @@ foreach(animation all 0 child_action)
     FIXTURES_REQUIRED gltf_npm LABELS gltf TIMEOUT 120)
 endforeach()
 # The command line with node trees and skins: the bad-rig corpus (tests/gltf/bad), pose down the tree,
-# check's tree and skin lines (cli_skin_test.py).
+# check's tree and skin lines, a --model's mistyped --animation (cli_skin_test.py).
 add_test(NAME gltf.cli_skin
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_skin_test.py $<TARGET_FILE:quatskull>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/bad)
-set_tests_properties(gltf.cli_skin PROPERTIES LABELS "gltf;cli" TIMEOUT 300)
+set_tests_properties(gltf.cli_skin PROPERTIES LABELS "gltf;cli" TIMEOUT 300
+  ENVIRONMENT "VK_DRIVER_FILES=${QS_LVP_ICD};VK_ICD_FILENAMES=${QS_LVP_ICD}")

@@ -5,6 +5,7 @@
     and by `pose --animation all` with exit 1 and its message, nothing on stdout;
   - `pose` on the two-object Blender scene: a root node prints what the single-node path prints, with one
     animation or all; a child's "world" is its parent's world × its own matrix; the old refusals stay;
+  - `render` and `bench` refuse a --model's mistyped --animation, naming what the file has;
   - `check` lists the node tree, the skin and the influences.
 
   cli_skin_test.py QUATSKULL DATA_DIR BAD_DIR
@@ -118,6 +119,36 @@ class HierarchyPoseTest(unittest.TestCase):
         code, out, err = run("pose", "-k", self.hier, "--animation", "all", "--node", "nobody", "-t", "0")
         self.assertEqual((code, out), (1, ""))
         self.assertIn(f"{self.hier}: the scene has no node named 'nobody'", err)
+
+
+class ModelAnimationTest(unittest.TestCase):
+    """A --model's --animation that names nothing in the file is refused (exit 1) by the scene commands,
+    naming the file, the animation asked for and the file's animations (assets::find_animation's words),
+    for a skinned mesh, a node tree and a plain mesh; never a note that the model is drawn still."""
+
+    def test_a_mistyped_animation_is_refused_naming_what_the_file_has(self):
+        models = os.path.join(DATA, "..", "..", "..", "assets", "models")
+        cases = [(os.path.join(DATA, "hier.glb"), "(it has: parent_action, child_action)"),
+                 (os.path.join(models, "twist_rig.glb"), "(it has: twist)"),
+                 (os.path.join(models, "skull.glb"), "(it has none)")]
+        with tempfile.TemporaryDirectory() as d:
+            for model, has in cases:
+                for cmd in (["render", "--out", os.path.join(d, "f.png")], ["bench", "--frames", "2"]):
+                    with self.subTest(model=model, command=cmd[0]):
+                        code, out, err = run(*cmd, "--model", model, "--animation", "walk", "--size", "64x48")
+                        self.assertEqual((code, out), (1, ""), err)
+                        self.assertIn(f"{model}: animation 'walk': not in the file {has}", err)
+                        self.assertNotIn("drawn as one mesh", err)
+                        self.assertNotIn("skull.json", err)  # the keyframes file is not what is wrong
+                self.assertFalse(os.path.exists(os.path.join(d, "f.png")))
+
+    def test_a_right_animation_still_plays(self):
+        with tempfile.TemporaryDirectory() as d:
+            for animation in ("child_action", "1", "all"):
+                code, _, err = run("render", "--model", os.path.join(DATA, "hier.glb"), "--animation", animation,
+                                   "--size", "64x48", "--out", os.path.join(d, "f.png"))
+                self.assertEqual(code, 0, err)
+                self.assertNotIn("note:", err)
 
 
 class TreeExportTest(unittest.TestCase):

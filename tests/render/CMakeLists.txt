@@ -194,4 +194,10 @@ if(XVFB_RUN)
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
   set_tests_properties(window.tree_same_bytes_as_render PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
+  # A --model's mistyped --animation is refused before the window opens (exit 1), naming what it has.
+  add_test(NAME window.model_animation_typo_exit1
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" sh -c "msg=$(\"$0\" --model \"$1\" --animation walk --frames 2 2>&1); rc=$?; echo \"$msg\"; test $rc -eq 1 && echo \"$msg\" | grep -q \"hier.glb: animation 'walk': not in the file (it has: parent_action, child_action)\""
+    $<TARGET_FILE:quatskull> ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+  set_tests_properties(window.model_animation_typo_exit1 PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 60)
 endif()

@@ -2,11 +2,14 @@
 
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "app/core/bundled_clips.h"
 #include "app/core/keyframes_source.h"
 #include "app/core/paths.h"
+#include "assets/gltf_animation.h"
 #include "assets/gltf_scan.h"
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
@@ -66,6 +69,17 @@ std::optional<assets::SkinnedModel> load_gltf_rig_model(const std::string& path,
   }
 }
 
+// --animation for a glTF --model's own animations (the keyframes are not glTF) names one of them:
+// else a typo would be dropped (a plain mesh never reads them; a tree the rig reader refuses is drawn
+// as one mesh) and the model drawn still. Refused as assets::find_animation words it.
+void require_model_animation(const SceneCliOptions& o, const std::filesystem::path& kf) {
+  if (o.animation.empty() || !is_gltf_path(o.model) || is_gltf_path(kf.string())) return;
+  std::vector<std::string> names;
+  for (const auto& a : assets::summarize_gltf_animations(o.model).animations) names.push_back(a.name);
+  if (o.animation == assets::kAllAnimations && !names.empty()) return;
+  assets::find_animation(names, o.animation, o.model);
+}
+
 // An .m3d --model, or a .gltf/.glb one that plays as a rig (else nothing: it is read as a plain mesh),
 // with the animation --animation names first (SkinPlayer plays the first).
 std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
@@ -93,6 +107,8 @@ SceneAssets load_scene_assets(const SceneCliOptions& given) {
   const SceneCliOptions o = resolved_scene(given);
   SceneAssets a;
   a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
+  const std::filesystem::path kf = keyframes_path(o.keyframes);
+  require_model_animation(o, kf);
   std::optional<assets::SkinnedModel> skinned = load_skinned(o);
   assets::Mesh skull = skinned           ? assets::Mesh{}
                        : o.model.empty() ? default_skull(false)
@@ -102,7 +118,6 @@ SceneAssets load_scene_assets(const SceneCliOptions& given) {
   if (!skinned && o.skin != "lbs")
     std::fprintf(stderr, "note: --skin %s: the model has no skin; nothing is skinned\n", o.skin.c_str());
 
-  const std::filesystem::path kf = keyframes_path(o.keyframes);
   std::error_code ec;
   if (o.keyframes.empty() && !std::filesystem::exists(kf, ec)) {
     a.clip = anim::default_clip();
