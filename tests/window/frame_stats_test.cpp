@@ -52,6 +52,15 @@ TEST(FrameStats, StatsLineShowsTheLastFrameBeforeARateAndWhileIdle) {
   EXPECT_EQ(qs::app::stats_text(st), "60.0 fps  16.7 ms (CPU 1.50 ms)  800x600 FIFO  MSAA 1x  3 frames");
 }
 
+TEST(FrameStats, TitleSaysIdleRatherThanTheLastRate) {
+  qs::app::WindowStats st;
+  EXPECT_EQ(qs::app::window_title(st), "quatskull");  // before the first half-second rate
+  st.fps = 59.96;
+  EXPECT_EQ(qs::app::window_title(st), "quatskull - 60.0 fps");
+  st.idle = true;  // the rate stays in st.fps, but the window stops drawing: no figure
+  EXPECT_EQ(qs::app::window_title(st), "quatskull - idle");
+}
+
 TEST(FrameStats, IntervalsCountForTheFrameTheyEnd) {
   FrameStats s;
   qs::render::Camera a, b;

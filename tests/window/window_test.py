@@ -10,6 +10,7 @@ WORKDIR that a failing test prints.
 import ctypes
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -564,6 +565,36 @@ def fake_key_press(keysym):
     x11.XCloseDisplay(dpy)
 
 
+def window_titles():
+    """The names (WM_NAME) of the X server's top-level windows: a bare Xvfb has no window manager, so
+    the quatskull window is a child of the root."""
+    x11 = ctypes.CDLL("libX11.so.6")
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    x11.XDefaultRootWindow.argtypes = [ctypes.c_void_p]
+    x11.XDefaultRootWindow.restype = ctypes.c_ulong
+    win_p = ctypes.POINTER(ctypes.c_ulong)
+    x11.XQueryTree.argtypes = [ctypes.c_void_p, ctypes.c_ulong, win_p, win_p, ctypes.POINTER(win_p),
+                               ctypes.POINTER(ctypes.c_uint)]
+    x11.XFetchName.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.POINTER(ctypes.c_void_p)]
+    x11.XFree.argtypes = [ctypes.c_void_p]
+    dpy = ctypes.c_void_p(x11.XOpenDisplay(None))
+    if not dpy:
+        raise RuntimeError("cannot open the X display")
+    root, parent, children, count = ctypes.c_ulong(), ctypes.c_ulong(), win_p(), ctypes.c_uint()
+    names = []
+    if x11.XQueryTree(dpy, x11.XDefaultRootWindow(dpy), ctypes.byref(root), ctypes.byref(parent),
+                      ctypes.byref(children), ctypes.byref(count)):
+        for i in range(count.value):
+            name = ctypes.c_void_p()
+            if x11.XFetchName(dpy, children[i], ctypes.byref(name)) and name.value:
+                names.append(ctypes.string_at(name.value).decode(errors="replace"))
+                x11.XFree(name)
+        if children:
+            x11.XFree(children)
+    x11.XCloseDisplay(dpy)
+    return names
+
+
 class IdleTest(unittest.TestCase):
     """A paused window with a still camera and no input stops drawing (idle.frames_skipped), still
     reloads a changed keyframes file, and wakes for input; --no-idle draws every iteration."""
@@ -579,6 +610,24 @@ class IdleTest(unittest.TestCase):
         rc, r = w.run("--size", "160x120", "--paused", "--no-vsync", "--quit-after-seconds", "1", "--no-idle")
         w.assert_complete(rc, r)
         self.assertEqual(r["idle"]["frames_skipped"], 0)
+
+    def test_title_says_idle_instead_of_the_last_rate(self):
+        w = Window(self, "idle_title")
+        w.start("--size", "160x120", "--paused", "--no-vsync")
+        w.wait_for("the first frame", lambda r: r["frames_presented"] >= 1, 60)
+
+        def wait_title(what, pattern):
+            start = time.monotonic()
+            while not any(re.fullmatch(pattern, t) for t in window_titles()):
+                if time.monotonic() - start > 30:
+                    w.fail(f"no window title {what} in 30 s: {window_titles()}")
+                time.sleep(0.05)
+
+        wait_title("saying idle", r"quatskull - idle")  # a few grace frames, then no more drawing
+        fake_key_press(0x20)  # XK_space: the clock runs, the window draws again and has a rate
+        wait_title("with a rate", r"quatskull - \d+\.\d fps")
+        rc, r = w.stop()
+        w.assert_complete(rc, r)
 
     def test_reload_and_key_while_idle(self):
         w = Window(self, "idle_reload")

@@ -87,6 +87,14 @@ std::string stats_text(const WindowStats& st) {
   return text;
 }
 
+std::string window_title(const WindowStats& st) {
+  if (st.idle) return "quatskull - idle";
+  if (st.fps <= 0.0) return "quatskull";
+  char title[64];
+  std::snprintf(title, sizeof title, "quatskull - %.1f fps", st.fps);
+  return title;
+}
+
 bool editor_requests_pending(const WindowState& s) {
   return s.want_undo || s.want_redo || s.want_save || s.want_close_popups || s.quit.save_then_quit ||
          s.quit.prompt != s.quit.shown || s.focus_request.has_value() || !s.field_edits.empty() ||

@@ -89,6 +89,9 @@ struct WindowState {
 // settles before idling (st.idle) "idle, last frame M ms (CPU ...)  ..." and, before the first
 // half-second rate window (fps 0), "frame M ms (CPU ...)  ...": never a rate of zero.
 std::string stats_text(const WindowStats& st);
+// The window title: "quatskull - F fps"; "quatskull - idle" while the window settles (st.idle), since a
+// window that stops drawing has no rate and the last one would stay up; "quatskull" before a rate.
+std::string window_title(const WindowStats& st);
 
 // Requests that the editor or the overlay acts on in the next frame, and a prompt to open or close (the
 // idle gate draws for them: the close button is no input event).

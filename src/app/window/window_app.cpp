@@ -116,6 +116,7 @@ class WindowApp {
   std::uint64_t drawn_generation_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double title_time_ = 0.0;
+  bool title_idle_ = false;           // the title says "idle"
   std::shared_ptr<SkinPlayer> skin_;  // a skinned --model's animation (null: the skull)
   std::string model_;                 // the model drawn: --model, a bundled clip's, or "" (the skull)
   media::PngWriter png_;  // before gpu_: the GPU side's last captures are pushed here as it finishes
@@ -218,11 +219,13 @@ void WindowApp::update_stats(double dt) {
 
 void WindowApp::update_title() {
   const double now = GlfwWindow::time();
-  if (now - title_time_ <= kTitleInterval) return;
+  // A settling frame is one of the last drawn before idling: "idle" goes up now, not an interval later
+  // (the way back to a rate waits for the interval, so input between idle spells does not flicker it).
+  const bool going_idle = stats_.idle && !title_idle_;
+  if (now - title_time_ <= kTitleInterval && !going_idle) return;
   title_time_ = now;
-  char title[96];
-  std::snprintf(title, sizeof title, "quatskull - %.1f fps", stats_.fps);
-  win_.set_title(title);
+  title_idle_ = stats_.idle;
+  win_.set_title(window_title(stats_));
 }
 
 void WindowApp::build_overlay(const render::Camera& cam) {
