@@ -1,5 +1,6 @@
 // The overlay's panels in a headless ImGui context (widgets built, nothing drawn: no GPU, no window):
 // the interactive-mode checkbox on the stats line turns the mode off and on again, as the I key does.
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -26,21 +27,22 @@ const char* kKeys = R"({"version": 1, "loop": true, "keyframes": [
   {"time": 2, "translation": [4, 0, 0], "scale": 1, "rotation": {"axis": [0, 1, 0], "degrees": 90}}]}
 )";
 
-// An ImGui context of an 800x600 window with its font atlas built (what NewFrame needs) and no backend.
+// An ImGui context of an 800x600 window (or `width` x `height`) with its font atlas built (what NewFrame
+// needs) and no backend, playing `file` (kKeys).
 class HeadlessOverlay {
  public:
-  HeadlessOverlay()
-      : dir_("overlay_panels"), keys_(dir_.write("keys.json", kKeys), log()), watcher_(keys_.path()) {
+  explicit HeadlessOverlay(int width = 800, int height = 600, const char* file = "keys.json")
+      : dir_("overlay_panels"), keys_(dir_.write(file, kKeys), log()), watcher_(keys_.path()) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(800, 600);
+    io.DisplaySize = ImVec2(float(width), float(height));
     io.DeltaTime = 1.0f / 30.0f;
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-    stats_.width = 800;
-    stats_.height = 600;
+    stats_.width = std::uint32_t(width);
+    stats_.height = std::uint32_t(height);
     stats_.present_mode = "FIFO";
   }
   ~HeadlessOverlay() { ImGui::DestroyContext(); }
@@ -181,6 +183,33 @@ TEST(OverlayPanels, OnlyTheQuaternionAndEulerTablesWidenTheKeyframesPanel) {
     EXPECT_LE(wide.x + wide.width, 800.0f);
     EXPECT_GE(wide.x, 400.0f);  // the left half of the scene stays clear
   }
+}
+
+// At 640x480 the panel's 220 pixels cut "skull.json *" in the Clips menu: the panel is as wide as its
+// first line needs (ImGui's own measures: the checkbox, the combo's padding, text and arrow, the
+// button); at 800x600 it keeps its 30 %, and a name too long for 300 pixels does not widen it more.
+TEST(OverlayPanels, TheFileNameAndItsStarFitAt640x480) {
+  HeadlessOverlay o(640, 480, "skull.json");
+  qs::app::KeyRow r = o.keys().rows()[1];
+  r.translation.x = 5.0f;
+  ASSERT_TRUE(o.keys().edit(1, r));  // the star
+  o.frame(-1000, -1000, false);
+  const PanelRect p = keyframes_panel(o.frame(-1000, -1000, false));
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float h = ImGui::GetFrameHeight();
+  const float need = 2 * st.WindowPadding.x + (h + st.ItemInnerSpacing.x + ImGui::CalcTextSize("loop").x) +
+                     st.ItemSpacing.x + (st.FramePadding.x + ImGui::CalcTextSize("skull.json *").x + h) +
+                     st.ItemSpacing.x + (ImGui::CalcTextSize("Revert").x + 2 * st.FramePadding.x);
+  EXPECT_GT(need, 220.0f);  // what the panel was
+  EXPECT_GE(p.width, need);
+  EXPECT_LE(p.width, need + 1.0f);  // no wider than that
+  EXPECT_LE(p.x + p.width, 640.0f);
+}
+
+TEST(OverlayPanels, ALongFileNameDoesNotWidenThePanelPastItsWidest) {
+  HeadlessOverlay o(640, 480, "a_keyframes_file_with_a_name_much_too_long_for_any_panel.json");
+  o.frame(-1000, -1000, false);
+  EXPECT_FLOAT_EQ(keyframes_panel(o.frame(-1000, -1000, false)).width, 300.0f);
 }
 
 PanelRect panel(const std::vector<PanelRect>& panels, const char* name) {

@@ -116,13 +116,29 @@ bool scale_editor(WindowState& s, KeyRow& r) {
   return changed;
 }
 
+// A combo's width beside its preview text: the padding before the text and the arrow (ImGui clips the
+// preview at the arrow).
+float combo_chrome() {
+  return ImGui::GetStyle().FramePadding.x + ImGui::GetFrameHeight();
+}
+
 // The Clips menu: the file playing as its preview (a star while it has unsaved edits), the bundled
 // demonstration clips (core/bundled_clips.h) as its items, opened by clip_menu.h (asking first over
 // unsaved edits); `reserve`: pixels left at the line's right end.
 void clips_combo(WindowState& s, const LiveKeyframes& keys, const FileWatcher& watcher, float reserve) {
   const std::string current = current_clip_name(keys);
-  const std::string preview = keys.path().filename().string() + (keys.dirty() ? " *" : "");
-  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve));
+  const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve);
+  // A name too long for the widest panel is cut, never the star that marks the unsaved edits.
+  std::string name = keys.path().filename().string();
+  const std::string star = keys.dirty() ? " *" : "";
+  const float room = width - combo_chrome();
+  if (ImGui::CalcTextSize((name + star).c_str()).x > room) {
+    const std::string cut = "..." + star;
+    while (!name.empty() && ImGui::CalcTextSize((name + cut).c_str()).x > room) name.pop_back();
+    name += "...";
+  }
+  const std::string preview = name + star;
+  ImGui::SetNextItemWidth(width);
   if (ImGui::BeginCombo("##clips", preview.c_str())) {
     ImGui::TextDisabled("bundled clips (N: the next one)");
     for (const BundledClip& c : bundled_clips()) {
@@ -192,6 +208,14 @@ void prepare_field_focus(WindowState& s, const LiveKeyframes& keys) {
     s.scale_locked = w == FieldWidget::kScale;
   }
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
+}
+
+float editor_header_width(const LiveKeyframes& keys) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const std::string preview = keys.path().filename().string() + " *";  // the star's room kept: no jump
+  const float loop = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize("loop").x;
+  const float combo = ImGui::CalcTextSize(preview.c_str()).x + combo_chrome();
+  return 2 * st.WindowPadding.x + loop + st.ItemSpacing.x + combo + st.ItemSpacing.x + button_width("Revert");
 }
 
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher) {
