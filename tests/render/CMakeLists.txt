@@ -22,7 +22,7 @@ add_dependencies(render_frames_tests qs_shaders)
 gtest_discover_tests(render_frames_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 # GPU skinning (issue 22): LBS and DQS of the twist rig differ only where the twist is.
 add_executable(render_skinning_tests skinning_test.cpp)
-target_link_libraries(render_skinning_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
+target_link_libraries(render_skinning_tests PRIVATE qs_defaults qs_render qs_app_core qs_test_support GTest::gtest_main)
 target_compile_definitions(render_skinning_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
                                                         QS_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                         QS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
@@ -30,7 +30,7 @@ add_dependencies(render_skinning_tests qs_shaders)
 gtest_discover_tests(render_skinning_tests PROPERTIES LABELS render ENVIRONMENT "${render_env}")
 # A glTF node tree (issue 22): each of hier.glb's cubes drawn at its node's world, at two times.
 add_executable(render_scene_tree_tests scene_tree_test.cpp)
-target_link_libraries(render_scene_tree_tests PRIVATE qs_defaults qs_render qs_app_core GTest::gtest_main)
+target_link_libraries(render_scene_tree_tests PRIVATE qs_defaults qs_render qs_app_core qs_test_support GTest::gtest_main)
 target_compile_definitions(render_scene_tree_tests PRIVATE QS_TEST_SHADER_DIR="${QS_BUILD_DATA_DIR}/shaders"
                                                            QS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(render_scene_tree_tests qs_shaders)

@@ -14,10 +14,9 @@
 #include "app/core/skin_player.h"
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
-#include "assets/textures.h"
 #include "gpu/context.h"
-#include "render/offscreen_target.h"
 #include "render/renderer.h"
+#include "support/offscreen_frames.h"
 
 namespace {
 
@@ -25,13 +24,7 @@ using namespace qs;
 
 constexpr VkExtent2D kExtent{320, 240};
 
-struct Box {
-  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
-  void add(int x, int y) {
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-  }
-  bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
-};
+using Box = test::PixelBox;
 
 // The pixel box around skin joint k's vertices, grown by 2 pixels for rasterisation.
 Box cube_box(const assets::SkinnedModel& m, const glm::mat4& palette_k, std::uint16_t k,
@@ -72,13 +65,11 @@ TEST(SceneTree, EachCubeIsDrawnAtItsNodesWorldAtTwoTimes) {
   ASSERT_TRUE(scene.items[0].animated);
   app::SkinPlayer player(all);
   ASSERT_EQ(player.joints(), 2u);
-  // Where the clip flies the skull close to the camera (its 0.25 scale), in the middle of the picture.
-  const glm::mat4 placed = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 placed = test::near_skull_world();
   const glm::mat4 world = placed * scene.items[0].world;
 
   gpu::Context ctx({.validate = true});
-  std::vector<std::vector<std::uint8_t>> frames(6);  // per time: both cubes, cube 0 gone, cube 1 gone
-  std::vector<std::vector<glm::mat4>> palettes;
+  std::vector<std::vector<glm::mat4>> palettes;  // per time: both cubes, cube 0 gone, cube 1 gone
   for (const float t : {0.5f, 1.5f}) {
     const std::span<const glm::mat4> p = player.palette(t);
     palettes.emplace_back(p.begin(), p.end());
@@ -88,18 +79,11 @@ TEST(SceneTree, EachCubeIsDrawnAtItsNodesWorldAtTwoTimes) {
       palettes.push_back(std::move(gone));
     }
   }
-  {
-    std::vector<std::string> notes;
-    const auto textures = assets::load_textures(scene.textures, QS_SOURCE_DIR "/assets/textures", notes);
-    render::Renderer renderer(ctx, scene, textures, {.extent = kExtent, .shader_dir = QS_TEST_SHADER_DIR});
-    render::OffscreenTarget target(ctx, kExtent,
-                                   [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-                                     frames[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
-                                   });
-    for (std::uint64_t f = 0; f < 6; ++f)
-      renderer.render_frame(target, {.skull_world = placed, .tag = f, .palette = palettes[f]});
-    renderer.finish(target);
-  }
+  std::vector<render::FrameInput> inputs;
+  for (std::uint64_t f = 0; f < 6; ++f)
+    inputs.push_back({.skull_world = placed, .tag = f, .palette = palettes[f]});
+  const std::vector<std::vector<std::uint8_t>> frames =
+      test::render_frames(ctx, scene, kExtent, inputs, QS_SOURCE_DIR "/assets/textures", QS_TEST_SHADER_DIR);
   EXPECT_EQ(ctx.validation_messages(), 0u);
   for (std::size_t ti = 0; ti < 2; ++ti) {
     const std::size_t f = 3 * ti;

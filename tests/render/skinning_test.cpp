@@ -21,11 +21,10 @@
 #include "assets/gltf_skin.h"
 #include "assets/load_mesh.h"
 #include "assets/m3d_loader.h"
-#include "assets/textures.h"
 #include "gpu/context.h"
 #include "render/compare_grid.h"
-#include "render/offscreen_target.h"
 #include "render/renderer.h"
+#include "support/offscreen_frames.h"
 
 namespace {
 
@@ -34,13 +33,14 @@ using namespace qs;
 constexpr VkExtent2D kExtent{320, 240};
 constexpr float kTwistTime = 1.04f;  // the rig's key at frame 25: tip twisted 170°, middle bent 60°
 
-struct Box {
-  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
-  void add(int x, int y) {
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-  }
-  bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
-};
+using Box = test::PixelBox;
+
+// test::render_frames with this suite's textures and shaders.
+std::vector<std::vector<std::uint8_t>> render_frames(gpu::Context& ctx, const render::Scene& scene,
+                                                     VkExtent2D extent,
+                                                     std::span<const render::FrameInput> frames) {
+  return test::render_frames(ctx, scene, extent, frames, QS_TEST_ASSET_DIR "/textures", QS_TEST_SHADER_DIR);
+}
 
 // The pixel box around every vertex that LBS and DQS put more than 1e-3 (model units) apart, both
 // positions projected as the renderer does, grown by 3 pixels for rasterisation and shading spread.
@@ -75,28 +75,17 @@ TEST(Skinning, LbsAndDqsDifferOnlyWhereTheTwistIs) {
   ASSERT_TRUE(scene.skin.has_value());
   app::SkinPlayer player(model);
   const std::vector<glm::mat4> palette(player.palette(kTwistTime).begin(), player.palette(kTwistTime).end());
-  // Where the clip flies the skull close to the camera (its 0.25 scale), in the middle of the picture.
-  const glm::mat4 placed = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 placed = test::near_skull_world();
   const glm::mat4 world = placed * scene.items[0].world;  // item 0 is the skull's: the rig's fit
   ASSERT_TRUE(scene.items[0].animated);
   const Box box = twist_box(model, palette, world, scene.camera);
   ASSERT_GT(box.x1, box.x0);
 
   gpu::Context ctx({.validate = true});
-  std::vector<std::vector<std::uint8_t>> frames(3);
-  {
-    std::vector<std::string> notes;
-    const auto textures = assets::load_textures(scene.textures, QS_TEST_ASSET_DIR "/textures", notes);
-    render::Renderer renderer(ctx, scene, textures, {.extent = kExtent, .shader_dir = QS_TEST_SHADER_DIR});
-    render::OffscreenTarget target(ctx, kExtent,
-                                   [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-                                     frames[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
-                                   });
-    const render::SkinMode modes[] = {render::SkinMode::kLbs, render::SkinMode::kDqs, render::SkinMode::kLbs};
-    for (std::uint64_t f = 0; f < 3; ++f)
-      renderer.render_frame(target, {.skull_world = placed, .tag = f, .palette = palette, .skin = modes[f]});
-    renderer.finish(target);
-  }
+  std::vector<render::FrameInput> inputs;
+  for (const render::SkinMode m : {render::SkinMode::kLbs, render::SkinMode::kDqs, render::SkinMode::kLbs})
+    inputs.push_back({.skull_world = placed, .tag = inputs.size(), .palette = palette, .skin = m});
+  const std::vector<std::vector<std::uint8_t>> frames = render_frames(ctx, scene, kExtent, inputs);
   EXPECT_EQ(ctx.validation_messages(), 0u);
   EXPECT_EQ(frames[0], frames[2]) << "LBS again after a DQS frame must give the first LBS frame's bytes";
 
@@ -111,22 +100,6 @@ TEST(Skinning, LbsAndDqsDifferOnlyWhereTheTwistIs) {
                         << box.y0 << ", " << box.y1 << "]";
   // The pinch: LBS loses most of the tube's width at the twist, so many pixels change there.
   EXPECT_GT(inside, 300);
-}
-
-// Renders `frames` through one renderer of `extent` and returns each frame's RGBA bytes.
-std::vector<std::vector<std::uint8_t>> render_frames(gpu::Context& ctx, const render::Scene& scene,
-                                                     VkExtent2D extent,
-                                                     std::span<const render::FrameInput> frames) {
-  std::vector<std::vector<std::uint8_t>> out(frames.size());
-  std::vector<std::string> notes;
-  const auto textures = assets::load_textures(scene.textures, QS_TEST_ASSET_DIR "/textures", notes);
-  render::Renderer renderer(ctx, scene, textures, {.extent = extent, .shader_dir = QS_TEST_SHADER_DIR});
-  render::OffscreenTarget target(ctx, extent, [&](std::uint64_t tag, const std::uint8_t* rgba, VkExtent2D e) {
-    out[tag].assign(rgba, rgba + std::size_t(e.width) * e.height * 4);
-  });
-  for (const render::FrameInput& in : frames) renderer.render_frame(target, in);
-  renderer.finish(target);
-  return out;
 }
 
 // Cell `c` of a grid_extent image as its own kExtent-sized RGBA image.
@@ -146,7 +119,7 @@ TEST(Skinning, CompareSkinCellsHoldTheSingleViewsBytes) {
   const render::Scene scene = app::make_skinned_scene(model, skull.bounds);
   app::SkinPlayer player(model);
   const std::vector<glm::mat4> palette(player.palette(kTwistTime).begin(), player.palette(kTwistTime).end());
-  const glm::mat4 placed = glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 placed = test::near_skull_world();
   // Two cells of kExtent, one above the other (the grid's layout for two cells in this image).
   constexpr VkExtent2D grid_extent{kExtent.width, 2 * kExtent.height + render::kCellGap};
   const render::GridLayout grid = render::grid_layout(grid_extent.width, grid_extent.height, 2);
@@ -201,7 +174,7 @@ TEST(Skinning, AnM3dStandsAsTheBookPlacesItMirroredAndFrontFacing) {
   ASSERT_NE(flag_side, 0.0f);
 
   const assets::Mesh skull = assets::load_mesh(QS_TEST_ASSET_DIR "/models/skull.glb");
-  const glm::mat4 placed = glm::scale(glm::translate(I, {0.0f, 2.0f, -9.0f}), glm::vec3(0.25f));
+  const glm::mat4 placed = test::near_skull_world();
   const glm::mat4 away = glm::translate(I, {0.0f, 0.0f, -1000.0f});  // behind the camera
   gpu::Context ctx({.validate = true});
   std::vector<std::vector<std::uint8_t>> shots;
