@@ -5,7 +5,8 @@
     and by `pose --animation all` with exit 1 and its message, nothing on stdout;
   - `pose` on the two-object Blender scene: a root node prints what the single-node path prints, with one
     animation or all; a child's "world" is its parent's world × its own matrix; the old refusals stay;
-  - `render` and `bench` refuse a --model's mistyped --animation, naming what the file has;
+  - `render` and `bench` refuse a --model's mistyped --animation, naming what the file has, and a right
+    one for a glTF drawn as one still mesh (no skin, no node tree, or a tree the rig reader refuses);
   - `check` lists the node tree, the skin and the influences.
 
   cli_skin_test.py QUATSKULL DATA_DIR BAD_DIR
@@ -149,6 +150,73 @@ class ModelAnimationTest(unittest.TestCase):
                                    "--size", "64x48", "--out", os.path.join(d, "f.png"))
                 self.assertEqual(code, 0, err)
                 self.assertNotIn("note:", err)
+
+
+def rewrite_glb(src, dst, edit):
+    """Writes `src` to `dst` with its JSON chunk passed through edit(doc) (the binary chunk kept)."""
+    with open(src, "rb") as f:
+        glb = f.read()
+    length = int.from_bytes(glb[12:16], "little")
+    doc = json.loads(glb[20:20 + length])
+    edit(doc)
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    body = len(text).to_bytes(4, "little") + b"JSON" + text + glb[20 + length:]
+    with open(dst, "wb") as f:
+        f.write(glb[:8] + (12 + len(body)).to_bytes(4, "little") + body)
+    return text.decode()
+
+
+class StillModelAnimationTest(unittest.TestCase):
+    """A glTF --model drawn as one still mesh has no animation to play: a right --animation for it is
+    refused (exit 1) naming the model and why, not blamed on the keyframes JSON nor dropped."""
+
+    def refused(self, model, animation, words):
+        with tempfile.TemporaryDirectory() as d:
+            for cmd in (["render", "--out", os.path.join(d, "f.png")], ["bench", "--frames", "2"]):
+                with self.subTest(model=model, animation=animation, command=cmd[0]):
+                    code, out, err = run(*cmd, "--model", model, "--animation", animation, "--size", "64x48")
+                    self.assertEqual((code, out), (1, ""), err)
+                    self.assertIn(f"{model}: --animation {animation}: {words}", err)
+                    self.assertIn(", so it has no animation to choose", err)
+                    self.assertNotIn("drawn as one mesh", err)
+                    self.assertNotIn("skull.json", err)  # the keyframes file is not what is wrong
+            self.assertFalse(os.path.exists(os.path.join(d, "f.png")))
+
+    def test_a_plain_mesh_with_animations(self):
+        still = "this model plays as one still mesh (no skin, no node tree)"
+        with tempfile.TemporaryDirectory() as d:
+            # The two cubes side by side: no "children" (nor "skins"), their two animations kept.
+            flat = os.path.join(d, "flat.glb")
+
+            def unparent(doc):
+                del doc["nodes"][1]["children"]
+                doc["scenes"][0]["nodes"] = [1, 0]
+            text = rewrite_glb(os.path.join(DATA, "hier.glb"), flat, unparent)
+            self.assertNotIn('"children"', text)
+            self.assertNotIn('"skins"', text)
+            for animation in ("child_action", "0", "all"):
+                self.refused(flat, animation, still)
+            # quatskull's export: one mesh node under the animated one, no tree of meshes.
+            glb = os.path.join(d, "skull.glb")
+            code, _, err = run("export", "--out", glb)
+            self.assertEqual(code, 0, err)
+            self.refused(glb, "skull", still)
+            for model in (flat, glb):  # without --animation both are drawn, still
+                code, _, err = run("render", "--model", model, "--size", "64x48", "--out", os.path.join(d, "f.png"))
+                self.assertEqual(code, 0, err)
+
+    def test_a_tree_the_rig_reader_refuses(self):
+        with tempfile.TemporaryDirectory() as d:
+            mirror = os.path.join(d, "mirror.glb")  # the child mirrored: no skeleton node
+            rewrite_glb(os.path.join(DATA, "hier.glb"), mirror, lambda doc: doc["nodes"][0].update(scale=[1, 1, -1]))
+            self.refused(mirror, "child_action", "it is not played as a node tree (animation 1 'child_action': "
+                         "node 0 'child' (in the book's axes): scale.values[0]: every component must be finite "
+                         "and greater than 0) but as one still mesh")
+            code, _, err = run("render", "--model", mirror, "--size", "64x48", "--out", os.path.join(d, "f.png"))
+            self.assertEqual(code, 0, err)  # without --animation: drawn as one mesh, with the note
+            self.assertIn(f"note: {mirror}: animation 1 'child_action': ", err)
+            self.assertIn("not played as a node tree, drawn as one mesh", err)
 
 
 class TreeExportTest(unittest.TestCase):

@@ -53,27 +53,34 @@ bool json_has(const std::string& path, std::string_view key) {
 // A glTF --model as a rig: its skinned mesh, or its node tree (assets::is_node_tree: the whole scene,
 // each node at its animated world); nothing for a plain mesh. A file with skins that cannot be read so
 // is refused; one without (a tree the rig reader or a skeleton refuses, e.g. for a mirroring node) is
-// drawn as one plain mesh, as before trees were played, with a note saying why.
+// drawn as one plain mesh, as before trees were played, with a note saying why. `chosen`: --animation
+// names one of the model's own animations, which a model drawn still cannot play: refused, saying why.
 std::optional<assets::SkinnedModel> load_gltf_rig_model(const std::string& path,
-                                                        const assets::AnimationSelection& sel) {
+                                                        const assets::AnimationSelection& sel, bool chosen) {
   const bool skins = json_has(path, "\"skins\"");
-  if (!skins && !json_has(path, "\"children\"")) return std::nullopt;
-  try {
-    const assets::GltfRig rig = assets::load_gltf_rig(path, sel);
-    if (rig.skinned_node < 0 && !assets::is_node_tree(rig)) return std::nullopt;
-    return assets::load_gltf_skinned(path, sel);
-  } catch (const assets::LoadError& e) {
-    if (skins) throw;
-    std::fprintf(stderr, "note: %s; not played as a node tree, drawn as one mesh\n", e.what());
-    return std::nullopt;
+  std::string still = "this model plays as one still mesh (no skin, no node tree)";
+  if (skins || json_has(path, "\"children\"")) {
+    try {
+      const assets::GltfRig rig = assets::load_gltf_rig(path, sel);
+      if (rig.skinned_node >= 0 || assets::is_node_tree(rig)) return assets::load_gltf_skinned(path, sel);
+    } catch (const assets::LoadError& e) {
+      if (skins) throw;
+      std::string why = e.what();
+      if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+      still = "it is not played as a node tree (" + why + ") but as one still mesh";
+      if (!chosen) std::fprintf(stderr, "note: %s; not played as a node tree, drawn as one mesh\n", e.what());
+    }
   }
+  if (chosen)
+    throw assets::LoadError(path + ": --animation " + sel.animation + ": " + still +
+                            ", so it has no animation to choose");
+  return std::nullopt;
 }
 
 // --animation for a glTF --model's own animations (the keyframes are not glTF) names one of them:
 // else a typo would be dropped (a plain mesh never reads them; a tree the rig reader refuses is drawn
 // as one mesh) and the model drawn still. Refused as assets::find_animation words it.
-void require_model_animation(const SceneCliOptions& o, const std::filesystem::path& kf) {
-  if (o.animation.empty() || !is_gltf_path(o.model) || is_gltf_path(kf.string())) return;
+void require_model_animation(const SceneCliOptions& o) {
   std::vector<std::string> names;
   for (const auto& a : assets::summarize_gltf_animations(o.model).animations) names.push_back(a.name);
   if (o.animation == assets::kAllAnimations && !names.empty()) return;
@@ -81,12 +88,14 @@ void require_model_animation(const SceneCliOptions& o, const std::filesystem::pa
 }
 
 // An .m3d --model, or a .gltf/.glb one that plays as a rig (else nothing: it is read as a plain mesh),
-// with the animation --animation names first (SkinPlayer plays the first).
-std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o) {
+// with the animation --animation names first (SkinPlayer plays the first). `chosen`: --animation is for
+// the model (the keyframes are not glTF): it must name one of the model's animations.
+std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o, bool chosen) {
   if (o.model.empty() || (!is_m3d_path(o.model) && !is_gltf_path(o.model))) return std::nullopt;
+  if (chosen && is_gltf_path(o.model)) require_model_animation(o);
   const assets::AnimationSelection sel{o.animation, ""};
-  std::optional<assets::SkinnedModel> m =
-      is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel) : load_gltf_rig_model(o.model, sel);
+  std::optional<assets::SkinnedModel> m = is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel)
+                                                               : load_gltf_rig_model(o.model, sel, chosen);
   if (!m) return std::nullopt;
   if (!m->animations.empty()) {
     const std::size_t a = assets::find_animation(*m, o.animation, o.model);
@@ -108,8 +117,7 @@ SceneAssets load_scene_assets(const SceneCliOptions& given) {
   SceneAssets a;
   a.skin_mode = o.skin == "dqs" ? render::SkinMode::kDqs : render::SkinMode::kLbs;
   const std::filesystem::path kf = keyframes_path(o.keyframes);
-  require_model_animation(o, kf);
-  std::optional<assets::SkinnedModel> skinned = load_skinned(o);
+  std::optional<assets::SkinnedModel> skinned = load_skinned(o, !o.animation.empty() && !is_gltf_path(kf));
   assets::Mesh skull = skinned           ? assets::Mesh{}
                        : o.model.empty() ? default_skull(false)
                                          : assets::load_mesh(o.model);
