@@ -125,7 +125,8 @@ class HierarchyPoseTest(unittest.TestCase):
 class ModelAnimationTest(unittest.TestCase):
     """A --model's --animation that names nothing in the file is refused (exit 1) by the scene commands,
     naming the file, the animation asked for and the file's animations (assets::find_animation's words),
-    for a skinned mesh, a node tree and a plain mesh; never a note that the model is drawn still."""
+    for a skinned mesh, a node tree, a plain mesh and an .m3d without clips; never a note that the model is
+    drawn still."""
 
     def test_a_mistyped_animation_is_refused_naming_what_the_file_has(self):
         models = os.path.join(DATA, "..", "..", "..", "assets", "models")
@@ -133,6 +134,15 @@ class ModelAnimationTest(unittest.TestCase):
                  (os.path.join(models, "twist_rig.glb"), "(it has: twist)"),
                  (os.path.join(models, "skull.glb"), "(it has none)")]
         with tempfile.TemporaryDirectory() as d:
+            # An .m3d without clips: the marker board with its one clip left out.
+            with open(os.path.join(DATA, "..", "..", "data", "m3d", "marker.m3d")) as f:
+                text = f.read().replace("#AnimationClips 1", "#AnimationClips 0")
+            still = os.path.join(d, "still.m3d")
+            with open(still, "w") as f:
+                f.write(text[:text.index("***************AnimationClips")])
+            code, _, err = run("render", "--model", still, "--size", "64x48", "--out", os.path.join(d, "still.png"))
+            self.assertEqual(code, 0, err)  # a model that plays, only without clips
+            cases.append((still, "(it has none)"))
             for model, has in cases:
                 for cmd in (["render", "--out", os.path.join(d, "f.png")], ["bench", "--frames", "2"]):
                     with self.subTest(model=model, command=cmd[0]):

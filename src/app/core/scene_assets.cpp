@@ -89,7 +89,8 @@ void require_model_animation(const SceneCliOptions& o) {
 
 // An .m3d --model, or a .gltf/.glb one that plays as a rig (else nothing: it is read as a plain mesh),
 // with the animation --animation names first (SkinPlayer plays the first). `chosen`: --animation is for
-// the model (the keyframes are not glTF): it must name one of the model's animations.
+// the model (the keyframes are not glTF): it must name one of the model's animations, also where the
+// model has none (an .m3d without clips: else a typo would be dropped and the model drawn still).
 std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o, bool chosen) {
   if (o.model.empty() || (!is_m3d_path(o.model) && !is_gltf_path(o.model))) return std::nullopt;
   if (chosen && is_gltf_path(o.model)) require_model_animation(o);
@@ -97,7 +98,7 @@ std::optional<assets::SkinnedModel> load_skinned(const SceneCliOptions& o, bool 
   std::optional<assets::SkinnedModel> m = is_m3d_path(o.model) ? assets::load_skinned_model(o.model, sel)
                                                                : load_gltf_rig_model(o.model, sel, chosen);
   if (!m) return std::nullopt;
-  if (!m->animations.empty()) {
+  if (!m->animations.empty() || chosen) {
     const std::size_t a = assets::find_animation(*m, o.animation, o.model);
     std::swap(m->animations.front(), m->animations[a]);
   }
