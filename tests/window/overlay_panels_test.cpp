@@ -187,7 +187,8 @@ TEST(OverlayPanels, OnlyTheQuaternionAndEulerTablesWidenTheKeyframesPanel) {
 
 // At 640x480 the panel's 220 pixels cut "skull.json *" in the Clips menu: the panel is as wide as its
 // first line needs (ImGui's own measures: the checkbox, the combo's padding, text and arrow, the
-// button); at 800x600 it keeps its 30 %, and a name too long for 300 pixels does not widen it more.
+// button); a longer name widens it no more than to the 800x600 panel's width, and at 800x600 and up the
+// panel keeps its 30 % whatever the name.
 TEST(OverlayPanels, TheFileNameAndItsStarFitAt640x480) {
   HeadlessOverlay o(640, 480, "skull.json");
   qs::app::KeyRow r = o.keys().rows()[1];
@@ -206,10 +207,18 @@ TEST(OverlayPanels, TheFileNameAndItsStarFitAt640x480) {
   EXPECT_LE(p.x + p.width, 640.0f);
 }
 
-TEST(OverlayPanels, ALongFileNameDoesNotWidenThePanelPastItsWidest) {
+TEST(OverlayPanels, ALongFileNameWidensA640x480PanelOnlyToThe800x600Width) {
   HeadlessOverlay o(640, 480, "a_keyframes_file_with_a_name_much_too_long_for_any_panel.json");
   o.frame(-1000, -1000, false);
-  EXPECT_FLOAT_EQ(keyframes_panel(o.frame(-1000, -1000, false)).width, 300.0f);
+  EXPECT_FLOAT_EQ(keyframes_panel(o.frame(-1000, -1000, false)).width, 240.0f);
+}
+
+TEST(OverlayPanels, ALongFileNameDoesNotWidenThePanelFrom800x600Up) {
+  for (const int w : {800, 960}) {
+    HeadlessOverlay o(w, 600, "a_keyframes_file_with_a_name_much_too_long_for_any_panel.json");
+    o.frame(-1000, -1000, false);
+    EXPECT_FLOAT_EQ(keyframes_panel(o.frame(-1000, -1000, false)).width, 0.3f * float(w)) << w;
+  }
 }
 
 PanelRect panel(const std::vector<PanelRect>& panels, const char* name) {

@@ -41,7 +41,7 @@ void prepare_field_focus(WindowState& s, const LiveKeyframes& keys);
 // Revert; then the problem, else "edited, not saved", else blank.
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher);
 // The panel width (window padding included) whose first line holds loop, the whole file name with the
-// star of unsaved edits, and Revert; keyframe_panel widens a narrow panel to it, up to its widest.
+// star of unsaved edits, and Revert; keyframe_panel widens a narrow panel to it, up to the 800x600 width.
 float editor_header_width(const LiveKeyframes& keys);
 // The selected key's fields; a change goes through LiveKeyframes::edit, a drag as one undo step.
 void key_editor(WindowState& s, LiveKeyframes& keys);

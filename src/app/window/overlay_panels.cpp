@@ -382,12 +382,14 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   // overlay within its 20 % budget (tests/window), these two cover more of the scene when chosen. In
   // compare mode's column, the column's width.
   const bool wide = s.rotation_display != RotationDisplay::AxisAngle;
-  // Never so narrow that the file name's line cuts it (220 pixels do at 640x480 for "skull.json *").
+  // A window narrower than 800 pixels widens its panel to what the file name's line needs (220 pixels
+  // cut "skull.json *" at 640x480), up to the 800x600 panel's width: from there up the width is the
+  // window's share alone, whatever the file is called (a longer name is cut).
+  const float share = wide ? 0.46f : 0.3f;
+  const float header = std::min(editor_header_width(keys), 800.0f * share);
   const float widest = wide ? 460.0f : 300.0f;
   const float width =
-      column ? column->width - 2 * kMargin
-             : std::clamp(std::max(vp->Size.x * (wide ? 0.46f : 0.3f), editor_header_width(keys)), 220.0f,
-                          widest);
+      column ? column->width - 2 * kMargin : std::clamp(std::max(vp->Size.x * share, header), 220.0f, widest);
   const float right = column ? column->x + column->width : vp->Size.x;
   ImGui::SetNextWindowPos(ImVec2(right - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
