@@ -61,6 +61,26 @@ TEST(FrameStats, TitleSaysIdleRatherThanTheLastRate) {
   EXPECT_EQ(qs::app::window_title(st), "quatskull - idle");
 }
 
+// After an idle wait the title says "quatskull" until a new half-second window is complete: neither the
+// rate from before the wait nor the frames of an unfinished window before it count.
+TEST(FrameStats, AWaitRestartsTheRateSoTheTitleShowsNoStaleOne) {
+  FrameStats s;
+  for (int i = 0; i < 32; ++i) s.add_interval(1.0 / 64);  // 0.5 s
+  EXPECT_DOUBLE_EQ(s.fps(), 64.0);
+  s.add_interval(0.125);  // the start of a window the wait cuts short
+  s.restart_rate();
+  EXPECT_EQ(s.fps(), 0.0);
+  EXPECT_EQ(s.frame_ms(), 0.0);
+  qs::app::WindowStats st;
+  st.fps = s.fps();
+  EXPECT_EQ(qs::app::window_title(st), "quatskull");
+  for (int i = 0; i < 7; ++i) s.add_interval(0.0625);
+  EXPECT_EQ(s.fps(), 0.0);  // 0.4375 s since the wait (with the 0.125 s before it, 0.5625 s)
+  s.add_interval(0.0625);   // 8 frames in 0.5 s
+  EXPECT_DOUBLE_EQ(s.fps(), 16.0);
+  EXPECT_DOUBLE_EQ(s.frame_ms(), 62.5);
+}
+
 TEST(FrameStats, IntervalsCountForTheFrameTheyEnd) {
   FrameStats s;
   qs::render::Camera a, b;

@@ -19,6 +19,12 @@ void FrameStats::add_interval(double seconds) {
   window_frames_ = 0;
 }
 
+void FrameStats::restart_rate() {
+  window_seconds_ = 0.0;
+  window_frames_ = 0;
+  fps_ = frame_ms_ = 0.0;
+}
+
 bool FrameStats::track_camera(const render::Camera& cam, double seconds) {
   if (last_camera_) times_.add(seconds, last_moved_);
   last_moved_ = last_camera_ && !same_pose(cam, *last_camera_);

@@ -20,6 +20,10 @@ class FrameStats {
   // Every drawn frame's interval since the previous one. fps() and frame_ms() change once the intervals
   // since their last change add up to kRateWindow: they are over that window, then a new one starts.
   void add_interval(double seconds);
+  // The window waited for events (idle or minimised): the rate window starts again with the next
+  // interval and fps() and frame_ms() are 0 until it is complete, so that no rate from before the wait
+  // is shown (the title and the stats line) as the rate after it.
+  void restart_rate();
   double fps() const { return fps_; }
   double frame_ms() const { return frame_ms_; }
   // The last interval in milliseconds (0 before the first): what the stats line shows while fps() has no

@@ -310,6 +310,7 @@ bool WindowApp::wait_while_minimised() {
   if (minimised_.update(minimised, report_)) snapshot();
   if (!minimised) return false;
   minimised_.count_wait(report_);
+  frame_stats_.restart_rate();  // no rate from before the wait is shown after it
   // Blocks: no frames, almost no CPU while minimised (0: the script's iconify= just ended).
   const double wait = script_.minimised_wait(std::chrono::steady_clock::now(), kMaxEventWait, script_target_);
   if (wait > 0.0) GlfwWindow::wait_events(wait);
@@ -444,7 +445,8 @@ int WindowApp::run() {
       last = GlfwWindow::time();  // the animation does not jump by the time minimised
     if (s != SurfaceState::kDraw) continue;
     if (idle(poll_keyframes())) {
-      last = GlfwWindow::time();  // the first frame after idling is not an interval of the wait
+      last = GlfwWindow::time();    // the first frame after idling is not an interval of the wait
+      frame_stats_.restart_rate();  // nor is the rate from before it the rate after it
       continue;
     }
     const double now = GlfwWindow::time();
