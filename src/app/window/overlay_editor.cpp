@@ -235,8 +235,8 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
     ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
   ImGui::EndDisabled();
   if (!s.disk_conflict) {
-    // The second line: the problem, else the unsaved state in words (short enough for the panel's
-    // 220 pixels at 640x480), else blank.
+    // The second line: the problem, else the unsaved state in words (short enough for the panel at its
+    // narrowest, 220 pixels), else blank.
     if (!keys.error().empty())
       one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
     else

@@ -315,8 +315,9 @@ KeyCells key_cells(const std::vector<Column>& cols, const std::vector<KeyRow>& r
 }
 
 // Leaves out the scale column (the editor shows it) and then the arc column while the widest cells of all the
-// columns do not fit in `width` side by side (a 640x480 window's 220-pixel panel), so that no cell's text is
-// cut off against its neighbour's; the table then sizes each column to its widest cell.
+// columns do not fit in `width` side by side (a narrow window's panel: 220 pixels at its narrowest), so
+// that no cell's text is cut off against its neighbour's; the table then sizes each column to its widest
+// cell.
 void fit_columns(std::vector<Column>& cols, KeyCells& cells, float width) {
   const float pad = 2 * ImGui::GetStyle().CellPadding.x + 1;  // both sides and the border
   std::vector<float> widths(cols.size(), 0.0f);
