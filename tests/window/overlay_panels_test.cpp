@@ -14,6 +14,7 @@
 #include "app/core/lab_curves.h"
 #include "app/core/live_keyframes.h"
 #include "app/core/window_state.h"
+#include "app/window/overlay_editor.h"
 #include "app/window/overlay_panels.h"
 #include "app/window/overlay_prompt.h"
 #include "support/files.h"
@@ -219,6 +220,31 @@ TEST(OverlayPanels, ALongFileNameDoesNotWidenThePanelFrom800x600Up) {
     o.frame(-1000, -1000, false);
     EXPECT_FLOAT_EQ(keyframes_panel(o.frame(-1000, -1000, false)).width, 0.3f * float(w)) << w;
   }
+}
+
+// A name cut for the Clips menu ends on a whole UTF-8 character before its "...": a lone lead byte would
+// take the first dot with it and show as a stray glyph.
+TEST(OverlayPanels, ACutFileNameKeepsWholeUtf8Characters) {
+  HeadlessOverlay o;
+  std::string name;
+  for (int i = 0; i < 40; ++i) name += "\xc3\xa9";  // U+00E9, two bytes
+  name += ".json";
+  int cut = 0;
+  o.extra = [&] {
+    EXPECT_EQ(qs::app::fit_file_name("skull.json", " *", 300.0f), "skull.json *");
+    for (int room = 40; room < 300; ++room) {
+      const std::string shown = qs::app::fit_file_name(name, " *", float(room));
+      EXPECT_LE(ImGui::CalcTextSize(shown.c_str()).x, float(room)) << shown;
+      ASSERT_GE(shown.size(), 5u);
+      ASSERT_EQ(shown.substr(shown.size() - 5), "... *");
+      const std::string kept = shown.substr(0, shown.size() - 5);
+      EXPECT_EQ(kept, name.substr(0, kept.size()));
+      EXPECT_EQ(kept.size() % 2, 0u) << room << " pixels: " << kept.size() << " bytes kept";
+      ++cut;
+    }
+  };
+  o.frame(-1000, -1000, false);
+  EXPECT_EQ(cut, 260);
 }
 
 PanelRect panel(const std::vector<PanelRect>& panels, const char* name) {

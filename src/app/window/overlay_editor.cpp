@@ -116,6 +116,13 @@ bool scale_editor(WindowState& s, KeyRow& r) {
   return changed;
 }
 
+// Drops `s`'s last UTF-8 character: its continuation bytes (10xxxxxx) and the byte that leads them (a
+// lone lead byte before "..." would take the first dot with it and show as a stray glyph).
+void pop_character(std::string& s) {
+  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+  if (!s.empty()) s.pop_back();
+}
+
 // A combo's width beside its preview text: the padding before the text and the arrow (ImGui clips the
 // preview at the arrow).
 float combo_chrome() {
@@ -128,16 +135,8 @@ float combo_chrome() {
 void clips_combo(WindowState& s, const LiveKeyframes& keys, const FileWatcher& watcher, float reserve) {
   const std::string current = current_clip_name(keys);
   const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve);
-  // A name too long for the widest panel is cut, never the star that marks the unsaved edits.
-  std::string name = keys.path().filename().string();
-  const std::string star = keys.dirty() ? " *" : "";
-  const float room = width - combo_chrome();
-  if (ImGui::CalcTextSize((name + star).c_str()).x > room) {
-    const std::string cut = "..." + star;
-    while (!name.empty() && ImGui::CalcTextSize((name + cut).c_str()).x > room) name.pop_back();
-    name += "...";
-  }
-  const std::string preview = name + star;
+  const std::string preview =
+      fit_file_name(keys.path().filename().string(), keys.dirty() ? " *" : "", width - combo_chrome());
   ImGui::SetNextItemWidth(width);
   if (ImGui::BeginCombo("##clips", preview.c_str())) {
     ImGui::TextDisabled("bundled clips (N: the next one)");
@@ -208,6 +207,13 @@ void prepare_field_focus(WindowState& s, const LiveKeyframes& keys) {
     s.scale_locked = w == FieldWidget::kScale;
   }
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
+}
+
+std::string fit_file_name(std::string name, const std::string& star, float room) {
+  if (ImGui::CalcTextSize((name + star).c_str()).x <= room) return name + star;
+  const std::string cut = "..." + star;
+  while (!name.empty() && ImGui::CalcTextSize((name + cut).c_str()).x > room) pop_character(name);
+  return name + cut;
 }
 
 float editor_header_width(const LiveKeyframes& keys) {

@@ -40,6 +40,9 @@ void prepare_field_focus(WindowState& s, const LiveKeyframes& keys);
 // The panel's top lines: loop, the Clips menu (the file name as its preview, starred while edited),
 // Revert; then the problem, else "edited, not saved", else blank.
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher);
+// `name` and `star` (the mark of unsaved edits) as the Clips menu shows them in `room` pixels: a name too
+// long for that is cut to whole UTF-8 characters and "...", never the star.
+std::string fit_file_name(std::string name, const std::string& star, float room);
 // The panel width (window padding included) whose first line holds loop, the whole file name with the
 // star of unsaved edits, and Revert; keyframe_panel widens a narrow panel to it, up to the 800x600 width.
 float editor_header_width(const LiveKeyframes& keys);
