@@ -52,6 +52,35 @@ TEST(FrameStats, StatsLineShowsTheLastFrameBeforeARateAndWhileIdle) {
   EXPECT_EQ(qs::app::stats_text(st), "60.0 fps  16.7 ms (CPU 1.50 ms)  800x600 FIFO  MSAA 1x  3 frames");
 }
 
+TEST(FrameStats, TitleSaysIdleRatherThanTheLastRate) {
+  qs::app::WindowStats st;
+  EXPECT_EQ(qs::app::window_title(st), "quatskull");  // before the first half-second rate
+  st.fps = 59.96;
+  EXPECT_EQ(qs::app::window_title(st), "quatskull - 60.0 fps");
+  st.idle = true;  // the rate stays in st.fps, but the window stops drawing: no figure
+  EXPECT_EQ(qs::app::window_title(st), "quatskull - idle");
+}
+
+// After an idle wait the title says "quatskull" until a new half-second window is complete: neither the
+// rate from before the wait nor the frames of an unfinished window before it count.
+TEST(FrameStats, AWaitRestartsTheRateSoTheTitleShowsNoStaleOne) {
+  FrameStats s;
+  for (int i = 0; i < 32; ++i) s.add_interval(1.0 / 64);  // 0.5 s
+  EXPECT_DOUBLE_EQ(s.fps(), 64.0);
+  s.add_interval(0.125);  // the start of a window the wait cuts short
+  s.restart_rate();
+  EXPECT_EQ(s.fps(), 0.0);
+  EXPECT_EQ(s.frame_ms(), 0.0);
+  qs::app::WindowStats st;
+  st.fps = s.fps();
+  EXPECT_EQ(qs::app::window_title(st), "quatskull");
+  for (int i = 0; i < 7; ++i) s.add_interval(0.0625);
+  EXPECT_EQ(s.fps(), 0.0);  // 0.4375 s since the wait (with the 0.125 s before it, 0.5625 s)
+  s.add_interval(0.0625);   // 8 frames in 0.5 s
+  EXPECT_DOUBLE_EQ(s.fps(), 16.0);
+  EXPECT_DOUBLE_EQ(s.frame_ms(), 62.5);
+}
+
 TEST(FrameStats, IntervalsCountForTheFrameTheyEnd) {
   FrameStats s;
   qs::render::Camera a, b;

@@ -116,13 +116,28 @@ bool scale_editor(WindowState& s, KeyRow& r) {
   return changed;
 }
 
+// Drops `s`'s last UTF-8 character: its continuation bytes (10xxxxxx) and the byte that leads them (a
+// lone lead byte before "..." would take the first dot with it and show as a stray glyph).
+void pop_character(std::string& s) {
+  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+  if (!s.empty()) s.pop_back();
+}
+
+// A combo's width beside its preview text: the padding before the text and the arrow (ImGui clips the
+// preview at the arrow).
+float combo_chrome() {
+  return ImGui::GetStyle().FramePadding.x + ImGui::GetFrameHeight();
+}
+
 // The Clips menu: the file playing as its preview (a star while it has unsaved edits), the bundled
 // demonstration clips (core/bundled_clips.h) as its items, opened by clip_menu.h (asking first over
 // unsaved edits); `reserve`: pixels left at the line's right end.
 void clips_combo(WindowState& s, const LiveKeyframes& keys, const FileWatcher& watcher, float reserve) {
   const std::string current = current_clip_name(keys);
-  const std::string preview = keys.path().filename().string() + (keys.dirty() ? " *" : "");
-  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve));
+  const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x - reserve);
+  const std::string preview =
+      fit_file_name(keys.path().filename().string(), keys.dirty() ? " *" : "", width - combo_chrome());
+  ImGui::SetNextItemWidth(width);
   if (ImGui::BeginCombo("##clips", preview.c_str())) {
     ImGui::TextDisabled("bundled clips (N: the next one)");
     for (const BundledClip& c : bundled_clips()) {
@@ -194,6 +209,21 @@ void prepare_field_focus(WindowState& s, const LiveKeyframes& keys) {
   ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
 }
 
+std::string fit_file_name(std::string name, const std::string& star, float room) {
+  if (ImGui::CalcTextSize((name + star).c_str()).x <= room) return name + star;
+  const std::string cut = "..." + star;
+  while (!name.empty() && ImGui::CalcTextSize((name + cut).c_str()).x > room) pop_character(name);
+  return name + cut;
+}
+
+float editor_header_width(const LiveKeyframes& keys) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const std::string preview = keys.path().filename().string() + " *";  // the star's room kept: no jump
+  const float loop = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize("loop").x;
+  const float combo = ImGui::CalcTextSize(preview.c_str()).x + combo_chrome();
+  return 2 * st.WindowPadding.x + loop + st.ItemSpacing.x + combo + st.ItemSpacing.x + button_width("Revert");
+}
+
 void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watcher) {
   bool loop = keys.loop();
   if (ImGui::Checkbox("loop", &loop)) keys.set_loop(loop);
@@ -211,8 +241,8 @@ void editor_header(WindowState& s, LiveKeyframes& keys, const FileWatcher& watch
     ImGui::SetTooltip("back to %s as it is on disk (Ctrl+Z undoes it)", keys.path().c_str());
   ImGui::EndDisabled();
   if (!s.disk_conflict) {
-    // The second line: the problem, else the unsaved state in words (short enough for the panel's
-    // 220 pixels at 640x480), else blank.
+    // The second line: the problem, else the unsaved state in words (short enough for the panel at its
+    // narrowest, 220 pixels), else blank.
     if (!keys.error().empty())
       one_line(keys.error(), {.color = &kErrorColor, .frame_height = true});
     else

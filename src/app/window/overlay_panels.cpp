@@ -315,8 +315,9 @@ KeyCells key_cells(const std::vector<Column>& cols, const std::vector<KeyRow>& r
 }
 
 // Leaves out the scale column (the editor shows it) and then the arc column while the widest cells of all the
-// columns do not fit in `width` side by side (a 640x480 window's 220-pixel panel), so that no cell's text is
-// cut off against its neighbour's; the table then sizes each column to its widest cell.
+// columns do not fit in `width` side by side (a narrow window's panel: 220 pixels at its narrowest), so
+// that no cell's text is cut off against its neighbour's; the table then sizes each column to its widest
+// cell.
 void fit_columns(std::vector<Column>& cols, KeyCells& cells, float width) {
   const float pad = 2 * ImGui::GetStyle().CellPadding.x + 1;  // both sides and the border
   std::vector<float> widths(cols.size(), 0.0f);
@@ -382,8 +383,14 @@ void keyframe_panel(WindowState& s, LiveKeyframes& keys, FileWatcher& watcher, f
   // overlay within its 20 % budget (tests/window), these two cover more of the scene when chosen. In
   // compare mode's column, the column's width.
   const bool wide = s.rotation_display != RotationDisplay::AxisAngle;
-  const float width = column ? column->width - 2 * kMargin
-                             : std::clamp(vp->Size.x * (wide ? 0.46f : 0.3f), 220.0f, wide ? 460.0f : 300.0f);
+  // A window narrower than 800 pixels widens its panel to what the file name's line needs (220 pixels
+  // cut "skull.json *" at 640x480), up to the 800x600 panel's width: from there up the width is the
+  // window's share alone, whatever the file is called (a longer name is cut).
+  const float share = wide ? 0.46f : 0.3f;
+  const float header = std::min(editor_header_width(keys), 800.0f * share);
+  const float widest = wide ? 460.0f : 300.0f;
+  const float width =
+      column ? column->width - 2 * kMargin : std::clamp(std::max(vp->Size.x * share, header), 220.0f, widest);
   const float right = column ? column->x + column->width : vp->Size.x;
   ImGui::SetNextWindowPos(ImVec2(right - kMargin, kMargin), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(40.0f, bottom - 2 * kMargin)));
