@@ -186,6 +186,13 @@ if(XVFB_RUN)
     $<TARGET_FILE:quatskull> $<TARGET_FILE:qs_png_same> ${out})
   set_tests_properties(window.twist_clip_brings_the_rig PROPERTIES
     LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 180)
+  # A glTF --keyframes file's --animation stays with that file: opening the twist clip from the window
+  # still brings the twist rig (it used to be refused for having no animation of that name).
+  add_test(NAME window.clip_drops_the_keyframes_animation
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" sh -c "cd \"$1\" && rm -f tw_anim.json && \"$0\" --keyframes \"$2\" --animation child_action --size 320x240 --paused --frames 6 --script-window 2:clip=twist --report tw_anim.json && grep -q '\"model\": \".*twist_rig.glb\"' tw_anim.json"
+    $<TARGET_FILE:quatskull> ${out} ${PROJECT_SOURCE_DIR}/tests/gltf/data/hier.glb)
+  set_tests_properties(window.clip_drops_the_keyframes_animation PROPERTIES
+    LABELS window ENVIRONMENT "${render_env}" RESOURCE_LOCK xvfb TIMEOUT 120)
   # The window plays a glTF node tree (issue 22): hier.glb with every animation at once, paused at two
   # times; each last frame (--screenshot) has the bytes of `render` at that time (render_scene_tree_tests
   # checks that picture's cubes).

@@ -21,6 +21,7 @@
 #include "app/core/live_keyframes.h"
 #include "app/core/paths.h"
 #include "app/core/quit_prompt.h"
+#include "app/core/scene_assets.h"
 #include "app/core/script_runner.h"
 #include "app/core/window_report.h"
 #include "app/core/window_script.h"
@@ -64,6 +65,32 @@ TEST(BundledClips, KeyframesOptionFindsABareNameOnlyWhenNoSuchFileIsHere) {
   dir.write("turns.json", qs::test::kTwoKeysJson);
   EXPECT_EQ(qs::app::keyframes_path("turns.json"), fs::path("turns.json"));  // the user's own file wins
   fs::current_path(old);
+}
+
+// --animation and --node that chose inside the start's keyframes file do not follow the window to
+// another clip (the twist rig refused a glTF keyframes file's animation name); a --model's stay.
+TEST(BundledClips, AClipOpenedInTheWindowDropsOnlyTheStartKeyframesSelection) {
+  qs::app::SceneCliOptions gltf;
+  gltf.keyframes = "walk.glb";
+  gltf.animation = "Run";
+  gltf.node = "Hips";
+  const qs::app::SceneCliOptions twist = qs::app::options_for_clip(gltf, "/data/animations/twist.json");
+  EXPECT_EQ(twist.keyframes, "/data/animations/twist.json");
+  EXPECT_EQ(twist.animation, "");
+  EXPECT_EQ(twist.node, "");
+  EXPECT_EQ(qs::app::options_for_clip(gltf, "walk.glb").animation, "Run");  // the same file: still its own
+
+  qs::app::SceneCliOptions m3d;
+  m3d.keyframes = "soldier.m3d";
+  m3d.animation = "Take1";
+  EXPECT_EQ(qs::app::options_for_clip(m3d, "turns.json").animation, "");
+
+  qs::app::SceneCliOptions model;  // keyframes JSON: --animation chose in --model
+  model.model = "rig.glb";
+  model.animation = "walk";
+  const qs::app::SceneCliOptions turns = qs::app::options_for_clip(model, "turns.json");
+  EXPECT_EQ(turns.animation, "walk");
+  EXPECT_EQ(turns.model, "rig.glb");
 }
 
 TEST(BundledClips, EveryFileIsValid) {

@@ -179,4 +179,14 @@ std::string scene_model(const SceneCliOptions& o) {
   return resolved_scene(o).model;
 }
 
+SceneCliOptions options_for_clip(const SceneCliOptions& start, const std::string& keyframes) {
+  SceneCliOptions o = start;
+  o.keyframes = keyframes;
+  if (keyframes != start.keyframes && (is_gltf_path(start.keyframes) || is_m3d_path(start.keyframes))) {
+    o.animation.clear();
+    o.node.clear();
+  }
+  return o;
+}
+
 }  // namespace qs::app

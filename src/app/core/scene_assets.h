@@ -43,5 +43,10 @@ render::RendererOptions renderer_options(const SceneCliOptions& o);
 SceneCliOptions resolved_scene(const SceneCliOptions& o);
 // resolved_scene(o).model: "" for the skull.
 std::string scene_model(const SceneCliOptions& o);
+// The scene options for a clip the window opens (the Clips menu, N, a script's clip=): `start` (the
+// command line's) with `keyframes` as the clip. --animation and --node are dropped when they chose
+// inside the start's keyframes file (a .gltf/.glb, or an .m3d that is the model too) rather than in
+// --model: the new clip has none of them, and a model would refuse them.
+SceneCliOptions options_for_clip(const SceneCliOptions& start, const std::string& keyframes);
 
 }  // namespace qs::app

@@ -162,8 +162,7 @@ void WindowApp::handle_keys() {
 }
 
 void WindowApp::follow_clip_model() {
-  SceneCliOptions so = o_.scene;
-  so.keyframes = editor_.keys().path().string();
+  SceneCliOptions so = options_for_clip(o_.scene, editor_.keys().path().string());
   so.model = scene_model(so);
   if (so.model == model_) return;
   std::string error;
